@@ -1,0 +1,53 @@
+import { defineConfig } from '@playwright/test';
+import { existsSync } from 'node:fs';
+
+// Debian's Chromium where present (Playwright's own download is unreachable here),
+// Playwright's bundled browser elsewhere.
+const chromiumPath =
+  process.env.CHROMIUM_PATH ?? (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
+
+// WebGL2 on SwiftShader through ANGLE: the flag set that works headless (toolchain.md).
+const swiftShaderArgs = [
+  '--use-gl=angle',
+  '--use-angle=swiftshader',
+  '--enable-unsafe-swiftshader',
+  '--ignore-gpu-blocklist',
+  '--no-sandbox',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+  '--disable-quic',
+];
+
+const port = 4173;
+
+export default defineConfig({
+  testDir: 'tests',
+  timeout: 120_000,
+  expect: { timeout: 30_000 },
+  workers: 1, // SwiftShader already uses both cores
+  retries: 0,
+  reporter: [['list']],
+  projects: [
+    { name: 'unit', testDir: 'tests/unit' },
+    {
+      name: 'e2e',
+      testDir: 'tests/e2e',
+      use: {
+        baseURL: `http://127.0.0.1:${port}/`,
+        viewport: { width: 800, height: 600 },
+        launchOptions: {
+          executablePath: chromiumPath,
+          args: swiftShaderArgs,
+        },
+      },
+    },
+  ],
+  webServer: {
+    command: `npm run build && node_modules/.bin/vite preview --host 127.0.0.1 --port ${port} --strictPort`,
+    url: `http://127.0.0.1:${port}/`,
+    timeout: 180_000,
+    reuseExistingServer: !process.env.CI,
+  },
+});

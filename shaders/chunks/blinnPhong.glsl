@@ -1,0 +1,29 @@
+// Lambert and Blinn-Phong (paper Eq. 12). rho_a = 1, rho_d = n'.l, rho_s = (n'.h)^shininess.
+// The enhanced form replaces each intensity rho_j by G(rho_j, P) (SCALED), so with P = 0
+// it is exactly the plain style.
+
+uniform float ka;
+uniform float kd;
+uniform float ks;
+uniform float shininess;
+uniform vec3 ambientColor;
+uniform vec3 diffuseColor;
+uniform vec3 specularColor;
+
+vec3 lambertShading(vec3 normal, vec3 lightDirection) {
+  float rhoD = max(dot(normal, lightDirection), 0.0);
+  return ka * ambientColor + kd * rhoD * diffuseColor;
+}
+
+float blinnPhongSpecular(vec3 normal, vec3 lightDirection, vec3 viewDirection) {
+  if (dot(normal, lightDirection) <= 0.0) return 0.0;
+  vec3 halfway = safeNormalize(lightDirection + viewDirection, normal);
+  return safePow(max(dot(normal, halfway), 0.0), shininess);
+}
+
+vec3 blinnPhongShading(vec3 normal, vec3 lightDirection, vec3 viewDirection) {
+  float rhoA = 1.0;
+  float rhoD = max(dot(normal, lightDirection), 0.0);
+  float rhoS = blinnPhongSpecular(normal, lightDirection, viewDirection);
+  return ka * SCALED(rhoA) * ambientColor + kd * SCALED(rhoD) * diffuseColor + ks * SCALED(rhoS) * specularColor;
+}

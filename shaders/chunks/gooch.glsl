@@ -1,0 +1,28 @@
+// Gooch shading (paper Eq. 14). k_cool = k_blue + a k_d, k_warm = k_yellow + b k_d,
+// blended by t = (1 + n'.l) / 2. The intensity here is a colour, so G acts on the
+// blend weight t: the enhanced form is mix(k_cool, k_warm, G(t, P)), which pulls curved
+// regions towards the unlit tone. A Blinn highlight (Ks, shininess) is added, scaled too.
+
+uniform vec3 goochSurface;
+uniform vec3 goochWarm;
+uniform vec3 goochCool;
+uniform float goochA;
+uniform float goochB;
+uniform bool goochWarmOnLit;
+uniform float ks;
+uniform float shininess;
+uniform vec3 specularColor;
+
+vec3 goochShading(vec3 normal, vec3 lightDirection, vec3 viewDirection) {
+  float litness = 0.5 * (1.0 + dot(normal, lightDirection));
+  vec3 coolTone = goochCool + goochA * goochSurface;
+  vec3 warmTone = goochWarm + goochB * goochSurface;
+  vec3 litTone = goochWarmOnLit ? warmTone : coolTone;
+  vec3 unlitTone = goochWarmOnLit ? coolTone : warmTone;
+  float rhoS = 0.0;
+  if (dot(normal, lightDirection) > 0.0) {
+    vec3 halfway = safeNormalize(lightDirection + viewDirection, normal);
+    rhoS = safePow(max(dot(normal, halfway), 0.0), shininess);
+  }
+  return mix(unlitTone, litTone, SCALED(litness)) + ks * SCALED(rhoS) * specularColor;
+}

@@ -1,0 +1,22 @@
+// Curvature-based reflectance scaling (paper Eq. 8).
+//   P(k)    = (lambda_c |k|)^alpha
+//   G(d, P) = d / (exp(P) (1 - d) + d)
+// G(d, 0) = d, G(0, P) = 0, G(1, P) = 1. Written as d / (d + (1 - d) exp(P)) with P
+// capped at 80: exp(80) ~ 5.5e34 is finite in float, so d = 1 gives 1 instead of
+// inf * 0 = NaN, and the cap changes nothing that float can represent.
+
+uniform float lambdaCurv;
+uniform float alpha;
+
+// P of the current fragment, set once in main() before any style is evaluated.
+float curvatureP;
+
+float curvatureMapping(float curvature) {
+  float scaled = lambdaCurv * abs(curvature);
+  return scaled > 0.0 ? pow(scaled, alpha) : 0.0;
+}
+
+float reflectanceScaling(float delta, float P) {
+  float d = clamp(delta, 0.0, 1.0);
+  return d / (d + (1.0 - d) * exp(min(P, 80.0)));
+}

@@ -1,0 +1,31 @@
+// Cartoon shading (paper Eq. 13): delta_d = floor(0.5 + Q rho_d^r) / Q. How the terms
+// combine is not given; like the seed: intensity = w_a delta_a + w_d delta_d + delta_s,
+// then four colour bands. The enhanced form applies G to each quantised delta before
+// banding, so curvature moves band borders and the output stays banded.
+
+uniform float toonQ;
+uniform float toonR;
+uniform float toonAmbientWeight;
+uniform float toonDiffuseWeight;
+uniform vec3 toonBands; // descending thresholds
+uniform vec3 toonColor1;
+uniform vec3 toonColor2;
+uniform vec3 toonColor3;
+uniform vec3 toonColor4;
+uniform float shininess;
+
+vec3 toonShading(vec3 normal, vec3 lightDirection, vec3 viewDirection) {
+  float rhoD = max(dot(normal, lightDirection), 0.0);
+  float deltaA = 1.0;
+  float deltaD = floor(0.5 + toonQ * safePow(rhoD, toonR)) / toonQ;
+  float deltaS = 0.0;
+  if (rhoD > 0.0) {
+    vec3 halfway = safeNormalize(lightDirection + viewDirection, normal);
+    deltaS = safePow(max(dot(normal, halfway), 0.0), shininess);
+  }
+  float intensity = toonAmbientWeight * SCALED(deltaA) + toonDiffuseWeight * SCALED(deltaD) + SCALED(deltaS);
+  if (intensity > toonBands.x) return toonColor1;
+  if (intensity > toonBands.y) return toonColor2;
+  if (intensity > toonBands.z) return toonColor3;
+  return toonColor4;
+}

@@ -1,0 +1,23 @@
+// Geometry-based shading: vertex stage. three.js supplies position, normal and the
+// matrices. Positions are passed in units of the model radius so that the curvature,
+// built from their derivatives, is dimensionless and well-scaled for any model size.
+
+uniform float modelRadius; // characteristic length L, in view-space units
+
+out vec3 vViewPosition; // view space / L
+out vec3 vNormal;       // view space
+
+#ifdef USE_SHARPENING
+in vec3 smoothNormal;
+out vec3 vSmoothNormal; // view space
+#endif
+
+void main() {
+  vec4 viewPosition = modelViewMatrix * vec4(position, 1.0);
+  vViewPosition = viewPosition.xyz / modelRadius;
+  vNormal = normalMatrix * normal;
+#ifdef USE_SHARPENING
+  vSmoothNormal = normalMatrix * smoothNormal;
+#endif
+  gl_Position = projectionMatrix * viewPosition;
+}

@@ -1,0 +1,43 @@
+/**
+ * `window.shading`: the automation contract used by tests and embedders.
+ *   ready()         resolves once the current state has been drawn
+ *   get()           the current Settings
+ *   set(patch)      validates and applies a patch; resolves after the next frame
+ *   snapshot()      PNG data URL of the canvas
+ *   measure(kind)   float read-back of colour or curvature (see FloatReadback)
+ *   modelInfo()     vertex and triangle counts, radius, mean edge length
+ */
+import type { ShadingApp } from '../app/ShadingApp.ts';
+import type { Settings } from '../settings/Settings.ts';
+import { validatePatch } from '../settings/validateSettings.ts';
+import type { Measurement } from '../render/shaderVariant.ts';
+import type { FloatImage } from '../render/FloatReadback.ts';
+
+export interface ShadingApi {
+  ready(): Promise<void>;
+  get(): Settings;
+  set(patch: Partial<Settings>): Promise<void>;
+  snapshot(): Promise<string>;
+  measure(kind: Measurement, width?: number, height?: number): Promise<FloatImage>;
+  modelInfo(): ReturnType<ShadingApp['modelInfo']>;
+}
+
+declare global {
+  interface Window {
+    shading: ShadingApi;
+  }
+}
+
+export function createAutomationApi(app: ShadingApp, warn: (message: string) => void): ShadingApi {
+  return {
+    ready: () => app.ready(),
+    get: () => app.get(),
+    set: (patch) => app.set(validatePatch(patch, warn)),
+    snapshot: () => app.snapshot(),
+    measure: (kind, width, height) => {
+      if (kind !== 'color' && kind !== 'curvature') return Promise.reject(new Error(`measure: unknown kind "${String(kind)}"`));
+      return app.measure(kind, width, height);
+    },
+    modelInfo: () => app.modelInfo(),
+  };
+}

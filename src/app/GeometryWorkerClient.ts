@@ -1,0 +1,83 @@
+/**
+ * Promise front of the geometry Worker. Every request gets a job id; an answer to a job
+ * that a newer request of the same kind has superseded is dropped.
+ */
+import type { ModelId } from '../settings/Settings.ts';
+import type { GeometryRequest, GeometryResponse, PreparedGeometry } from '../workers/geometryProtocol.ts';
+
+export class SupersededError extends Error {
+  constructor() {
+    super('superseded by a newer request');
+  }
+}
+
+interface Pending {
+  resolve: (response: GeometryResponse) => void;
+  reject: (error: Error) => void;
+  onProgress?: (stage: string, fraction: number) => void;
+}
+
+export class GeometryWorkerClient {
+  private readonly worker: Worker;
+  private readonly pending = new Map<number, Pending>();
+  private nextJobId = 1;
+  private latestPrepare = 0;
+  private latestSmooth = 0;
+
+  constructor() {
+    this.worker = new Worker(new URL('../workers/geometryWorker.ts', import.meta.url), { type: 'module' });
+    this.worker.onmessage = (event: MessageEvent<GeometryResponse>) => this.receive(event.data);
+    this.worker.onerror = (event) => {
+      event.preventDefault();
+      const error = new Error(`geometry worker failed: ${event.message || 'unknown error'}`);
+      for (const job of this.pending.values()) job.reject(error);
+      this.pending.clear();
+    };
+  }
+
+  prepareBuiltin(id: ModelId, sigma: number, onProgress?: Pending['onProgress']): Promise<PreparedGeometry> {
+    return this.prepare({ kind: 'builtin', id }, sigma, onProgress);
+  }
+
+  async smooth(sigma: number): Promise<Float32Array> {
+    const jobId = this.nextJobId++;
+    this.latestSmooth = jobId;
+    const response = await this.request({ type: 'smooth', jobId, sigma });
+    if (jobId !== this.latestSmooth) throw new SupersededError();
+    if (response.type !== 'smoothed') throw new Error('unexpected worker reply');
+    return response.smoothedNormals;
+  }
+
+  dispose(): void {
+    this.worker.terminate();
+  }
+
+  private async prepare(source: Extract<GeometryRequest, { type: 'prepare' }>['source'], sigma: number, onProgress?: Pending['onProgress']): Promise<PreparedGeometry> {
+    const jobId = this.nextJobId++;
+    this.latestPrepare = jobId;
+    const transfer = source.kind === 'triangles' ? [source.positions.buffer, ...(source.indices ? [source.indices.buffer] : [])] : [];
+    const response = await this.request({ type: 'prepare', jobId, source, sigma } as GeometryRequest, transfer, onProgress);
+    if (jobId !== this.latestPrepare) throw new SupersededError();
+    if (response.type !== 'prepared') throw new Error('unexpected worker reply');
+    return response.geometry;
+  }
+
+  private request(message: GeometryRequest, transfer: Transferable[] = [], onProgress?: Pending['onProgress']): Promise<GeometryResponse> {
+    return new Promise((resolve, reject) => {
+      this.pending.set(message.jobId, { resolve, reject, onProgress });
+      this.worker.postMessage(message, transfer);
+    });
+  }
+
+  private receive(response: GeometryResponse): void {
+    const job = this.pending.get(response.jobId);
+    if (!job) return;
+    if (response.type === 'progress') {
+      job.onProgress?.(response.stage, response.fraction);
+      return;
+    }
+    this.pending.delete(response.jobId);
+    if (response.type === 'error') job.reject(new Error(response.message));
+    else job.resolve(response);
+  }
+}

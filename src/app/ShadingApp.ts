@@ -1,0 +1,284 @@
+/**
+ * The viewer: one mesh, one camera, one directional light, drawn with the shading
+ * material of the current mode. It owns the Settings and renders on demand: a frame is
+ * drawn only when something changed.
+ */
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import type { Settings } from '../settings/Settings.ts';
+import { applyPatch } from '../settings/validateSettings.ts';
+import { ShadingMaterials, hexToVector } from '../render/ShadingMaterials.ts';
+import { shaderVariant, type Measurement } from '../render/shaderVariant.ts';
+import { viewSpaceLightDirection } from '../render/lightDirection.ts';
+import { renderToFloatImage, type FloatImage } from '../render/FloatReadback.ts';
+import { GeometryWorkerClient, SupersededError } from './GeometryWorkerClient.ts';
+import type { PreparedGeometry } from '../workers/geometryProtocol.ts';
+
+const FIELD_OF_VIEW_DEGREES = 35;
+
+export interface AppEvents {
+  /** Settings changed (by any source). `fromView` is true for orbiting, which should not echo back. */
+  settingsChanged: (settings: Settings, fromView: boolean) => void;
+  /** Long work started, progressed or ended (fraction null = done). */
+  progress: (label: string, fraction: number | null) => void;
+  /** Something the user must be told about; the app keeps what it had. */
+  error: (message: string) => void;
+  /** A frame was drawn. */
+  rendered: () => void;
+}
+
+type Listeners = { [K in keyof AppEvents]: Set<AppEvents[K]> };
+
+export class ShadingApp {
+  readonly renderer: THREE.WebGLRenderer;
+  readonly camera = new THREE.PerspectiveCamera(FIELD_OF_VIEW_DEGREES, 1, 0.1, 100);
+  private readonly scene = new THREE.Scene();
+  private readonly controls: OrbitControls;
+  private readonly materials = new ShadingMaterials();
+  private readonly worker = new GeometryWorkerClient();
+  private readonly mesh = new THREE.Mesh(new THREE.BufferGeometry(), undefined);
+  private readonly listeners: Listeners = { settingsChanged: new Set(), progress: new Set(), error: new Set(), rendered: new Set() };
+
+  private settings: Settings;
+  private geometryInfo: PreparedGeometry | null = null;
+  private smoothedSigma = NaN;
+  private pendingWork = new Set<Promise<unknown>>();
+  private frameRequested = false;
+  private frameWaiters: (() => void)[] = [];
+  private applyingCamera = false;
+
+  constructor(private readonly canvas: HTMLCanvasElement, initial: Settings) {
+    this.settings = { ...initial };
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, powerPreference: 'high-performance' });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    this.mesh.visible = false;
+    this.mesh.frustumCulled = false;
+    this.scene.add(this.mesh);
+    this.controls = new OrbitControls(this.camera, canvas);
+    this.controls.enablePan = false;
+    // Keep elevation inside the settings' range of +-89 degrees.
+    this.controls.minPolarAngle = THREE.MathUtils.degToRad(1);
+    this.controls.maxPolarAngle = THREE.MathUtils.degToRad(179);
+    this.controls.addEventListener('change', () => this.onOrbit());
+    new ResizeObserver(() => this.resize()).observe(canvas);
+    this.resize();
+    this.applyAll();
+    this.track(this.loadModel());
+  }
+
+  on<K extends keyof AppEvents>(event: K, listener: AppEvents[K]): () => void {
+    this.listeners[event].add(listener);
+    return () => this.listeners[event].delete(listener);
+  }
+
+  get(): Settings {
+    return { ...this.settings };
+  }
+
+  /** Applies a validated patch; resolves once its effect has been drawn. */
+  async set(patch: Partial<Settings>): Promise<void> {
+    const previous = this.settings;
+    this.settings = applyPatch(previous, patch);
+    const changed = (key: keyof Settings) => previous[key] !== this.settings[key];
+    if (changed('model')) this.track(this.loadModel());
+    else if (changed('sigma')) this.track(this.resmooth());
+    this.applyAll();
+    this.emit('settingsChanged', this.get(), false);
+    await this.ready();
+  }
+
+  /** Resolves when no geometry work is pending and the current state has been drawn. */
+  async ready(): Promise<void> {
+    while (this.pendingWork.size > 0) await Promise.allSettled([...this.pendingWork]);
+    await this.nextFrame();
+  }
+
+  /** A PNG of exactly what the current state draws. */
+  async snapshot(): Promise<string> {
+    await this.ready();
+    this.draw();
+    return this.canvas.toDataURL('image/png');
+  }
+
+  /** Float read-back of the current view, as colour or as curvature. */
+  async measure(kind: Measurement, width?: number, height?: number): Promise<FloatImage> {
+    await this.ready();
+    const size = this.renderer.getDrawingBufferSize(new THREE.Vector2());
+    const previous = this.mesh.material;
+    this.mesh.material = this.materials.material(shaderVariant(this.settings, kind));
+    try {
+      return renderToFloatImage(this.renderer, this.scene, this.camera, width ?? size.x, height ?? size.y);
+    } finally {
+      this.mesh.material = previous;
+    }
+  }
+
+  /** Facts about the loaded mesh, for the UI and tests. */
+  modelInfo(): { vertexCount: number; triangleCount: number; radius: number; meanEdgeLength: number; prepareMilliseconds: number } | null {
+    if (!this.geometryInfo) return null;
+    const { vertexCount, triangleCount, radius, meanEdgeLength, prepareMilliseconds } = this.geometryInfo;
+    return { vertexCount, triangleCount, radius, meanEdgeLength, prepareMilliseconds };
+  }
+
+  requestRender(): void {
+    if (this.frameRequested) return;
+    this.frameRequested = true;
+    requestAnimationFrame(() => {
+      this.frameRequested = false;
+      this.draw();
+      const waiters = this.frameWaiters;
+      this.frameWaiters = [];
+      for (const resolve of waiters) resolve();
+      this.emit('rendered');
+    });
+  }
+
+  private nextFrame(): Promise<void> {
+    return new Promise((resolve) => {
+      this.frameWaiters.push(resolve);
+      this.requestRender();
+    });
+  }
+
+  private draw(): void {
+    this.updateLight();
+    this.renderer.render(this.scene, this.camera);
+  }
+
+  private track(work: Promise<unknown>): void {
+    const tracked = work.finally(() => this.pendingWork.delete(tracked));
+    this.pendingWork.add(tracked);
+  }
+
+  private emit<K extends keyof AppEvents>(event: K, ...args: Parameters<AppEvents[K]>): void {
+    for (const listener of this.listeners[event]) (listener as (...a: Parameters<AppEvents[K]>) => void)(...args);
+  }
+
+  private async loadModel(): Promise<void> {
+    const { model, sigma } = this.settings;
+    this.emit('progress', `Preparing ${model}`, 0);
+    try {
+      const geometry = await this.worker.prepareBuiltin(model, sigma, (stage, fraction) => this.emit('progress', `${model}: ${stage}`, fraction));
+      this.useGeometry(geometry, sigma);
+    } catch (error) {
+      if (!(error instanceof SupersededError)) this.emit('error', `Could not prepare model "${model}": ${messageOf(error)}`);
+    } finally {
+      this.emit('progress', '', null);
+    }
+  }
+
+  private async resmooth(): Promise<void> {
+    if (!this.geometryInfo) return;
+    const sigma = this.settings.sigma;
+    this.emit('progress', 'Smoothing normals', 0);
+    try {
+      const smoothed = await this.worker.smooth(sigma);
+      this.mesh.geometry.setAttribute('smoothNormal', new THREE.BufferAttribute(smoothed, 3));
+      this.smoothedSigma = sigma;
+      this.requestRender();
+    } catch (error) {
+      if (!(error instanceof SupersededError)) this.emit('error', `Could not smooth the normals: ${messageOf(error)}`);
+    } finally {
+      this.emit('progress', '', null);
+    }
+  }
+
+  private useGeometry(prepared: PreparedGeometry, sigma: number): void {
+    const geometry = new THREE.BufferGeometry();
+    geometry.setIndex(new THREE.BufferAttribute(prepared.indices, 1));
+    geometry.setAttribute('position', new THREE.BufferAttribute(prepared.positions, 3));
+    geometry.setAttribute('normal', new THREE.BufferAttribute(prepared.shadingNormals, 3));
+    geometry.setAttribute('smoothNormal', new THREE.BufferAttribute(prepared.smoothedNormals, 3));
+    this.mesh.geometry.dispose();
+    this.mesh.geometry = geometry;
+    this.mesh.visible = true;
+    this.geometryInfo = prepared;
+    this.smoothedSigma = sigma;
+    this.applyAll();
+    // sigma may have moved while the model was being prepared
+    if (this.settings.sigma !== this.smoothedSigma) this.track(this.resmooth());
+  }
+
+  /** Pushes the whole state into three.js objects: uniforms, variant, transforms, camera. */
+  private applyAll(): void {
+    const s = this.settings;
+    this.materials.update(s);
+    this.mesh.material = this.materials.material(shaderVariant(s));
+    this.renderer.setClearColor(new THREE.Color().setRGB(...hexToVector(s.background).toArray(), THREE.SRGBColorSpace), 1);
+    if (this.geometryInfo) {
+      const [cx, cy, cz] = this.geometryInfo.center;
+      this.mesh.scale.setScalar(s.modelScale);
+      this.mesh.position.set(-cx, -cy, -cz).multiplyScalar(s.modelScale);
+      this.materials.uniforms.modelRadius.value = this.geometryInfo.radius * s.modelScale;
+    }
+    this.applyCamera();
+    this.requestRender();
+  }
+
+  private worldRadius(): number {
+    return (this.geometryInfo?.radius ?? 1) * this.settings.modelScale;
+  }
+
+  private applyCamera(): void {
+    const s = this.settings;
+    const radius = this.worldRadius();
+    const distance = s.cameraDistance * radius;
+    const azimuth = THREE.MathUtils.degToRad(s.cameraAzimuth);
+    const elevation = THREE.MathUtils.degToRad(s.cameraElevation);
+    this.applyingCamera = true;
+    this.controls.target.set(0, 0, 0);
+    this.camera.position.set(Math.cos(elevation) * Math.sin(azimuth), Math.sin(elevation), Math.cos(elevation) * Math.cos(azimuth)).multiplyScalar(distance);
+    this.controls.minDistance = 1.05 * radius;
+    this.controls.maxDistance = 100 * radius;
+    this.updateClipPlanes(distance, radius);
+    this.controls.update();
+    this.applyingCamera = false;
+  }
+
+  /** Near and far hug the model's bounding sphere, for depth precision at any scale. */
+  private updateClipPlanes(distance: number, radius: number): void {
+    this.camera.near = Math.max(distance - 1.01 * radius, 0.01 * radius);
+    this.camera.far = distance + 1.01 * radius;
+    this.camera.updateProjectionMatrix();
+  }
+
+  private onOrbit(): void {
+    if (this.applyingCamera) return;
+    const radius = this.worldRadius();
+    const offset = this.camera.position.clone().sub(this.controls.target);
+    const distance = offset.length();
+    this.settings = {
+      ...this.settings,
+      cameraDistance: roundTo(distance / radius, 1e-4),
+      cameraAzimuth: roundTo(THREE.MathUtils.radToDeg(Math.atan2(offset.x, offset.z)), 1e-2),
+      cameraElevation: roundTo(THREE.MathUtils.radToDeg(Math.asin(THREE.MathUtils.clamp(offset.y / distance, -1, 1))), 1e-2),
+    };
+    this.updateClipPlanes(distance, radius);
+    this.emit('settingsChanged', this.get(), true);
+    this.requestRender();
+  }
+
+  private updateLight(): void {
+    const s = this.settings;
+    this.camera.updateMatrixWorld();
+    viewSpaceLightDirection(s.lightAzimuth, s.lightElevation, s.lightFollowsCamera, this.camera, this.materials.uniforms.lightDirection.value);
+  }
+
+  private resize(): void {
+    const width = Math.max(1, this.canvas.clientWidth);
+    const height = Math.max(1, this.canvas.clientHeight);
+    this.renderer.setSize(width, height, false);
+    this.camera.aspect = width / height;
+    this.camera.updateProjectionMatrix();
+    this.requestRender();
+  }
+}
+
+/** Short values for links; the camera itself is not snapped. */
+function roundTo(value: number, step: number): number {
+  return Math.round(value / step) * step;
+}
+
+function messageOf(error: unknown): string {
+  return error instanceof Error ? error.message : String(error);
+}

@@ -1,0 +1,108 @@
+/**
+ * The whole mesh pipeline the app runs (in a Worker) on a newly loaded model:
+ * weld → shading normals n → smoothed normals n_s → metrics. Positions are not recentred:
+ * the app frames the model with `center` and `radius`.
+ *
+ * The one-ring adjacency and one-ring normals are cached per prepared mesh (keyed on its
+ * index array) so that recomputeSmoothedNormals, called while the user drags sigma, only
+ * redoes the diffusion. A PreparedMesh that crossed a Worker boundary is a copy without a
+ * cache entry; the first recompute then rebuilds both.
+ */
+
+import type { IndexedMesh } from './IndexedMesh.ts';
+import { weldVertices } from './weldVertices.ts';
+import { computeOneRingNormals, computeShadingNormals } from './vertexNormals.ts';
+import { buildVertexAdjacency, type VertexAdjacency } from './vertexAdjacency.ts';
+import { computeSmoothedNormals } from './smoothedNormals.ts';
+import { meanEdgeLength, modelCenter, modelRadius } from './meshMetrics.ts';
+
+export interface PreparedMesh {
+  positions: Float32Array;
+  indices: Uint32Array;
+  shadingNormals: Float32Array;
+  smoothedNormals: Float32Array;
+  center: [number, number, number];
+  radius: number;
+  meanEdgeLength: number;
+  vertexCount: number;
+  triangleCount: number;
+}
+
+interface SmoothingInputs {
+  positions: Float32Array;
+  adjacency: VertexAdjacency;
+  oneRingNormals: Float32Array;
+}
+
+const smoothingCache = new WeakMap<Uint32Array, SmoothingInputs>();
+
+/**
+ * @param indices triangle index triples, or null for a non-indexed triangle soup.
+ * @param sigmaInEdgeLengths width of the normal smoothing, in mean edge lengths.
+ * @param onProgress fraction in [0, 1] of the whole pipeline, and the current stage name.
+ */
+export function prepareMesh(
+  positions: Float32Array,
+  indices: Uint32Array | null,
+  sigmaInEdgeLengths: number,
+  onProgress?: (fraction: number, stage: string) => void,
+): PreparedMesh {
+  if (positions.length === 0) throw new Error('prepareMesh: the mesh has no vertices');
+  if (indices !== null && indices.length === 0) throw new Error('prepareMesh: the mesh has no triangles');
+  if (indices === null && positions.length < 9) throw new Error('prepareMesh: the mesh has no triangles');
+
+  // Rough shares of the run time, so that progress advances evenly.
+  onProgress?.(0, 'welding');
+  const welded: IndexedMesh = weldVertices(positions, indices);
+  const triangleCount = welded.indices.length / 3;
+  if (triangleCount === 0) {
+    throw new Error('prepareMesh: no triangles left after welding (all were degenerate)');
+  }
+
+  onProgress?.(0.25, 'shading normals');
+  const shadingNormals = computeShadingNormals(welded);
+  onProgress?.(0.4, 'adjacency');
+  const adjacency = buildVertexAdjacency(welded);
+  const oneRingNormals = computeOneRingNormals(welded);
+  smoothingCache.set(welded.indices, { positions: welded.positions, adjacency, oneRingNormals });
+
+  onProgress?.(0.55, 'smoothed normals');
+  const smoothedNormals = computeSmoothedNormals(welded, sigmaInEdgeLengths, {
+    adjacency,
+    oneRingNormals,
+    onProgress: (fraction) => onProgress?.(0.55 + 0.4 * fraction, 'smoothed normals'),
+  });
+
+  onProgress?.(0.95, 'metrics');
+  const prepared: PreparedMesh = {
+    positions: welded.positions,
+    indices: welded.indices,
+    shadingNormals,
+    smoothedNormals,
+    center: modelCenter(welded.positions),
+    radius: modelRadius(welded.positions),
+    meanEdgeLength: meanEdgeLength(welded),
+    vertexCount: welded.positions.length / 3,
+    triangleCount,
+  };
+  onProgress?.(1, 'done');
+  return prepared;
+}
+
+/** New smoothed normals for another sigma, reusing the welded mesh (and cached adjacency). */
+export function recomputeSmoothedNormals(prepared: PreparedMesh, sigma: number): Float32Array {
+  let inputs = smoothingCache.get(prepared.indices);
+  if (inputs === undefined || inputs.positions !== prepared.positions) {
+    const mesh: IndexedMesh = { positions: prepared.positions, indices: prepared.indices };
+    inputs = {
+      positions: prepared.positions,
+      adjacency: buildVertexAdjacency(mesh),
+      oneRingNormals: computeOneRingNormals(mesh),
+    };
+    smoothingCache.set(prepared.indices, inputs);
+  }
+  return computeSmoothedNormals(prepared, sigma, {
+    adjacency: inputs.adjacency,
+    oneRingNormals: inputs.oneRingNormals,
+  });
+}

@@ -1,0 +1,38 @@
+/**
+ * Renders the scene into an RGBA32F target and reads it back: the 8-bit canvas rounds
+ * values and hides NaN, so measurements (tests, reports) read floats instead.
+ */
+import * as THREE from 'three';
+
+export interface FloatImage {
+  width: number;
+  height: number;
+  /** RGBA, row 0 at the bottom (GL order). */
+  data: Float32Array;
+}
+
+export function renderToFloatImage(renderer: THREE.WebGLRenderer, scene: THREE.Scene, camera: THREE.Camera, width: number, height: number): FloatImage {
+  if (!renderer.extensions.has('EXT_color_buffer_float')) {
+    throw new Error('float read-back needs EXT_color_buffer_float, which this browser lacks');
+  }
+  const target = new THREE.WebGLRenderTarget(width, height, { type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: true });
+  const previousTarget = renderer.getRenderTarget();
+  const previousClear = renderer.getClearColor(new THREE.Color());
+  const previousAlpha = renderer.getClearAlpha();
+  const previousBackground = scene.background;
+  try {
+    scene.background = null;
+    renderer.setRenderTarget(target);
+    renderer.setClearColor(0x000000, 0);
+    renderer.clear();
+    renderer.render(scene, camera);
+    const data = new Float32Array(width * height * 4);
+    renderer.readRenderTargetPixels(target, 0, 0, width, height, data);
+    return { width, height, data };
+  } finally {
+    renderer.setRenderTarget(previousTarget);
+    renderer.setClearColor(previousClear, previousAlpha);
+    scene.background = previousBackground;
+    target.dispose();
+  }
+}

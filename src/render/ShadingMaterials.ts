@@ -1,0 +1,106 @@
+/**
+ * One ShaderMaterial per shader variant, created on first use and kept (three.js then
+ * keeps one compiled program per variant). All variants share one uniforms object, so a
+ * parameter change is written once.
+ */
+import * as THREE from 'three';
+import type { Settings } from '../settings/Settings.ts';
+import { SHADING_FRAGMENT_SHADER, SHADING_VERTEX_SHADER } from './shaderSource.ts';
+import type { ShaderVariant } from './shaderVariant.ts';
+import { DIVERGING_COLORMAP } from './divergingColormap.ts';
+
+export function hexToVector(hex: string, target = new THREE.Vector3()): THREE.Vector3 {
+  const value = Number.parseInt(hex.slice(1), 16);
+  return target.set(((value >> 16) & 255) / 255, ((value >> 8) & 255) / 255, (value & 255) / 255);
+}
+
+type UniformMap = Record<string, THREE.IUniform>;
+
+export class ShadingMaterials {
+  readonly uniforms: UniformMap = {
+    modelRadius: { value: 1 },
+    lightDirection: { value: new THREE.Vector3(0, 0, 1) },
+    lambdaSharp: { value: 0 },
+    lambdaCurv: { value: 0 },
+    alpha: { value: 1 },
+    curvatureRange: { value: 1 },
+    divergingColormap: { value: DIVERGING_COLORMAP.map(([r, g, b]) => new THREE.Vector3(r, g, b)) },
+    ka: { value: 0 },
+    kd: { value: 0 },
+    ks: { value: 0 },
+    shininess: { value: 1 },
+    ambientColor: { value: new THREE.Vector3() },
+    diffuseColor: { value: new THREE.Vector3() },
+    specularColor: { value: new THREE.Vector3() },
+    toonQ: { value: 1 },
+    toonR: { value: 1 },
+    toonAmbientWeight: { value: 0 },
+    toonDiffuseWeight: { value: 0 },
+    toonBands: { value: new THREE.Vector3() },
+    toonColor1: { value: new THREE.Vector3() },
+    toonColor2: { value: new THREE.Vector3() },
+    toonColor3: { value: new THREE.Vector3() },
+    toonColor4: { value: new THREE.Vector3() },
+    goochSurface: { value: new THREE.Vector3() },
+    goochWarm: { value: new THREE.Vector3() },
+    goochCool: { value: new THREE.Vector3() },
+    goochA: { value: 0 },
+    goochB: { value: 0 },
+    goochWarmOnLit: { value: true },
+  };
+
+  private readonly materials = new Map<string, THREE.ShaderMaterial>();
+
+  material(variant: ShaderVariant): THREE.ShaderMaterial {
+    let material = this.materials.get(variant.key);
+    if (!material) {
+      material = new THREE.ShaderMaterial({
+        name: `shading[${variant.key}]`,
+        glslVersion: THREE.GLSL3,
+        vertexShader: SHADING_VERTEX_SHADER,
+        fragmentShader: SHADING_FRAGMENT_SHADER,
+        defines: variant.defines,
+        uniforms: this.uniforms,
+        side: THREE.DoubleSide,
+      });
+      this.materials.set(variant.key, material);
+    }
+    return material;
+  }
+
+  /** Writes every setting-driven uniform. Cheap: a few dozen assignments. */
+  update(settings: Settings): void {
+    const u = this.uniforms;
+    u.lambdaSharp.value = settings.lambdaSharp;
+    u.lambdaCurv.value = settings.lambdaCurv;
+    u.alpha.value = settings.alpha;
+    u.curvatureRange.value = settings.curvatureRange;
+    u.ka.value = settings.ka;
+    u.kd.value = settings.kd;
+    u.ks.value = settings.ks;
+    u.shininess.value = settings.shininess;
+    hexToVector(settings.ambientColor, u.ambientColor.value);
+    hexToVector(settings.diffuseColor, u.diffuseColor.value);
+    hexToVector(settings.specularColor, u.specularColor.value);
+    u.toonQ.value = settings.toonQ;
+    u.toonR.value = settings.toonR;
+    u.toonAmbientWeight.value = settings.toonAmbientWeight;
+    u.toonDiffuseWeight.value = settings.toonDiffuseWeight;
+    u.toonBands.value.set(settings.toonBand1, settings.toonBand2, settings.toonBand3);
+    hexToVector(settings.toonColor1, u.toonColor1.value);
+    hexToVector(settings.toonColor2, u.toonColor2.value);
+    hexToVector(settings.toonColor3, u.toonColor3.value);
+    hexToVector(settings.toonColor4, u.toonColor4.value);
+    hexToVector(settings.goochSurface, u.goochSurface.value);
+    hexToVector(settings.goochWarm, u.goochWarm.value);
+    hexToVector(settings.goochCool, u.goochCool.value);
+    u.goochA.value = settings.goochA;
+    u.goochB.value = settings.goochB;
+    u.goochWarmOnLit.value = settings.goochWarmOnLit;
+  }
+
+  dispose(): void {
+    for (const material of this.materials.values()) material.dispose();
+    this.materials.clear();
+  }
+}

@@ -1,0 +1,26 @@
+/**
+ * GLSL sources from shaders/, with `#include "chunks/name.glsl"` resolved at build time
+ * (three.js's own #include only knows THREE.ShaderChunk).
+ */
+import vertexShader from '../../shaders/shading.vert.glsl?raw';
+import fragmentShader from '../../shaders/shading.frag.glsl?raw';
+
+const chunkFiles = import.meta.glob('../../shaders/chunks/*.glsl', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
+
+const chunks = new Map<string, string>(
+  Object.entries(chunkFiles).map(([path, source]) => [path.replace('../../shaders/', ''), source]),
+);
+
+const INCLUDE = /^[ \t]*#include\s+"([^"]+)"[ \t]*$/gm;
+
+export function resolveIncludes(source: string, seen: readonly string[] = []): string {
+  return source.replace(INCLUDE, (_line, name: string) => {
+    const chunk = chunks.get(name);
+    if (chunk === undefined) throw new Error(`shader chunk "${name}" not found in shaders/`);
+    if (seen.includes(name)) throw new Error(`shader chunk "${name}" includes itself`);
+    return resolveIncludes(chunk, [...seen, name]);
+  });
+}
+
+export const SHADING_VERTEX_SHADER = resolveIncludes(vertexShader);
+export const SHADING_FRAGMENT_SHADER = resolveIncludes(fragmentShader);

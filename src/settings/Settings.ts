@@ -1,0 +1,149 @@
+/**
+ * The one typed settings object. The GUI, the URL and the automation API all read and
+ * write it through SETTINGS_SCHEMA, which gives every parameter its type, range, label
+ * and meaning in the method's terms.
+ */
+import { MODE_IDS, type ModeId } from './modes.ts';
+
+export const MODEL_IDS = ['bumpy', 'bunny', 'sphere', 'torus'] as const;
+export type ModelId = (typeof MODEL_IDS)[number];
+
+export const CURVATURE_METHODS = ['shape-operator', 'seed'] as const;
+export type CurvatureMethod = (typeof CURVATURE_METHODS)[number];
+
+export const REFLECTANCE_SCALING_SCOPES = ['all-styles', 'blinn-phong-only'] as const;
+export type ReflectanceScalingScope = (typeof REFLECTANCE_SCALING_SCOPES)[number];
+
+/** A colour as '#rrggbb', used as display values (no colour management, like the seed). */
+export type HexColor = string;
+
+export interface Settings {
+  mode: ModeId;
+  model: ModelId;
+  modelScale: number;
+
+  sigma: number;
+  lambdaSharp: number;
+  lambdaCurv: number;
+  linkLambdas: boolean;
+  alpha: number;
+  curvatureMethod: CurvatureMethod;
+  curvatureRange: number;
+  reflectanceScaling: ReflectanceScalingScope;
+
+  ka: number;
+  kd: number;
+  ks: number;
+  shininess: number;
+  ambientColor: HexColor;
+  diffuseColor: HexColor;
+  specularColor: HexColor;
+
+  toonQ: number;
+  toonR: number;
+  toonAmbientWeight: number;
+  toonDiffuseWeight: number;
+  toonBand1: number;
+  toonBand2: number;
+  toonBand3: number;
+  toonColor1: HexColor;
+  toonColor2: HexColor;
+  toonColor3: HexColor;
+  toonColor4: HexColor;
+
+  goochSurface: HexColor;
+  goochWarm: HexColor;
+  goochCool: HexColor;
+  goochA: number;
+  goochB: number;
+  goochWarmOnLit: boolean;
+
+  lightAzimuth: number;
+  lightElevation: number;
+  lightFollowsCamera: boolean;
+  cameraAzimuth: number;
+  cameraElevation: number;
+  cameraDistance: number;
+  background: HexColor;
+}
+
+interface ParamBase {
+  label: string;
+  /** What it does, in the method's terms: tooltips and README. */
+  help: string;
+  folder: 'Model' | 'Enhancement' | 'Blinn-Phong' | 'Toon' | 'Gooch' | 'Light & view';
+}
+export interface NumberParam extends ParamBase {
+  kind: 'number';
+  min: number;
+  max: number;
+  step: number;
+}
+export interface EnumParam extends ParamBase {
+  kind: 'enum';
+  options: readonly string[];
+}
+export interface BooleanParam extends ParamBase {
+  kind: 'boolean';
+}
+export interface ColorParam extends ParamBase {
+  kind: 'color';
+}
+export type ParamSpec = NumberParam | EnumParam | BooleanParam | ColorParam;
+
+const num = (folder: ParamBase['folder'], label: string, min: number, max: number, step: number, help: string): NumberParam => ({
+  kind: 'number', folder, label, min, max, step, help,
+});
+const color = (folder: ParamBase['folder'], label: string, help: string): ColorParam => ({ kind: 'color', folder, label, help });
+
+export const SETTINGS_SCHEMA: { readonly [K in keyof Settings]: ParamSpec } = {
+  mode: { kind: 'enum', folder: 'Model', label: 'mode', options: MODE_IDS, help: 'Shading style or diagnostic view (keys 0-9 and L).' },
+  model: { kind: 'enum', folder: 'Model', label: 'model', options: MODEL_IDS, help: 'Built-in model. "bumpy" has fine bumps, concavities and convexities at several scales.' },
+  modelScale: num('Model', 'model scale', 1e-6, 1e6, 0.001, 'Multiplies the model size. Every parameter is in model-relative units, so the picture must not change.'),
+
+  sigma: num('Enhancement', 'sigma (edge lengths)', 0, 8, 0.1, 'Width of the Gaussian that smooths the normal field (Eq. 5), in mean edge lengths, measured on the surface. 0 = the seed\'s one-ring average.'),
+  lambdaSharp: num('Enhancement', 'lambda sharpen', -1, 8, 0.05, 'Unsharp-mask strength (Eq. 6): n\' = normalize(n + lambda (n - n_s)). Negative values smooth.'),
+  lambdaCurv: num('Enhancement', 'lambda curvature', 0, 4, 0.005, 'Curvature mapping scale (Eq. 8): P = (lambda |k|)^alpha, k the dimensionless mean curvature.'),
+  linkLambdas: { kind: 'boolean', folder: 'Enhancement', label: 'one lambda for both', help: 'Use lambda sharpen for the curvature mapping too, as the seed did.' },
+  alpha: num('Enhancement', 'alpha', 0.1, 6, 0.05, 'Curvature mapping exponent (Eq. 8): P = (lambda |k|)^alpha.'),
+  curvatureMethod: { kind: 'enum', folder: 'Enhancement', label: 'curvature method', options: CURVATURE_METHODS, help: 'shape-operator: H = trace(G^-1 B)/2 from dFdx/dFdy of view position and normal, times the model radius. seed: the student\'s screen-space heuristic (depends on resolution, field of view and distance; clamped to [-1, 1]).' },
+  curvatureRange: num('Enhancement', 'curvature view range', 0.1, 200, 0.1, 'Curvature value shown at the ends of the colour map (dimensionless: mean curvature x model radius).'),
+  reflectanceScaling: { kind: 'enum', folder: 'Enhancement', label: 'G applies to', options: REFLECTANCE_SCALING_SCOPES, help: 'Which enhanced styles apply the reflectance scaling G. The seed applied it in Blinn-Phong only.' },
+
+  ka: num('Blinn-Phong', 'Ka', 0, 1, 0.01, 'Ambient weight.'),
+  kd: num('Blinn-Phong', 'Kd', 0, 1, 0.01, 'Diffuse weight.'),
+  ks: num('Blinn-Phong', 'Ks', 0, 1, 0.01, 'Specular weight (also the Gooch highlight).'),
+  shininess: num('Blinn-Phong', 'shininess', 0, 1024, 1, 'Specular exponent: rho_s = (n\'.h)^shininess.'),
+  ambientColor: color('Blinn-Phong', 'ambient colour', 'L_a.'),
+  diffuseColor: color('Blinn-Phong', 'diffuse colour', 'L_d.'),
+  specularColor: color('Blinn-Phong', 'specular colour', 'L_s.'),
+
+  toonQ: num('Toon', 'Q (levels)', 1, 16, 1, 'Cartoon quantisation (Eq. 13): delta_d = floor(0.5 + Q rho_d^r) / Q.'),
+  toonR: num('Toon', 'r', 0.05, 4, 0.05, 'Cartoon exponent (Eq. 13).'),
+  toonAmbientWeight: num('Toon', 'ambient weight', 0, 1, 0.01, 'Weight of delta_a in the toon intensity (the seed: 0.1).'),
+  toonDiffuseWeight: num('Toon', 'diffuse weight', 0, 1, 0.01, 'Weight of delta_d in the toon intensity (the seed: 0.9).'),
+  toonBand1: num('Toon', 'band 1 above', 0, 2, 0.01, 'Intensity above which the first toon colour is used.'),
+  toonBand2: num('Toon', 'band 2 above', 0, 2, 0.01, 'Intensity above which the second toon colour is used.'),
+  toonBand3: num('Toon', 'band 3 above', 0, 2, 0.01, 'Intensity above which the third toon colour is used; the fourth below.'),
+  toonColor1: color('Toon', 'colour 1', 'Brightest band.'),
+  toonColor2: color('Toon', 'colour 2', 'Second band.'),
+  toonColor3: color('Toon', 'colour 3', 'Third band.'),
+  toonColor4: color('Toon', 'colour 4', 'Darkest band.'),
+
+  goochSurface: color('Gooch', 'surface k_d', 'Surface colour mixed into both tones.'),
+  goochWarm: color('Gooch', 'warm k_yellow', 'Warm tone: k_warm = k_yellow + b k_d.'),
+  goochCool: color('Gooch', 'cool k_blue', 'Cool tone: k_cool = k_blue + a k_d.'),
+  goochA: num('Gooch', 'a (cool)', 0, 1, 0.01, 'Share of k_d in the cool tone.'),
+  goochB: num('Gooch', 'b (warm)', 0, 1, 0.01, 'Share of k_d in the warm tone.'),
+  goochWarmOnLit: { kind: 'boolean', folder: 'Gooch', label: 'warm on lit side', help: 'Gooch 1998 and the seed put warm on lit areas; Eq. 14 read literally puts cool there.' },
+
+  lightAzimuth: num('Light & view', 'light azimuth', -180, 180, 1, 'Light direction around the vertical axis, degrees.'),
+  lightElevation: num('Light & view', 'light elevation', -90, 90, 1, 'Light direction above the horizontal, degrees.'),
+  lightFollowsCamera: { kind: 'boolean', folder: 'Light & view', label: 'light follows camera', help: 'Azimuth and elevation are relative to the view direction, so the light turns with the camera.' },
+  cameraAzimuth: num('Light & view', 'camera azimuth', -180, 180, 0.1, 'Camera position around the vertical axis through the model centre, degrees (orbit with the mouse).'),
+  cameraElevation: num('Light & view', 'camera elevation', -89, 89, 0.1, 'Camera position above the horizontal, degrees.'),
+  cameraDistance: num('Light & view', 'camera distance', 1.05, 100, 0.01, 'Camera distance from the model centre, in model radii (scroll to zoom).'),
+  background: color('Light & view', 'background', 'Background colour.'),
+};
+
+export const SETTING_KEYS = Object.keys(SETTINGS_SCHEMA) as (keyof Settings)[];

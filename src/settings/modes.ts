@@ -1,0 +1,63 @@
+/**
+ * The eleven display modes, in the seed's order. The ids are a public contract:
+ * URLs, tests and embedders use them.
+ */
+
+export const MODE_IDS = [
+  'lambert',
+  'blinn-phong',
+  'enhanced-blinn-phong',
+  'toon',
+  'enhanced-toon',
+  'gooch',
+  'enhanced-gooch',
+  'normal',
+  'enhanced-normal',
+  'curvature',
+  'enhanced-curvature',
+] as const;
+
+export type ModeId = (typeof MODE_IDS)[number];
+
+export type ShadingStyle = 'lambert' | 'blinn-phong' | 'toon' | 'gooch' | 'normal-view' | 'curvature-view';
+
+export interface ModeInfo {
+  id: ModeId;
+  label: string;
+  /** Keyboard key that selects it: 0-9 follow the seed's subroutine numbers; Lambert, its 11th, is L. */
+  key: string;
+  style: ShadingStyle;
+  /** Uses the sharpened normal n' and, for shading styles, reflectance scaling G. */
+  enhanced: boolean;
+}
+
+export const MODES: readonly ModeInfo[] = [
+  { id: 'lambert', label: 'Lambert', key: 'l', style: 'lambert', enhanced: false },
+  { id: 'blinn-phong', label: 'Blinn-Phong', key: '0', style: 'blinn-phong', enhanced: false },
+  { id: 'enhanced-blinn-phong', label: 'Enhanced Blinn-Phong', key: '1', style: 'blinn-phong', enhanced: true },
+  { id: 'toon', label: 'Toon', key: '2', style: 'toon', enhanced: false },
+  { id: 'enhanced-toon', label: 'Enhanced toon', key: '3', style: 'toon', enhanced: true },
+  { id: 'gooch', label: 'Gooch', key: '4', style: 'gooch', enhanced: false },
+  { id: 'enhanced-gooch', label: 'Enhanced Gooch', key: '5', style: 'gooch', enhanced: true },
+  { id: 'normal', label: 'Normals', key: '8', style: 'normal-view', enhanced: false },
+  { id: 'enhanced-normal', label: 'Enhanced normals', key: '9', style: 'normal-view', enhanced: true },
+  { id: 'curvature', label: 'Curvature', key: '6', style: 'curvature-view', enhanced: false },
+  { id: 'enhanced-curvature', label: 'Enhanced curvature', key: '7', style: 'curvature-view', enhanced: true },
+];
+
+export function modeInfo(id: ModeId): ModeInfo {
+  const info = MODES.find((m) => m.id === id);
+  if (!info) throw new Error(`unknown mode "${id}"`);
+  return info;
+}
+
+/** What a mode's shader needs: drives the #defines and which data exist. */
+export function modeNeeds(id: ModeId): { smoothedNormal: boolean; curvature: boolean; reflectanceScaling: boolean } {
+  const { style, enhanced } = modeInfo(id);
+  const shades = style !== 'normal-view' && style !== 'curvature-view';
+  return {
+    smoothedNormal: enhanced,
+    curvature: style === 'curvature-view' || (enhanced && shades),
+    reflectanceScaling: enhanced && shades,
+  };
+}

@@ -1,0 +1,72 @@
+/** Named starting points: the project's default look and the seed student's choices. */
+import type { Settings } from './Settings.ts';
+
+const seedColors = {
+  ka: 0.1,
+  kd: 0.6,
+  ks: 0.3,
+  shininess: 32,
+  ambientColor: '#cce6ff',
+  diffuseColor: '#ffcc33',
+  specularColor: '#ffff1a',
+  toonQ: 4,
+  toonR: 0.9,
+  toonAmbientWeight: 0.1,
+  toonDiffuseWeight: 0.9,
+  toonBand1: 0.95,
+  toonBand2: 0.5,
+  toonBand3: 0.25,
+  toonColor1: '#ffcc66',
+  toonColor2: '#998033',
+  toonColor3: '#66661a',
+  toonColor4: '#331a1a',
+  goochSurface: '#a6a6a6',
+  goochWarm: '#4c4c00',
+  goochCool: '#00008c',
+  goochA: 0.25,
+  goochB: 0.5,
+  goochWarmOnLit: true,
+} satisfies Partial<Settings>;
+
+export const DEFAULT_SETTINGS: Readonly<Settings> = Object.freeze({
+  mode: 'enhanced-blinn-phong',
+  model: 'bumpy',
+  modelScale: 1,
+  sigma: 2,
+  lambdaSharp: 2,
+  lambdaCurv: 0.08,
+  linkLambdas: false,
+  alpha: 2,
+  curvatureMethod: 'shape-operator',
+  curvatureRange: 10,
+  reflectanceScaling: 'all-styles',
+  ...seedColors,
+  // Light from the seed's point light at (5, 10, 10), as a direction relative to the view.
+  lightAzimuth: 27,
+  lightElevation: 42,
+  lightFollowsCamera: true,
+  cameraAzimuth: 0,
+  cameraElevation: 0,
+  cameraDistance: 3.6,
+  background: '#4275fa',
+});
+
+/** The student's choices: one lambda for both uses, G in Blinn-Phong only, his curvature. */
+export const SEED_PRESET: Partial<Settings> = {
+  ...seedColors,
+  sigma: 0,
+  lambdaSharp: 1.1,
+  lambdaCurv: 1.1,
+  linkLambdas: true,
+  alpha: 2,
+  curvatureMethod: 'seed',
+  curvatureRange: 1,
+  reflectanceScaling: 'blinn-phong-only',
+  lightAzimuth: 27,
+  lightElevation: 42,
+  lightFollowsCamera: false,
+  background: '#4275fa',
+};
+
+export const PRESETS = { default: DEFAULT_SETTINGS as Partial<Settings>, seed: SEED_PRESET } as const;
+export type PresetId = keyof typeof PRESETS;

@@ -1,0 +1,45 @@
+/** The curvature views' colour legend: the diverging map with its range, in the app's units. */
+import { DIVERGING_COLORMAP } from '../render/divergingColormap.ts';
+import type { Settings } from '../settings/Settings.ts';
+import { modeInfo } from '../settings/modes.ts';
+
+export class CurvatureLegend {
+  readonly element = document.createElement('figure');
+  private readonly title = document.createElement('figcaption');
+  private readonly minLabel = document.createElement('span');
+  private readonly zeroLabel = document.createElement('span');
+  private readonly maxLabel = document.createElement('span');
+
+  constructor(parent: HTMLElement) {
+    this.element.className = 'curvature-legend';
+    this.element.setAttribute('aria-label', 'curvature colour legend');
+    const bar = document.createElement('div');
+    bar.className = 'curvature-legend__bar';
+    const stops = DIVERGING_COLORMAP.map(([r, g, b], i) => `rgb(${Math.round(r * 255)} ${Math.round(g * 255)} ${Math.round(b * 255)}) ${(100 * i) / (DIVERGING_COLORMAP.length - 1)}%`);
+    bar.style.background = `linear-gradient(to right, ${stops.join(', ')})`;
+    const labels = document.createElement('div');
+    labels.className = 'curvature-legend__labels';
+    labels.append(this.minLabel, this.zeroLabel, this.maxLabel);
+    this.element.append(this.title, bar, labels);
+    parent.append(this.element);
+  }
+
+  update(settings: Settings): void {
+    const visible = modeInfo(settings.mode).style === 'curvature-view';
+    this.element.hidden = !visible;
+    if (!visible) return;
+    const range = settings.curvatureRange;
+    const seed = settings.curvatureMethod === 'seed';
+    const normal = modeInfo(settings.mode).enhanced ? "of n'" : 'of n';
+    this.title.textContent = seed
+      ? `seed heuristic curvature ${normal} (screen-dependent, clamped to ±1)`
+      : `mean curvature × model radius ${normal} (shape operator)`;
+    this.minLabel.textContent = `−${format(range)} concave`;
+    this.zeroLabel.textContent = '0';
+    this.maxLabel.textContent = `convex +${format(range)}`;
+  }
+}
+
+function format(value: number): string {
+  return Number(value.toPrecision(3)).toString();
+}

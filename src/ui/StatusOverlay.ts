@@ -1,0 +1,38 @@
+/** Progress bar and messages in the page (never alert()). Text only: no markup from input. */
+export class StatusOverlay {
+  private readonly progress = document.createElement('div');
+  private readonly progressBar = document.createElement('progress');
+  private readonly progressLabel = document.createElement('span');
+  private readonly messages = document.createElement('div');
+
+  constructor(parent: HTMLElement) {
+    this.progress.className = 'status-progress';
+    this.progress.hidden = true;
+    this.progressBar.max = 1;
+    this.progress.append(this.progressLabel, this.progressBar);
+    this.messages.className = 'status-messages';
+    this.messages.setAttribute('role', 'alert');
+    parent.append(this.progress, this.messages);
+  }
+
+  setProgress(label: string, fraction: number | null): void {
+    this.progress.hidden = fraction === null;
+    if (fraction === null) return;
+    this.progressLabel.textContent = label;
+    this.progressBar.value = fraction;
+  }
+
+  showError(text: string): void {
+    const message = document.createElement('div');
+    message.className = 'status-message';
+    message.textContent = text;
+    const close = document.createElement('button');
+    close.type = 'button';
+    close.textContent = '×';
+    close.setAttribute('aria-label', 'dismiss');
+    close.addEventListener('click', () => message.remove());
+    message.append(close);
+    this.messages.append(message);
+    while (this.messages.childElementCount > 4) this.messages.firstElementChild?.remove();
+  }
+}

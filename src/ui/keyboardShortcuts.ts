@@ -1,0 +1,21 @@
+/** Keys: 0-9 and L choose modes as in the seed; [ and ] step through all eleven. */
+import { MODES, type ModeId } from '../settings/modes.ts';
+
+export function installKeyboardShortcuts(target: Window, currentMode: () => ModeId, selectMode: (mode: ModeId) => void): void {
+  target.addEventListener('keydown', (event) => {
+    if (event.ctrlKey || event.metaKey || event.altKey) return;
+    const element = event.target as HTMLElement | null;
+    if (element && (element.tagName === 'INPUT' || element.tagName === 'SELECT' || element.tagName === 'TEXTAREA')) return;
+    const key = event.key.toLowerCase();
+    const direct = MODES.find((m) => m.key === key);
+    if (direct) {
+      selectMode(direct.id);
+      return;
+    }
+    if (key === '[' || key === ']') {
+      const index = MODES.findIndex((m) => m.id === currentMode());
+      const next = (index + (key === ']' ? 1 : MODES.length - 1)) % MODES.length;
+      selectMode(MODES[next].id);
+    }
+  });
+}

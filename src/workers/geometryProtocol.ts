@@ -1,0 +1,26 @@
+/** Messages between the app and the geometry Worker. Buffers travel as transferables. */
+import type { ModelId } from '../settings/Settings.ts';
+
+export type GeometryRequest =
+  | { type: 'prepare'; jobId: number; source: { kind: 'builtin'; id: ModelId }; sigma: number }
+  | { type: 'prepare'; jobId: number; source: { kind: 'triangles'; positions: Float32Array; indices: Uint32Array | null }; sigma: number }
+  | { type: 'smooth'; jobId: number; sigma: number };
+
+export interface PreparedGeometry {
+  positions: Float32Array;
+  indices: Uint32Array;
+  shadingNormals: Float32Array;
+  smoothedNormals: Float32Array;
+  center: [number, number, number];
+  radius: number;
+  meanEdgeLength: number;
+  vertexCount: number;
+  triangleCount: number;
+  prepareMilliseconds: number;
+}
+
+export type GeometryResponse =
+  | { type: 'progress'; jobId: number; stage: string; fraction: number }
+  | { type: 'prepared'; jobId: number; geometry: PreparedGeometry }
+  | { type: 'smoothed'; jobId: number; sigma: number; smoothedNormals: Float32Array; milliseconds: number }
+  | { type: 'error'; jobId: number; message: string };

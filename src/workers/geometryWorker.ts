@@ -1,0 +1,53 @@
+/**
+ * The geometry Worker: welding, normals and smoothed normals off the main thread. It keeps
+ * the last prepared mesh so that a new sigma only recomputes the smoothed normals.
+ */
+/// <reference lib="webworker" />
+import { prepareMesh, recomputeSmoothedNormals, type PreparedMesh } from '../geometry/prepareMesh.ts';
+import { builtinModel } from '../models/builtinModels.ts';
+import type { GeometryRequest, GeometryResponse } from './geometryProtocol.ts';
+
+declare const self: DedicatedWorkerGlobalScope;
+
+let current: PreparedMesh | null = null;
+
+function reply(message: GeometryResponse, transfer: Transferable[] = []): void {
+  self.postMessage(message, transfer);
+}
+
+self.onmessage = (event: MessageEvent<GeometryRequest>) => {
+  const request = event.data;
+  const { jobId } = request;
+  try {
+    if (request.type === 'prepare') {
+      const start = performance.now();
+      const raw = request.source.kind === 'builtin' ? builtinModel(request.source.id) : request.source;
+      const prepared = prepareMesh(raw.positions, raw.indices, request.sigma, (fraction, stage) =>
+        reply({ type: 'progress', jobId, stage, fraction }),
+      );
+      current = prepared;
+      // Copies go to the app; the Worker keeps its own for later re-smoothing.
+      const geometry = {
+        ...prepared,
+        positions: prepared.positions.slice(),
+        indices: prepared.indices.slice(),
+        shadingNormals: prepared.shadingNormals.slice(),
+        smoothedNormals: prepared.smoothedNormals.slice(),
+        prepareMilliseconds: performance.now() - start,
+      };
+      reply({ type: 'prepared', jobId, geometry }, [
+        geometry.positions.buffer,
+        geometry.indices.buffer,
+        geometry.shadingNormals.buffer,
+        geometry.smoothedNormals.buffer,
+      ]);
+    } else {
+      if (!current) throw new Error('no mesh prepared yet');
+      const start = performance.now();
+      const smoothedNormals = recomputeSmoothedNormals(current, request.sigma);
+      reply({ type: 'smoothed', jobId, sigma: request.sigma, smoothedNormals, milliseconds: performance.now() - start }, [smoothedNormals.buffer]);
+    }
+  } catch (error) {
+    reply({ type: 'error', jobId, message: error instanceof Error ? error.message : String(error) });
+  }
+};
