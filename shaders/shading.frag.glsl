@@ -7,6 +7,7 @@
 //   USE_REFLECTANCE_SCALING   G(delta, P) on each term (Eq. 8)
 //   MEASURE_COLOR             unclamped colour, alpha 1, for float read-back (tests, reports)
 //   MEASURE_CURVATURE         (curvature, 0, 0, 1) for float read-back
+//   MEASURE_POSITION          (object-space position, 1): which surface point a pixel shows
 
 layout(location = 0) out highp vec4 fragColor;
 
@@ -14,6 +15,9 @@ in vec3 vViewPosition;
 in vec3 vNormal;
 #ifdef USE_SHARPENING
 in vec3 vSmoothNormal;
+#endif
+#ifdef MEASURE_POSITION
+in vec3 vObjectPosition;
 #endif
 
 uniform float modelRadius;
@@ -86,6 +90,8 @@ void main() {
 
 #if defined(MEASURE_CURVATURE) && defined(USE_CURVATURE)
   fragColor = vec4(curvature, 0.0, 0.0, 1.0);
+#elif defined(MEASURE_POSITION)
+  fragColor = vec4(vObjectPosition, 1.0);
 #elif defined(MEASURE_COLOR)
   fragColor = vec4(color, 1.0);
 #else

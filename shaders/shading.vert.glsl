@@ -7,6 +7,10 @@ uniform float modelRadius; // characteristic length L, in view-space units
 out vec3 vViewPosition; // view space / L
 out vec3 vNormal;       // view space
 
+#ifdef MEASURE_POSITION
+out vec3 vObjectPosition;
+#endif
+
 #ifdef USE_SHARPENING
 in vec3 smoothNormal;
 out vec3 vSmoothNormal; // view space
@@ -18,6 +22,9 @@ void main() {
   vNormal = normalMatrix * normal;
 #ifdef USE_SHARPENING
   vSmoothNormal = normalMatrix * smoothNormal;
+#endif
+#ifdef MEASURE_POSITION
+  vObjectPosition = position;
 #endif
   gl_Position = projectionMatrix * viewPosition;
 }

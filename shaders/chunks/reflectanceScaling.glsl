@@ -18,5 +18,6 @@ float curvatureMapping(float curvature) {
 
 float reflectanceScaling(float delta, float P) {
   float d = clamp(delta, 0.0, 1.0);
+  if (P <= 0.0) return d; // G(d, 0) = d exactly, so enhancement off is the plain style
   return d / (d + (1.0 - d) * exp(min(P, 80.0)));
 }

@@ -5,6 +5,7 @@
 uniform float lambdaSharp;
 
 vec3 sharpenNormal(vec3 normal, vec3 smoothedNormal, float lambda) {
+  if (lambda == 0.0) return normal; // exactly the plain style, bit for bit
   vec3 highFrequency = normal - smoothedNormal;
   return safeNormalize(normal + lambda * highFrequency, normal);
 }

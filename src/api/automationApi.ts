@@ -35,7 +35,7 @@ export function createAutomationApi(app: ShadingApp, warn: (message: string) => 
     set: (patch) => app.set(validatePatch(patch, warn)),
     snapshot: () => app.snapshot(),
     measure: (kind, width, height) => {
-      if (kind !== 'color' && kind !== 'curvature') return Promise.reject(new Error(`measure: unknown kind "${String(kind)}"`));
+      if (kind !== 'color' && kind !== 'curvature' && kind !== 'position') return Promise.reject(new Error(`measure: unknown kind "${String(kind)}"`));
       return app.measure(kind, width, height);
     },
     modelInfo: () => app.modelInfo(),

@@ -34,6 +34,11 @@ interface SmoothingInputs {
   oneRingNormals: Float32Array;
 }
 
+// Shares of the overall progress bar, roughly proportional to run time. The smoothing
+// share is interpolated so that its last report equals SMOOTHING_END exactly.
+const SMOOTHING_START = 0.55;
+const SMOOTHING_END = 0.95;
+
 const smoothingCache = new WeakMap<Uint32Array, SmoothingInputs>();
 
 /**
@@ -51,7 +56,6 @@ export function prepareMesh(
   if (indices !== null && indices.length === 0) throw new Error('prepareMesh: the mesh has no triangles');
   if (indices === null && positions.length < 9) throw new Error('prepareMesh: the mesh has no triangles');
 
-  // Rough shares of the run time, so that progress advances evenly.
   onProgress?.(0, 'welding');
   const welded: IndexedMesh = weldVertices(positions, indices);
   const triangleCount = welded.indices.length / 3;
@@ -66,14 +70,15 @@ export function prepareMesh(
   const oneRingNormals = computeOneRingNormals(welded);
   smoothingCache.set(welded.indices, { positions: welded.positions, adjacency, oneRingNormals });
 
-  onProgress?.(0.55, 'smoothed normals');
+  onProgress?.(SMOOTHING_START, 'smoothed normals');
   const smoothedNormals = computeSmoothedNormals(welded, sigmaInEdgeLengths, {
     adjacency,
     oneRingNormals,
-    onProgress: (fraction) => onProgress?.(0.55 + 0.4 * fraction, 'smoothed normals'),
+    onProgress: (fraction) =>
+      onProgress?.(SMOOTHING_START * (1 - fraction) + SMOOTHING_END * fraction, 'smoothed normals'),
   });
 
-  onProgress?.(0.95, 'metrics');
+  onProgress?.(SMOOTHING_END, 'metrics');
   const prepared: PreparedMesh = {
     positions: welded.positions,
     indices: welded.indices,

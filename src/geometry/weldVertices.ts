@@ -46,12 +46,14 @@ export function weldVertices(
     }
   }
 
-  const { min, max } = boundingBox(positions);
-  for (let axis = 0; axis < 3; axis++) {
-    if (!Number.isFinite(min[axis]) || !Number.isFinite(max[axis])) {
-      throw new Error('weldVertices: positions contain a non-finite coordinate');
+  // NaN would slip through the bounding box (comparisons with NaN are false) and then
+  // poison the grid, so reject it up front.
+  for (let i = 0; i < positions.length; i++) {
+    if (!Number.isFinite(positions[i])) {
+      throw new Error(`weldVertices: coordinate ${i % 3} of vertex ${Math.floor(i / 3)} is not finite (${positions[i]})`);
     }
   }
+  const { min, max } = boundingBox(positions);
   const diagonal = Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]);
   const tolerance = relativeTolerance * diagonal;
   const toleranceSquared = tolerance * tolerance;

@@ -24,7 +24,7 @@ const STYLE_DEFINES: Record<ShadingStyle, string> = {
 export type VariantSettings = Pick<Settings, 'mode' | 'curvatureMethod' | 'reflectanceScaling'>;
 
 /** What a float read-back measures instead of the displayed colour. */
-export type Measurement = 'color' | 'curvature';
+export type Measurement = 'color' | 'curvature' | 'position';
 
 export function shaderVariant(settings: VariantSettings, measurement?: Measurement): ShaderVariant {
   const { style } = modeInfo(settings.mode);
@@ -38,6 +38,7 @@ export function shaderVariant(settings: VariantSettings, measurement?: Measureme
   if (scalingHere) names.push('USE_REFLECTANCE_SCALING');
   if (measurement === 'color') names.push('MEASURE_COLOR');
   if (measurement === 'curvature') names.push('MEASURE_CURVATURE');
+  if (measurement === 'position') names.push('MEASURE_POSITION');
   names.sort();
   return {
     key: names.join('|'),

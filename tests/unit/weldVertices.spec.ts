@@ -48,6 +48,28 @@ function jitter(soup: Float32Array, distance: number, seed: number): Float32Arra
   return jittered;
 }
 
+/**
+ * Triangle soup of `mesh` in which the k-th copy of each vertex is moved by k × spacing
+ * along a random direction of that vertex, so that any two copies are >= spacing apart.
+ */
+function separatedSoup(mesh: IndexedMesh, spacing: number, seed: number): Float32Array {
+  const random = seededRandom(seed);
+  const vertexCount = mesh.positions.length / 3;
+  const directions = new Float64Array(vertexCount * 3);
+  for (let v = 0; v < vertexCount; v++) {
+    const z = 2 * random() - 1, angle = 2 * Math.PI * random(), planar = Math.sqrt(1 - z * z);
+    directions.set([planar * Math.cos(angle), planar * Math.sin(angle), z], v * 3);
+  }
+  const copiesSoFar = new Uint32Array(vertexCount);
+  const soup = toTriangleSoup(mesh);
+  for (let corner = 0; corner < mesh.indices.length; corner++) {
+    const v = mesh.indices[corner];
+    const shift = spacing * copiesSoFar[v]++;
+    for (let axis = 0; axis < 3; axis++) soup[corner * 3 + axis] += shift * directions[v * 3 + axis];
+  }
+  return soup;
+}
+
 test('a cube triangle soup welds back to its 8 corners with the same triangles', () => {
   const cube = createCube();
   const welded = weldVertices(toTriangleSoup(cube), null);
@@ -94,10 +116,12 @@ test('vertices farther apart than the tolerance stay separate', () => {
   const sphere = createSphere(1, 3);
   const soup = toTriangleSoup(sphere);
   const diagonal = 2 * Math.sqrt(3);
-  // 3e-6 × diagonal apart: over the default tolerance, far below the edge length.
-  const jittered = jitter(soup, 3e-6 * diagonal, 2);
-  const welded = weldVertices(jittered, null);
+  // Copies 3e-6 × diagonal apart: over the default tolerance, far below the edge length.
+  const separated = separatedSoup(sphere, 3e-6 * diagonal, 2);
+  const welded = weldVertices(separated, null);
   expect(welded.positions.length / 3).toBe(soup.length / 3);
+  // The same soup welds completely with a tolerance above the largest copy spread (6 copies).
+  expect(weldVertices(separated, null, 2e-5).positions.length / 3).toBe(sphere.positions.length / 3);
 });
 
 test('pairs closer than the tolerance merge and farther pairs do not, across grid cell borders', () => {
@@ -145,7 +169,7 @@ test('the tolerance is relative: scaling the mesh by 1e6 or 1e-6 gives the same 
     expect(Array.from(welded.indices), `scale ${scale}`).toEqual(Array.from(reference.indices));
   }
   // And a mesh whose points are 3e-6 × diagonal apart stays unwelded at every scale.
-  const spread = jitter(toTriangleSoup(sphere), 3e-6 * diagonal, 5);
+  const spread = separatedSoup(sphere, 3e-6 * diagonal, 5);
   for (const scale of [1, 1e6, 1e-6]) {
     const welded = weldVertices(spread.map((value) => value * scale), null);
     expect(welded.positions.length / 3, `scale ${scale}`).toBe(spread.length / 3);
@@ -167,7 +191,7 @@ test('triangles that become degenerate are dropped, with their unused vertices',
 test('invalid input is rejected with a clear error', () => {
   expect(() => weldVertices(new Float32Array(4), null)).toThrow(/multiple of 3/);
   expect(() => weldVertices(new Float32Array(9), new Uint32Array([0, 1, 5]))).toThrow(/out of range/);
-  expect(() => weldVertices(new Float32Array([0, 0, NaN, 1, 0, 0, 0, 1, 0]), null)).toThrow(/non-finite/);
+  expect(() => weldVertices(new Float32Array([0, 0, NaN, 1, 0, 0, 0, 1, 0]), null)).toThrow(/vertex 0 is not finite/);
   expect(() => weldVertices(new Float32Array(9), null, -1)).toThrow(RangeError);
 });
 

@@ -1,0 +1,82 @@
+import { test, expect } from '@playwright/test';
+import { openApp, snapshotPixels, compareImages, expectCleanConsole } from './support/appPage.ts';
+
+test('moving a GUI control changes the picture and the settings', async ({ page }) => {
+  const log = await openApp(page, 'model=bumpy&mode=enhanced-blinn-phong');
+  const before = await snapshotPixels(page);
+  const field = page.locator('.lil-controller', { hasText: 'lambda sharpen' }).locator('input');
+  await field.fill('5');
+  await field.press('Enter');
+  await page.evaluate(() => window.shading.ready());
+  expect(await page.evaluate(() => window.shading.get().lambdaSharp)).toBe(5);
+  const after = await snapshotPixels(page);
+  expect(compareImages(before, after, 8).differingFraction).toBeGreaterThan(0.05);
+
+  await page.locator('.lil-controller', { hasText: 'mode' }).first().locator('select').selectOption({ label: '2  Toon' });
+  await page.evaluate(() => window.shading.ready());
+  expect(await page.evaluate(() => window.shading.get().mode)).toBe('toon');
+  expectCleanConsole(log);
+});
+
+test('the URL round-trips the state, and a reloaded link draws the same picture', async ({ page }) => {
+  await openApp(page, 'model=torus');
+  await page.evaluate(() => window.shading.set({ mode: 'enhanced-gooch', sigma: 3, lambdaSharp: 1.5, goochWarm: '#806000', lightAzimuth: -40, cameraElevation: 20 }));
+  await page.waitForFunction(() => window.location.search.includes('lightAzimuth'));
+  const settings = await page.evaluate(() => window.shading.get());
+  const picture = await snapshotPixels(page);
+  const url = page.url();
+  expect(url).toContain('mode=enhanced-gooch');
+  expect(url).toContain('sigma=3');
+
+  await page.goto('about:blank');
+  await openApp(page, url.split('?')[1]);
+  expect(await page.evaluate(() => window.shading.get())).toEqual(settings);
+  const reloaded = await snapshotPixels(page);
+  expect(compareImages(picture, reloaded, 2).differingFraction).toBeLessThan(0.001);
+});
+
+test('unknown or out-of-range URL values are ignored or clamped with a warning, never a crash', async ({ page }) => {
+  const log = await openApp(page, 'model=sphere&mode=bogus&sigma=1e9&lambdaSharp=abc&nonsense=1&background=red');
+  const settings = await page.evaluate(() => window.shading.get());
+  expect(settings.mode).toBe('enhanced-blinn-phong');
+  expect(settings.sigma).toBe(8);
+  expect(settings.lambdaSharp).toBe(2);
+  expect(settings.background).toBe('#4275fa');
+  expect(log.errors).toEqual([]);
+  for (const key of ['mode', 'sigma', 'lambdaSharp', 'nonsense', 'background']) {
+    expect(log.warnings.some((w) => w.includes(`"${key}"`)), `warning about ${key}`).toBe(true);
+  }
+});
+
+test('keys 0-9 and L select the modes as in the seed, [ and ] step through them', async ({ page }) => {
+  await openApp(page, 'model=sphere');
+  const cases: [string, string][] = [
+    ['0', 'blinn-phong'], ['1', 'enhanced-blinn-phong'], ['2', 'toon'], ['3', 'enhanced-toon'], ['4', 'gooch'],
+    ['5', 'enhanced-gooch'], ['6', 'curvature'], ['7', 'enhanced-curvature'], ['8', 'normal'], ['9', 'enhanced-normal'], ['l', 'lambert'],
+  ];
+  await page.locator('#viewport').click({ position: { x: 20, y: 20 } });
+  for (const [key, mode] of cases) {
+    await page.keyboard.press(key);
+    expect(await page.evaluate(() => window.shading.get().mode), `key ${key}`).toBe(mode);
+  }
+  await page.keyboard.press(']');
+  expect(await page.evaluate(() => window.shading.get().mode)).toBe('blinn-phong');
+  await page.keyboard.press('[');
+  expect(await page.evaluate(() => window.shading.get().mode)).toBe('lambert');
+});
+
+test('the seed-compatible preset sets one lambda for both uses and G in Blinn-Phong only', async ({ page }) => {
+  await openApp(page, 'model=bumpy');
+  await page.locator('.lil-gui button', { hasText: 'seed-compatible' }).click();
+  await page.evaluate(() => window.shading.ready());
+  const settings = await page.evaluate(() => window.shading.get());
+  expect(settings).toMatchObject({ lambdaSharp: 1.1, lambdaCurv: 1.1, linkLambdas: true, reflectanceScaling: 'blinn-phong-only', curvatureMethod: 'seed', ka: 0.1, kd: 0.6, ks: 0.3, shininess: 32 });
+  await page.evaluate(() => window.shading.set({ lambdaSharp: 0.7 }));
+  expect(await page.evaluate(() => window.shading.get().lambdaCurv)).toBe(0.7);
+  // G only in Blinn-Phong: with sharpening off, enhanced toon is plain toon.
+  await page.evaluate(() => window.shading.set({ lambdaSharp: 0, mode: 'toon' }));
+  const plain = await snapshotPixels(page);
+  await page.evaluate(() => window.shading.set({ lambdaSharp: 0, lambdaCurv: 1.1, linkLambdas: false, mode: 'enhanced-toon' }));
+  const enhanced = await snapshotPixels(page);
+  expect(compareImages(plain, enhanced).maxDifference).toBeLessThanOrEqual(1);
+});

@@ -1,0 +1,62 @@
+/**
+ * Opening the app in a test: collects console problems and uncaught errors, waits for
+ * the first frame, and decodes snapshots into pixels.
+ */
+import { expect, type Page } from '@playwright/test';
+import { PNG } from 'pngjs';
+
+export interface ConsoleLog {
+  errors: string[];
+  warnings: string[];
+}
+
+export async function openApp(page: Page, query = ''): Promise<ConsoleLog> {
+  const log: ConsoleLog = { errors: [], warnings: [] };
+  page.on('console', (message) => {
+    if (message.type() === 'error') log.errors.push(message.text());
+    if (message.type() === 'warning') log.warnings.push(message.text());
+  });
+  page.on('pageerror', (error) => log.errors.push(`uncaught: ${error.message}`));
+  await page.goto(query ? `./?${query}` : './');
+  await page.waitForFunction(() => window.shading !== undefined);
+  await page.evaluate(() => window.shading.ready());
+  return log;
+}
+
+export interface Pixels {
+  width: number;
+  height: number;
+  /** RGBA 0-255, row 0 at the top. */
+  data: Uint8Array;
+}
+
+export async function snapshotPixels(page: Page): Promise<Pixels> {
+  const dataUrl = await page.evaluate(() => window.shading.snapshot());
+  const png = PNG.sync.read(Buffer.from(dataUrl.split(',')[1], 'base64'));
+  return { width: png.width, height: png.height, data: new Uint8Array(png.data) };
+}
+
+export function pixelAt(pixels: Pixels, x: number, y: number): [number, number, number] {
+  const i = 4 * (Math.round(y) * pixels.width + Math.round(x));
+  return [pixels.data[i], pixels.data[i + 1], pixels.data[i + 2]];
+}
+
+/** Largest per-channel difference and the share of pixels that differ by more than `tolerance`. */
+export function compareImages(a: Pixels, b: Pixels, tolerance = 1): { maxDifference: number; differingFraction: number } {
+  expect(a.width).toBe(b.width);
+  expect(a.height).toBe(b.height);
+  let maxDifference = 0;
+  let differing = 0;
+  for (let i = 0; i < a.data.length; i += 4) {
+    const d = Math.max(Math.abs(a.data[i] - b.data[i]), Math.abs(a.data[i + 1] - b.data[i + 1]), Math.abs(a.data[i + 2] - b.data[i + 2]));
+    if (d > maxDifference) maxDifference = d;
+    if (d > tolerance) differing++;
+  }
+  return { maxDifference, differingFraction: differing / (a.data.length / 4) };
+}
+
+export function expectCleanConsole(log: ConsoleLog): void {
+  expect(log.errors, 'console errors').toEqual([]);
+  const shaderWarnings = log.warnings.filter((w) => /shader|program|webgl/i.test(w));
+  expect(shaderWarnings, 'shader warnings').toEqual([]);
+}

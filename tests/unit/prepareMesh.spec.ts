@@ -1,0 +1,72 @@
+/** The whole pipeline: welding, normals, metrics, errors, progress and sigma recomputation. */
+
+import { test, expect } from '@playwright/test';
+import { prepareMesh, recomputeSmoothedNormals } from '../../src/geometry/prepareMesh.ts';
+import { computeSmoothedNormals } from '../../src/geometry/smoothedNormals.ts';
+import { computeShadingNormals } from '../../src/geometry/vertexNormals.ts';
+import { createSphere } from '../../src/geometry/analyticSurfaces.ts';
+import { allUnitAndFinite, angleStatsDegrees, toTriangleSoup } from './support.ts';
+
+test('a sphere soup is welded, measured and given both normal fields; positions are not recentred', () => {
+  const sphere = createSphere(2, 4);
+  const soup = toTriangleSoup(sphere);
+  for (let o = 0; o < soup.length; o += 3) soup[o] += 5;
+  const prepared = prepareMesh(soup, null, 2);
+  expect(prepared.vertexCount).toBe(sphere.positions.length / 3);
+  expect(prepared.triangleCount).toBe(sphere.indices.length / 3);
+  expect(prepared.positions.length).toBe(prepared.vertexCount * 3);
+  expect(prepared.shadingNormals.length).toBe(prepared.vertexCount * 3);
+  expect(prepared.smoothedNormals.length).toBe(prepared.vertexCount * 3);
+  expect(prepared.center[0]).toBeCloseTo(5, 5);
+  expect(prepared.center[1]).toBeCloseTo(0, 5);
+  expect(prepared.radius).toBeCloseTo(2, 4);
+  expect(prepared.meanEdgeLength).toBeGreaterThan(0.05);
+  expect(prepared.meanEdgeLength).toBeLessThan(0.2);
+  expect(Math.max(...prepared.positions.filter((_, i) => i % 3 === 0))).toBeCloseTo(7, 4);
+  expect(allUnitAndFinite(prepared.shadingNormals)).toBe(true);
+  expect(allUnitAndFinite(prepared.smoothedNormals)).toBe(true);
+
+  // Analytic normals of the welded (shifted) sphere: position minus centre, over radius.
+  const analytic = new Float32Array(prepared.positions.length);
+  for (let o = 0; o < analytic.length; o += 3) {
+    analytic[o] = (prepared.positions[o] - 5) / 2;
+    analytic[o + 1] = prepared.positions[o + 1] / 2;
+    analytic[o + 2] = prepared.positions[o + 2] / 2;
+  }
+  expect(angleStatsDegrees(prepared.shadingNormals, analytic).max).toBeLessThan(2);
+  expect(Array.from(prepared.shadingNormals)).toEqual(Array.from(computeShadingNormals(prepared)));
+  expect(Array.from(prepared.smoothedNormals)).toEqual(Array.from(computeSmoothedNormals(prepared, 2)));
+});
+
+test('recomputeSmoothedNormals matches a fresh computation, also on a structured-cloned mesh', () => {
+  const sphere = createSphere(1, 3);
+  const prepared = prepareMesh(sphere.positions, sphere.indices, 1);
+  for (const sigma of [0, 0.7, 3]) {
+    const expected = Array.from(computeSmoothedNormals(prepared, sigma));
+    expect(Array.from(recomputeSmoothedNormals(prepared, sigma)), `sigma ${sigma}`).toEqual(expected);
+    // What the app gets back from a Worker: a copy without the cached adjacency.
+    expect(Array.from(recomputeSmoothedNormals(structuredClone(prepared), sigma)), `clone, sigma ${sigma}`).toEqual(expected);
+  }
+  // A different sigma gives a different field (the cache does not return stale results).
+  expect(Array.from(recomputeSmoothedNormals(prepared, 3))).not.toEqual(Array.from(prepared.smoothedNormals));
+});
+
+test('progress goes from 0 to 1 without going back, naming the stages', () => {
+  const sphere = createSphere(1, 3);
+  const reports: Array<[number, string]> = [];
+  prepareMesh(sphere.positions, sphere.indices, 2, (fraction, stage) => reports.push([fraction, stage]));
+  expect(reports[0][0]).toBe(0);
+  expect(reports[reports.length - 1][0]).toBe(1);
+  for (let i = 1; i < reports.length; i++) expect(reports[i][0]).toBeGreaterThanOrEqual(reports[i - 1][0]);
+  const stages = new Set(reports.map(([, stage]) => stage));
+  expect(stages.has('welding')).toBe(true);
+  expect(stages.has('smoothed normals')).toBe(true);
+});
+
+test('empty input and meshes with nothing left after welding throw clear errors', () => {
+  expect(() => prepareMesh(new Float32Array(0), null, 2)).toThrow(/no vertices/);
+  expect(() => prepareMesh(new Float32Array(9), new Uint32Array(0), 2)).toThrow(/no triangles/);
+  expect(() => prepareMesh(new Float32Array(6), null, 2)).toThrow(/no triangles/);
+  // A triangle whose corners all coincide: degenerate after welding.
+  expect(() => prepareMesh(new Float32Array([1, 1, 1, 1, 1, 1, 1, 1, 1]), null, 2)).toThrow(/after welding/);
+});

@@ -1,0 +1,213 @@
+/**
+ * Smoothed normals n_s (heat diffusion of one-ring normals): sigma = 0 matches the seed,
+ * smooth surfaces are preserved, detail grows with sigma, and the diffusion has the
+ * intended Gaussian width.
+ */
+
+import { test, expect } from '@playwright/test';
+import { computeSmoothedNormals } from '../../src/geometry/smoothedNormals.ts';
+import { diffuseVertexValues, diffusionStepsForSigma } from '../../src/geometry/diffuseVertexValues.ts';
+import { computeOneRingNormals, computeShadingNormals } from '../../src/geometry/vertexNormals.ts';
+import { buildVertexAdjacency } from '../../src/geometry/vertexAdjacency.ts';
+import { createSphere } from '../../src/geometry/analyticSurfaces.ts';
+import { createBumpyShape } from '../../src/geometry/bumpyShape.ts';
+import { weldVertices } from '../../src/geometry/weldVertices.ts';
+import type { IndexedMesh } from '../../src/geometry/IndexedMesh.ts';
+import {
+  allUnitAndFinite, angleStatsDegrees, loadObj, meanDifferenceLength, missingModelMessage, modelPath,
+} from './support.ts';
+
+const SIGMAS = [0, 1, 2, 4];
+const DEFAULT_SIGMA = 2;
+
+test('sigma = 0 returns the one-ring normals exactly', () => {
+  const mesh = createBumpyShape(4);
+  const oneRing = computeOneRingNormals(mesh);
+  const smoothed = computeSmoothedNormals(mesh, 0);
+  expect(smoothed).not.toBe(oneRing);
+  expect(Array.from(smoothed)).toEqual(Array.from(oneRing));
+});
+
+test('smoothed normals of a fine sphere stay close to the analytic normals', () => {
+  const sphere = createSphere(1, 5);
+  for (const sigma of [2, 4]) {
+    const stats = angleStatsDegrees(computeSmoothedNormals(sphere, sigma), sphere.normals);
+    console.log(`sphere level 5, sigma ${sigma}: mean ${stats.mean.toFixed(4)}°, max ${stats.max.toFixed(4)}°`);
+    expect(stats.mean).toBeLessThan(1);
+    expect(stats.max).toBeLessThan(3);
+  }
+});
+
+test('smoothing actually smooths: the error a noisy sphere adds over the clean sphere shrinks with sigma', () => {
+  const sphere = createSphere(1, 5);
+  const noisy = sphere.positions.slice();
+  // Deterministic radial noise of ±10 % of the edge length (edge ≈ 0.038 at level 5).
+  for (let o = 0; o < noisy.length; o += 3) {
+    const scale = 1 + 0.004 * Math.sin(o * 12.9898);
+    noisy[o] *= scale;
+    noisy[o + 1] *= scale;
+    noisy[o + 2] *= scale;
+  }
+  const noisyMesh = { positions: noisy, indices: sphere.indices };
+  // The clean sphere's own error (the small bias of uniform weights on the slightly
+  // irregular icosphere, growing with sigma) is subtracted: what remains is noise.
+  const meanError = (mesh: IndexedMesh, sigma: number) =>
+    angleStatsDegrees(computeSmoothedNormals(mesh, sigma), sphere.normals).mean;
+  const sigmas = [0, 1, 2, 4];
+  const noiseErrors = sigmas.map((sigma) => meanError(noisyMesh, sigma) - meanError(sphere, sigma));
+  console.log(`noisy sphere, mean angle added by the noise for sigma ${sigmas.join('/')}: ${noiseErrors.map((e) => e.toFixed(3)).join(', ')}°`);
+  expect(noiseErrors[0]).toBeGreaterThan(1);
+  for (let i = 1; i < noiseErrors.length; i++) expect(noiseErrors[i]).toBeLessThan(noiseErrors[i - 1]);
+  expect(noiseErrors[noiseErrors.length - 1]).toBeLessThan(0.1);
+});
+
+test('results are unit length and finite, also for isolated vertices and degenerate fans', () => {
+  const mesh = {
+    positions: new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 5, 5, 5, 2, 0, 0, 3, 0, 0, 4, 0, 0]),
+    indices: new Uint32Array([0, 1, 2, 4, 5, 6]),
+  };
+  for (const sigma of [0, 0.5, 2]) expect(allUnitAndFinite(computeSmoothedNormals(mesh, sigma))).toBe(true);
+  // Two opposite coincident triangles: diffused sums cancel; falls back to one-ring normal.
+  const sheet = {
+    positions: new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0]),
+    indices: new Uint32Array([0, 1, 2, 0, 2, 1]),
+  };
+  expect(allUnitAndFinite(computeSmoothedNormals(sheet, 2))).toBe(true);
+  expect(() => computeSmoothedNormals(sheet, -1)).toThrow(RangeError);
+  expect(() => computeSmoothedNormals(sheet, NaN)).toThrow(RangeError);
+});
+
+test('progress is reported once per diffusion step and ends at 1', () => {
+  const mesh = createSphere(1, 2);
+  for (const [sigma, expectedSteps] of [[2, 8], [1.5, 5], [0, 1]] as const) {
+    const fractions: number[] = [];
+    computeSmoothedNormals(mesh, sigma, { onProgress: (fraction) => fractions.push(fraction) });
+    // sigma 1.5 → 2·1.5² = 4.5 steps: 4 full and 1 partial.
+    expect(fractions.length, `sigma ${sigma}`).toBe(expectedSteps);
+    expect(fractions[fractions.length - 1]).toBe(1);
+    for (let i = 1; i < fractions.length; i++) expect(fractions[i]).toBeGreaterThan(fractions[i - 1]);
+  }
+});
+
+test('reusing a given adjacency and one-ring normals gives the same result', () => {
+  const mesh = createBumpyShape(3);
+  const direct = computeSmoothedNormals(mesh, 2.5);
+  const reused = computeSmoothedNormals(mesh, 2.5, {
+    adjacency: buildVertexAdjacency(mesh),
+    oneRingNormals: computeOneRingNormals(mesh),
+  });
+  expect(Array.from(reused)).toEqual(Array.from(direct));
+});
+
+/** Measures mean |n − n_s| for each sigma and checks that it grows and is clearly non-zero. */
+function checkDetailGrowsWithSigma(name: string, mesh: IndexedMesh): void {
+  const shadingNormals = computeShadingNormals(mesh);
+  const adjacency = buildVertexAdjacency(mesh);
+  const oneRingNormals = computeOneRingNormals(mesh);
+  const means = SIGMAS.map((sigma) =>
+    meanDifferenceLength(shadingNormals, computeSmoothedNormals(mesh, sigma, { adjacency, oneRingNormals })),
+  );
+  console.log(`${name}: mean |n - n_s| for sigma ${SIGMAS.join('/')}: ${means.map((m) => m.toFixed(4)).join(', ')}`);
+  for (let i = 1; i < means.length; i++) expect(means[i], `sigma ${SIGMAS[i]}`).toBeGreaterThan(means[i - 1]);
+  expect(means[SIGMAS.indexOf(DEFAULT_SIGMA)]).toBeGreaterThan(0.05);
+}
+
+test('on the bumpy default shape, mean |n - n_s| grows with sigma and is clearly above zero at sigma 2', () => {
+  checkDetailGrowsWithSigma('bumpy shape (level 6)', createBumpyShape());
+});
+
+test('on armadillo.obj, mean |n - n_s| grows with sigma and is clearly above zero at sigma 2', () => {
+  const path = modelPath('armadillo.obj');
+  test.skip(path === null, missingModelMessage('armadillo.obj'));
+  const raw = loadObj(path!);
+  checkDetailGrowsWithSigma('armadillo', weldVertices(raw.positions, raw.indices));
+});
+
+/**
+ * A flat patch of equilateral triangles (edge length 1): rows of points offset by half an
+ * edge on alternate rows, so every interior vertex has 6 neighbours at distance 1.
+ */
+function createTriangularGrid(size: number): { mesh: IndexedMesh; indexOf: (column: number, row: number) => number } {
+  const positions = new Float32Array(size * size * 3);
+  const rowHeight = Math.sqrt(3) / 2;
+  const indexOf = (column: number, row: number) => row * size + column;
+  for (let row = 0; row < size; row++) {
+    for (let column = 0; column < size; column++) {
+      const o = indexOf(column, row) * 3;
+      positions[o] = column + (row % 2) * 0.5;
+      positions[o + 1] = row * rowHeight;
+    }
+  }
+  const indices: number[] = [];
+  for (let row = 0; row + 1 < size; row++) {
+    for (let column = 0; column + 1 < size; column++) {
+      const a = indexOf(column, row), b = indexOf(column + 1, row);
+      const c = indexOf(column, row + 1), d = indexOf(column + 1, row + 1);
+      if (row % 2 === 0) indices.push(a, b, c, b, d, c);
+      else indices.push(a, b, d, a, d, c);
+    }
+  }
+  return { mesh: { positions, indices: new Uint32Array(indices) }, indexOf };
+}
+
+test('diffusing a delta on a regular triangulation gives per-axis variance sigma² (in edge lengths)', () => {
+  const size = 81;
+  const { mesh, indexOf } = createTriangularGrid(size);
+  const adjacency = buildVertexAdjacency(mesh);
+  const centre = indexOf(40, 40);
+  // The construction really is the regular triangulation: interior valence 6, edges of 1.
+  expect(adjacency.offsets[centre + 1] - adjacency.offsets[centre]).toBe(6);
+  for (let r = adjacency.offsets[centre]; r < adjacency.offsets[centre + 1]; r++) {
+    const n = adjacency.neighbours[r];
+    expect(Math.hypot(
+      mesh.positions[n * 3] - mesh.positions[centre * 3],
+      mesh.positions[n * 3 + 1] - mesh.positions[centre * 3 + 1],
+    )).toBeCloseTo(1, 5);
+  }
+
+  const centreX = mesh.positions[centre * 3], centreY = mesh.positions[centre * 3 + 1];
+  for (const sigma of [0.5, 1, 1.5, 2, 3, 4]) {
+    const delta = new Float32Array(size * size);
+    delta[centre] = 1;
+    const diffused = diffuseVertexValues(delta, 1, adjacency, diffusionStepsForSigma(sigma));
+    let mass = 0, varianceX = 0, varianceY = 0, meanX = 0, meanY = 0;
+    for (let v = 0; v < size * size; v++) {
+      const dx = mesh.positions[v * 3] - centreX, dy = mesh.positions[v * 3 + 1] - centreY;
+      mass += diffused[v];
+      meanX += diffused[v] * dx;
+      meanY += diffused[v] * dy;
+      varianceX += diffused[v] * dx * dx;
+      varianceY += diffused[v] * dy * dy;
+    }
+    varianceX /= mass;
+    varianceY /= mass;
+    console.log(`grid delta, sigma ${sigma}: variance x ${varianceX.toFixed(4)}, y ${varianceY.toFixed(4)}, expected ${(sigma * sigma).toFixed(4)}`);
+    expect(mass).toBeCloseTo(1, 4);
+    expect(Math.abs(meanX / mass)).toBeLessThan(1e-4);
+    expect(Math.abs(meanY / mass)).toBeLessThan(1e-4);
+    expect(Math.abs(varianceX / (sigma * sigma) - 1)).toBeLessThan(0.15);
+    expect(Math.abs(varianceY / (sigma * sigma) - 1)).toBeLessThan(0.15);
+  }
+});
+
+test('diffusion with several components treats each independently and leaves the input untouched', () => {
+  const sphere = createSphere(1, 2);
+  const adjacency = buildVertexAdjacency(sphere);
+  const vertexCount = sphere.positions.length / 3;
+  const pairs = new Float32Array(vertexCount * 2);
+  const first = new Float32Array(vertexCount);
+  const second = new Float32Array(vertexCount);
+  for (let v = 0; v < vertexCount; v++) {
+    pairs[v * 2] = first[v] = Math.sin(v);
+    pairs[v * 2 + 1] = second[v] = Math.cos(3 * v);
+  }
+  const before = pairs.slice();
+  const diffusedPairs = diffuseVertexValues(pairs, 2, adjacency, 3.3);
+  const diffusedFirst = diffuseVertexValues(first, 1, adjacency, 3.3);
+  const diffusedSecond = diffuseVertexValues(second, 1, adjacency, 3.3);
+  expect(Array.from(pairs)).toEqual(Array.from(before));
+  for (let v = 0; v < vertexCount; v++) {
+    expect(diffusedPairs[v * 2]).toBeCloseTo(diffusedFirst[v], 6);
+    expect(diffusedPairs[v * 2 + 1]).toBeCloseTo(diffusedSecond[v], 6);
+  }
+});
