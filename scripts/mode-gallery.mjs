@@ -1,0 +1,28 @@
+// One screenshot per mode of the canvas alone (the panel hidden), tiled into one sheet.
+// Usage: node scripts/mode-gallery.mjs <base-url> <query> <out.png>
+import { chromium } from '@playwright/test';
+import { existsSync, writeFileSync, mkdtempSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import { join } from 'node:path';
+import { tmpdir } from 'node:os';
+
+const [base, query, out] = process.argv.slice(2);
+const modes = ['lambert', 'blinn-phong', 'enhanced-blinn-phong', 'toon', 'enhanced-toon', 'gooch', 'enhanced-gooch', 'normal', 'enhanced-normal', 'curvature', 'enhanced-curvature'];
+const executablePath = process.env.CHROMIUM_PATH ?? (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
+const browser = await chromium.launch({ executablePath, args: ['--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'] });
+const page = await browser.newPage({ viewport: { width: 480, height: 400 } });
+page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') console.log(`[${m.type()}] ${m.text()}`); });
+await page.goto(`${base}?${query}`);
+await page.waitForFunction(() => window.shading !== undefined);
+const dir = mkdtempSync(join(tmpdir(), 'gallery-'));
+const files = [];
+for (const mode of modes) {
+  await page.evaluate((m) => window.shading.set({ mode: m }), mode);
+  await page.addStyleTag({ content: '.lil-gui { display: none !important; }' });
+  const file = join(dir, `${mode}.png`);
+  await page.screenshot({ path: file });
+  files.push(file);
+}
+await browser.close();
+execFileSync('node', [new URL('./contact-sheet.mjs', import.meta.url).pathname, out, '4', ...files]);
+console.log(out);
