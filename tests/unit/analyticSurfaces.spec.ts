@@ -64,11 +64,17 @@ test('icosphere counts, radius and exact normals', () => {
     const sphere = createSphere(2, level);
     expect(sphere.indices.length / 3).toBe(20 * 4 ** level);
     expect(sphere.positions.length / 3).toBe(10 * 4 ** level + 2);
+    // Worst deviations, asserted once (an expect per vertex is slow).
+    let radiusError = 0, normalError = 0;
     for (let o = 0; o < sphere.positions.length; o += 3) {
       const radius = Math.hypot(sphere.positions[o], sphere.positions[o + 1], sphere.positions[o + 2]);
-      expect(Math.abs(radius - 2)).toBeLessThan(1e-6);
-      expect(Math.abs(sphere.normals[o] * 2 - sphere.positions[o])).toBeLessThan(1e-6);
+      radiusError = Math.max(radiusError, Math.abs(radius - 2));
+      for (let axis = 0; axis < 3; axis++) {
+        normalError = Math.max(normalError, Math.abs(sphere.normals[o + axis] * 2 - sphere.positions[o + axis]));
+      }
     }
+    expect(radiusError, `level ${level}`).toBeLessThan(1e-6);
+    expect(normalError, `level ${level}`).toBeLessThan(1e-6);
   }
   expect(createSphere(1, 5).indices.length / 3).toBe(20480);
   expect(() => createSphere(1, 8)).toThrow(RangeError);
@@ -89,17 +95,23 @@ test('torus: z is the symmetry axis, normals are exact, surface is welded, close
   const torus = createTorus(R, r, 48, 24);
   expect(torus.positions.length / 3).toBe(48 * 24);
   expect(torus.indices.length / 3).toBe(2 * 48 * 24);
+  let tubeError = 0, normalError = 0;
   for (let o = 0; o < torus.positions.length; o += 3) {
     const x = torus.positions[o], y = torus.positions[o + 1], z = torus.positions[o + 2];
     // Distance from the core circle (radius R in the xy plane) is r everywhere.
     const ringDistance = Math.hypot(x, y) - R;
-    expect(Math.abs(Math.hypot(ringDistance, z) - r)).toBeLessThan(1e-6);
+    tubeError = Math.max(tubeError, Math.abs(Math.hypot(ringDistance, z) - r));
     // The normal points from the core circle to the point.
     const coreX = (R * x) / Math.hypot(x, y), coreY = (R * y) / Math.hypot(x, y);
-    expect(Math.abs(torus.normals[o] - (x - coreX) / r)).toBeLessThan(1e-5);
-    expect(Math.abs(torus.normals[o + 1] - (y - coreY) / r)).toBeLessThan(1e-5);
-    expect(Math.abs(torus.normals[o + 2] - z / r)).toBeLessThan(1e-5);
+    normalError = Math.max(
+      normalError,
+      Math.abs(torus.normals[o] - (x - coreX) / r),
+      Math.abs(torus.normals[o + 1] - (y - coreY) / r),
+      Math.abs(torus.normals[o + 2] - z / r),
+    );
   }
+  expect(tubeError).toBeLessThan(1e-6);
+  expect(normalError).toBeLessThan(1e-5);
   expect(weldVertices(torus.positions, torus.indices).positions.length).toBe(torus.positions.length);
   expect(isClosedManifold(torus)).toBe(true);
   expect(connectedVertexCount(torus)).toBe(torus.positions.length / 3);

@@ -12,6 +12,7 @@ import { buildVertexAdjacency } from '../../src/geometry/vertexAdjacency.ts';
 import { createSphere } from '../../src/geometry/analyticSurfaces.ts';
 import { createBumpyShape } from '../../src/geometry/bumpyShape.ts';
 import { weldVertices } from '../../src/geometry/weldVertices.ts';
+import { meanEdgeLength } from '../../src/geometry/meshMetrics.ts';
 import type { IndexedMesh } from '../../src/geometry/IndexedMesh.ts';
 import {
   allUnitAndFinite, angleStatsDegrees, loadObj, meanDifferenceLength, missingModelMessage, modelPath,
@@ -187,6 +188,46 @@ test('diffusing a delta on a regular triangulation gives per-axis variance sigma
     expect(Math.abs(meanY / mass)).toBeLessThan(1e-4);
     expect(Math.abs(varianceX / (sigma * sigma) - 1)).toBeLessThan(0.15);
     expect(Math.abs(varianceY / (sigma * sigma) - 1)).toBeLessThan(0.15);
+  }
+});
+
+test('on an icosphere (uneven edges), the kernel width is sigma × mean edge length', () => {
+  const sphere = createSphere(1, 6);
+  const adjacency = buildVertexAdjacency(sphere);
+  const edge = meanEdgeLength(sphere);
+  const vertexCount = sphere.positions.length / 3;
+  /** Per-axis variance of a diffused delta at `centre`, over (sigma · mean edge)². */
+  const varianceRatio = (centre: number, sigma: number): number => {
+    const delta = new Float32Array(vertexCount);
+    delta[centre] = 1;
+    const diffused = diffuseVertexValues(delta, 1, adjacency, diffusionStepsForSigma(sigma));
+    const c = centre * 3;
+    let mass = 0, radialMoment = 0;
+    for (let v = 0; v < vertexCount; v++) {
+      if (diffused[v] === 0) continue;
+      const o = v * 3;
+      const cosine = sphere.normals[o] * sphere.normals[c] + sphere.normals[o + 1] * sphere.normals[c + 1] +
+        sphere.normals[o + 2] * sphere.normals[c + 2];
+      const geodesic = Math.acos(Math.min(1, cosine));
+      mass += diffused[v];
+      radialMoment += diffused[v] * geodesic * geodesic;
+    }
+    // A 2D Gaussian's mean squared (geodesic) radius is twice its per-axis variance.
+    return radialMoment / mass / 2 / (sigma * edge) ** 2;
+  };
+  for (const sigma of [2, 4]) {
+    // Ordinary (valence-6) vertices, near and far from the icosahedron's corners.
+    for (const centre of [1000, 20000, 40000]) {
+      const ratio = varianceRatio(centre, sigma);
+      console.log(`icosphere level 6, vertex ${centre} (valence 6), sigma ${sigma}: variance / (sigma · mean edge)² = ${ratio.toFixed(3)}`);
+      expect(Math.abs(ratio - 1)).toBeLessThan(0.15);
+    }
+    // The 12 valence-5 vertices are cone points: uniform weights give a narrower kernel
+    // there (measured ratio ≈ 0.77, i.e. sigma about 12 % smaller). A known, local limit.
+    const coneRatio = varianceRatio(0, sigma);
+    console.log(`icosphere level 6, vertex 0 (valence 5), sigma ${sigma}: variance / (sigma · mean edge)² = ${coneRatio.toFixed(3)}`);
+    expect(coneRatio).toBeGreaterThan(0.65);
+    expect(coneRatio).toBeLessThan(1);
   }
 });
 

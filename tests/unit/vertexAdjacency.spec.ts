@@ -22,20 +22,25 @@ test('icosphere rings have valence 5 or 6, no duplicates or self, and are symmet
   const { offsets, neighbours } = buildVertexAdjacency(sphere);
   const vertexCount = sphere.positions.length / 3;
   const edges = new Set<number>();
-  let valenceFive = 0;
+  const valenceCounts = new Map<number, number>();
+  let duplicateOrSelf = 0;
   for (let v = 0; v < vertexCount; v++) {
     const ring = Array.from(neighbours.subarray(offsets[v], offsets[v + 1]));
-    expect([5, 6]).toContain(ring.length);
-    if (ring.length === 5) valenceFive++;
-    expect(new Set(ring).size).toBe(ring.length);
-    expect(ring).not.toContain(v);
+    valenceCounts.set(ring.length, (valenceCounts.get(ring.length) ?? 0) + 1);
+    if (new Set(ring).size !== ring.length || ring.includes(v)) duplicateOrSelf++;
     for (const other of ring) edges.add(v * vertexCount + other);
   }
-  expect(valenceFive).toBe(12);
+  // An expect per vertex is slow: collect, then assert once.
+  expect(Object.fromEntries(valenceCounts)).toEqual({ 5: 12, 6: vertexCount - 12 });
+  expect(duplicateOrSelf).toBe(0);
+  let asymmetric = 0;
   for (const edge of edges) {
     const a = Math.floor(edge / vertexCount), b = edge % vertexCount;
-    expect(edges.has(b * vertexCount + a)).toBe(true);
+    if (!edges.has(b * vertexCount + a)) asymmetric++;
   }
+  expect(asymmetric).toBe(0);
+  // Closed triangle mesh: E = 3F/2 undirected edges.
+  expect(edges.size).toBe(3 * (sphere.indices.length / 3));
 });
 
 test('vertices without triangles have empty rings', () => {
