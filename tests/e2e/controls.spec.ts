@@ -80,3 +80,21 @@ test('the seed-compatible preset sets one lambda for both uses and G in Blinn-Ph
   const enhanced = await snapshotPixels(page);
   expect(compareImages(plain, enhanced).maxDifference).toBeLessThanOrEqual(1);
 });
+
+test('changing sigma recomputes the smoothed normals in the Worker and changes the enhanced picture', async ({ page }) => {
+  await openApp(page, 'model=bumpy&mode=enhanced-normal&sigma=0');
+  const narrow = await snapshotPixels(page);
+  // The page keeps drawing while the Worker smooths: frames are still delivered.
+  const framesWhileSmoothing = await page.evaluate(async () => {
+    let frames = 0;
+    let counting = true;
+    const count = () => { if (counting) { frames++; requestAnimationFrame(count); } };
+    requestAnimationFrame(count);
+    await window.shading.set({ sigma: 6 });
+    counting = false;
+    return frames;
+  });
+  expect(framesWhileSmoothing).toBeGreaterThan(0);
+  const wide = await snapshotPixels(page);
+  expect(compareImages(narrow, wide, 8).differingFraction).toBeGreaterThan(0.1);
+});
