@@ -1,10 +1,20 @@
 import { defineConfig } from 'vite';
+import { readdirSync } from 'node:fs';
+import { resolve } from 'node:path';
+
+// Every top-level .html file is a page of the app (index.html, report.html, ...).
+const pages = Object.fromEntries(
+  readdirSync(__dirname)
+    .filter((file) => file.endsWith('.html'))
+    .map((file) => [file.replace(/\.html$/, ''), resolve(__dirname, file)]),
+);
 
 export default defineConfig({
   base: './',
   build: {
     target: 'es2022',
     sourcemap: true,
+    rollupOptions: { input: pages },
   },
   worker: {
     format: 'es',

@@ -39,6 +39,10 @@ export class GeometryWorkerClient {
     return this.prepare({ kind: 'builtin', id }, sigma, onProgress);
   }
 
+  prepareTriangles(positions: Float32Array, indices: Uint32Array | null, sigma: number, onProgress?: Pending['onProgress']): Promise<PreparedGeometry> {
+    return this.prepare({ kind: 'triangles', positions, indices }, sigma, onProgress);
+  }
+
   async smooth(sigma: number): Promise<Float32Array> {
     const jobId = this.nextJobId++;
     this.latestSmooth = jobId;

@@ -113,6 +113,31 @@ export class ShadingApp {
     }
   }
 
+  /**
+   * Shows a mesh from outside (a file, a URL). On failure the current model stays and an
+   * error event says why; the promise rejects with the same message.
+   */
+  async loadTriangles(label: string, positions: Float32Array, indices: Uint32Array | null): Promise<void> {
+    const sigma = this.settings.sigma;
+    const work = (async () => {
+      this.emit('progress', `Preparing ${label}`, 0);
+      try {
+        const geometry = await this.worker.prepareTriangles(positions, indices, sigma, (stage, fraction) => this.emit('progress', `${label}: ${stage}`, fraction));
+        this.useGeometry(geometry, sigma);
+      } catch (error) {
+        if (error instanceof SupersededError) return;
+        const message = `Could not prepare ${label}: ${messageOf(error)}`;
+        this.emit('error', message);
+        throw new Error(message);
+      } finally {
+        this.emit('progress', '', null);
+      }
+    })();
+    this.track(work.catch(() => undefined));
+    await work;
+    await this.ready();
+  }
+
   /** Facts about the loaded mesh, for the UI and tests. */
   modelInfo(): { vertexCount: number; triangleCount: number; radius: number; meanEdgeLength: number; prepareMilliseconds: number } | null {
     if (!this.geometryInfo) return null;
