@@ -1,6 +1,8 @@
 /**
  * Promise front of the geometry Worker. Every request gets a job id; an answer to a job
- * that a newer request of the same kind has superseded is dropped.
+ * that a newer request of the same kind has superseded is dropped. A prepare that arrives
+ * while another is still running cancels it: the Worker is terminated and a fresh one is
+ * given the last prepared mesh (so re-smoothing keeps working), then the new job.
  */
 import type { ModelId } from '../settings/Settings.ts';
 import type { GeometryRequest, GeometryResponse, PreparedGeometry } from '../workers/geometryProtocol.ts';
@@ -18,25 +20,45 @@ interface Pending {
 }
 
 export class GeometryWorkerClient {
-  private readonly worker: Worker;
+  private worker: Worker;
   private readonly pending = new Map<number, Pending>();
   private nextJobId = 1;
   private latestPrepare = 0;
   private latestSmooth = 0;
+  /** Job id of the prepare the Worker is running, 0 when none. */
+  private preparing = 0;
+  private lastPrepared: PreparedGeometry | null = null;
 
   constructor() {
-    this.worker = new Worker(new URL('../workers/geometryWorker.ts', import.meta.url), { type: 'module' });
-    this.worker.onmessage = (event: MessageEvent<GeometryResponse>) => this.receive(event.data);
-    this.worker.onerror = (event) => {
+    this.worker = this.spawn();
+  }
+
+  private spawn(): Worker {
+    const worker = new Worker(new URL('../workers/geometryWorker.ts', import.meta.url), { type: 'module' });
+    worker.onmessage = (event: MessageEvent<GeometryResponse>) => this.receive(event.data);
+    worker.onerror = (event) => {
       event.preventDefault();
+      if (worker !== this.worker) return;
       const error = new Error(`geometry worker failed: ${event.message || 'unknown error'}`);
       for (const job of this.pending.values()) job.reject(error);
       this.pending.clear();
     };
+    return worker;
   }
 
-  prepareBuiltin(id: ModelId, sigma: number, onProgress?: Pending['onProgress']): Promise<PreparedGeometry> {
-    return this.prepare({ kind: 'builtin', id }, sigma, onProgress);
+  /** Cancels whatever the Worker is doing; the new one starts from the last prepared mesh. */
+  private restart(): void {
+    this.worker.terminate();
+    const superseded = new SupersededError();
+    for (const job of this.pending.values()) job.reject(superseded);
+    this.pending.clear();
+    this.preparing = 0;
+    this.worker = this.spawn();
+    if (this.lastPrepared) this.worker.postMessage({ type: 'adopt', jobId: this.nextJobId++, geometry: this.lastPrepared } satisfies GeometryRequest);
+  }
+
+  prepareBuiltin(id: ModelId, tessellation: number, sigma: number, onProgress?: Pending['onProgress']): Promise<PreparedGeometry> {
+    return this.prepare({ kind: 'builtin', id, tessellation }, sigma, onProgress);
   }
 
   prepareTriangles(positions: Float32Array, indices: Uint32Array | null, sigma: number, onProgress?: Pending['onProgress']): Promise<PreparedGeometry> {
@@ -57,12 +79,20 @@ export class GeometryWorkerClient {
   }
 
   private async prepare(source: Extract<GeometryRequest, { type: 'prepare' }>['source'], sigma: number, onProgress?: Pending['onProgress']): Promise<PreparedGeometry> {
+    if (this.preparing !== 0) this.restart();
     const jobId = this.nextJobId++;
     this.latestPrepare = jobId;
+    this.preparing = jobId;
     const transfer = source.kind === 'triangles' ? [source.positions.buffer, ...(source.indices ? [source.indices.buffer] : [])] : [];
-    const response = await this.request({ type: 'prepare', jobId, source, sigma } as GeometryRequest, transfer, onProgress);
+    let response: GeometryResponse;
+    try {
+      response = await this.request({ type: 'prepare', jobId, source, sigma } as GeometryRequest, transfer, onProgress);
+    } finally {
+      if (this.preparing === jobId) this.preparing = 0;
+    }
     if (jobId !== this.latestPrepare) throw new SupersededError();
     if (response.type !== 'prepared') throw new Error('unexpected worker reply');
+    this.lastPrepared = response.geometry;
     return response.geometry;
   }
 

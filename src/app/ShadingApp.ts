@@ -80,7 +80,7 @@ export class ShadingApp {
     const previous = this.settings;
     this.settings = applyPatch(previous, patch);
     const changed = (key: keyof Settings) => previous[key] !== this.settings[key];
-    if (changed('model')) this.track(this.loadModel());
+    if (changed('model') || (changed('tessellation') && isAnalytic(this.settings.model))) this.track(this.loadModel());
     else if (changed('sigma')) this.track(this.resmooth());
     this.applyAll();
     this.emit('settingsChanged', this.get(), false);
@@ -180,10 +180,10 @@ export class ShadingApp {
   }
 
   private async loadModel(): Promise<void> {
-    const { model, sigma } = this.settings;
+    const { model, sigma, tessellation } = this.settings;
     this.emit('progress', `Preparing ${model}`, 0);
     try {
-      const geometry = await this.worker.prepareBuiltin(model, sigma, (stage, fraction) => this.emit('progress', `${model}: ${stage}`, fraction));
+      const geometry = await this.worker.prepareBuiltin(model, tessellation, sigma, (stage, fraction) => this.emit('progress', `${model}: ${stage}`, fraction));
       this.useGeometry(geometry, sigma);
     } catch (error) {
       if (!(error instanceof SupersededError)) this.emit('error', `Could not prepare model "${model}": ${messageOf(error)}`);
@@ -297,6 +297,10 @@ export class ShadingApp {
     this.camera.updateProjectionMatrix();
     this.requestRender();
   }
+}
+
+function isAnalytic(model: Settings['model']): boolean {
+  return model !== 'bumpy' && model !== 'bunny';
 }
 
 /** Short values for links; the camera itself is not snapped. */

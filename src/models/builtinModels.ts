@@ -6,22 +6,16 @@ import * as bunny from 'bunny';
 import type { ModelId } from '../settings/Settings.ts';
 import type { IndexedMesh } from '../geometry/IndexedMesh.ts';
 import { createBumpyShape } from '../geometry/bumpyShape.ts';
-import { createSphere, createTorus } from '../geometry/analyticSurfaces.ts';
+import { TEST_SURFACES } from '../geometry/curvatureTestSurfaces.ts';
 
-/** Proportions chosen so the inner ring is concave: mean curvature < 0 needs r > R/2. */
-export const TORUS_MAJOR_RADIUS = 1;
-export const TORUS_MINOR_RADIUS = 0.6;
-
-export function builtinModel(id: ModelId): IndexedMesh {
+export function builtinModel(id: ModelId, tessellation: number): IndexedMesh {
   switch (id) {
     case 'bumpy':
       return createBumpyShape();
     case 'bunny':
       return bunnyMesh();
-    case 'sphere':
-      return createSphere(1, 6);
-    case 'torus':
-      return createTorus(TORUS_MAJOR_RADIUS, TORUS_MINOR_RADIUS, 256, 128);
+    default:
+      return TEST_SURFACES[id].build(tessellation);
   }
 }
 

@@ -4,8 +4,9 @@
  * and meaning in the method's terms.
  */
 import { MODE_IDS, type ModeId } from './modes.ts';
+import { TEST_SURFACE_IDS } from '../geometry/curvatureTestSurfaces.ts';
 
-export const MODEL_IDS = ['bumpy', 'bunny', 'sphere', 'torus'] as const;
+export const MODEL_IDS = ['bumpy', 'bunny', ...TEST_SURFACE_IDS] as const;
 export type ModelId = (typeof MODEL_IDS)[number];
 
 export const CURVATURE_METHODS = ['shape-operator', 'seed'] as const;
@@ -20,6 +21,7 @@ export type HexColor = string;
 export interface Settings {
   mode: ModeId;
   model: ModelId;
+  tessellation: number;
   modelScale: number;
 
   sigma: number;
@@ -98,7 +100,8 @@ const color = (folder: ParamBase['folder'], label: string, help: string): ColorP
 
 export const SETTINGS_SCHEMA: { readonly [K in keyof Settings]: ParamSpec } = {
   mode: { kind: 'enum', folder: 'Model', label: 'mode', options: MODE_IDS, help: 'Shading style or diagnostic view (keys 0-9 and L).' },
-  model: { kind: 'enum', folder: 'Model', label: 'model', options: MODEL_IDS, help: 'Built-in model. "bumpy" has fine bumps, concavities and convexities at several scales.' },
+  model: { kind: 'enum', folder: 'Model', label: 'model', options: MODEL_IDS, help: 'Built-in model. "bumpy" has fine bumps, concavities and convexities at several scales; the others after "bunny" are analytic test shapes with closed-form curvature.' },
+  tessellation: num('Model', 'tessellation (triangles)', 200, 1_000_000, 100, 'Target triangle count of the analytic shapes (sphere, capsule, torus, ellipsoid, saddle, wave).'),
   modelScale: num('Model', 'model scale', 1e-6, 1e6, 0.001, 'Multiplies the model size. Every parameter is in model-relative units, so the picture must not change.'),
 
   sigma: num('Enhancement', 'sigma (edge lengths)', 0, 8, 0.1, 'Width of the Gaussian that smooths the normal field (Eq. 5), in mean edge lengths, measured on the surface. 0 = the seed\'s one-ring average.'),

@@ -31,6 +31,7 @@ const seedColors = {
 export const DEFAULT_SETTINGS: Readonly<Settings> = Object.freeze({
   mode: 'enhanced-blinn-phong',
   model: 'bumpy',
+  tessellation: 40_000,
   modelScale: 1,
   sigma: 2,
   lambdaSharp: 2,

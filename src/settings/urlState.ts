@@ -1,4 +1,8 @@
-/** The URL query as a view of Settings: `?mode=<id>&model=<id>&<parameter>=<value>...`. */
+/**
+ * The URL query as a view of Settings: `?mode=<id>&model=<id>&<parameter>=<value>...`.
+ * `model` may also be a URL (`?model=https://...`): such a value is not a setting but a
+ * model to download (see modelUrlFromQuery), and the address bar keeps it.
+ */
 import { SETTING_KEYS, type Settings } from './Settings.ts';
 import { PRESETS, type PresetId } from './presets.ts';
 import { applyPatch, validatePatch, type Warn } from './validateSettings.ts';
@@ -15,7 +19,7 @@ export function settingsFromQuery(search: string, defaults: Settings, warn: Warn
     else warn(`unknown preset "${preset}" ignored (known: ${Object.keys(PRESETS).join(', ')})`);
   }
   const raw: Record<string, string> = {};
-  for (const [key, value] of params) if (!NON_SETTING_KEYS.has(key)) raw[key] = value;
+  for (const [key, value] of params) if (!NON_SETTING_KEYS.has(key) && !(key === 'model' && looksLikeUrl(value))) raw[key] = value;
   return applyPatch(settings, validatePatch(raw, warn));
 }
 
@@ -25,5 +29,24 @@ export function queryFromSettings(settings: Settings, defaults: Settings): strin
   for (const key of SETTING_KEYS) {
     if (settings[key] !== defaults[key]) params.set(key, String(settings[key]));
   }
+  return params.toString();
+}
+
+/** A `model` value that is meant as an address, not a built-in id: has a scheme, or a slash. */
+function looksLikeUrl(value: string): boolean {
+  return /^[a-z][a-z0-9+.-]*:/i.test(value) || value.includes('/');
+}
+
+/** The `model` query value when it is an address (checked for http(s) by the loader), else null. */
+export function modelUrlFromQuery(search: string): string | null {
+  const value = new URLSearchParams(search).get('model');
+  return value !== null && looksLikeUrl(value) ? value : null;
+}
+
+/** A settings query with `model=<url>` in place of the built-in model id. */
+export function queryWithModelUrl(query: string, modelUrl: string | null): string {
+  if (modelUrl === null) return query;
+  const params = new URLSearchParams(query);
+  params.set('model', modelUrl);
   return params.toString();
 }

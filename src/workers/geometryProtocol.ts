@@ -2,9 +2,11 @@
 import type { ModelId } from '../settings/Settings.ts';
 
 export type GeometryRequest =
-  | { type: 'prepare'; jobId: number; source: { kind: 'builtin'; id: ModelId }; sigma: number }
+  | { type: 'prepare'; jobId: number; source: { kind: 'builtin'; id: ModelId; tessellation: number }; sigma: number }
   | { type: 'prepare'; jobId: number; source: { kind: 'triangles'; positions: Float32Array; indices: Uint32Array | null }; sigma: number }
-  | { type: 'smooth'; jobId: number; sigma: number };
+  | { type: 'smooth'; jobId: number; sigma: number }
+  /** A fresh Worker (after a cancel) takes over the mesh the app shows, for later re-smoothing. No reply. */
+  | { type: 'adopt'; jobId: number; geometry: PreparedGeometry };
 
 export interface PreparedGeometry {
   positions: Float32Array;

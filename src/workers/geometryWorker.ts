@@ -18,10 +18,14 @@ function reply(message: GeometryResponse, transfer: Transferable[] = []): void {
 self.onmessage = (event: MessageEvent<GeometryRequest>) => {
   const request = event.data;
   const { jobId } = request;
+  if (request.type === 'adopt') {
+    current = request.geometry;
+    return;
+  }
   try {
     if (request.type === 'prepare') {
       const start = performance.now();
-      const raw = request.source.kind === 'builtin' ? builtinModel(request.source.id) : request.source;
+      const raw = request.source.kind === 'builtin' ? builtinModel(request.source.id, request.source.tessellation) : request.source;
       const prepared = prepareMesh(raw.positions, raw.indices, request.sigma, (fraction, stage) =>
         reply({ type: 'progress', jobId, stage, fraction }),
       );
