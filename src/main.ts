@@ -1,13 +1,15 @@
 /** Start-up: read the URL into Settings, build the viewer, attach the UI and the API. */
 import { ShadingApp } from './app/ShadingApp.ts';
 import { DEFAULT_SETTINGS } from './settings/presets.ts';
-import { settingsFromQuery, queryFromSettings } from './settings/urlState.ts';
+import { settingsFromQuery, queryFromSettings, modelUrlFromQuery, queryWithModelUrl } from './settings/urlState.ts';
 import { validatePatch } from './settings/validateSettings.ts';
 import { ControlPanel } from './ui/ControlPanel.ts';
 import { CurvatureLegend } from './ui/CurvatureLegend.ts';
 import { StatusOverlay } from './ui/StatusOverlay.ts';
 import { installKeyboardShortcuts } from './ui/keyboardShortcuts.ts';
 import { createAutomationApi } from './api/automationApi.ts';
+import { ModelLoader } from './loaders/ModelLoader.ts';
+import { ModelInput } from './ui/ModelInput.ts';
 import { checkWebGL2 } from './app/checkWebGL2.ts';
 import './style.css';
 
@@ -32,16 +34,45 @@ function start(): void {
   const panel = new ControlPanel(initial, (patch) => void app.set(validatePatch(patch, warn)));
   legend.update(initial);
 
+  // Models from outside: file picker, drop, catalog, ?model=<url>. The URL of a downloaded model stays in the address bar.
+  let modelUrl: string | null = null;
+  let builtinModel = initial.model;
+  const writeUrl = (settings = app.get()) => {
+    const query = queryWithModelUrl(queryFromSettings(settings, DEFAULT_SETTINGS), modelUrl);
+    history.replaceState(null, '', query ? `?${query}` : window.location.pathname);
+  };
+  const loader = new ModelLoader(app, {
+    progress: (label, fraction) => status.setProgress(label, fraction),
+    error: (message) => status.showError(message),
+    loaded: (model) => {
+      modelUrl = model.url;
+      modelInput.setLoaded(model);
+      writeUrl();
+    },
+    busy: (name) => modelInput.setBusy(name),
+  });
+  const modelInput = new ModelInput(root, panel.gui, {
+    loadFile: (file) => void loader.loadFile(file),
+    loadUrl: (url) => void loader.loadUrl(url),
+    problem: (message) => status.showError(message),
+  });
+  const queryModelUrl = modelUrlFromQuery(window.location.search);
+  if (queryModelUrl !== null) void loader.loadUrl(queryModelUrl);
+
   let urlTimer = 0;
   app.on('settingsChanged', (settings, fromView) => {
+    if (settings.model !== builtinModel) {
+      // A built-in model was chosen: it replaces (and cancels) any loaded one.
+      builtinModel = settings.model;
+      loader.cancel();
+      modelUrl = null;
+      modelInput.clear();
+    }
     legend.update(settings);
     panel.update(settings);
     // Orbiting fires many changes; write the URL once it settles.
     window.clearTimeout(urlTimer);
-    urlTimer = window.setTimeout(() => {
-      const query = queryFromSettings(settings, DEFAULT_SETTINGS);
-      history.replaceState(null, '', query ? `?${query}` : window.location.pathname);
-    }, fromView ? 250 : 0);
+    urlTimer = window.setTimeout(() => writeUrl(settings), fromView ? 250 : 0);
   });
   app.on('progress', (label, fraction) => status.setProgress(label, fraction));
   app.on('error', (message) => status.showError(message));

@@ -17,8 +17,10 @@ vec3 lambertShading(vec3 normal, vec3 lightDirection) {
 
 float blinnPhongSpecular(vec3 normal, vec3 lightDirection, vec3 viewDirection) {
   if (dot(normal, lightDirection) <= 0.0) return 0.0;
+  // l = -v leaves no halfway vector: the normal stands in (rho_s = 1 where n.l > 0).
   vec3 halfway = safeNormalize(lightDirection + viewDirection, normal);
-  return safePow(max(dot(normal, halfway), 0.0), shininess);
+  // n.h of unit vectors can round to 1 + 2^-23, and that to a huge power overflows.
+  return safePow(clamp(dot(normal, halfway), 0.0, 1.0), shininess);
 }
 
 vec3 blinnPhongShading(vec3 normal, vec3 lightDirection, vec3 viewDirection) {

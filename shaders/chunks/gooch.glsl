@@ -22,7 +22,7 @@ vec3 goochShading(vec3 normal, vec3 lightDirection, vec3 viewDirection) {
   float rhoS = 0.0;
   if (dot(normal, lightDirection) > 0.0) {
     vec3 halfway = safeNormalize(lightDirection + viewDirection, normal);
-    rhoS = safePow(max(dot(normal, halfway), 0.0), shininess);
+    rhoS = safePow(clamp(dot(normal, halfway), 0.0, 1.0), shininess);
   }
   return mix(unlitTone, litTone, SCALED(litness)) + ks * SCALED(rhoS) * specularColor;
 }

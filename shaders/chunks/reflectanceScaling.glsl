@@ -3,7 +3,9 @@
 //   G(d, P) = d / (exp(P) (1 - d) + d)
 // G(d, 0) = d, G(0, P) = 0, G(1, P) = 1. Written as d / (d + (1 - d) exp(P)) with P
 // capped at 80: exp(80) ~ 5.5e34 is finite in float, so d = 1 gives 1 instead of
-// inf * 0 = NaN, and the cap changes nothing that float can represent.
+// inf * 0 = NaN, and the cap changes nothing that float can represent. NaN delta or P
+// give delta's clamp and G = d (see tests/e2e/stability.spec.ts, which shows the naive
+// form's NaN next to this one on the GPU).
 
 uniform float lambdaCurv;
 uniform float alpha;
@@ -17,7 +19,8 @@ float curvatureMapping(float curvature) {
 }
 
 float reflectanceScaling(float delta, float P) {
-  float d = clamp(delta, 0.0, 1.0);
-  if (P <= 0.0) return d; // G(d, 0) = d exactly, so enhancement off is the plain style
+  // clamp() and min() are undefined for NaN in GLSL; these comparisons map NaN to 0.
+  float d = delta > 0.0 ? min(delta, 1.0) : 0.0;
+  if (!(P > 0.0)) return d; // G(d, 0) = d exactly, so enhancement off is the plain style
   return d / (d + (1.0 - d) * exp(min(P, 80.0)));
 }

@@ -1,11 +1,20 @@
 // Unsharp masking of the normal field (paper Eq. 6): n' = normalize(n + lambda (n - n_s)).
 // n - n_s is the high-frequency part; lambda < 0 smooths. Where the sum vanishes
-// (n_s opposite n, lambda = -1/2) the unsharpened normal is kept.
+// (n_s opposite n, lambda = -1/2) the unsharpened normal is kept. "Vanishes" is relative:
+// when |sum| is below 1e-5 of the size of its terms, its direction is rounding noise
+// (float keeps ~1e-7 of each term), so the plain normal is kept there too.
 
 uniform float lambdaSharp;
 
 vec3 sharpenNormal(vec3 normal, vec3 smoothedNormal, float lambda) {
   if (lambda == 0.0) return normal; // exactly the plain style, bit for bit
   vec3 highFrequency = normal - smoothedNormal;
-  return safeNormalize(normal + lambda * highFrequency, normal);
+  vec3 sum = normal + lambda * highFrequency;
+  vec3 sumMagnitude = abs(sum);
+  vec3 termMagnitude = abs(normal) + abs(lambda * highFrequency);
+  float sumSize = max(max(sumMagnitude.x, sumMagnitude.y), sumMagnitude.z);
+  float termSize = max(max(termMagnitude.x, termMagnitude.y), termMagnitude.z);
+  // false also for NaN (lambda NaN or infinite times 0)
+  if (!(sumSize > 1e-5 * termSize)) return normal;
+  return safeNormalize(sum, normal);
 }

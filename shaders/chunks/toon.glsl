@@ -21,7 +21,7 @@ vec3 toonShading(vec3 normal, vec3 lightDirection, vec3 viewDirection) {
   float deltaS = 0.0;
   if (rhoD > 0.0) {
     vec3 halfway = safeNormalize(lightDirection + viewDirection, normal);
-    deltaS = safePow(max(dot(normal, halfway), 0.0), shininess);
+    deltaS = safePow(clamp(dot(normal, halfway), 0.0, 1.0), shininess);
   }
   float intensity = toonAmbientWeight * SCALED(deltaA) + toonDiffuseWeight * SCALED(deltaD) + SCALED(deltaS);
   if (intensity > toonBands.x) return toonColor1;

@@ -36,8 +36,12 @@ export interface ParsedModel {
 export interface ParseOptions {
   /** Where relative URIs of a .gltf resolve (a URL load); without it they are refused. */
   baseUrl?: string;
-  /** Bundled Draco decoder files; without them Draco-compressed glTF is refused. */
-  dracoDecoder?: { js: string; wasm: string };
+  /**
+   * Whether Draco-compressed glTF may be decoded. three's DRACOLoader finds its decoder
+   * (three/addons/libs/draco) through `new URL(..., import.meta.url)`, which Vite bundles as
+   * assets of this app: no other host is contacted. Off in Node, which cannot start its Workers.
+   */
+  draco?: boolean;
   onStage?: (stage: string) => void;
 }
 
@@ -300,7 +304,7 @@ async function parseGltf(buffer: ArrayBuffer, bytes: Uint8Array, format: 'gltf' 
   }
   for (const extension of json.extensionsRequired ?? []) {
     if (!SUPPORTED_REQUIRED_EXTENSIONS.has(extension)) throw new ModelLoadProblem(`it requires the glTF extension ${extension}, which is not supported`);
-    if (extension === 'KHR_draco_mesh_compression' && !options.dracoDecoder) throw new ModelLoadProblem('it is Draco-compressed, and no Draco decoder is available here');
+    if (extension === 'KHR_draco_mesh_compression' && !options.draco) throw new ModelLoadProblem('it is Draco-compressed, and no Draco decoder is available here');
   }
 
   // Count triangles from the accessors before anything is decoded.
@@ -330,8 +334,8 @@ async function parseGltf(buffer: ArrayBuffer, bytes: Uint8Array, format: 'gltf' 
   const loader = new GLTFLoader();
   loader.setMeshoptDecoder(MeshoptDecoder);
   let draco: DRACOLoader | null = null;
-  if ((json.extensionsUsed ?? []).includes('KHR_draco_mesh_compression') && options.dracoDecoder) {
-    draco = new DRACOLoader().setDecoderPath(options.dracoDecoder);
+  if ((json.extensionsUsed ?? []).includes('KHR_draco_mesh_compression') && options.draco) {
+    draco = new DRACOLoader();
     loader.setDRACOLoader(draco);
   }
   // Geometry only: skip materials and so every texture decode.

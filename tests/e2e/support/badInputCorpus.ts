@@ -1,9 +1,10 @@
 /**
  * Model files made in the test, from a known mesh: writers for every supported format
  * (so each format can round-trip), and a corpus of bad inputs, each with the part of the
- * message the page must show. Plain TypeScript without Node APIs: it runs in Node and its
- * bytes can be handed to the page.
+ * message the page must show. The writers and the corpus use no Node API (their bytes can
+ * be built anywhere); the helpers at the end feed files to a Playwright page.
  */
+import type { Page } from '@playwright/test';
 
 export interface MeshData {
   positions: ArrayLike<number>;
@@ -285,4 +286,58 @@ export function badInputCorpus(): BadInput[] {
     { what: 'a glTF requiring an unknown extension', name: 'unknown-extension.gltf', bytes: text(writeGltf(tet, { extensionsRequired: ['EXT_imaginary'] })), expected: /requires the glTF extension EXT_imaginary/ },
   ];
   return cases;
+}
+
+// ------------------------------------------------------------------ feeding files to the page
+
+
+/** Finished loads so far (ModelInput counts them in data-loads). */
+export async function finishedLoads(page: Page): Promise<number> {
+  return Number(await page.locator('.model-status').getAttribute('data-loads'));
+}
+
+async function waitForLoads(page: Page, count: number): Promise<void> {
+  await page.waitForFunction((n) => Number((document.querySelector('.model-status') as HTMLElement | null)?.dataset.loads) >= n, count, { timeout: 110_000 });
+  await page.evaluate(() => window.shading.ready());
+}
+
+/** Chooses a file with the panel's file input; resolves when the load finished (or failed). */
+export async function chooseFile(page: Page, file: ModelFile, wait = true): Promise<void> {
+  const before = await finishedLoads(page);
+  await page.setInputFiles('input.model-file-input', { name: file.name, mimeType: 'application/octet-stream', buffer: Buffer.from(file.bytes) });
+  if (wait) await waitForLoads(page, before + 1);
+}
+
+/** Drops a file on the canvas, with a DataTransfer built in the page as a browser would. */
+export async function dropFile(page: Page, file: ModelFile, wait = true): Promise<void> {
+  const before = await finishedLoads(page);
+  await page.evaluate(({ name, base64 }) => {
+    const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
+    const transfer = new DataTransfer();
+    transfer.items.add(new File([bytes], name));
+    const target = document.getElementById('viewport')!;
+    for (const type of ['dragenter', 'dragover', 'drop']) {
+      target.dispatchEvent(new DragEvent(type, { bubbles: true, cancelable: true, dataTransfer: transfer }));
+    }
+  }, { name: file.name, base64: toBase64(file.bytes) });
+  if (wait) await waitForLoads(page, before + 1);
+}
+
+export async function waitForNextLoad(page: Page, before: number): Promise<void> {
+  await waitForLoads(page, before + 1);
+}
+
+/** Texts of the messages the page shows (StatusOverlay), oldest first. */
+export async function shownMessages(page: Page): Promise<string[]> {
+  return page.locator('.status-message').allTextContents();
+}
+
+/** Share of pixels covered by the model in a small float read-back of the current view. */
+export async function modelCoverage(page: Page): Promise<number> {
+  return page.evaluate(async () => {
+    const image = await window.shading.measure('color', 80, 60);
+    let covered = 0;
+    for (let i = 3; i < image.data.length; i += 4) if (image.data[i] > 0.5) covered++;
+    return covered / (image.width * image.height);
+  });
 }

@@ -1,0 +1,24 @@
+/** Messages between the app and the loader Worker (parseWorker.ts). Buffers travel as transferables. */
+export interface ParseRequest {
+  jobId: number;
+  fileName: string;
+  bytes: ArrayBuffer;
+  baseUrl?: string;
+}
+
+export type ParseResponse =
+  | { type: 'stage'; jobId: number; stage: string }
+  | {
+      type: 'parsed';
+      jobId: number;
+      positions: Float32Array;
+      indices: Uint32Array | null;
+      formatName: string;
+      meshCount: number;
+      vertexCount: number;
+      triangleCount: number;
+      notes: string[];
+      milliseconds: number;
+    }
+  /** `problem`: what is wrong with the file, for the user; `internal`: our bug or the browser's. */
+  | { type: 'failed'; jobId: number; problem: string; internal: boolean };

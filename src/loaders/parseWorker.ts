@@ -1,0 +1,40 @@
+/**
+ * The loader Worker: detects the format and parses a model file off the main thread. The
+ * app terminates it to cancel a load, so it keeps no state.
+ */
+/// <reference lib="webworker" />
+import { parseModel } from './parseModel.ts';
+import { ModelLoadProblem } from './ModelLoadProblem.ts';
+import type { ParseRequest, ParseResponse } from './loaderProtocol.ts';
+
+declare const self: DedicatedWorkerGlobalScope;
+
+function reply(message: ParseResponse, transfer: Transferable[] = []): void {
+  self.postMessage(message, transfer);
+}
+
+self.onmessage = async (event: MessageEvent<ParseRequest>) => {
+  const { jobId, fileName, bytes, baseUrl } = event.data;
+  const start = performance.now();
+  try {
+    const parsed = await parseModel(bytes, fileName, {
+      baseUrl,
+      draco: true,
+      onStage: (stage) => reply({ type: 'stage', jobId, stage }),
+    });
+    const { positions, indices } = parsed;
+    reply(
+      {
+        type: 'parsed', jobId, positions, indices,
+        formatName: parsed.formatName, meshCount: parsed.meshCount, vertexCount: parsed.vertexCount,
+        triangleCount: parsed.triangleCount, notes: parsed.notes, milliseconds: performance.now() - start,
+      },
+      [positions.buffer, ...(indices ? [indices.buffer] : [])],
+    );
+  } catch (error) {
+    if (error instanceof ModelLoadProblem) reply({ type: 'failed', jobId, problem: error.problem, internal: false });
+    else if (error instanceof RangeError && /allocation|memory|Array buffer/i.test(error.message)) {
+      reply({ type: 'failed', jobId, problem: `the browser ran out of memory while reading it (${error.message})`, internal: false });
+    } else reply({ type: 'failed', jobId, problem: `reading it failed unexpectedly (${error instanceof Error ? error.message : String(error)})`, internal: true });
+  }
+};

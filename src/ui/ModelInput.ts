@@ -1,0 +1,153 @@
+/**
+ * The ways a model comes in, besides the URL: a file picker and a URL field in the panel,
+ * the online catalog (each entry with its size), and dropping a file anywhere on the page.
+ * A line at the bottom right says which model is shown. Text only (textContent), never
+ * markup built from file names.
+ */
+import type GUI from 'lil-gui';
+import { ACCEPTED_EXTENSIONS, extensionOf } from '../loaders/detectFormat.ts';
+import { CATALOG, catalogLabel } from '../loaders/catalog.ts';
+import { formatBytes, formatCount, MAX_FILE_BYTES, MAX_TRIANGLES } from '../loaders/limits.ts';
+import type { LoadedModel } from '../loaders/ModelLoader.ts';
+
+export interface ModelInputHandlers {
+  loadFile: (file: File) => void;
+  loadUrl: (url: string) => void;
+  /** Something was dropped that is not a file we can use. */
+  problem: (message: string) => void;
+}
+
+export class ModelInput {
+  readonly fileInput = document.createElement('input');
+  private readonly dropZone = document.createElement('div');
+  private readonly statusLine = document.createElement('div');
+  private loads = 0;
+  private dragDepth = 0;
+
+  constructor(root: HTMLElement, gui: GUI, private readonly handlers: ModelInputHandlers) {
+    this.fileInput.type = 'file';
+    this.fileInput.accept = ACCEPTED_EXTENSIONS.join(',');
+    this.fileInput.className = 'model-file-input';
+    this.fileInput.hidden = true;
+    this.fileInput.addEventListener('change', () => {
+      const file = this.fileInput.files?.[0];
+      if (file) handlers.loadFile(file);
+      this.fileInput.value = ''; // choosing the same file again loads it again
+    });
+
+    this.dropZone.className = 'model-drop-zone';
+    // Styled here rather than in style.css, so this UI stays one file.
+    Object.assign(this.dropZone.style, {
+      position: 'absolute', inset: '12px', display: 'flex', alignItems: 'center', justifyContent: 'center',
+      border: '3px dashed rgb(255 255 255 / 0.8)', borderRadius: '12px', background: 'rgb(0 0 0 / 0.45)',
+      fontSize: '18px', textAlign: 'center', pointerEvents: 'none',
+    });
+    this.dropZone.hidden = true;
+    const dropText = document.createElement('div');
+    dropText.textContent = `Drop a PLY, OBJ, STL, glTF or GLB file to shade it (up to ${formatBytes(MAX_FILE_BYTES)}, ${formatCount(MAX_TRIANGLES)} triangles)`;
+    this.dropZone.append(dropText);
+
+    this.statusLine.className = 'model-status';
+    Object.assign(this.statusLine.style, {
+      position: 'absolute', right: '12px', bottom: '12px', maxWidth: 'min(420px, calc(100% - 24px))',
+      padding: '6px 10px', background: 'rgb(0 0 0 / 0.55)', borderRadius: '6px', fontSize: '12px',
+    });
+    this.statusLine.dataset.state = 'builtin';
+    this.statusLine.dataset.loads = '0';
+    this.statusLine.hidden = true;
+    root.append(this.fileInput, this.dropZone, this.statusLine);
+
+    this.buildPanel(gui);
+    this.listenForDrops(root.ownerDocument.defaultView ?? window);
+  }
+
+  setBusy(name: string | null): void {
+    if (name !== null) {
+      this.statusLine.dataset.state = 'loading';
+      this.show(`Loading ${name}…`);
+      return;
+    }
+    if (this.statusLine.dataset.state === 'loading') {
+      this.statusLine.dataset.state = 'failed';
+      this.statusLine.hidden = this.statusLine.dataset.model === undefined;
+      this.statusLine.textContent = this.statusLine.dataset.model ?? '';
+    }
+    this.loads++;
+    this.statusLine.dataset.loads = String(this.loads);
+  }
+
+  setLoaded(model: LoadedModel): void {
+    const from = model.source === 'cache' ? ', from the cache' : model.source === 'url' ? ', downloaded' : '';
+    const text = `Showing ${model.name}: ${model.formatName}, ${formatCount(model.triangleCount)} triangles, ${formatBytes(model.bytes)}${from}` +
+      (model.meshCount > 1 ? `, ${model.meshCount} meshes merged` : '') +
+      (model.notes.length ? ` (${model.notes.join('; ')})` : '');
+    this.statusLine.dataset.model = text;
+    this.statusLine.dataset.state = 'loaded';
+    this.show(text);
+  }
+
+  /** A built-in model replaced the loaded one. */
+  clear(): void {
+    delete this.statusLine.dataset.model;
+    this.statusLine.dataset.state = 'builtin';
+    this.statusLine.hidden = true;
+  }
+
+  private show(text: string): void {
+    this.statusLine.textContent = text;
+    this.statusLine.hidden = false;
+  }
+
+  private buildPanel(gui: GUI): void {
+    const folder = gui.addFolder('Load a model');
+    const actions = {
+      open: () => this.fileInput.click(),
+      url: '',
+    };
+    folder.add(actions, 'open').name('open file… (or drop one)').domElement.title =
+      `PLY (ascii, binary), OBJ, STL (ascii, binary), glTF, GLB (also meshopt or Draco compressed). Up to ${formatBytes(MAX_FILE_BYTES)} and ${formatCount(MAX_TRIANGLES)} triangles.`;
+    folder.add(actions, 'url').name('URL (http/https)').onFinishChange((value: string) => {
+      if (value.trim()) this.handlers.loadUrl(value.trim());
+    }).domElement.title = 'A model on a server that sends CORS headers; it is cached in the browser for next time.';
+    const catalog = folder.addFolder('Online catalog (needs network)');
+    for (const entry of CATALOG) {
+      const controller = catalog.add({ load: () => this.handlers.loadUrl(entry.url) }, 'load').name(catalogLabel(entry));
+      controller.domElement.title = `${entry.source}${entry.exactSize ? '' : ' (size approximate)'}\n${entry.url}`;
+    }
+    catalog.close();
+  }
+
+  private listenForDrops(target: Window): void {
+    const hasFiles = (event: DragEvent) => Array.from(event.dataTransfer?.types ?? []).some((t) => t === 'Files' || t === 'text/uri-list');
+    target.addEventListener('dragenter', (event) => {
+      if (!hasFiles(event)) return;
+      event.preventDefault();
+      this.dragDepth++;
+      this.dropZone.hidden = false;
+    });
+    target.addEventListener('dragover', (event) => {
+      if (!hasFiles(event)) return;
+      event.preventDefault();
+      if (event.dataTransfer) event.dataTransfer.dropEffect = 'copy';
+    });
+    target.addEventListener('dragleave', () => {
+      this.dragDepth = Math.max(0, this.dragDepth - 1);
+      if (this.dragDepth === 0) this.dropZone.hidden = true;
+    });
+    target.addEventListener('drop', (event) => {
+      event.preventDefault();
+      this.dragDepth = 0;
+      this.dropZone.hidden = true;
+      const files = Array.from(event.dataTransfer?.files ?? []);
+      if (files.length > 0) {
+        // Several files: the first one with a model extension (a .gltf's .bin cannot come along).
+        const file = files.find((f) => ACCEPTED_EXTENSIONS.includes(`.${extensionOf(f.name)}`)) ?? files[0];
+        this.handlers.loadFile(file);
+        return;
+      }
+      const uri = event.dataTransfer?.getData('text/uri-list').split(/\r?\n/).find((line) => line && !line.startsWith('#'));
+      if (uri) this.handlers.loadUrl(uri.trim());
+      else this.handlers.problem('Nothing to load: drop a model file (PLY, OBJ, STL, glTF or GLB).');
+    });
+  }
+}
