@@ -7,6 +7,49 @@ import { GpuHarness, KERNELS, kernelSource, type KernelRequest, type UniformValu
 import { ShadingMaterials } from '../render/ShadingMaterials.ts';
 import { DEFAULT_SETTINGS } from '../settings/presets.ts';
 import type { Settings } from '../settings/Settings.ts';
+import { ShadingApp } from '../app/ShadingApp.ts';
+import { validatePatch } from '../settings/validateSettings.ts';
+
+/** NaN / Inf / range counts of a float colour read-back (alpha 1 = model pixel). */
+export interface FrameStats {
+  pixels: number;
+  modelPixels: number;
+  nan: number;
+  inf: number;
+  negative: number;
+  /** largest finite channel value over model pixels */
+  max: number;
+  /** model pixels with a channel above 1 (clipped on the display) */
+  aboveOne: number;
+  /** background pixels that are not exactly (0, 0, 0, 0) */
+  dirtyBackground: number;
+}
+
+export function frameStats(data: ArrayLike<number>): FrameStats {
+  const stats: FrameStats = { pixels: data.length / 4, modelPixels: 0, nan: 0, inf: 0, negative: 0, max: 0, aboveOne: 0, dirtyBackground: 0 };
+  for (let i = 0; i < data.length; i += 4) {
+    const alpha = data[i + 3];
+    if (alpha !== 1) {
+      if (alpha !== 0 || data[i] !== 0 || data[i + 1] !== 0 || data[i + 2] !== 0) stats.dirtyBackground++;
+      if (Number.isNaN(alpha)) stats.nan++;
+      continue;
+    }
+    stats.modelPixels++;
+    let above = false;
+    for (let c = 0; c < 3; c++) {
+      const v = data[i + c];
+      if (Number.isNaN(v)) stats.nan++;
+      else if (!Number.isFinite(v)) stats.inf++;
+      else {
+        if (v < 0) stats.negative++;
+        if (v > 1) above = true;
+        if (v > stats.max) stats.max = v;
+      }
+    }
+    if (above) stats.aboveOne++;
+  }
+  return stats;
+}
 
 export interface StabilityResult {
   count: number;
@@ -24,6 +67,14 @@ export interface StabilityApi {
   /** Evaluates a kernel; uniforms default to uniformsFor() (the app's defaults). */
   evaluate(request: KernelRequest): StabilityResult;
   source(request: Pick<KernelRequest, 'kernel' | 'defines' | 'precision'>): string;
+  /** The real viewer (ShadingApp) on this page's second canvas, for meshes built by tests. */
+  viewer: {
+    /** Prepares and shows a mesh (as a file would be); rejects with the app's message. */
+    load(positions: ArrayLike<number>, indices: ArrayLike<number> | null): Promise<ReturnType<ShadingApp['modelInfo']>>;
+    set(patch: Partial<Settings>): Promise<void>;
+    /** measure('color') of the current view, reduced to counts. */
+    measureColor(width?: number, height?: number): Promise<FrameStats>;
+  };
 }
 
 declare global {
@@ -45,6 +96,16 @@ function uniformsFor(patch: Partial<Settings> = {}): Record<string, UniformValue
   return plain;
 }
 
+let viewerApp: ShadingApp | null = null;
+function viewer(): ShadingApp {
+  if (!viewerApp) {
+    const canvas = document.getElementById('stability-viewer') as HTMLCanvasElement;
+    canvas.hidden = false;
+    viewerApp = new ShadingApp(canvas, { ...DEFAULT_SETTINGS, model: 'sphere' });
+  }
+  return viewerApp;
+}
+
 function start(): void {
   const infoLine = document.getElementById('stability-info')!;
   let harness: GpuHarness;
@@ -64,6 +125,15 @@ function start(): void {
       return { count: result.count, width: result.width, height: result.height, data: Array.from(result.data) };
     },
     source: kernelSource,
+    viewer: {
+      load: async (positions, indices) => {
+        const app = viewer();
+        await app.loadTriangles('test mesh', Float32Array.from(positions), indices === null ? null : Uint32Array.from(indices));
+        return app.modelInfo();
+      },
+      set: (patch) => viewer().set(validatePatch(patch, (message) => console.warn(`[stability] ${message}`))),
+      measureColor: async (width, height) => frameStats((await viewer().measure('color', width, height)).data),
+    },
   };
   window.stability = api;
 
