@@ -3,10 +3,11 @@
 //   STYLE_LAMBERT | STYLE_BLINN_PHONG | STYLE_TOON | STYLE_GOOCH | STYLE_NORMAL_VIEW | STYLE_CURVATURE_VIEW
 //   USE_SHARPENING            smoothed-normal varying and unsharp masking (Eq. 6)
 //   USE_CURVATURE             screen-space mean curvature
-//   CURVATURE_METHOD_SEED     the seed's heuristic instead of the shape operator
+//   CURVATURE_METHOD_*        HESSIAN, VERTEX or SEED instead of the shape operator
+//   PASS_DEPTH_GRADIENT       pass 1 of the Hessian method: (g.xy, depth / L, 1)
 //   USE_REFLECTANCE_SCALING   G(delta, P) on each term (Eq. 8)
 //   MEASURE_COLOR             unclamped colour, alpha 1, for float read-back (tests, reports)
-//   MEASURE_CURVATURE         (curvature, 0, 0, 1) for float read-back
+//   MEASURE_CURVATURE         (curvature, valid, 0, 1) for float read-back
 //   MEASURE_POSITION          (object-space position, 1): which surface point a pixel shows
 
 layout(location = 0) out highp vec4 fragColor;
@@ -22,6 +23,9 @@ in vec3 vObjectPosition;
 
 uniform float modelRadius;
 uniform vec3 lightDirection; // view space, unit, towards the light
+#ifdef PASS_DEPTH_GRADIENT
+uniform float hessianForeshortening; // f in g = -n.xy / n.z^f
+#endif
 
 #include "chunks/common.glsl"
 
@@ -62,6 +66,12 @@ void main() {
   vec3 shadedNormal = normal;
 #endif
 
+#ifdef PASS_DEPTH_GRADIENT
+  vec2 depthGradient = -shadedNormal.xy / pow(max(shadedNormal.z, 1e-3), hessianForeshortening);
+  fragColor = vec4(depthGradient, -vViewPosition.z, 1.0);
+  return;
+#endif
+
 #ifdef USE_CURVATURE
   // Derivatives are taken here, in uniform control flow, never inside a branch.
   float curvature = meanCurvature(vViewPosition, shadedNormal, modelRadius);
@@ -89,7 +99,7 @@ void main() {
 #endif
 
 #if defined(MEASURE_CURVATURE) && defined(USE_CURVATURE)
-  fragColor = vec4(curvature, 0.0, 0.0, 1.0);
+  fragColor = vec4(curvature, curvatureValid, 0.0, 1.0);
 #elif defined(MEASURE_POSITION)
   fragColor = vec4(vObjectPosition, 1.0);
 #elif defined(MEASURE_COLOR)

@@ -11,6 +11,11 @@ out vec3 vNormal;       // view space
 out vec3 vObjectPosition;
 #endif
 
+#ifdef CURVATURE_METHOD_VERTEX
+in float vertexCurvature; // mean curvature x model radius, from the CPU tensor
+out float vVertexCurvature;
+#endif
+
 #ifdef USE_SHARPENING
 in vec3 smoothNormal;
 out vec3 vSmoothNormal; // view space
@@ -25,6 +30,9 @@ void main() {
 #endif
 #ifdef MEASURE_POSITION
   vObjectPosition = position;
+#endif
+#ifdef CURVATURE_METHOD_VERTEX
+  vVertexCurvature = vertexCurvature;
 #endif
   gl_Position = projectionMatrix * viewPosition;
 }

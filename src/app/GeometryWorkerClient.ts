@@ -65,6 +65,16 @@ export class GeometryWorkerClient {
     return this.prepare({ kind: 'triangles', positions, indices }, sigma, onProgress);
   }
 
+  /** Mean curvature x model radius per vertex of the last prepared mesh, and its CPU cost. */
+  async vertexCurvature(): Promise<{ curvature: Float32Array; milliseconds: number }> {
+    const jobId = this.nextJobId++;
+    const preparedWith = this.latestPrepare;
+    const response = await this.request({ type: 'vertexCurvature', jobId });
+    if (preparedWith !== this.latestPrepare) throw new SupersededError();
+    if (response.type !== 'vertexCurvature') throw new Error('unexpected worker reply');
+    return { curvature: response.curvature, milliseconds: response.milliseconds };
+  }
+
   async smooth(sigma: number): Promise<Float32Array> {
     const jobId = this.nextJobId++;
     this.latestSmooth = jobId;

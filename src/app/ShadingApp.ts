@@ -11,6 +11,8 @@ import { ShadingMaterials, hexToVector } from '../render/ShadingMaterials.ts';
 import { shaderVariant, type Measurement } from '../render/shaderVariant.ts';
 import { viewSpaceLightDirection } from '../render/lightDirection.ts';
 import { renderToFloatImage, type FloatImage } from '../render/FloatReadback.ts';
+import { DepthGradientPass } from '../render/DepthGradientPass.ts';
+import type { ShaderVariant } from '../render/shaderVariant.ts';
 import { GeometryWorkerClient, SupersededError } from './GeometryWorkerClient.ts';
 import type { PreparedGeometry } from '../workers/geometryProtocol.ts';
 
@@ -41,7 +43,14 @@ export class ShadingApp {
 
   private settings: Settings;
   private geometryInfo: PreparedGeometry | null = null;
+  private smoothedNormals: Float32Array | null = null;
   private smoothedSigma = NaN;
+  /** Per-vertex curvature of the current mesh, computed in the Worker on first need. */
+  private vertexCurvature: Float32Array | null = null;
+  private vertexCurvatureMilliseconds = NaN;
+  private vertexCurvatureRequested = false;
+  private depthGradientPass: DepthGradientPass | null = null;
+  private variant: ShaderVariant;
   private pendingWork = new Set<Promise<unknown>>();
   private frameRequested = false;
   private frameWaiters: (() => void)[] = [];
@@ -49,6 +58,7 @@ export class ShadingApp {
 
   constructor(private readonly canvas: HTMLCanvasElement, initial: Settings) {
     this.settings = { ...initial };
+    this.variant = shaderVariant(this.settings);
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, powerPreference: 'high-performance' });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.mesh.visible = false;
@@ -104,13 +114,27 @@ export class ShadingApp {
   async measure(kind: Measurement, width?: number, height?: number): Promise<FloatImage> {
     await this.ready();
     const size = this.renderer.getDrawingBufferSize(new THREE.Vector2());
+    const [targetWidth, targetHeight] = [width ?? size.x, height ?? size.y];
     const previous = this.mesh.material;
-    this.mesh.material = this.materials.material(shaderVariant(this.settings, kind));
+    const variant = this.effectiveVariant(kind);
     try {
-      return renderToFloatImage(this.renderer, this.scene, this.camera, width ?? size.x, height ?? size.y);
+      this.updateLight();
+      this.renderDepthGradientPass(variant, targetWidth, targetHeight);
+      this.mesh.material = this.materials.material(variant);
+      return renderToFloatImage(this.renderer, this.scene, this.camera, targetWidth, targetHeight);
     } finally {
       this.mesh.material = previous;
     }
+  }
+
+  /** CPU cost of the last per-vertex curvature computation (vertex estimator), or NaN. */
+  vertexCurvatureCost(): number {
+    return this.vertexCurvatureMilliseconds;
+  }
+
+  /** Draws the current state at once (for frame timing); returns after issuing the GL calls. */
+  drawNow(): void {
+    this.draw();
   }
 
   /**
@@ -167,7 +191,82 @@ export class ShadingApp {
 
   private draw(): void {
     this.updateLight();
+    const size = this.renderer.getDrawingBufferSize(new THREE.Vector2());
+    this.renderDepthGradientPass(this.variant, size.x, size.y);
     this.renderer.render(this.scene, this.camera);
+  }
+
+  /** Pass 1 of the hessian estimator, only while a variant needs it. */
+  private renderDepthGradientPass(variant: ShaderVariant, width: number, height: number): void {
+    if (!variant.depthGradientPass) {
+      this.depthGradientPass?.dispose();
+      this.depthGradientPass = null;
+      this.materials.uniforms.depthGradientMap.value = null;
+      return;
+    }
+    this.depthGradientPass ??= new DepthGradientPass(this.renderer);
+    const main = this.mesh.material;
+    this.mesh.material = this.materials.material(variant.depthGradientPass);
+    try {
+      this.depthGradientPass.render(this.scene, this.camera, width, height, this.materials.uniforms);
+    } finally {
+      this.mesh.material = main;
+    }
+  }
+
+  /** The variant to draw: the vertex estimator falls back to the shape operator until its data arrive. */
+  private effectiveVariant(measurement?: Measurement): ShaderVariant {
+    const wanted = shaderVariant(this.settings, measurement);
+    if (wanted.needsVertexCurvature && !this.vertexCurvature) {
+      this.requestVertexCurvature();
+      return shaderVariant({ ...this.settings, curvatureMethod: 'shape-operator' }, measurement);
+    }
+    return wanted;
+  }
+
+  private requestVertexCurvature(): void {
+    if (this.vertexCurvatureRequested || !this.geometryInfo) return;
+    this.vertexCurvatureRequested = true;
+    this.track(
+      (async () => {
+        try {
+          const { curvature, milliseconds } = await this.worker.vertexCurvature();
+          this.vertexCurvature = curvature;
+          this.vertexCurvatureMilliseconds = milliseconds;
+          this.applyAll();
+        } catch (error) {
+          this.vertexCurvatureRequested = false;
+          if (!(error instanceof SupersededError)) this.emit('error', `Could not compute the vertex curvature: ${messageOf(error)}`);
+        }
+      })(),
+    );
+  }
+
+  /**
+   * Gives the mesh exactly the optional attributes the variant reads (smoothed normal,
+   * vertex curvature). A change builds a new BufferGeometry over the same arrays and
+   * disposes the old one, which frees its GPU buffers.
+   */
+  private syncAttributes(variant: ShaderVariant): void {
+    if (!this.geometryInfo) return;
+    const wanted: Record<string, Float32Array | null> = {
+      smoothNormal: variant.needsSmoothedNormal || variant.depthGradientPass?.needsSmoothedNormal ? this.smoothedNormals : null,
+      vertexCurvature: variant.needsVertexCurvature ? this.vertexCurvature : null,
+    };
+    const current = this.mesh.geometry;
+    const same = Object.entries(wanted).every(([name, array]) => (current.getAttribute(name)?.array ?? null) === array);
+    if (same && current.index) return;
+    const geometry = new THREE.BufferGeometry();
+    geometry.setIndex(current.index ?? new THREE.BufferAttribute(this.geometryInfo.indices, 1));
+    geometry.setAttribute('position', current.getAttribute('position') ?? new THREE.BufferAttribute(this.geometryInfo.positions, 3));
+    geometry.setAttribute('normal', current.getAttribute('normal') ?? new THREE.BufferAttribute(this.geometryInfo.shadingNormals, 3));
+    for (const [name, array] of Object.entries(wanted)) {
+      if (!array) continue;
+      const existing = current.getAttribute(name);
+      geometry.setAttribute(name, existing?.array === array ? existing : new THREE.BufferAttribute(array, name === 'vertexCurvature' ? 1 : 3));
+    }
+    current.dispose();
+    this.mesh.geometry = geometry;
   }
 
   private track(work: Promise<unknown>): void {
@@ -197,10 +296,9 @@ export class ShadingApp {
     const sigma = this.settings.sigma;
     this.emit('progress', 'Smoothing normals', 0);
     try {
-      const smoothed = await this.worker.smooth(sigma);
-      this.mesh.geometry.setAttribute('smoothNormal', new THREE.BufferAttribute(smoothed, 3));
+      this.smoothedNormals = await this.worker.smooth(sigma);
       this.smoothedSigma = sigma;
-      this.requestRender();
+      this.applyAll();
     } catch (error) {
       if (!(error instanceof SupersededError)) this.emit('error', `Could not smooth the normals: ${messageOf(error)}`);
     } finally {
@@ -209,16 +307,15 @@ export class ShadingApp {
   }
 
   private useGeometry(prepared: PreparedGeometry, sigma: number): void {
-    const geometry = new THREE.BufferGeometry();
-    geometry.setIndex(new THREE.BufferAttribute(prepared.indices, 1));
-    geometry.setAttribute('position', new THREE.BufferAttribute(prepared.positions, 3));
-    geometry.setAttribute('normal', new THREE.BufferAttribute(prepared.shadingNormals, 3));
-    geometry.setAttribute('smoothNormal', new THREE.BufferAttribute(prepared.smoothedNormals, 3));
     this.mesh.geometry.dispose();
-    this.mesh.geometry = geometry;
+    this.mesh.geometry = new THREE.BufferGeometry(); // syncAttributes fills it
     this.mesh.visible = true;
     this.geometryInfo = prepared;
+    this.smoothedNormals = prepared.smoothedNormals;
     this.smoothedSigma = sigma;
+    this.vertexCurvature = null;
+    this.vertexCurvatureMilliseconds = NaN;
+    this.vertexCurvatureRequested = false;
     this.applyAll();
     // sigma may have moved while the model was being prepared
     if (this.settings.sigma !== this.smoothedSigma) this.track(this.resmooth());
@@ -228,7 +325,9 @@ export class ShadingApp {
   private applyAll(): void {
     const s = this.settings;
     this.materials.update(s);
-    this.mesh.material = this.materials.material(shaderVariant(s));
+    this.variant = this.effectiveVariant();
+    this.syncAttributes(this.variant);
+    this.mesh.material = this.materials.material(this.variant);
     this.renderer.setClearColor(new THREE.Color().setRGB(...hexToVector(s.background).toArray(), THREE.SRGBColorSpace), 1);
     if (this.geometryInfo) {
       const [cx, cy, cz] = this.geometryInfo.center;

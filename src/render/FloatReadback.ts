@@ -3,6 +3,7 @@
  * values and hides NaN, so measurements (tests, reports) read floats instead.
  */
 import * as THREE from 'three';
+import { renderInto } from './renderInto.ts';
 
 export interface FloatImage {
   width: number;
@@ -16,23 +17,12 @@ export function renderToFloatImage(renderer: THREE.WebGLRenderer, scene: THREE.S
     throw new Error('float read-back needs EXT_color_buffer_float, which this browser lacks');
   }
   const target = new THREE.WebGLRenderTarget(width, height, { type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: true });
-  const previousTarget = renderer.getRenderTarget();
-  const previousClear = renderer.getClearColor(new THREE.Color());
-  const previousAlpha = renderer.getClearAlpha();
-  const previousBackground = scene.background;
   try {
-    scene.background = null;
-    renderer.setRenderTarget(target);
-    renderer.setClearColor(0x000000, 0);
-    renderer.clear();
-    renderer.render(scene, camera);
+    renderInto(renderer, scene, camera, target);
     const data = new Float32Array(width * height * 4);
     renderer.readRenderTargetPixels(target, 0, 0, width, height, data);
     return { width, height, data };
   } finally {
-    renderer.setRenderTarget(previousTarget);
-    renderer.setClearColor(previousClear, previousAlpha);
-    scene.background = previousBackground;
     target.dispose();
   }
 }

@@ -24,6 +24,9 @@ export class ShadingMaterials {
     lambdaCurv: { value: 0 },
     alpha: { value: 1 },
     curvatureRange: { value: 1 },
+    hessianForeshortening: { value: 0 },
+    depthGradientMap: { value: null },
+    pixelFootprintPerDepth: { value: 1 },
     divergingColormap: { value: DIVERGING_COLORMAP.map(([r, g, b]) => new THREE.Vector3(r, g, b)) },
     ka: { value: 0 },
     kd: { value: 0 },
@@ -75,6 +78,7 @@ export class ShadingMaterials {
     u.lambdaCurv.value = settings.lambdaCurv;
     u.alpha.value = settings.alpha;
     u.curvatureRange.value = settings.curvatureRange;
+    u.hessianForeshortening.value = settings.hessianForeshortening;
     u.ka.value = settings.ka;
     u.kd.value = settings.kd;
     u.ks.value = settings.ks;

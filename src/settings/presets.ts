@@ -39,6 +39,7 @@ export const DEFAULT_SETTINGS: Readonly<Settings> = Object.freeze({
   linkLambdas: false,
   alpha: 2,
   curvatureMethod: 'shape-operator',
+  hessianForeshortening: 0,
   curvatureRange: 10,
   reflectanceScaling: 'all-styles',
   ...seedColors,

@@ -50,7 +50,7 @@ export class ControlPanel {
     switch (spec.kind) {
       case 'number':
         // A slider over many decades is useless; such ranges get a plain field (still clamped).
-        return spec.max / Math.max(spec.min, Number.MIN_VALUE) > 1e4 ? folder.add(this.values, key) : folder.add(this.values, key, spec.min, spec.max, spec.step);
+        return spec.min > 0 && spec.max / spec.min > 1e4 ? folder.add(this.values, key) : folder.add(this.values, key, spec.min, spec.max, spec.step);
       case 'enum': {
         const labels = key === 'mode' ? Object.fromEntries(MODES.map((m) => [`${m.key}  ${m.label}`, m.id])) : spec.options;
         return folder.add(this.values, key, labels);

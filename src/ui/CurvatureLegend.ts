@@ -31,14 +31,24 @@ export class CurvatureLegend {
     const range = settings.curvatureRange;
     const seed = settings.curvatureMethod === 'seed';
     const normal = modeInfo(settings.mode).enhanced ? "of n'" : 'of n';
+    const estimator = ESTIMATOR_NAMES[settings.curvatureMethod];
+    // The vertex tensor is of the mesh itself: sharpening does not enter it.
+    const of = settings.curvatureMethod === 'vertex' ? 'of the mesh' : normal;
     this.title.textContent = seed
       ? `seed heuristic curvature ${normal} (screen-dependent, clamped to ±1)`
-      : `mean curvature × model radius ${normal} (shape operator)`;
+      : `mean curvature × model radius ${of} — ${estimator}`;
     this.minLabel.textContent = `−${format(range)} concave`;
     this.zeroLabel.textContent = '0';
     this.maxLabel.textContent = `convex +${format(range)}`;
   }
 }
+
+const ESTIMATOR_NAMES: Record<Settings['curvatureMethod'], string> = {
+  'shape-operator': 'shape operator (dFdx/dFdy)',
+  hessian: 'Hessian of depth (Sobel, 2 passes)',
+  vertex: 'vertex tensor (Rusinkiewicz)',
+  seed: 'seed heuristic',
+};
 
 function format(value: number): string {
   return Number(value.toPrecision(3)).toString();

@@ -5,6 +5,7 @@ export type GeometryRequest =
   | { type: 'prepare'; jobId: number; source: { kind: 'builtin'; id: ModelId; tessellation: number }; sigma: number }
   | { type: 'prepare'; jobId: number; source: { kind: 'triangles'; positions: Float32Array; indices: Uint32Array | null }; sigma: number }
   | { type: 'smooth'; jobId: number; sigma: number }
+  | { type: 'vertexCurvature'; jobId: number }
   /** A fresh Worker (after a cancel) takes over the mesh the app shows, for later re-smoothing. No reply. */
   | { type: 'adopt'; jobId: number; geometry: PreparedGeometry };
 
@@ -25,4 +26,6 @@ export type GeometryResponse =
   | { type: 'progress'; jobId: number; stage: string; fraction: number }
   | { type: 'prepared'; jobId: number; geometry: PreparedGeometry }
   | { type: 'smoothed'; jobId: number; sigma: number; smoothedNormals: Float32Array; milliseconds: number }
+  /** Mean curvature x model radius per vertex, from the Rusinkiewicz tensor. */
+  | { type: 'vertexCurvature'; jobId: number; curvature: Float32Array; milliseconds: number }
   | { type: 'error'; jobId: number; message: string };

@@ -5,6 +5,7 @@
 /// <reference lib="webworker" />
 import { prepareMesh, recomputeSmoothedNormals, type PreparedMesh } from '../geometry/prepareMesh.ts';
 import { builtinModel } from '../models/builtinModels.ts';
+import { computeVertexCurvature } from '../geometry/vertexCurvature.ts';
 import type { GeometryRequest, GeometryResponse } from './geometryProtocol.ts';
 
 declare const self: DedicatedWorkerGlobalScope;
@@ -45,6 +46,12 @@ self.onmessage = (event: MessageEvent<GeometryRequest>) => {
         geometry.shadingNormals.buffer,
         geometry.smoothedNormals.buffer,
       ]);
+    } else if (request.type === 'vertexCurvature') {
+      if (!current) throw new Error('no mesh prepared yet');
+      const start = performance.now();
+      const { meanCurvature } = computeVertexCurvature(current, current.shadingNormals);
+      for (let i = 0; i < meanCurvature.length; i++) meanCurvature[i] *= current.radius;
+      reply({ type: 'vertexCurvature', jobId, curvature: meanCurvature, milliseconds: performance.now() - start }, [meanCurvature.buffer]);
     } else {
       if (!current) throw new Error('no mesh prepared yet');
       const start = performance.now();

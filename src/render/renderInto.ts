@@ -1,0 +1,20 @@
+/** Draws the scene into an off-screen target on a transparent clear, restoring the renderer. */
+import * as THREE from 'three';
+
+export function renderInto(renderer: THREE.WebGLRenderer, scene: THREE.Scene, camera: THREE.Camera, target: THREE.WebGLRenderTarget): void {
+  const previousTarget = renderer.getRenderTarget();
+  const previousClear = renderer.getClearColor(new THREE.Color());
+  const previousAlpha = renderer.getClearAlpha();
+  const previousBackground = scene.background;
+  try {
+    scene.background = null;
+    renderer.setRenderTarget(target);
+    renderer.setClearColor(0x000000, 0);
+    renderer.clear();
+    renderer.render(scene, camera);
+  } finally {
+    renderer.setRenderTarget(previousTarget);
+    renderer.setClearColor(previousClear, previousAlpha);
+    scene.background = previousBackground;
+  }
+}
