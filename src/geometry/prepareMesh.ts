@@ -63,6 +63,10 @@ export function prepareMesh(
     throw new Error('prepareMesh: no triangles left after welding (all were degenerate)');
   }
 
+  if (!hasNonZeroArea(welded)) {
+    throw new Error('prepareMesh: every triangle has zero area (collinear corners): there is no surface to shade');
+  }
+
   onProgress?.(0.25, 'shading normals');
   const shadingNormals = computeShadingNormals(welded);
   onProgress?.(0.4, 'adjacency');
@@ -92,6 +96,19 @@ export function prepareMesh(
   };
   onProgress?.(1, 'done');
   return prepared;
+}
+
+/** True when at least one triangle has a non-zero (finite) cross product of its edges. */
+function hasNonZeroArea(mesh: IndexedMesh): boolean {
+  const { positions, indices } = mesh;
+  for (let t = 0; t < indices.length; t += 3) {
+    const a = indices[t] * 3, b = indices[t + 1] * 3, c = indices[t + 2] * 3;
+    const abX = positions[b] - positions[a], abY = positions[b + 1] - positions[a + 1], abZ = positions[b + 2] - positions[a + 2];
+    const acX = positions[c] - positions[a], acY = positions[c + 1] - positions[a + 1], acZ = positions[c + 2] - positions[a + 2];
+    const x = abY * acZ - abZ * acY, y = abZ * acX - abX * acZ, z = abX * acY - abY * acX;
+    if (x !== 0 || y !== 0 || z !== 0) return true;
+  }
+  return false;
 }
 
 /** New smoothed normals for another sigma, reusing the welded mesh (and cached adjacency). */
