@@ -4,9 +4,9 @@ import { resolve } from 'node:path';
 
 // Every top-level .html file is a page of the app (index.html, report.html, ...).
 const pages = Object.fromEntries(
-  readdirSync(__dirname)
+  readdirSync(import.meta.dirname)
     .filter((file) => file.endsWith('.html'))
-    .map((file) => [file.replace(/\.html$/, ''), resolve(__dirname, file)]),
+    .map((file) => [file.replace(/\.html$/, ''), resolve(import.meta.dirname, file)]),
 );
 
 export default defineConfig({

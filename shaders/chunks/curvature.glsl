@@ -21,31 +21,43 @@ float seedCurvature(vec3 normal, float linearDepth) {
 
 #elif defined(CURVATURE_METHOD_HESSIAN)
 // Pass 1 (PASS_DEPTH_GRADIENT) stored per pixel g = -n.xy / n.z^f, the view depth / L and
-// coverage. Here the Hessian of the depth field is differentiated with 3x3 Sobel filters:
-// H ~ -(d gx/dx + d gy/dy) / 2, per pixel, divided by the pixel's footprint in model
-// radii. f = 1 is the depth Hessian itself; f = 0 differentiates n.xy, the exact mean
-// curvature under orthographic projection. Pixels whose 3x3 neighbourhood leaves the
-// model or jumps in depth (a second difference larger than a footprint) are rejected.
+// coverage. Here g is differentiated with 3x3 Sobel filters over the surface's true
+// view-space x, y (rebuilt from pixel and depth, so perspective does not bias the step):
+// H ~ -div(g) / 2. f = 1 makes g the depth gradient and div(g) the trace of the depth
+// Hessian (the paper; exact only where the surface faces the camera); f = 0 makes -g the
+// projected normal, whose divergence is 2H exactly for any surface z(x, y). Pixels whose
+// 3x3 neighbourhood leaves the model or jumps in depth (a second difference larger than a
+// footprint) are rejected.
 uniform sampler2D depthGradientMap;
 uniform float pixelFootprintPerDepth; // 2 tan(fov / 2) / viewport height in pixels
 
 float hessianCurvature() {
   ivec2 centre = ivec2(gl_FragCoord.xy);
-  ivec2 last = textureSize(depthGradientMap, 0) - 1;
+  ivec2 size = textureSize(depthGradientMap, 0);
   vec4 s[9];
+  vec2 viewXY[9];
   for (int k = 0; k < 9; k++) {
-    ivec2 offset = ivec2(k % 3 - 1, k / 3 - 1);
-    s[k] = texelFetch(depthGradientMap, clamp(centre + offset, ivec2(0), last), 0);
+    ivec2 pixel = clamp(centre + ivec2(k % 3 - 1, k / 3 - 1), ivec2(0), size - 1);
+    s[k] = texelFetch(depthGradientMap, pixel, 0);
     if (s[k].w < 0.5) return 0.0;
+    // view-space x, y (in model radii) of the surface point this pixel shows
+    viewXY[k] = (vec2(pixel) + 0.5 - 0.5 * vec2(size)) * pixelFootprintPerDepth * s[k].z;
   }
   float footprint = s[4].z * pixelFootprintPerDepth;
   float jump = max(max(abs(s[3].z + s[5].z - 2.0 * s[4].z), abs(s[1].z + s[7].z - 2.0 * s[4].z)),
                    max(abs(s[0].z + s[8].z - 2.0 * s[4].z), abs(s[2].z + s[6].z - 2.0 * s[4].z)));
   if (!(jump <= footprint) || !(footprint > 0.0)) return 0.0;
-  float dgxdx = ((s[2].x + 2.0 * s[5].x + s[8].x) - (s[0].x + 2.0 * s[3].x + s[6].x)) / 8.0;
-  float dgydy = ((s[6].y + 2.0 * s[7].y + s[8].y) - (s[0].y + 2.0 * s[1].y + s[2].y)) / 8.0;
+  // Sobel derivatives along pixel columns (i) and rows (j) of g and of the view position
+  vec4 di = ((vec4(s[2].xy, viewXY[2]) + 2.0 * vec4(s[5].xy, viewXY[5]) + vec4(s[8].xy, viewXY[8]))
+           - (vec4(s[0].xy, viewXY[0]) + 2.0 * vec4(s[3].xy, viewXY[3]) + vec4(s[6].xy, viewXY[6]))) / 8.0;
+  vec4 dj = ((vec4(s[6].xy, viewXY[6]) + 2.0 * vec4(s[7].xy, viewXY[7]) + vec4(s[8].xy, viewXY[8]))
+           - (vec4(s[0].xy, viewXY[0]) + 2.0 * vec4(s[1].xy, viewXY[1]) + vec4(s[2].xy, viewXY[2]))) / 8.0;
+  // div g = trace(dg/d(i,j) * (d(x,y)/d(i,j))^-1)
+  float det = di.z * dj.w - dj.z * di.w;
+  if (!(abs(det) > 1e-6 * footprint * footprint)) return 0.0;
+  float divergence = (di.x * dj.w - dj.x * di.w + dj.y * di.z - di.y * dj.z) / det;
   curvatureValid = 1.0;
-  return clamp(-(dgxdx + dgydy) / (2.0 * footprint), -1e4, 1e4);
+  return clamp(-0.5 * divergence, -1e4, 1e4);
 }
 
 #elif defined(CURVATURE_METHOD_VERTEX)

@@ -8,7 +8,9 @@ export type SurfaceRegion =
   /** sphere pixels whose normal is within acos(0.9) of the view axis (+z): away from the silhouette */
   | { kind: 'sphere-front' }
   /** torus (axis z) pixels with cos(v) above or below a bound: v = 0 is the outer equator */
-  | { kind: 'torus-ring'; majorRadius: number; minorRadius: number; cosAbove?: number; cosBelow?: number };
+  | { kind: 'torus-ring'; majorRadius: number; minorRadius: number; cosAbove?: number; cosBelow?: number }
+  /** a height-field patch's centre: |x| and |y| below halfWidth (truth there from the saddle's closed form) */
+  | { kind: 'box'; halfWidth: number };
 
 export interface CurvatureStats {
   count: number;
@@ -35,6 +37,10 @@ export async function curvatureStats(page: Page, region: SurfaceRegion): Promise
         const r = Math.hypot(x, y, z);
         inside = z / r > 0.9;
         truth = radius / r;
+      } else if (region.kind === 'box') {
+        inside = Math.abs(x) < region.halfWidth && Math.abs(y) < region.halfWidth;
+        const w2 = 1 + x * x + y * y;
+        truth = (radius * (x * x - y * y)) / (2 * w2 * Math.sqrt(w2)); // saddle z = (x² - y²)/2
       } else {
         const R = region.majorRadius;
         const r = region.minorRadius;

@@ -1,0 +1,115 @@
+/**
+ * report.html: runs the curvature sweep in this browser and shows the report. Also the
+ * entry point of `npm run report` (scripts/report.mjs opens it with ?autorun=<sweep>).
+ */
+import { ShadingApp } from '../app/ShadingApp.ts';
+import { DEFAULT_SETTINGS } from '../settings/presets.ts';
+import { checkWebGL2 } from '../app/checkWebGL2.ts';
+import { runSweep, SWEEPS, type SweepResult } from './sweep.ts';
+import { reportCsv, reportHtml, reportMarkdownSummary } from './reportDocument.ts';
+import './reportPage.css';
+
+export interface CurvatureReportApi {
+  run(sweep: keyof typeof SWEEPS): Promise<SweepResult>;
+  result: SweepResult | null;
+  files(): { json: string; csv: string; html: string; markdown: string } | null;
+  done: boolean;
+  error: string | null;
+}
+
+declare global {
+  interface Window {
+    curvatureReport: CurvatureReportApi;
+  }
+}
+
+const element = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
+const canvas = element<HTMLCanvasElement>('viewport');
+const status = element<HTMLSpanElement>('status');
+const progress = element<HTMLProgressElement>('progress');
+const runButton = element<HTMLButtonElement>('run');
+const sweepSelect = element<HTMLSelectElement>('sweep');
+const downloads = element<HTMLSpanElement>('downloads');
+const frame = element<HTMLIFrameElement>('result');
+
+const nextFrame = () => new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
+
+function download(label: string, content: string, type: string, name: string): HTMLAnchorElement {
+  const link = document.createElement('a');
+  link.href = URL.createObjectURL(new Blob([content], { type }));
+  link.download = name;
+  link.textContent = label;
+  return link;
+}
+
+function start(): void {
+  const problem = checkWebGL2();
+  const api: CurvatureReportApi = {
+    result: null,
+    done: false,
+    error: problem,
+    files: () => (api.result ? { json: JSON.stringify(api.result, null, 1), csv: reportCsv(api.result), html: reportHtml(api.result), markdown: reportMarkdownSummary(api.result) } : null),
+    run: async () => {
+      throw new Error(problem ?? 'not ready');
+    },
+  };
+  window.curvatureReport = api;
+  if (problem) {
+    status.textContent = problem;
+    runButton.disabled = true;
+    return;
+  }
+  const app = new ShadingApp(canvas, { ...DEFAULT_SETTINGS, model: 'sphere', mode: 'curvature' });
+  app.renderer.setPixelRatio(1);
+  app.on('error', (message) => (status.textContent = message));
+  const host = {
+    app,
+    async resize(width: number, height: number) {
+      canvas.style.width = `${width}px`;
+      canvas.style.height = `${height}px`;
+      await nextFrame();
+      await nextFrame();
+      await app.ready();
+    },
+    onProgress(done: number, total: number, label: string) {
+      progress.hidden = false;
+      progress.value = done / total;
+      status.textContent = `${done} / ${total}: ${label}`;
+    },
+  };
+  api.run = async (name) => {
+    runButton.disabled = true;
+    api.done = false;
+    try {
+      const result = await runSweep(host, SWEEPS[name]);
+      api.result = result;
+      const files = api.files()!;
+      frame.srcdoc = files.html;
+      downloads.replaceChildren(
+        download('results.json', files.json, 'application/json', 'results.json'),
+        document.createTextNode(' '),
+        download('results.csv', files.csv, 'text/csv', 'results.csv'),
+        document.createTextNode(' '),
+        download('report.html', files.html, 'text/html', 'report.html'),
+      );
+      status.textContent = `done in ${result.seconds.toFixed(0)} s on ${result.renderer}`;
+      return result;
+    } catch (error) {
+      api.error = error instanceof Error ? error.message : String(error);
+      status.textContent = `sweep failed: ${api.error}`;
+      throw error;
+    } finally {
+      api.done = true;
+      runButton.disabled = false;
+      progress.hidden = true;
+    }
+  };
+  runButton.addEventListener('click', () => void api.run(sweepSelect.value as keyof typeof SWEEPS).catch(() => undefined));
+  const autorun = new URLSearchParams(location.search).get('autorun');
+  if (autorun === 'tiny' || autorun === 'full') {
+    sweepSelect.value = autorun;
+    void app.ready().then(() => api.run(autorun)).catch(() => undefined);
+  }
+}
+
+start();
