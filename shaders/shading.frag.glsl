@@ -57,10 +57,11 @@ uniform float hessianForeshortening; // f in g = -n.xy / n.z^f
 void main() {
   // Back faces of open meshes are shaded as seen, so their normal faces the viewer.
   float facing = gl_FrontFacing ? 1.0 : -1.0;
-  vec3 normal = facing * safeNormalize(vNormal, vec3(0.0, 0.0, 1.0));
+  // facing applied before normalising, so a vanished normal falls back towards the viewer
+  vec3 normal = safeNormalize(facing * vNormal, vec3(0.0, 0.0, 1.0));
 
 #ifdef USE_SHARPENING
-  vec3 smoothedNormal = facing * safeNormalize(vSmoothNormal, normal);
+  vec3 smoothedNormal = safeNormalize(facing * vSmoothNormal, normal);
   vec3 shadedNormal = sharpenNormal(normal, smoothedNormal, lambdaSharp);
 #else
   vec3 shadedNormal = normal;

@@ -6,6 +6,7 @@
  *   snapshot()      PNG data URL of the canvas
  *   measure(kind)   float read-back of colour or curvature (see FloatReadback)
  *   modelInfo()     vertex and triangle counts, radius, mean edge length
+ *   resources()     GPU objects alive now (renderer.info) and the mesh's attributes
  */
 import type { ShadingApp } from '../app/ShadingApp.ts';
 import type { Settings } from '../settings/Settings.ts';
@@ -20,6 +21,7 @@ export interface ShadingApi {
   snapshot(): Promise<string>;
   measure(kind: Measurement, width?: number, height?: number): Promise<FloatImage>;
   modelInfo(): ReturnType<ShadingApp['modelInfo']>;
+  resources(): ReturnType<ShadingApp['resources']>;
 }
 
 declare global {
@@ -39,5 +41,6 @@ export function createAutomationApi(app: ShadingApp, warn: (message: string) => 
       return app.measure(kind, width, height);
     },
     modelInfo: () => app.modelInfo(),
+    resources: () => app.resources(),
   };
 }

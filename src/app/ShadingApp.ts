@@ -127,6 +127,18 @@ export class ShadingApp {
     }
   }
 
+  /** What exists on the GPU now: renderer.info counts and the mesh's vertex attributes. */
+  resources(): { geometries: number; textures: number; programs: number; attributes: string[]; depthGradientPass: boolean } {
+    const info = this.renderer.info;
+    return {
+      geometries: info.memory.geometries,
+      textures: info.memory.textures,
+      programs: info.programs?.length ?? 0,
+      attributes: Object.keys(this.mesh.geometry.attributes).sort(),
+      depthGradientPass: this.depthGradientPass !== null,
+    };
+  }
+
   /** CPU cost of the last per-vertex curvature computation (vertex estimator), or NaN. */
   vertexCurvatureCost(): number {
     return this.vertexCurvatureMilliseconds;
