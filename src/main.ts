@@ -5,6 +5,7 @@ import { settingsFromQuery, queryFromSettings, modelUrlFromQuery, queryWithModel
 import { validatePatch } from './settings/validateSettings.ts';
 import { ControlPanel } from './ui/ControlPanel.ts';
 import { CurvatureLegend } from './ui/CurvatureLegend.ts';
+import { CompareOverlay } from './ui/CompareOverlay.ts';
 import { StatusOverlay } from './ui/StatusOverlay.ts';
 import { installKeyboardShortcuts } from './ui/keyboardShortcuts.ts';
 import { createAutomationApi } from './api/automationApi.ts';
@@ -33,6 +34,8 @@ function start(): void {
   const legend = new CurvatureLegend(root);
   const panel = new ControlPanel(initial, (patch) => void app.set(validatePatch(patch, warn)));
   legend.update(initial);
+  const compare = new CompareOverlay(root, (splitPosition) => void app.set(validatePatch({ splitPosition: Math.min(0.95, Math.max(0.05, splitPosition)) }, warn)));
+  compare.update(initial);
 
   // Models from outside: file picker, drop, catalog, ?model=<url>. The URL of a downloaded model stays in the address bar.
   let modelUrl: string | null = null;
@@ -69,6 +72,7 @@ function start(): void {
       modelInput.clear();
     }
     legend.update(settings);
+    compare.update(settings);
     panel.update(settings);
     // Orbiting fires many changes; write the URL once it settles.
     window.clearTimeout(urlTimer);

@@ -30,6 +30,7 @@ float seedCurvature(vec3 normal, float linearDepth) {
 // footprint) are rejected.
 uniform sampler2D depthGradientMap;
 uniform float pixelFootprintPerDepth; // 2 tan(fov / 2) / viewport height in pixels
+uniform vec2 viewportCentre;          // where the view axis meets the framebuffer, in pixels
 
 float hessianCurvature() {
   ivec2 centre = ivec2(gl_FragCoord.xy);
@@ -41,7 +42,7 @@ float hessianCurvature() {
     s[k] = texelFetch(depthGradientMap, pixel, 0);
     if (s[k].w < 0.5) return 0.0;
     // view-space x, y (in model radii) of the surface point this pixel shows
-    viewXY[k] = (vec2(pixel) + 0.5 - 0.5 * vec2(size)) * pixelFootprintPerDepth * s[k].z;
+    viewXY[k] = (vec2(pixel) + 0.5 - viewportCentre) * pixelFootprintPerDepth * s[k].z;
   }
   float footprint = s[4].z * pixelFootprintPerDepth;
   float jump = max(max(abs(s[3].z + s[5].z - 2.0 * s[4].z), abs(s[1].z + s[7].z - 2.0 * s[4].z)),

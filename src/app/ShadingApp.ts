@@ -6,6 +6,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { Settings } from '../settings/Settings.ts';
+import { plainCounterpart, type ModeId } from '../settings/modes.ts';
 import { applyPatch } from '../settings/validateSettings.ts';
 import { ShadingMaterials, hexToVector } from '../render/ShadingMaterials.ts';
 import { shaderVariant, type Measurement } from '../render/shaderVariant.ts';
@@ -51,6 +52,8 @@ export class ShadingApp {
   private vertexCurvatureRequested = false;
   private depthGradientPass: DepthGradientPass | null = null;
   private variant: ShaderVariant;
+  /** The left side's variant while comparing, else null. */
+  private compareVariant: ShaderVariant | null = null;
   private pendingWork = new Set<Promise<unknown>>();
   private frameRequested = false;
   private frameWaiters: (() => void)[] = [];
@@ -204,13 +207,59 @@ export class ShadingApp {
   private draw(): void {
     this.updateLight();
     const size = this.renderer.getDrawingBufferSize(new THREE.Vector2());
-    this.renderDepthGradientPass(this.variant, size.x, size.y);
-    this.renderer.render(this.scene, this.camera);
+    if (!this.compareVariant) {
+      this.renderDepthGradientPass(this.variant, size.x, size.y);
+      this.mesh.material = this.materials.material(this.variant);
+      this.renderer.render(this.scene, this.camera);
+      return;
+    }
+    this.drawComparison(this.compareVariant, this.variant);
+  }
+
+  /**
+   * Two sides, one camera and light. split: the full view drawn twice, each clipped to its
+   * side of the divider. side-by-side: each side gets half the width and its own viewport.
+   */
+  private drawComparison(left: ShaderVariant, right: ShaderVariant): void {
+    const renderer = this.renderer;
+    const css = renderer.getSize(new THREE.Vector2());
+    const ratio = renderer.getPixelRatio();
+    const split = this.settings.compare === 'split';
+    const divider = Math.round(css.x * (split ? this.settings.splitPosition : 0.5));
+    const sides: [ShaderVariant, number, number][] = [
+      [left, 0, divider],
+      [right, divider, css.x],
+    ];
+    const aspect = this.camera.aspect;
+    renderer.setScissorTest(true);
+    try {
+      for (const [variant, x0, x1] of sides) {
+        const viewport = split ? [0, 0, css.x, css.y] : [x0, 0, x1 - x0, css.y];
+        this.camera.aspect = viewport[2] / viewport[3];
+        // a side narrower than tall would cut the model: widen the view to fit the width
+        this.camera.zoom = Math.min(1, this.camera.aspect);
+        this.camera.updateProjectionMatrix();
+        renderer.setViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+        renderer.setScissor(x0, 0, x1 - x0, css.y);
+        const devicePixels = viewport.map((v) => Math.round(v * ratio)) as [number, number, number, number];
+        this.renderDepthGradientPass(variant, Math.round(css.x * ratio), Math.round(css.y * ratio), devicePixels);
+        this.mesh.material = this.materials.material(variant);
+        renderer.render(this.scene, this.camera);
+      }
+    } finally {
+      renderer.setScissorTest(false);
+      renderer.setViewport(0, 0, css.x, css.y);
+      this.camera.aspect = aspect;
+      this.camera.zoom = 1;
+      this.camera.updateProjectionMatrix();
+    }
   }
 
   /** Pass 1 of the hessian estimator, only while a variant needs it. */
-  private renderDepthGradientPass(variant: ShaderVariant, width: number, height: number): void {
+  private renderDepthGradientPass(variant: ShaderVariant, width: number, height: number, viewport?: [number, number, number, number]): void {
     if (!variant.depthGradientPass) {
+      // still in use by the other side of a comparison
+      if (this.compareVariant?.depthGradientPass || this.variant.depthGradientPass) return;
       this.depthGradientPass?.dispose();
       this.depthGradientPass = null;
       this.materials.uniforms.depthGradientMap.value = null;
@@ -220,18 +269,18 @@ export class ShadingApp {
     const main = this.mesh.material;
     this.mesh.material = this.materials.material(variant.depthGradientPass);
     try {
-      this.depthGradientPass.render(this.scene, this.camera, width, height, this.materials.uniforms);
+      this.depthGradientPass.render(this.scene, this.camera, width, height, this.materials.uniforms, viewport);
     } finally {
       this.mesh.material = main;
     }
   }
 
   /** The variant to draw: the vertex estimator falls back to the shape operator until its data arrive. */
-  private effectiveVariant(measurement?: Measurement): ShaderVariant {
-    const wanted = shaderVariant(this.settings, measurement);
+  private effectiveVariant(measurement?: Measurement, mode: ModeId = this.settings.mode): ShaderVariant {
+    const wanted = shaderVariant({ ...this.settings, mode }, measurement);
     if (wanted.needsVertexCurvature && !this.vertexCurvature) {
       this.requestVertexCurvature();
-      return shaderVariant({ ...this.settings, curvatureMethod: 'shape-operator' }, measurement);
+      return shaderVariant({ ...this.settings, mode, curvatureMethod: 'shape-operator' }, measurement);
     }
     return wanted;
   }
@@ -259,11 +308,11 @@ export class ShadingApp {
    * vertex curvature). A change builds a new BufferGeometry over the same arrays and
    * disposes the old one, which frees its GPU buffers.
    */
-  private syncAttributes(variant: ShaderVariant): void {
+  private syncAttributes(variants: ShaderVariant[]): void {
     if (!this.geometryInfo) return;
     const wanted: Record<string, Float32Array | null> = {
-      smoothNormal: variant.needsSmoothedNormal || variant.depthGradientPass?.needsSmoothedNormal ? this.smoothedNormals : null,
-      vertexCurvature: variant.needsVertexCurvature ? this.vertexCurvature : null,
+      smoothNormal: variants.some((v) => v.needsSmoothedNormal) ? this.smoothedNormals : null,
+      vertexCurvature: variants.some((v) => v.needsVertexCurvature) ? this.vertexCurvature : null,
     };
     const current = this.mesh.geometry;
     const same = Object.entries(wanted).every(([name, array]) => (current.getAttribute(name)?.array ?? null) === array);
@@ -338,7 +387,8 @@ export class ShadingApp {
     const s = this.settings;
     this.materials.update(s);
     this.variant = this.effectiveVariant();
-    this.syncAttributes(this.variant);
+    this.compareVariant = s.compare === 'off' ? null : this.effectiveVariant(undefined, s.compareLeftMode === 'auto' ? plainCounterpart(s.mode) : s.compareLeftMode);
+    this.syncAttributes(this.compareVariant ? [this.variant, this.compareVariant] : [this.variant]);
     this.mesh.material = this.materials.material(this.variant);
     this.renderer.setClearColor(new THREE.Color().setRGB(...hexToVector(s.background).toArray(), THREE.SRGBColorSpace), 1);
     if (this.geometryInfo) {

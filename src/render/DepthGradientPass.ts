@@ -13,11 +13,23 @@ export class DepthGradientPass {
   constructor(private readonly renderer: THREE.WebGLRenderer) {}
 
   /** Renders pass 1 at width x height and points the uniforms at its result. */
-  render(scene: THREE.Scene, camera: THREE.PerspectiveCamera, width: number, height: number, uniforms: Record<string, THREE.IUniform>): void {
+  render(
+    scene: THREE.Scene,
+    camera: THREE.PerspectiveCamera,
+    width: number,
+    height: number,
+    uniforms: Record<string, THREE.IUniform>,
+    viewport: [number, number, number, number] = [0, 0, width, height],
+  ): void {
     const target = this.targetOfSize(width, height);
+    const [x, y, w, h] = viewport;
+    target.viewport.set(x, y, w, h);
+    target.scissor.set(x, y, w, h);
+    target.scissorTest = w !== width || h !== height;
     renderInto(this.renderer, scene, camera, target);
     uniforms.depthGradientMap.value = target.texture;
-    uniforms.pixelFootprintPerDepth.value = (2 * Math.tan(THREE.MathUtils.degToRad(camera.fov) / 2)) / (height * camera.zoom);
+    uniforms.pixelFootprintPerDepth.value = (2 * Math.tan(THREE.MathUtils.degToRad(camera.fov) / 2)) / (h * camera.zoom);
+    uniforms.viewportCentre.value.set(x + w / 2, y + h / 2);
   }
 
   dispose(): void {

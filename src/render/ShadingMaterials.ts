@@ -27,6 +27,7 @@ export class ShadingMaterials {
     hessianForeshortening: { value: 0 },
     depthGradientMap: { value: null },
     pixelFootprintPerDepth: { value: 1 },
+    viewportCentre: { value: new THREE.Vector2() },
     divergingColormap: { value: DIVERGING_COLORMAP.map(([r, g, b]) => new THREE.Vector3(r, g, b)) },
     ka: { value: 0 },
     kd: { value: 0 },

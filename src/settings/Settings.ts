@@ -13,6 +13,11 @@ export const CURVATURE_METHODS = ['shape-operator', 'hessian', 'vertex', 'seed']
 export type CurvatureMethod = (typeof CURVATURE_METHODS)[number];
 
 export const REFLECTANCE_SCALING_SCOPES = ['all-styles', 'blinn-phong-only'] as const;
+export const COMPARE_LAYOUTS = ['off', 'split', 'side-by-side'] as const;
+export type CompareLayout = (typeof COMPARE_LAYOUTS)[number];
+export const COMPARE_LEFT_MODES = ['auto', ...MODE_IDS] as const;
+export type CompareLeftMode = (typeof COMPARE_LEFT_MODES)[number];
+
 export type ReflectanceScalingScope = (typeof REFLECTANCE_SCALING_SCOPES)[number];
 
 /** A colour as '#rrggbb', used as display values (no colour management, like the seed). */
@@ -23,6 +28,10 @@ export interface Settings {
   model: ModelId;
   tessellation: number;
   modelScale: number;
+
+  compare: CompareLayout;
+  compareLeftMode: CompareLeftMode;
+  splitPosition: number;
 
   sigma: number;
   lambdaSharp: number;
@@ -74,7 +83,7 @@ interface ParamBase {
   label: string;
   /** What it does, in the method's terms: tooltips and README. */
   help: string;
-  folder: 'Model' | 'Enhancement' | 'Blinn-Phong' | 'Toon' | 'Gooch' | 'Light & view';
+  folder: 'Model' | 'Compare' | 'Enhancement' | 'Blinn-Phong' | 'Toon' | 'Gooch' | 'Light & view';
 }
 export interface NumberParam extends ParamBase {
   kind: 'number';
@@ -104,6 +113,10 @@ export const SETTINGS_SCHEMA: { readonly [K in keyof Settings]: ParamSpec } = {
   model: { kind: 'enum', folder: 'Model', label: 'model', options: MODEL_IDS, help: 'Built-in model. "bumpy" has fine bumps, concavities and convexities at several scales; the others after "bunny" are analytic test shapes with closed-form curvature.' },
   tessellation: num('Model', 'tessellation (triangles)', 200, 1_000_000, 100, 'Target triangle count of the analytic shapes (sphere, capsule, torus, ellipsoid, saddle, wave).'),
   modelScale: num('Model', 'model scale', 1e-6, 1e6, 0.001, 'Multiplies the model size. Every parameter is in model-relative units, so the picture must not change.'),
+
+  compare: { kind: 'enum', folder: 'Compare', label: 'compare', options: COMPARE_LAYOUTS, help: 'Before and after: a split view with a draggable divider, or two views side by side. Both sides share the camera, the light and the parameters.' },
+  compareLeftMode: { kind: 'enum', folder: 'Compare', label: 'left side', options: COMPARE_LEFT_MODES, help: 'The mode on the left; "auto" is the plain style of the mode on the right (enhanced Gooch -> Gooch).' },
+  splitPosition: num('Compare', 'divider', 0.05, 0.95, 0.01, 'Where the split view divides, as a fraction of the width (drag the divider).'),
 
   sigma: num('Enhancement', 'sigma (edge lengths)', 0, 8, 0.1, 'Width of the Gaussian that smooths the normal field (Eq. 5), in mean edge lengths, measured on the surface. 0 = the seed\'s one-ring average.'),
   lambdaSharp: num('Enhancement', 'lambda sharpen', -1, 8, 0.05, 'Unsharp-mask strength (Eq. 6): n\' = normalize(n + lambda (n - n_s)). Negative values smooth.'),

@@ -51,6 +51,11 @@ export function modeInfo(id: ModeId): ModeInfo {
   return info;
 }
 
+/** The plain style of an enhanced mode (enhanced-gooch -> gooch); a plain mode is its own. */
+export function plainCounterpart(id: ModeId): ModeId {
+  return id.startsWith('enhanced-') ? (id.slice('enhanced-'.length) as ModeId) : id;
+}
+
 /** What a mode's shader needs: drives the #defines and which data exist. */
 export function modeNeeds(id: ModeId): { smoothedNormal: boolean; curvature: boolean; reflectanceScaling: boolean } {
   const { style, enhanced } = modeInfo(id);
