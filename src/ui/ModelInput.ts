@@ -40,7 +40,7 @@ export class ModelInput {
     Object.assign(this.dropZone.style, {
       position: 'absolute', inset: '12px', display: 'flex', alignItems: 'center', justifyContent: 'center',
       border: '3px dashed rgb(255 255 255 / 0.8)', borderRadius: '12px', background: 'rgb(0 0 0 / 0.45)',
-      fontSize: '18px', textAlign: 'center', pointerEvents: 'none',
+      fontSize: '18px', textAlign: 'center', pointerEvents: 'none', zIndex: '10000', padding: '24px', boxSizing: 'border-box',
     });
     this.dropZone.hidden = true;
     const dropText = document.createElement('div');
