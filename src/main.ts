@@ -3,7 +3,7 @@ import { ShadingApp } from './app/ShadingApp.ts';
 import { DEFAULT_SETTINGS } from './settings/presets.ts';
 import { settingsFromQuery, queryFromSettings, modelUrlFromQuery, queryWithModelUrl } from './settings/urlState.ts';
 import { validatePatch } from './settings/validateSettings.ts';
-import { ControlPanel } from './ui/ControlPanel.ts';
+import type { ControlPanel } from './ui/ControlPanel.ts';
 import { CurvatureLegend } from './ui/CurvatureLegend.ts';
 import { CompareOverlay } from './ui/CompareOverlay.ts';
 import { StatusOverlay } from './ui/StatusOverlay.ts';
@@ -12,6 +12,7 @@ import { createAutomationApi } from './api/automationApi.ts';
 import { ModelLoader } from './loaders/ModelLoader.ts';
 import { ModelInput } from './ui/ModelInput.ts';
 import { checkWebGL2 } from './app/checkWebGL2.ts';
+import { embedAccessFromQuery, installEmbedMessaging } from './api/embedMessaging.ts';
 import './style.css';
 
 const warn = (message: string) => console.warn(`[shading] ${message}`);
@@ -32,7 +33,37 @@ function start(): void {
   const initial = settingsFromQuery(window.location.search, { ...DEFAULT_SETTINGS }, warn);
   const app = new ShadingApp(canvas, initial);
   const legend = new CurvatureLegend(root);
-  const panel = new ControlPanel(initial, (patch) => void app.set(validatePatch(patch, warn)));
+  // The panel (and lil-gui with it) is a chunk of its own: an embed without it never loads it.
+  const embedded = new URLSearchParams(window.location.search).get('embed') === '1';
+  let panel: ControlPanel | null = null;
+  let modelInput: ModelInput | null = null;
+  const openPanel = async (): Promise<ControlPanel> => {
+    if (panel) return panel;
+    const { ControlPanel } = await import('./ui/ControlPanel.ts');
+    if (panel) return panel;
+    const created = new ControlPanel(app.get(), (patch) => void app.set(validatePatch(patch, warn)));
+    panel = created;
+    modelInput?.addToPanel(created.gui);
+    return created;
+  };
+  if (embedded) {
+    root.classList.add('embedded');
+    const toggle = document.createElement('button');
+    toggle.type = 'button';
+    toggle.className = 'panel-toggle';
+    toggle.textContent = '⚙';
+    toggle.title = 'Show or hide the controls';
+    toggle.setAttribute('aria-label', 'show or hide the controls');
+    toggle.addEventListener('click', () => {
+      void openPanel().then((opened) => {
+        if (toggle.dataset.loaded) opened.gui.show(opened.gui._hidden);
+        toggle.dataset.loaded = '1';
+      });
+    });
+    root.append(toggle);
+  } else {
+    void openPanel();
+  }
   legend.update(initial);
   const compare = new CompareOverlay(root, (splitPosition) => void app.set(validatePatch({ splitPosition: Math.min(0.95, Math.max(0.05, splitPosition)) }, warn)));
   compare.update(initial);
@@ -49,12 +80,13 @@ function start(): void {
     error: (message) => status.showError(message),
     loaded: (model) => {
       modelUrl = model.url;
-      modelInput.setLoaded(model);
+      modelInput?.setLoaded(model);
       writeUrl();
     },
-    busy: (name) => modelInput.setBusy(name),
+    busy: (name) => modelInput?.setBusy(name),
   });
-  const modelInput = new ModelInput(root, panel.gui, {
+  // the panel arrives later (openPanel adds the model controls to it)
+  modelInput = new ModelInput(root, null, {
     loadFile: (file) => void loader.loadFile(file),
     loadUrl: (url) => void loader.loadUrl(url),
     problem: (message) => status.showError(message),
@@ -69,11 +101,11 @@ function start(): void {
       builtinModel = settings.model;
       loader.cancel();
       modelUrl = null;
-      modelInput.clear();
+      modelInput?.clear();
     }
     legend.update(settings);
     compare.update(settings);
-    panel.update(settings);
+    panel?.update(settings);
     // Orbiting fires many changes; write the URL once it settles.
     window.clearTimeout(urlTimer);
     urlTimer = window.setTimeout(() => writeUrl(settings), fromView ? 250 : 0);
@@ -83,6 +115,9 @@ function start(): void {
 
   installKeyboardShortcuts(window, () => app.get().mode, (mode) => void app.set({ mode }));
   window.shading = createAutomationApi(app, warn);
+  installEmbedMessaging(window.shading, embedAccessFromQuery(window.location.search, window.location.origin), {
+    onError: (listener) => app.on('error', listener),
+  });
 }
 
 start();

@@ -24,7 +24,8 @@ export class ModelInput {
   private loads = 0;
   private dragDepth = 0;
 
-  constructor(root: HTMLElement, gui: GUI, private readonly handlers: ModelInputHandlers) {
+  /** gui may come later (the panel loads on demand): see addToPanel. */
+  constructor(root: HTMLElement, gui: GUI | null, private readonly handlers: ModelInputHandlers) {
     this.fileInput.type = 'file';
     this.fileInput.accept = ACCEPTED_EXTENSIONS.join(',');
     this.fileInput.className = 'model-file-input';
@@ -57,7 +58,7 @@ export class ModelInput {
     this.statusLine.hidden = true;
     root.append(this.fileInput, this.dropZone, this.statusLine);
 
-    this.buildPanel(gui);
+    if (gui) this.addToPanel(gui);
     this.listenForDrops(root.ownerDocument.defaultView ?? window);
   }
 
@@ -98,7 +99,7 @@ export class ModelInput {
     this.statusLine.hidden = false;
   }
 
-  private buildPanel(gui: GUI): void {
+  addToPanel(gui: GUI): void {
     const folder = gui.addFolder('Load a model');
     const actions = {
       open: () => this.fileInput.click(),

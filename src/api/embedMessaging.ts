@@ -1,0 +1,104 @@
+/**
+ * The embed API: `window.shading` over postMessage, for pages that show the app in an
+ * iframe.
+ *
+ *   host -> app   { type: 'get' | 'set' | 'snapshot', id?: string | number, patch?: {...} }
+ *   app -> host   { type: 'result', id, value } | { type: 'error', id?, message }
+ *                 { type: 'ready', settings } once the first frame is drawn
+ *                 { type: 'error', message } when the app reports a problem
+ *
+ * Who may talk: the app's own origin, plus the origins listed in `?origins=a,b` (or `*`).
+ * Without `origins=`, any origin may read (get, snapshot, the events) but only the app's
+ * own origin may `set`. Messages from origins with no access are ignored, unanswered.
+ * Every message is checked against the schema below before anything acts on it; a
+ * malformed one gets an error reply, never an exception.
+ */
+import type { ShadingApi } from './automationApi.ts';
+
+export const MAX_MESSAGE_BYTES = 64 * 1024;
+const MESSAGE_TYPES = ['get', 'set', 'snapshot'] as const;
+type MessageType = (typeof MESSAGE_TYPES)[number];
+
+export interface EmbedAccess {
+  /** Origins that may read and write; '*' for all. */
+  writers: Set<string>;
+  /** Whether origins not in `writers` may read. */
+  anyoneMayRead: boolean;
+}
+
+export function embedAccessFromQuery(search: string, ownOrigin: string): EmbedAccess {
+  const listed = new URLSearchParams(search).get('origins');
+  const writers = new Set([ownOrigin]);
+  if (listed === null) return { writers, anyoneMayRead: true };
+  for (const origin of listed.split(',').map((o) => o.trim())) {
+    if (origin === '*' || /^https?:\/\/[^/\s]+$/.test(origin)) writers.add(origin);
+    else console.warn(`[shading] origins: "${origin}" is not an origin like https://example.org; ignored`);
+  }
+  return { writers, anyoneMayRead: false };
+}
+
+type Parsed = { ok: true; type: MessageType; id: string | number | undefined; patch: unknown } | { ok: false; id: string | number | undefined; message: string };
+
+/** Schema check of an untrusted message; never throws. */
+export function parseEmbedMessage(data: unknown): Parsed {
+  let size: number;
+  try {
+    size = JSON.stringify(data)?.length ?? 0;
+  } catch {
+    return { ok: false, id: undefined, message: 'message is not JSON-serialisable (cyclic?)' };
+  }
+  if (size > MAX_MESSAGE_BYTES) return { ok: false, id: undefined, message: `message is larger than ${MAX_MESSAGE_BYTES} bytes` };
+  if (typeof data !== 'object' || data === null || Array.isArray(data)) return { ok: false, id: undefined, message: 'message must be an object' };
+  const record = data as Record<string, unknown>;
+  const rawId = record.id;
+  const id = (typeof rawId === 'string' && rawId.length <= 64) || (typeof rawId === 'number' && Number.isFinite(rawId)) ? rawId : undefined;
+  if (rawId !== undefined && id === undefined) return { ok: false, id: undefined, message: 'id must be a string of at most 64 characters or a finite number' };
+  if (typeof record.type !== 'string' || !(MESSAGE_TYPES as readonly string[]).includes(record.type)) {
+    return { ok: false, id, message: `type must be one of ${MESSAGE_TYPES.join(', ')}` };
+  }
+  const type = record.type as MessageType;
+  if (type === 'set' && (typeof record.patch !== 'object' || record.patch === null || Array.isArray(record.patch))) {
+    return { ok: false, id, message: 'set needs a patch object' };
+  }
+  return { ok: true, type, id, patch: record.patch };
+}
+
+export function installEmbedMessaging(api: ShadingApi, access: EmbedAccess, events: { onError: (listener: (message: string) => void) => void }): void {
+  if (window.parent === window) return; // not embedded
+  const mayWrite = (origin: string) => access.writers.has('*') || access.writers.has(origin);
+  const mayRead = (origin: string) => access.anyoneMayRead || mayWrite(origin);
+  const readers = new Set<string>(access.anyoneMayRead ? ['*'] : [...access.writers]);
+  const broadcast = (message: object) => {
+    for (const origin of readers) window.parent.postMessage(message, origin);
+  };
+
+  window.addEventListener('message', (event: MessageEvent) => {
+    if (event.source !== window.parent || !mayRead(event.origin)) return;
+    const reply = (message: object) => window.parent.postMessage(message, event.origin);
+    const parsed = parseEmbedMessage(event.data);
+    if (!parsed.ok) {
+      reply({ type: 'error', id: parsed.id, message: parsed.message });
+      return;
+    }
+    const { type, id } = parsed;
+    const run = async (): Promise<unknown> => {
+      switch (type) {
+        case 'get':
+          return api.get();
+        case 'snapshot':
+          return api.snapshot();
+        case 'set':
+          if (!mayWrite(event.origin)) throw new Error(`origin ${event.origin} may read but not set (see the origins= parameter)`);
+          await api.set(parsed.patch as Parameters<ShadingApi['set']>[0]);
+          return api.get();
+      }
+    };
+    run().then(
+      (value) => reply({ type: 'result', id, value }),
+      (error: unknown) => reply({ type: 'error', id, message: error instanceof Error ? error.message : String(error) }),
+    );
+  });
+
+  events.onError((message) => broadcast({ type: 'error', message }));
+  void api.ready().then(() => broadcast({ type: 'ready', settings: api.get() }));
+}
