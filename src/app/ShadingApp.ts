@@ -58,6 +58,7 @@ export class ShadingApp {
   private frameRequested = false;
   private frameWaiters: (() => void)[] = [];
   private applyingCamera = false;
+  private contextLost = false;
 
   constructor(private readonly canvas: HTMLCanvasElement, initial: Settings) {
     this.settings = { ...initial };
@@ -74,6 +75,17 @@ export class ShadingApp {
     this.controls.maxPolarAngle = THREE.MathUtils.degToRad(179);
     this.controls.addEventListener('change', () => this.onOrbit());
     new ResizeObserver(() => this.resize()).observe(canvas);
+    // three re-creates its GL state on restore; our own GPU objects are rebuilt on demand.
+    canvas.addEventListener('webglcontextlost', () => {
+      this.contextLost = true;
+      this.emit('error', 'The graphics context was lost (GPU reset or too many pages using WebGL). Waiting for it to come back…');
+    });
+    canvas.addEventListener('webglcontextrestored', () => {
+      this.contextLost = false;
+      this.depthGradientPass = null; // its target died with the context
+      this.emit('progress', '', null);
+      this.applyAll();
+    });
     this.resize();
     this.applyAll();
     this.track(this.loadModel());
@@ -205,6 +217,7 @@ export class ShadingApp {
   }
 
   private draw(): void {
+    if (this.contextLost) return;
     this.updateLight();
     const size = this.renderer.getDrawingBufferSize(new THREE.Vector2());
     if (!this.compareVariant) {
