@@ -161,7 +161,7 @@ async function buildSize(name, source) {
   const entry = join(floorDir, `${name}.js`);
   writeFileSync(entry, source);
   const out = join(floorDir, `dist-${name}`);
-  await build({ root: floorDir, configFile: false, logLevel: 'warn', build: { outDir: out, emptyOutDir: true, target: 'es2022', rollupOptions: { input: entry } } });
+  await build({ root: floorDir, configFile: false, logLevel: 'warn', build: { outDir: out, emptyOutDir: true, target: 'es2022', chunkSizeWarningLimit: 10_000, rollupOptions: { input: entry } } });
   const built = chunkSizes(out);
   return { raw: built.reduce((s, c) => s + c.raw, 0), gzip: built.reduce((s, c) => s + c.gzip, 0) };
 }

@@ -1,0 +1,90 @@
+import { test, expect } from '@playwright/test';
+import { execFile } from 'node:child_process';
+import { mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { promisify } from 'node:util';
+
+test.setTimeout(900_000);
+
+const MODES = ['lambert', 'blinn-phong', 'enhanced-blinn-phong', 'toon', 'enhanced-toon', 'gooch', 'enhanced-gooch', 'normal', 'enhanced-normal', 'curvature', 'enhanced-curvature'];
+
+interface FrameCase { label: string; medianMs: number; toFloor: number; toBlinnPhong: number; wallClockMedianMs: number; attributes: string[] }
+
+function checkFrames(block: { timing: string; cases: FrameCase[] }) {
+  expect(['gpu-timer-query', 'readpixels-wall-clock']).toContain(block.timing);
+  expect(block.cases.map((c) => c.label)).toEqual(['flat-colour floor', ...MODES, 'enhanced-blinn-phong/hessian', 'enhanced-blinn-phong/vertex', 'enhanced-blinn-phong/seed']);
+  for (const c of block.cases) {
+    for (const value of [c.medianMs, c.toFloor, c.toBlinnPhong, c.wallClockMedianMs]) {
+      expect(Number.isFinite(value), c.label).toBe(true);
+      expect(value, c.label).toBeGreaterThan(0);
+    }
+  }
+  const byLabel = Object.fromEntries(block.cases.map((c) => [c.label, c]));
+  expect(byLabel['flat-colour floor'].toFloor).toBe(1);
+  expect(byLabel['blinn-phong'].toBlinnPhong).toBe(1);
+  // what each case drew: the smoothed normal only where sharpening is on, the vertex curvature only for its estimator
+  expect(byLabel['flat-colour floor'].attributes).toEqual(['position']);
+  expect(byLabel['blinn-phong'].attributes).not.toContain('smoothNormal');
+  expect(byLabel['enhanced-blinn-phong'].attributes).toContain('smoothNormal');
+  expect(byLabel['enhanced-blinn-phong/vertex'].attributes).toContain('vertexCurvature');
+}
+
+test('npm run bench --quick runs end to end and writes sane results', async ({ baseURL }) => {
+  const out = mkdtempSync(join(tmpdir(), 'bench-'));
+  const dist = process.env.PW_OUT_DIR ?? 'dist';
+  const { stdout } = await promisify(execFile)('node', ['scripts/bench.mjs', '--quick', '--base-url', baseURL!, '--dist', dist, '--out', out], { timeout: 840_000, maxBuffer: 1 << 24 });
+  expect(stdout).toContain('| target | measured | result |');
+  expect(stdout).toContain('renderer: ');
+
+  const r = JSON.parse(readFileSync(join(out, 'results.json'), 'utf8'));
+  expect(r.quick).toBe(true);
+  expect(r.renderer).toMatch(/\S/);
+  expect(r.pageErrors).toEqual([]);
+
+  checkFrames(r.fill);
+  expect(r.fill.model.triangleCount).toBeLessThanOrEqual(10_000 * 1.05);
+  expect(r.fill.model.floorTriangles).toBe(r.fill.model.triangleCount);
+  expect(r.fill.model.coverage).toBeGreaterThan(0.1);
+  if (r.vertex.skipped) expect(r.vertex.skipped).toMatch(/armadillo\.obj/);
+  else {
+    checkFrames(r.vertex);
+    expect(r.vertex.model.triangleCount).toBeGreaterThan(90_000);
+    expect(r.vertex.model.floorTriangles).toBe(r.vertex.model.triangleCount);
+  }
+
+  // every variant drawn above, with its compiled source and a compile time
+  expect(r.variants.length).toBeGreaterThanOrEqual(MODES.length);
+  for (const v of r.variants) {
+    expect(v.vertexChars).toBeGreaterThan(100);
+    expect(v.fragmentChars).toBeGreaterThan(100);
+    expect(v.compileMedianMs).toBeGreaterThan(0);
+  }
+  const plain = r.variants.find((v: { name: string }) => v.name === 'shading[STYLE_BLINN_PHONG]');
+  const enhanced = r.variants.find((v: { name: string }) => v.name.includes('STYLE_BLINN_PHONG') && v.name.includes('USE_SHARPENING') && !v.name.includes('CURVATURE_METHOD') && !v.name.includes('MEASURE'));
+  expect(plain && enhanced).toBeTruthy();
+
+  expect(r.startup.cold[0]).toBeGreaterThan(0);
+  expect(r.startup.warm[0]).toBeGreaterThan(0);
+
+  expect(r.bundle.chunks.length).toBeGreaterThan(1);
+  for (const c of r.bundle.chunks) expect(c.gzip).toBeLessThan(c.raw);
+  expect(r.initialJs.files.length).toBeGreaterThan(0);
+  expect(r.initialJs.gzip).toBeGreaterThan(r.initialJs.mainThreadGzip - 1);
+  expect(r.threeFloor.gzip).toBeGreaterThan(50_000); // three's renderer is not small
+  expect(r.threeFloor.gzip).toBeLessThanOrEqual(r.threeFloor.wholeModuleBuild.gzip);
+
+  expect(r.normals.triangles).toBeGreaterThan(100_000);
+  for (const key of ['three', 'sigma0', 'sigma2', 'sigma2Cached']) expect(r.normals.medianMs[key]).toBeGreaterThan(0);
+
+  // render on demand: nothing drawn while idle, frames while orbiting
+  const [idle, orbit, after] = r.idle.app;
+  expect(idle.rafCallbacks).toBe(0);
+  expect(after.rafCallbacks).toBe(0);
+  expect(orbit.rafCallbacks).toBeGreaterThan(0);
+  expect(r.idle.rendererInfo[0].rendererFrames).toBe(0);
+  expect(r.idle.rendererInfo[1].rendererFrames).toBeGreaterThan(0);
+
+  expect(r.targets).toHaveLength(5);
+  for (const t of r.targets) expect([true, false, null]).toContain(t.pass);
+});
