@@ -86,9 +86,25 @@ function walk(dir) {
   });
 }
 const gzipBytes = (buffer) => gzipSync(buffer, { level: 9 }).length;
-function chunkSizes(dir) {
+/** JS files reachable by name from the folder's .html pages (leaves out stale chunks of older builds). */
+function referencedJs(dir) {
+  const files = walk(dir).filter((f) => f.endsWith('.js'));
+  const byName = new Map(files.map((f) => [f.split('/').pop(), f]));
+  const reached = new Set();
+  const queue = readdirSync(dir).filter((f) => f.endsWith('.html')).map((f) => join(dir, f));
+  while (queue.length) {
+    const text = readFileSync(queue.pop(), 'utf8');
+    for (const m of text.matchAll(/[\w.-]+\.js\b/g)) {
+      const file = byName.get(m[0]);
+      if (file && !reached.has(file)) reached.add(file), queue.push(file);
+    }
+  }
+  return reached;
+}
+function chunkSizes(dir, all = false) {
+  const reached = all ? null : referencedJs(dir);
   return walk(dir)
-    .filter((f) => f.endsWith('.js'))
+    .filter((f) => f.endsWith('.js') && (all || reached.has(f)))
     .map((f) => {
       const bytes = readFileSync(f);
       return { file: relative(dir, f), raw: bytes.length, gzip: gzipBytes(bytes) };
@@ -162,7 +178,7 @@ async function buildSize(name, source) {
   writeFileSync(entry, source);
   const out = join(floorDir, `dist-${name}`);
   await build({ root: floorDir, configFile: false, logLevel: 'warn', build: { outDir: out, emptyOutDir: true, target: 'es2022', chunkSizeWarningLimit: 10_000, rollupOptions: { input: entry } } });
-  const built = chunkSizes(out);
+  const built = chunkSizes(out, true);
   return { raw: built.reduce((s, c) => s + c.raw, 0), gzip: built.reduce((s, c) => s + c.gzip, 0) };
 }
 const usedSource = Object.entries(threeUse.names)
