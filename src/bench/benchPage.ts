@@ -140,7 +140,7 @@ const api: BenchApi = {
     await nextFrame();
     await app.ready();
     const { model, tessellation } = app.get();
-    if (!settings.model || settings.model === model) useFloorMesh(builtinModel(model, tessellation));
+    if (!settings.model || settings.model === model) useFloorMesh(await builtinModel(model, tessellation));
     await measureCoverage();
     const gl = app.renderer.getContext();
     const debug = gl.getExtension('WEBGL_debug_renderer_info');
