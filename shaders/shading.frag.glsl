@@ -39,7 +39,7 @@ uniform float hessianForeshortening; // f in g = -n.xy / n.z^f
 
 #ifdef USE_REFLECTANCE_SCALING
 #include "chunks/reflectanceScaling.glsl"
-#define SCALED(delta) reflectanceScaling(delta, curvatureP)
+#define SCALED(delta) reflectanceScalingFromExp(delta, curvatureExpP)
 #else
 #define SCALED(delta) (delta)
 #endif
@@ -80,6 +80,7 @@ void main() {
 
 #ifdef USE_REFLECTANCE_SCALING
   curvatureP = curvatureMapping(curvature);
+  curvatureExpP = expOfCurvatureMapping(curvatureP);
 #endif
 
   vec3 viewDirection = safeNormalize(-vViewPosition, vec3(0.0, 0.0, 1.0));

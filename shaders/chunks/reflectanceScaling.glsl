@@ -10,17 +10,28 @@
 uniform float lambdaCurv;
 uniform float alpha;
 
-// P of the current fragment, set once in main() before any style is evaluated.
+// P of the current fragment and exp(min(P, 80)), set once in main() before any style is
+// evaluated: every term of a style shares them, so exp runs once per fragment, not per term.
 float curvatureP;
+float curvatureExpP;
+
+float expOfCurvatureMapping(float P) {
+  return P > 0.0 ? exp(min(P, 80.0)) : 1.0;
+}
 
 float curvatureMapping(float curvature) {
   float scaled = lambdaCurv * abs(curvature);
   return scaled > 0.0 ? pow(scaled, alpha) : 0.0;
 }
 
-float reflectanceScaling(float delta, float P) {
+// G from exp(P) already computed (expOfCurvatureMapping).
+float reflectanceScalingFromExp(float delta, float expP) {
   // clamp() and min() are undefined for NaN in GLSL; these comparisons map NaN to 0.
   float d = delta > 0.0 ? min(delta, 1.0) : 0.0;
-  if (!(P > 0.0)) return d; // G(d, 0) = d exactly, so enhancement off is the plain style
-  return d / (d + (1.0 - d) * exp(min(P, 80.0)));
+  if (!(expP > 1.0)) return d; // G(d, 0) = d exactly, so enhancement off is the plain style
+  return d / (d + (1.0 - d) * expP);
+}
+
+float reflectanceScaling(float delta, float P) {
+  return reflectanceScalingFromExp(delta, expOfCurvatureMapping(P));
 }

@@ -2,13 +2,12 @@
  * The models that ship with the app, as raw triangle data. Plain TypeScript (no three.js)
  * so that the geometry Worker can build them off the main thread.
  */
-import * as bunny from 'bunny';
 import type { ModelId } from '../settings/Settings.ts';
 import type { IndexedMesh } from '../geometry/IndexedMesh.ts';
 import { createBumpyShape } from '../geometry/bumpyShape.ts';
 import { TEST_SURFACES } from '../geometry/curvatureTestSurfaces.ts';
 
-export function builtinModel(id: ModelId, tessellation: number): IndexedMesh {
+export async function builtinModel(id: ModelId, tessellation: number): Promise<IndexedMesh> {
   switch (id) {
     case 'bumpy':
       return createBumpyShape();
@@ -19,8 +18,9 @@ export function builtinModel(id: ModelId, tessellation: number): IndexedMesh {
   }
 }
 
-function bunnyMesh(): IndexedMesh {
-  const { positions, cells } = bunny;
+/** The bunny's arrays are a chunk of their own (~45 kB gzip): fetched only when it is shown. */
+async function bunnyMesh(): Promise<IndexedMesh> {
+  const { positions, cells } = await import('bunny');
   return {
     positions: Float32Array.from(positions.flat()),
     indices: Uint32Array.from(cells.flat()),

@@ -16,8 +16,13 @@ function reply(message: GeometryResponse, transfer: Transferable[] = []): void {
   self.postMessage(message, transfer);
 }
 
+// Requests are handled one at a time, in order, even where one awaits (the bunny's data).
+let queue: Promise<void> = Promise.resolve();
 self.onmessage = (event: MessageEvent<GeometryRequest>) => {
-  const request = event.data;
+  queue = queue.then(() => handle(event.data));
+};
+
+async function handle(request: GeometryRequest): Promise<void> {
   const { jobId } = request;
   if (request.type === 'adopt') {
     current = request.geometry;
@@ -26,7 +31,7 @@ self.onmessage = (event: MessageEvent<GeometryRequest>) => {
   try {
     if (request.type === 'prepare') {
       const start = performance.now();
-      const raw = request.source.kind === 'builtin' ? builtinModel(request.source.id, request.source.tessellation) : request.source;
+      const raw = request.source.kind === 'builtin' ? await builtinModel(request.source.id, request.source.tessellation) : request.source;
       const prepared = prepareMesh(raw.positions, raw.indices, request.sigma, (fraction, stage) =>
         reply({ type: 'progress', jobId, stage, fraction }),
       );
@@ -61,4 +66,4 @@ self.onmessage = (event: MessageEvent<GeometryRequest>) => {
   } catch (error) {
     reply({ type: 'error', jobId, message: error instanceof Error ? error.message : String(error) });
   }
-};
+}
