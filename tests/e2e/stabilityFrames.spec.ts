@@ -45,6 +45,10 @@ const EXTREMES: Array<[string, Partial<Settings>]> = [
   ['cameraDistance 1.05', { cameraDistance: 1.05 }],
   ['cameraDistance 100', { cameraDistance: 100 }],
   ['cameraElevation 89 (grazing)', { cameraElevation: 89 }],
+  ['hessian estimator, lambdaCurv 4', { curvatureMethod: 'hessian', lambdaCurv: 4 }],
+  ['hessian f = 1, grazing', { curvatureMethod: 'hessian', hessianForeshortening: 1, cameraElevation: 89, lambdaCurv: 4 }],
+  ['vertex estimator, lambdaCurv 4', { curvatureMethod: 'vertex', lambdaCurv: 4 }],
+  ['seed estimator, lambdaCurv 4', { curvatureMethod: 'seed', lambdaCurv: 4 }],
   ['all at once', { lambdaSharp: 8, lambdaCurv: 4, alpha: 6, shininess: 1024, ka: 1, kd: 1, ks: 1, modelScale: 1e6, cameraDistance: 1.05, lightAzimuth: 180, lightElevation: 0 }],
 ];
 
