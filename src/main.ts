@@ -6,6 +6,7 @@ import { validatePatch } from './settings/validateSettings.ts';
 import type { ControlPanel } from './ui/ControlPanel.ts';
 import { CurvatureLegend } from './ui/CurvatureLegend.ts';
 import { CompareOverlay } from './ui/CompareOverlay.ts';
+import { ShortcutHelp } from './ui/ShortcutHelp.ts';
 import { StatusOverlay } from './ui/StatusOverlay.ts';
 import { installKeyboardShortcuts } from './ui/keyboardShortcuts.ts';
 import { createAutomationApi } from './api/automationApi.ts';
@@ -114,6 +115,7 @@ function start(): void {
   app.on('error', (message) => status.showError(message));
 
   installKeyboardShortcuts(window, () => app.get().mode, (mode) => void app.set({ mode }));
+  new ShortcutHelp(root);
   window.shading = createAutomationApi(app, warn);
   installEmbedMessaging(window.shading, embedAccessFromQuery(window.location.search, window.location.origin), {
     onError: (listener) => app.on('error', listener),

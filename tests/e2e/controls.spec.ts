@@ -98,3 +98,15 @@ test('changing sigma recomputes the smoothed normals in the Worker and changes t
   const wide = await snapshotPixels(page);
   expect(compareImages(narrow, wide, 8).differingFraction).toBeGreaterThan(0.1);
 });
+
+test('? lists the keyboard shortcuts, and Escape hides them', async ({ page }) => {
+  await openApp(page, 'model=sphere&tessellation=2000');
+  const help = page.locator('.shortcut-help');
+  await expect(help).toBeHidden();
+  await page.keyboard.press('?');
+  await expect(help).toBeVisible();
+  await expect(help).toContainText('Enhanced Gooch');
+  await expect(help.locator('dt', { hasText: /^L$/ })).toHaveCount(1);
+  await page.keyboard.press('Escape');
+  await expect(help).toBeHidden();
+});
