@@ -34,6 +34,12 @@ function start(): void {
   const initial = settingsFromQuery(window.location.search, { ...DEFAULT_SETTINGS }, warn);
   const app = new ShadingApp(canvas, initial);
   const legend = new CurvatureLegend(root);
+  const copyLink = () => {
+    navigator.clipboard.writeText(window.location.href).then(
+      () => status.showNotice('Link copied: it reproduces this view.'),
+      () => status.showError(`Could not copy to the clipboard; the link is the page address: ${window.location.href}`),
+    );
+  };
   // The panel (and lil-gui with it) is a chunk of its own: an embed without it never loads it.
   const embedded = new URLSearchParams(window.location.search).get('embed') === '1';
   let panel: ControlPanel | null = null;
@@ -42,7 +48,7 @@ function start(): void {
     if (panel) return panel;
     const { ControlPanel } = await import('./ui/ControlPanel.ts');
     if (panel) return panel;
-    const created = new ControlPanel(app.get(), (patch) => void app.set(validatePatch(patch, warn)));
+    const created = new ControlPanel(app.get(), (patch) => void app.set(validatePatch(patch, warn)), { copyLink });
     panel = created;
     modelInput?.addToPanel(created.gui);
     return created;
@@ -72,10 +78,24 @@ function start(): void {
   // Models from outside: file picker, drop, catalog, ?model=<url>. The URL of a downloaded model stays in the address bar.
   let modelUrl: string | null = null;
   let builtinModel = initial.model;
+  // A new model, mode or comparison is a history entry (back and forward step through
+  // them); parameter drags and orbiting only rewrite the current entry.
+  let lastEntry = { model: initial.model, mode: initial.mode, compare: initial.compare };
+  let restoringFromHistory = false;
   const writeUrl = (settings = app.get()) => {
     const query = queryWithModelUrl(queryFromSettings(settings, DEFAULT_SETTINGS), modelUrl);
-    history.replaceState(null, '', query ? `?${query}` : window.location.pathname);
+    const entry = { model: settings.model, mode: settings.mode, compare: settings.compare };
+    const address = query ? `?${query}` : window.location.pathname;
+    const newEntry = !restoringFromHistory && (Object.keys(entry) as (keyof typeof entry)[]).some((key) => entry[key] !== lastEntry[key]);
+    if (newEntry) history.pushState(null, '', address);
+    else history.replaceState(null, '', address);
+    lastEntry = entry;
+    restoringFromHistory = false;
   };
+  window.addEventListener('popstate', () => {
+    restoringFromHistory = true;
+    void app.set(settingsFromQuery(window.location.search, { ...DEFAULT_SETTINGS }, warn));
+  });
   const loader = new ModelLoader(app, {
     progress: (label, fraction) => status.setProgress(label, fraction),
     error: (message) => status.showError(message),

@@ -8,10 +8,15 @@ import { PRESETS, type PresetId } from './presets.ts';
 import { applyPatch, validatePatch, type Warn } from './validateSettings.ts';
 
 /** Keys that are not settings but are understood in the query. */
-const NON_SETTING_KEYS = new Set(['preset', 'embed']);
+const NON_SETTING_KEYS = new Set(['v', 'preset', 'embed', 'origins']);
+
+/** The version of the link format; links carry it as `v=`, older links read the same way. */
+export const STATE_VERSION = 1;
 
 export function settingsFromQuery(search: string, defaults: Settings, warn: Warn): Settings {
   const params = new URLSearchParams(search);
+  const version = Number(params.get('v') ?? STATE_VERSION);
+  if (!(version <= STATE_VERSION)) warn(`link format v=${params.get('v')} is newer than this app's (${STATE_VERSION}); settings it does not know are ignored`);
   let settings = { ...defaults };
   const preset = params.get('preset');
   if (preset !== null) {
@@ -29,6 +34,7 @@ export function queryFromSettings(settings: Settings, defaults: Settings): strin
   for (const key of SETTING_KEYS) {
     if (settings[key] !== defaults[key]) params.set(key, String(settings[key]));
   }
+  if (params.size > 0) params.set('v', String(STATE_VERSION));
   return params.toString();
 }
 

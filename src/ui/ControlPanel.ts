@@ -12,7 +12,12 @@ export class ControlPanel {
   private readonly values: Settings;
   private readonly controllers = new Map<keyof Settings, Controller>();
 
-  constructor(initial: Settings, private readonly onChange: (patch: Partial<Settings>) => void, container?: HTMLElement) {
+  constructor(
+    initial: Settings,
+    private readonly onChange: (patch: Partial<Settings>) => void,
+    actions: { copyLink?: () => void } = {},
+    container?: HTMLElement,
+  ) {
     this.values = { ...initial };
     this.gui = new GUI({ title: 'Geometry-based shading', container, width: 300 });
     const folders = new Map<string, GUI>();
@@ -31,12 +36,16 @@ export class ControlPanel {
       this.controllers.set(key, controller);
     }
     const presets = this.gui.addFolder('Presets');
-    const actions = {
+    const presetActions = {
       default: () => this.onChange(PRESETS.default),
       seed: () => this.onChange(PRESETS.seed),
     };
-    presets.add(actions, 'default').name('default look').domElement.title = 'The project defaults: sigma 2, separate lambdas, G in every style.';
-    presets.add(actions, 'seed').name('seed-compatible').domElement.title = 'The student\'s choices: one lambda (1.1) for both uses, G in Blinn-Phong only, his curvature, weights and colours.';
+    presets.add(presetActions, 'default').name('default look').domElement.title = 'The project defaults: sigma 2, separate lambdas, G in every style.';
+    presets.add(presetActions, 'seed').name('seed-compatible').domElement.title = 'The student\'s choices: one lambda (1.1) for both uses, G in Blinn-Phong only, his curvature, weights and colours.';
+    if (actions.copyLink) {
+      const share = { 'copy link': actions.copyLink };
+      this.gui.add(share, 'copy link').domElement.title = 'Copies a link to exactly this view: model, mode, every parameter, camera and light.';
+    }
   }
 
   /** Shows settings changed elsewhere (URL, API, keys, orbit). */

@@ -22,6 +22,15 @@ export class StatusOverlay {
     this.progressBar.value = fraction;
   }
 
+  /** A passing confirmation (not a problem): fades after a few seconds. */
+  showNotice(text: string): void {
+    const notice = document.createElement('div');
+    notice.className = 'status-notice';
+    notice.textContent = text;
+    this.messages.append(notice);
+    window.setTimeout(() => notice.remove(), 4000);
+  }
+
   showError(text: string): void {
     const message = document.createElement('div');
     message.className = 'status-message';

@@ -110,3 +110,41 @@ test('? lists the keyboard shortcuts, and Escape hides them', async ({ page }) =
   await page.keyboard.press('Escape');
   await expect(help).toBeHidden();
 });
+
+test('back and forward step through models and modes; links carry a version', async ({ page }) => {
+  await openApp(page, 'model=sphere&tessellation=2000&mode=toon');
+  await page.evaluate(() => window.shading.set({ mode: 'gooch' }));
+  await page.waitForFunction(() => window.location.search.includes('mode=gooch'));
+  await page.evaluate(() => window.shading.set({ lambdaSharp: 3 })); // a parameter: same entry
+  await page.evaluate(() => window.shading.set({ mode: 'enhanced-gooch' }));
+  await page.waitForFunction(() => window.location.search.includes('mode=enhanced-gooch'));
+  expect(page.url()).toContain('v=1');
+  await page.goBack();
+  await page.waitForFunction(() => window.shading.get().mode === 'gooch');
+  expect(await page.evaluate(() => window.shading.get().lambdaSharp)).toBe(3);
+  await page.goBack();
+  await page.waitForFunction(() => window.shading.get().mode === 'toon');
+  await page.goForward();
+  await page.waitForFunction(() => window.shading.get().mode === 'gooch');
+});
+
+test('a link from a newer version still opens, with a warning', async ({ page }) => {
+  const log = await openApp(page, 'v=99&mode=toon&futureSetting=1');
+  expect(await page.evaluate(() => window.shading.get().mode)).toBe('toon');
+  expect(log.warnings.some((w) => w.includes('v=99'))).toBe(true);
+  expect(log.errors).toEqual([]);
+});
+
+test('"copy link" puts a link on the clipboard that reproduces the view', async ({ page, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  await openApp(page, 'model=torus&tessellation=10000&mode=enhanced-toon&cameraAzimuth=40');
+  await page.locator('.lil-gui button', { hasText: 'copy link' }).click();
+  await expect(page.locator('.status-notice')).toContainText('Link copied');
+  const link = await page.evaluate(() => navigator.clipboard.readText());
+  const settings = await page.evaluate(() => window.shading.get());
+  const picture = await snapshotPixels(page);
+  await page.goto('about:blank');
+  await openApp(page, new URL(link).search.slice(1));
+  expect(await page.evaluate(() => window.shading.get())).toEqual(settings);
+  expect(compareImages(picture, await snapshotPixels(page), 2).differingFraction).toBeLessThan(0.001);
+});

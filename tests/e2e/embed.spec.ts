@@ -5,8 +5,8 @@ import { serveBuiltApp } from './support/staticServer.ts';
 // iframe is cross-origin to its host.
 let HOST = '';
 let closeHost: () => Promise<void> = async () => undefined;
-test.beforeAll(async ({ baseURL }) => {
-  const server = await serveBuiltApp(Number(new URL(baseURL!).port) + 1);
+test.beforeAll(async () => {
+  const server = await serveBuiltApp();
   HOST = server.origin;
   closeHost = server.close;
 });

@@ -11,7 +11,8 @@ const TYPES: Record<string, string> = {
 /** The folder Playwright's webServer built (PW_OUT_DIR, else dist). */
 export const builtAppDir = resolve(process.env.PW_OUT_DIR ?? 'dist');
 
-export async function serveBuiltApp(port: number): Promise<{ origin: string; close: () => Promise<void> }> {
+/** Port 0 picks a free one. */
+export async function serveBuiltApp(port = 0): Promise<{ origin: string; close: () => Promise<void> }> {
   const server: Server = createServer(async (request, response) => {
     const path = normalize(decodeURIComponent(new URL(request.url ?? '/', 'http://x').pathname)).replace(/^(\.\.[/\\])+/, '');
     try {
@@ -23,5 +24,6 @@ export async function serveBuiltApp(port: number): Promise<{ origin: string; clo
     }
   });
   await new Promise<void>((done) => server.listen(port, '127.0.0.1', done));
-  return { origin: `http://127.0.0.1:${port}`, close: () => new Promise((done) => server.close(() => done())) };
+  const { port: actual } = server.address() as { port: number };
+  return { origin: `http://127.0.0.1:${actual}`, close: () => new Promise((done) => server.close(() => done())) };
 }
