@@ -1,24 +1,6 @@
 import { defineConfig } from '@playwright/test';
-import { existsSync } from 'node:fs';
-
-// Debian's Chromium where present (Playwright's own download is unreachable here),
-// Playwright's bundled browser elsewhere.
-const chromiumPath =
-  process.env.CHROMIUM_PATH ?? (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
-
-// WebGL2 on SwiftShader through ANGLE: the flag set that works headless (toolchain.md).
-const swiftShaderArgs = [
-  '--use-gl=angle',
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-  '--ignore-gpu-blocklist',
-  '--no-sandbox',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--no-first-run',
-  '--disable-quic',
-];
+// Debian's Chromium where present and the SwiftShader flags: one list, shared with scripts/.
+import { chromiumPath, swiftShaderArgs } from './scripts/chromium.mjs';
 
 // PW_PORT and PW_OUT_DIR let several checkouts or sessions test side by side.
 const port = Number(process.env.PW_PORT ?? 4173);

@@ -1,15 +1,15 @@
 // One screenshot per mode of the canvas alone (the panel hidden), tiled into one sheet.
 // Usage: node scripts/mode-gallery.mjs <base-url> <query> <out.png>
 import { chromium } from '@playwright/test';
-import { existsSync, writeFileSync, mkdtempSync } from 'node:fs';
+import { chromiumPath, swiftShaderArgs } from './chromium.mjs';
+import { mkdtempSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import { join } from 'node:path';
 import { tmpdir } from 'node:os';
 
 const [base, query, out] = process.argv.slice(2);
 const modes = ['lambert', 'blinn-phong', 'enhanced-blinn-phong', 'toon', 'enhanced-toon', 'gooch', 'enhanced-gooch', 'normal', 'enhanced-normal', 'curvature', 'enhanced-curvature'];
-const executablePath = process.env.CHROMIUM_PATH ?? (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
-const browser = await chromium.launch({ executablePath, args: ['--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'] });
+const browser = await chromium.launch({ executablePath: chromiumPath, args: swiftShaderArgs });
 const page = await browser.newPage({ viewport: { width: 480, height: 400 } });
 page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') console.log(`[${m.type()}] ${m.text()}`); });
 await page.goto(`${base}?${query}`);

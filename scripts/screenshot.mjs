@@ -1,15 +1,10 @@
 // Screenshots of the app in headless Chromium on SwiftShader, for looking at what we build.
 // Usage: node scripts/screenshot.mjs <url> <out.png> [width height]
 import { chromium } from '@playwright/test';
-import { existsSync } from 'node:fs';
+import { chromiumPath, swiftShaderArgs } from './chromium.mjs';
 
 const [url, out, width = '800', height = '600'] = process.argv.slice(2);
-const executablePath = process.env.CHROMIUM_PATH ?? (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
-const browser = await chromium.launch({
-  executablePath,
-  args: ['--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--no-sandbox',
-    '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'],
-});
+const browser = await chromium.launch({ executablePath: chromiumPath, args: swiftShaderArgs });
 const page = await browser.newPage({ viewport: { width: Number(width), height: Number(height) } });
 page.on('console', (m) => console.log(`[${m.type()}] ${m.text()}`));
 page.on('pageerror', (e) => console.log(`[pageerror] ${e.message}`));

@@ -12,7 +12,7 @@ import { test, expect, type Page } from '@playwright/test';
 import { MODE_IDS, type ModeId } from '../../src/settings/modes.ts';
 import type { Settings } from '../../src/settings/Settings.ts';
 import { DEFAULT_SETTINGS } from '../../src/settings/presets.ts';
-import type { FrameStats } from '../../src/stability/main.ts';
+import { frameStats, type FrameStats } from '../../src/stability/frameStats.ts';
 import { openApp, expectCleanConsole } from './support/appPage.ts';
 
 const hexMax = (hex: string) => Math.max(...[1, 3, 5].map((i) => Number.parseInt(hex.slice(i, i + 2), 16) / 255));
@@ -55,30 +55,10 @@ const EXTREMES: Array<[string, Partial<Settings>]> = [
 const SIZE: [number, number] = [200, 150];
 
 async function measureStats(page: Page): Promise<FrameStats> {
-  return page.evaluate(async (size) => {
-    const { data } = await window.shading.measure('color', size[0], size[1]);
-    const stats = { pixels: data.length / 4, modelPixels: 0, nan: 0, inf: 0, negative: 0, max: 0, aboveOne: 0, dirtyBackground: 0 };
-    for (let i = 0; i < data.length; i += 4) {
-      if (data[i + 3] !== 1) {
-        if (data[i + 3] !== 0 || data[i] !== 0 || data[i + 1] !== 0 || data[i + 2] !== 0) stats.dirtyBackground++;
-        continue;
-      }
-      stats.modelPixels++;
-      let above = false;
-      for (let c = 0; c < 3; c++) {
-        const v = data[i + c];
-        if (Number.isNaN(v)) stats.nan++;
-        else if (!Number.isFinite(v)) stats.inf++;
-        else {
-          if (v < 0) stats.negative++;
-          if (v > 1) above = true;
-          stats.max = Math.max(stats.max, v);
-        }
-      }
-      if (above) stats.aboveOne++;
-    }
-    return stats;
-  }, SIZE);
+  // The floats come back to Node (NaN and Inf survive Playwright's serialiser) and are
+  // counted by the same code the stability page uses.
+  const data = await page.evaluate(async (size) => Array.from((await window.shading.measure('color', size[0], size[1])).data), SIZE);
+  return frameStats(data);
 }
 
 for (const model of ['bumpy', 'torus'] as const) {
