@@ -7,6 +7,7 @@ import type { ControlPanel } from './ui/ControlPanel.ts';
 import { CurvatureLegend } from './ui/CurvatureLegend.ts';
 import { CompareOverlay } from './ui/CompareOverlay.ts';
 import { ShortcutHelp } from './ui/ShortcutHelp.ts';
+import { EquationsPanel } from './ui/EquationsPanel.ts';
 import { StatusOverlay } from './ui/StatusOverlay.ts';
 import { installKeyboardShortcuts } from './ui/keyboardShortcuts.ts';
 import { createAutomationApi } from './api/automationApi.ts';
@@ -48,7 +49,7 @@ function start(): void {
     if (panel) return panel;
     const { ControlPanel } = await import('./ui/ControlPanel.ts');
     if (panel) return panel;
-    const created = new ControlPanel(app.get(), (patch) => void app.set(validatePatch(patch, warn)), { copyLink });
+    const created = new ControlPanel(app.get(), (patch) => void app.set(validatePatch(patch, warn)), { copyLink, toggleEquations: () => equations.toggle() });
     panel = created;
     modelInput?.addToPanel(created.gui);
     return created;
@@ -72,6 +73,7 @@ function start(): void {
     void openPanel();
   }
   legend.update(initial);
+  const equations = new EquationsPanel(root, initial, { hidden: embedded });
   const compare = new CompareOverlay(root, (splitPosition) => void app.set(validatePatch({ splitPosition: Math.min(0.95, Math.max(0.05, splitPosition)) }, warn)));
   compare.update(initial);
 
@@ -125,6 +127,7 @@ function start(): void {
       modelInput?.clear();
     }
     legend.update(settings);
+    equations.update(settings);
     compare.update(settings);
     panel?.update(settings);
     // Orbiting fires many changes; write the URL once it settles.
@@ -134,7 +137,7 @@ function start(): void {
   app.on('progress', (label, fraction) => status.setProgress(label, fraction));
   app.on('error', (message) => status.showError(message));
 
-  installKeyboardShortcuts(window, () => app.get().mode, (mode) => void app.set({ mode }));
+  installKeyboardShortcuts(window, () => app.get().mode, (mode) => void app.set({ mode }), { toggleEquations: () => equations.toggle() });
   new ShortcutHelp(root);
   window.shading = createAutomationApi(app, warn);
   installEmbedMessaging(window.shading, embedAccessFromQuery(window.location.search, window.location.origin), {

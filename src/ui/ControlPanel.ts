@@ -15,7 +15,7 @@ export class ControlPanel {
   constructor(
     initial: Settings,
     private readonly onChange: (patch: Partial<Settings>) => void,
-    actions: { copyLink?: () => void } = {},
+    actions: { copyLink?: () => void; toggleEquations?: () => void } = {},
     container?: HTMLElement,
   ) {
     this.values = { ...initial };
@@ -45,6 +45,10 @@ export class ControlPanel {
     if (actions.copyLink) {
       const share = { 'copy link': actions.copyLink };
       this.gui.add(share, 'copy link').domElement.title = 'Copies a link to exactly this view: model, mode, every parameter, camera and light.';
+    }
+    if (actions.toggleEquations) {
+      const equations = { 'equations (E)': actions.toggleEquations };
+      this.gui.add(equations, 'equations (E)').domElement.title = 'Shows or hides the formula of the current mode with the live values.';
     }
   }
 

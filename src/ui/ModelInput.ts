@@ -48,11 +48,8 @@ export class ModelInput {
     dropText.textContent = `Drop a PLY, OBJ, STL, glTF or GLB file to shade it (up to ${formatBytes(MAX_FILE_BYTES)}, ${formatCount(MAX_TRIANGLES)} triangles)`;
     this.dropZone.append(dropText);
 
+    // placed by style.css with the other overlays, so that they share one layout
     this.statusLine.className = 'model-status';
-    Object.assign(this.statusLine.style, {
-      position: 'absolute', right: '12px', bottom: '12px', maxWidth: 'min(420px, calc(100% - 24px))',
-      padding: '6px 10px', background: 'rgb(0 0 0 / 0.55)', borderRadius: '6px', fontSize: '12px',
-    });
     this.statusLine.dataset.state = 'builtin';
     this.statusLine.dataset.loads = '0';
     this.statusLine.hidden = true;

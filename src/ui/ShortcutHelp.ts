@@ -14,7 +14,8 @@ export class ShortcutHelp {
     const rows: [string, string][] = [
       ...MODES.map((m): [string, string] => [m.key.toUpperCase(), m.label]),
       ['[ / ]', 'previous / next mode'],
-      ['drag, scroll', 'orbit, zoom'],
+      ['E', 'show or hide the equations'],
+      ['drag, scroll', 'orbit, zoom (touch: one finger, pinch)'],
       ['?', 'show or hide this list'],
     ];
     for (const [key, action] of rows) {

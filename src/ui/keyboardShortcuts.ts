@@ -1,12 +1,21 @@
-/** Keys: 0-9 and L choose modes as in the seed; [ and ] step through all eleven. */
+/** Keys: 0-9 and L choose modes as in the seed; [ and ] step through all eleven; E shows the equations. */
 import { MODES, type ModeId } from '../settings/modes.ts';
 
-export function installKeyboardShortcuts(target: Window, currentMode: () => ModeId, selectMode: (mode: ModeId) => void): void {
+export function installKeyboardShortcuts(
+  target: Window,
+  currentMode: () => ModeId,
+  selectMode: (mode: ModeId) => void,
+  actions: { toggleEquations?: () => void } = {},
+): void {
   target.addEventListener('keydown', (event) => {
     if (event.ctrlKey || event.metaKey || event.altKey) return;
     const element = event.target as HTMLElement | null;
     if (element && (element.tagName === 'INPUT' || element.tagName === 'SELECT' || element.tagName === 'TEXTAREA')) return;
     const key = event.key.toLowerCase();
+    if (key === 'e' && actions.toggleEquations) {
+      actions.toggleEquations();
+      return;
+    }
     const direct = MODES.find((m) => m.key === key);
     if (direct) {
       selectMode(direct.id);

@@ -1,0 +1,85 @@
+/**
+ * The "equations" overlay: the current mode's formula with the live parameter values
+ * (text from equationText.ts). Collapsible with its header button or the E key; in an
+ * embed it starts hidden, so the figure shows only the canvas. Text nodes only, no markup.
+ */
+import type { Settings } from '../settings/Settings.ts';
+import { equationsFor, type EquationLine } from './equationText.ts';
+
+export class EquationsPanel {
+  readonly element = document.createElement('section');
+  private readonly header = document.createElement('button');
+  private readonly body = document.createElement('div');
+  private readonly title = document.createElement('h2');
+  private readonly list = document.createElement('ol');
+  private readonly notes = document.createElement('ul');
+
+  /** hidden: the whole panel starts hidden (embeds); else it starts open on wide screens only. */
+  constructor(parent: HTMLElement, initial: Settings, private readonly options: { hidden: boolean }) {
+    this.element.className = 'equations-panel';
+    this.element.setAttribute('aria-label', 'equations of the current mode');
+    this.header.type = 'button';
+    this.header.className = 'equations-panel__toggle';
+    this.header.textContent = 'Equations';
+    this.header.title = 'Show or hide the formula of the current mode (E)';
+    this.header.addEventListener('click', () => this.setOpen(this.body.hidden));
+    this.body.className = 'equations-panel__body';
+    this.notes.className = 'equations-panel__notes';
+    this.body.append(this.title, this.list, this.notes);
+    this.element.append(this.header, this.body);
+    parent.append(this.element);
+    this.element.hidden = options.hidden;
+    // On a phone the open panel would cover much of the model: start collapsed there.
+    this.setOpen(!options.hidden && window.matchMedia('(min-width: 640px)').matches);
+    this.update(initial);
+  }
+
+  get open(): boolean {
+    return !this.element.hidden && !this.body.hidden;
+  }
+
+  /** The E key: open it, or put it away (in an embed, away means hidden entirely). */
+  toggle(): void {
+    if (this.open) {
+      this.setOpen(false);
+      if (this.options.hidden) this.element.hidden = true;
+    } else {
+      this.element.hidden = false;
+      this.setOpen(true);
+    }
+  }
+
+  update(settings: Settings): void {
+    const equations = equationsFor(settings);
+    this.title.textContent = equations.title;
+    this.list.replaceChildren(...equations.lines.map((line) => lineElement(line)));
+    this.notes.replaceChildren(
+      ...equations.notes.map((note) => {
+        const item = document.createElement('li');
+        item.textContent = note;
+        return item;
+      }),
+    );
+    this.notes.hidden = equations.notes.length === 0;
+  }
+
+  private setOpen(open: boolean): void {
+    this.body.hidden = !open;
+    this.header.setAttribute('aria-expanded', String(open));
+    this.header.classList.toggle('equations-panel__toggle--open', open);
+  }
+}
+
+function lineElement(line: EquationLine): HTMLLIElement {
+  const item = document.createElement('li');
+  for (const segment of line) {
+    if (typeof segment === 'string') {
+      item.append(segment);
+    } else {
+      const element = document.createElement('sub' in segment ? 'sub' : 'sup');
+      element.textContent = 'sub' in segment ? segment.sub : segment.sup;
+      item.append(element);
+    }
+  }
+  return item;
+}

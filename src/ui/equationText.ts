@@ -1,0 +1,153 @@
+/**
+ * The formula of the current mode with the live parameter values, as lines of text with
+ * sub- and superscripts. Pure: settings in, lines out (the EquationsPanel draws them, the
+ * unit test reads them). The formulas are the shaders' (shaders/chunks/*.glsl), in the
+ * README's notation.
+ */
+import { SETTINGS_SCHEMA, type Settings } from '../settings/Settings.ts';
+import { modeInfo, modeNeeds } from '../settings/modes.ts';
+
+/** Plain text, or a subscript / superscript run. */
+export type Segment = string | { sub: string } | { sup: string };
+export type EquationLine = Segment[];
+
+export interface Equations {
+  title: string;
+  lines: EquationLine[];
+  /** Short remarks on the settings that change the formula (linked lambdas, where G applies). */
+  notes: string[];
+}
+
+const sub = (text: string): Segment => ({ sub: text });
+const sup = (text: string): Segment => ({ sup: text });
+const MINUS = '\u2212';
+// toon colour names with Unicode subscript digits (they exist for digits, not for letters)
+const [sub1, sub2, sub3, sub4] = ['\u2081', '\u2082', '\u2083', '\u2084'];
+
+/** A line as plain text: subscripts as _x, superscripts as ^x (tests, aria labels). */
+export function lineText(line: EquationLine): string {
+  return line.map((s) => (typeof s === 'string' ? s : 'sub' in s ? `_${s.sub}` : `^${s.sup}`)).join('');
+}
+
+/** A number with the decimals of its slider step, more only if the value needs them. */
+export function formatValue(key: keyof Settings, value: number): string {
+  const spec = SETTINGS_SCHEMA[key];
+  const step = spec.kind === 'number' ? spec.step : 0.01;
+  const decimals = Math.max(0, -Math.floor(Math.log10(step) + 1e-9));
+  let text = value.toFixed(decimals);
+  if (Math.abs(Number(text) - value) > 1e-9 * Math.max(1, Math.abs(value))) text = String(Number(value.toPrecision(6)));
+  return text.replace('-', MINUS);
+}
+
+export function equationsFor(settings: Settings): Equations {
+  const info = modeInfo(settings.mode);
+  const enhanced = info.enhanced;
+  const needs = modeNeeds(settings.mode);
+  // the shader applies G only where both the mode and the "G applies to" scope say so (shaderVariant.ts)
+  const scaled = needs.reflectanceScaling && (settings.reflectanceScaling === 'all-styles' || info.style === 'blinn-phong');
+  const v = (key: keyof Settings) => formatValue(key, settings[key] as number);
+  const n = enhanced ? "n'" : 'n';
+  const lines: EquationLine[] = [];
+  const notes: string[] = [];
+
+  if (enhanced) lines.push(...sharpeningLines(settings));
+
+  const rhoD: EquationLine = ['\u03C1', sub('d'), ` = max(${n}\u00B7l, 0)`];
+  const rhoS: EquationLine = ['\u03C1', sub('s'), ` = (${n}\u00B7h)`, sup(v('shininess')), `, h = normalize(l + v), 0 where ${n}\u00B7l \u2264 0`];
+  const G = (argument: EquationLine): EquationLine => (scaled ? ['G(', ...argument, ',P)'] : argument);
+  const rho = (name: string): EquationLine => ['\u03C1', sub(name)];
+  const delta = (name: string): EquationLine => ['\u03B4', sub(name)];
+
+  let title: string = info.label;
+  switch (info.style) {
+    case 'lambert':
+      lines.push(rhoD, ['I = ', v('ka'), '\u00B7L', sub('a'), ' + ', v('kd'), '\u00B7', ...rho('d'), '\u00B7L', sub('d')]);
+      break;
+    case 'blinn-phong':
+      title += ' (Eq. 12)';
+      lines.push(rhoD, rhoS);
+      if (scaled) lines.push(...scalingLines(settings));
+      lines.push([
+        'I = ', v('ka'), '\u00B7', ...G(['1']), '\u00B7L', sub('a'),
+        ' + ', v('kd'), '\u00B7', ...G(rho('d')), '\u00B7L', sub('d'),
+        ' + ', v('ks'), '\u00B7', ...G(rho('s')), '\u00B7L', sub('s'),
+      ]);
+      break;
+    case 'toon':
+      title += ' (Eq. 13)';
+      lines.push(rhoD, rhoS);
+      lines.push([...delta('a'), ' = 1, ', ...delta('d'), ` = \u230A0.5 + ${v('toonQ')}\u00B7`, ...rho('d'), sup(v('toonR')), `\u230B / ${v('toonQ')}, `, ...delta('s'), ' = ', ...rho('s')]);
+      if (scaled) lines.push(...scalingLines(settings));
+      lines.push(['i = ', v('toonAmbientWeight'), '\u00B7', ...G(delta('a')), ' + ', v('toonDiffuseWeight'), '\u00B7', ...G(delta('d')), ' + ', ...G(delta('s'))]);
+      lines.push([`colour = c${sub1} if i > ${v('toonBand1')}, c${sub2} if i > ${v('toonBand2')}, c${sub3} if i > ${v('toonBand3')}, else c${sub4}`]);
+      break;
+    case 'gooch': {
+      title += ' (Eq. 14)';
+      lines.push(['t = (1 + ', n, '\u00B7l) / 2'], rhoS);
+      lines.push(['k', sub('cool'), ' = k', sub('blue'), ` + ${v('goochA')}\u00B7k`, sub('d'), ', k', sub('warm'), ' = k', sub('yellow'), ` + ${v('goochB')}\u00B7k`, sub('d')]);
+      if (scaled) lines.push(...scalingLines(settings));
+      // mix(unlit, lit, t): warm on the lit side unless goochWarmOnLit is off
+      const [unlit, lit] = settings.goochWarmOnLit ? ['cool', 'warm'] : ['warm', 'cool'];
+      lines.push(['I = mix(k', sub(unlit), ', k', sub(lit), ', ', ...G(['t']), ') + ', v('ks'), '\u00B7', ...G(rho('s')), '\u00B7L', sub('s')]);
+      if (!settings.goochWarmOnLit) notes.push('warm on lit side is off: cool on the lit side, as Eq. 14 reads literally.');
+      break;
+    }
+    case 'normal-view':
+      lines.push([`RGB = 0.5\u00B7${n} + 0.5`, ' (view space)']);
+      break;
+    case 'curvature-view':
+      lines.push(...curvatureLines(settings));
+      lines.push([`colour = diverging(k / ${v('curvatureRange')}): blue concave ${MINUS}${v('curvatureRange')}, red convex +${v('curvatureRange')}`]);
+      break;
+  }
+
+  if (needs.reflectanceScaling && !scaled) notes.push(`G is not applied: "G applies to" is ${settings.reflectanceScaling}, so only enhanced Blinn-Phong scales; this mode uses n' alone.`);
+  if (scaled && settings.linkLambdas) notes.push("one lambda for both: the curvature mapping uses lambda sharpen.");
+  return { title, lines, notes };
+}
+
+/** Eq. 5 and 6: the smoothed and the sharpened normal. */
+function sharpeningLines(settings: Settings): EquationLine[] {
+  const lambda = settings.lambdaSharp;
+  const magnitude = formatValue('lambdaSharp', Math.abs(lambda));
+  const sign = lambda < 0 ? MINUS : '+';
+  return [
+    ["n' = normalize(n ", sign, ` ${magnitude} (n ${MINUS} n`, sub('s'), '))'],
+    ['n', sub('s'), ` = n smoothed by a Gaussian of \u03C3 = ${formatValue('sigma', settings.sigma)} mean edge lengths`],
+  ];
+}
+
+/** The curvature estimator, then Eq. 8: P and G. */
+function scalingLines(settings: Settings): EquationLine[] {
+  // with linkLambdas the seed's single lambda serves both uses (validateSettings keeps them equal)
+  const lambda = settings.linkLambdas ? formatValue('lambdaSharp', settings.lambdaSharp) : formatValue('lambdaCurv', settings.lambdaCurv);
+  return [
+    ...curvatureLines(settings),
+    [`P = (${lambda}\u00B7|k|)`, sup(formatValue('alpha', settings.alpha))],
+    ['G(\u03B4,P) = \u03B4 / (\u03B4 + (1 ', MINUS, ' \u03B4)\u00B7e', sup('P'), ')'],
+  ];
+}
+
+/** How k is estimated (curvatureMethod), of n' in the enhanced modes. */
+function curvatureLines(settings: Settings): EquationLine[] {
+  const n = modeInfo(settings.mode).enhanced ? "n'" : 'n';
+  switch (settings.curvatureMethod) {
+    case 'shape-operator':
+      return [
+        ['k = H\u00B7L (mean curvature \u00D7 model radius), H = \u00BD tr(G', sup(`${MINUS}1`), 'B)'],
+        ['G', sub('ij'), ' = \u2202p', sub('i'), '\u00B7\u2202p', sub('j'), ', B', sub('ij'), ' = \u2202p', sub('i'), `\u00B7\u2202${n}`, sub('j'), ' (screen derivatives, shape operator)'],
+      ];
+    case 'hessian':
+      return [
+        ['k = H\u00B7L (mean curvature \u00D7 model radius), H = ', MINUS, '\u00BD div g (Sobel 3\u00D73, Hessian)'],
+        [`g = ${MINUS}${n}.xy / ${n}.z`, sup(`f`), `, f = ${formatValue('hessianForeshortening', settings.hessianForeshortening)}`],
+      ];
+    case 'vertex':
+      return [['k = H\u00B7L (mean curvature \u00D7 model radius), H = \u00BD(\u03BA', sub('1'), ' + \u03BA', sub('2'), ') of the mesh\u2019s vertex curvature tensor (Rusinkiewicz)']];
+    case 'seed':
+      return [
+        [`k = 4\u00B7(cross(${n} ${MINUS} \u2202`, sub('x'), `${n}, ${n} + \u2202`, sub('x'), `${n}).y ${MINUS} cross(${n} ${MINUS} \u2202`, sub('y'), `${n}, ${n} + \u2202`, sub('y'), `${n}).x) / depth`],
+        ['clamped to [', MINUS, '1, 1] (seed heuristic: depends on resolution and distance)'],
+      ];
+  }
+}
