@@ -13,7 +13,7 @@ export const CURVATURE_METHODS = ['shape-operator', 'hessian', 'vertex', 'seed']
 export type CurvatureMethod = (typeof CURVATURE_METHODS)[number];
 
 export const REFLECTANCE_SCALING_SCOPES = ['all-styles', 'blinn-phong-only'] as const;
-export const COMPARE_LAYOUTS = ['off', 'split', 'side-by-side'] as const;
+export const COMPARE_LAYOUTS = ['off', 'split', 'side-by-side', 'difference'] as const;
 export type CompareLayout = (typeof COMPARE_LAYOUTS)[number];
 export const COMPARE_LEFT_MODES = ['auto', ...MODE_IDS] as const;
 export type CompareLeftMode = (typeof COMPARE_LEFT_MODES)[number];
@@ -31,7 +31,10 @@ export interface Settings {
 
   compare: CompareLayout;
   compareLeftMode: CompareLeftMode;
+  /** The left side's own shading parameters; a key absent here follows the right side. */
+  left: SideOverrides;
   splitPosition: number;
+  differenceGain: number;
 
   sigma: number;
   lambdaSharp: number;
@@ -79,6 +82,22 @@ export interface Settings {
   background: HexColor;
 }
 
+/**
+ * What each side of a comparison may set for itself: every shading parameter. The model,
+ * camera, light and background are shared, so that both sides show the same view.
+ */
+export const SIDE_PARAMETER_KEYS = [
+  'sigma', 'lambdaSharp', 'lambdaCurv', 'linkLambdas', 'alpha', 'curvatureMethod', 'hessianForeshortening', 'curvatureRange', 'reflectanceScaling',
+  'ka', 'kd', 'ks', 'shininess', 'ambientColor', 'diffuseColor', 'specularColor',
+  'toonQ', 'toonR', 'toonAmbientWeight', 'toonDiffuseWeight', 'toonBand1', 'toonBand2', 'toonBand3', 'toonColor1', 'toonColor2', 'toonColor3', 'toonColor4',
+  'goochSurface', 'goochWarm', 'goochCool', 'goochA', 'goochB', 'goochWarmOnLit',
+] as const satisfies readonly (keyof Settings)[];
+export type SideParameterKey = (typeof SIDE_PARAMETER_KEYS)[number];
+export type SideOverrides = Partial<Pick<Settings, SideParameterKey>>;
+
+/** The settings that are single parameters (everything but the left side's overrides). */
+export type ParameterKey = Exclude<keyof Settings, 'left'>;
+
 interface ParamBase {
   label: string;
   /** What it does, in the method's terms: tooltips and README. */
@@ -108,15 +127,16 @@ const num = (folder: ParamBase['folder'], label: string, min: number, max: numbe
 });
 const color = (folder: ParamBase['folder'], label: string, help: string): ColorParam => ({ kind: 'color', folder, label, help });
 
-export const SETTINGS_SCHEMA: { readonly [K in keyof Settings]: ParamSpec } = {
+export const SETTINGS_SCHEMA: { readonly [K in ParameterKey]: ParamSpec } = {
   mode: { kind: 'enum', folder: 'Model', label: 'mode', options: MODE_IDS, help: 'Shading style or diagnostic view (keys 0-9 and L).' },
   model: { kind: 'enum', folder: 'Model', label: 'model', options: MODEL_IDS, help: 'Built-in model. "bumpy" has fine bumps, concavities and convexities at several scales; the others after "bunny" are analytic test shapes with closed-form curvature.' },
   tessellation: num('Model', 'tessellation (triangles)', 200, 1_000_000, 100, 'Target triangle count of the analytic shapes (sphere, capsule, torus, ellipsoid, saddle, wave).'),
   modelScale: num('Model', 'model scale', 1e-6, 1e6, 0.001, 'Multiplies the model size. Every parameter is in model-relative units, so the picture must not change.'),
 
-  compare: { kind: 'enum', folder: 'Compare', label: 'compare', options: COMPARE_LAYOUTS, help: 'Before and after: a split view with a draggable divider, or two views side by side. Both sides share the camera, the light and the parameters.' },
+  compare: { kind: 'enum', folder: 'Compare', label: 'compare', options: COMPARE_LAYOUTS, help: 'Before and after: a split view with a draggable divider, two views side by side, or their difference. Both sides share the model, camera and light; each has its own mode and parameters (edit the left side with "edit side").' },
   compareLeftMode: { kind: 'enum', folder: 'Compare', label: 'left side', options: COMPARE_LEFT_MODES, help: 'The mode on the left; "auto" is the plain style of the mode on the right (enhanced Gooch -> Gooch).' },
   splitPosition: num('Compare', 'divider', 0.05, 0.95, 0.01, 'Where the split view divides, as a fraction of the width (drag the divider).'),
+  differenceGain: num('Compare', 'difference gain', 1, 64, 1, 'Difference view: luminance of right minus left, times this gain, on the diverging map (red: the right side is brighter, blue: darker, grey: equal).'),
 
   sigma: num('Enhancement', 'sigma (edge lengths)', 0, 8, 0.1, 'Width of the Gaussian that smooths the normal field (Eq. 5), in mean edge lengths, measured on the surface. 0 = the seed\'s one-ring average.'),
   lambdaSharp: num('Enhancement', 'lambda sharpen', -1, 8, 0.05, 'Unsharp-mask strength (Eq. 6): n\' = normalize(n + lambda (n - n_s)). Negative values smooth.'),
@@ -164,4 +184,4 @@ export const SETTINGS_SCHEMA: { readonly [K in keyof Settings]: ParamSpec } = {
   background: color('Light & view', 'background', 'Background colour.'),
 };
 
-export const SETTING_KEYS = Object.keys(SETTINGS_SCHEMA) as (keyof Settings)[];
+export const SETTING_KEYS = Object.keys(SETTINGS_SCHEMA) as ParameterKey[];

@@ -1,14 +1,18 @@
 /**
- * The URL query as a view of Settings: `?mode=<id>&model=<id>&<parameter>=<value>...`.
+ * The URL query as a view of Settings: `?mode=<id>&model=<id>&<parameter>=<value>...`,
+ * and `left.<parameter>=<value>` for the left side of a comparison.
  * `model` may also be a URL (`?model=https://...`): such a value is not a setting but a
  * model to download (see modelUrlFromQuery), and the address bar keeps it.
  */
-import { SETTING_KEYS, type Settings } from './Settings.ts';
+import { SETTING_KEYS, SIDE_PARAMETER_KEYS, type Settings } from './Settings.ts';
 import { PRESETS, type PresetId } from './presets.ts';
 import { applyPatch, validatePatch, type Warn } from './validateSettings.ts';
 
 /** Keys that are not settings but are understood in the query. */
 const NON_SETTING_KEYS = new Set(['v', 'preset', 'embed', 'origins']);
+
+/** The left side's own parameters are `left.<parameter>=<value>`. */
+const LEFT_PREFIX = 'left.';
 
 /** The version of the link format; links carry it as `v=`, older links read the same way. */
 export const STATE_VERSION = 1;
@@ -23,8 +27,13 @@ export function settingsFromQuery(search: string, defaults: Settings, warn: Warn
     if (preset in PRESETS) settings = applyPatch(settings, PRESETS[preset as PresetId]);
     else warn(`unknown preset "${preset}" ignored (known: ${Object.keys(PRESETS).join(', ')})`);
   }
-  const raw: Record<string, string> = {};
-  for (const [key, value] of params) if (!NON_SETTING_KEYS.has(key) && !(key === 'model' && looksLikeUrl(value))) raw[key] = value;
+  const raw: Record<string, unknown> = {};
+  const left: Record<string, string> = {};
+  for (const [key, value] of params) {
+    if (key.startsWith(LEFT_PREFIX)) left[key.slice(LEFT_PREFIX.length)] = value;
+    else if (!NON_SETTING_KEYS.has(key) && !(key === 'model' && looksLikeUrl(value))) raw[key] = value;
+  }
+  if (Object.keys(left).length > 0) raw.left = left;
   return applyPatch(settings, validatePatch(raw, warn));
 }
 
@@ -33,6 +42,10 @@ export function queryFromSettings(settings: Settings, defaults: Settings): strin
   const params = new URLSearchParams();
   for (const key of SETTING_KEYS) {
     if (settings[key] !== defaults[key]) params.set(key, String(settings[key]));
+  }
+  for (const key of SIDE_PARAMETER_KEYS) {
+    const value = settings.left[key];
+    if (value !== undefined) params.set(`${LEFT_PREFIX}${key}`, String(value));
   }
   if (params.size > 0) params.set('v', String(STATE_VERSION));
   return params.toString();

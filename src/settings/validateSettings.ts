@@ -2,14 +2,14 @@
  * Reads untrusted values (URL strings, API patches) into Settings: unknown keys and
  * malformed values are dropped, numbers are clamped to their range, each with a warning.
  */
-import { SETTINGS_SCHEMA, type Settings, type ParamSpec } from './Settings.ts';
+import { SETTINGS_SCHEMA, SIDE_PARAMETER_KEYS, type ParameterKey, type Settings, type SideOverrides, type ParamSpec } from './Settings.ts';
 
 export type Warn = (message: string) => void;
 
 const HEX_COLOR = /^#[0-9a-f]{6}$/i;
 
 /** Parses one value for one key, or returns undefined (after a warning) when unusable. */
-export function parseSettingValue(key: string, raw: unknown, warn: Warn): Settings[keyof Settings] | undefined {
+export function parseSettingValue(key: string, raw: unknown, warn: Warn): Settings[ParameterKey] | undefined {
   const spec: ParamSpec | undefined = (SETTINGS_SCHEMA as Record<string, ParamSpec>)[key];
   if (!spec) {
     warn(`unknown setting "${key}" ignored`);
@@ -27,7 +27,7 @@ export function parseSettingValue(key: string, raw: unknown, warn: Warn): Settin
       return clamped;
     }
     case 'enum': {
-      if (typeof raw === 'string' && spec.options.includes(raw)) return raw as Settings[keyof Settings];
+      if (typeof raw === 'string' && spec.options.includes(raw)) return raw as Settings[ParameterKey];
       warn(`setting "${key}": ${JSON.stringify(raw)} is not one of ${spec.options.join(', ')}; ignored`);
       return undefined;
     }
@@ -55,15 +55,43 @@ export function validatePatch(patch: unknown, warn: Warn): Partial<Settings> {
   }
   const valid: Record<string, unknown> = {};
   for (const [key, raw] of Object.entries(patch)) {
+    if (key === 'left') {
+      const overrides = validateSideOverrides(raw, warn);
+      if (overrides) valid.left = overrides;
+      continue;
+    }
     const value = parseSettingValue(key, raw, warn);
     if (value !== undefined) valid[key] = value;
   }
   return valid as Partial<Settings>;
 }
 
-/** Applies a valid patch, keeping the derived constraint of the seed's single lambda. */
+const SIDE_KEYS: ReadonlySet<string> = new Set(SIDE_PARAMETER_KEYS);
+
+/** The left side's own parameters: an object of per-side keys, each checked like a setting. */
+export function validateSideOverrides(raw: unknown, warn: Warn): SideOverrides | undefined {
+  if (typeof raw !== 'object' || raw === null || Array.isArray(raw)) {
+    warn('setting "left" must be an object of the left side\'s parameters; ignored');
+    return undefined;
+  }
+  const valid: Record<string, unknown> = {};
+  for (const [key, value] of Object.entries(raw)) {
+    if (!SIDE_KEYS.has(key)) {
+      warn(`setting "left.${key}": not a per-side parameter (the model, camera and light are shared); ignored`);
+      continue;
+    }
+    const parsed = parseSettingValue(key, value, warn);
+    if (parsed !== undefined) valid[key] = parsed;
+  }
+  return valid as SideOverrides;
+}
+
+/**
+ * Applies a valid patch, keeping the derived constraint of the seed's single lambda.
+ * `left` is replaced as a whole: it is the complete set of the left side's own values.
+ */
 export function applyPatch(base: Settings, patch: Partial<Settings>): Settings {
-  const next = { ...base, ...patch };
+  const next = { ...base, ...patch, left: { ...(patch.left ?? base.left) } };
   if (next.linkLambdas) {
     if (patch.lambdaCurv !== undefined && patch.lambdaSharp === undefined) next.lambdaSharp = next.lambdaCurv;
     else next.lambdaCurv = clampToRange('lambdaCurv', next.lambdaSharp);
@@ -71,7 +99,7 @@ export function applyPatch(base: Settings, patch: Partial<Settings>): Settings {
   return next;
 }
 
-function clampToRange(key: keyof Settings, value: number): number {
+function clampToRange(key: ParameterKey, value: number): number {
   const spec = SETTINGS_SCHEMA[key];
   return spec.kind === 'number' ? Math.min(spec.max, Math.max(spec.min, value)) : value;
 }
