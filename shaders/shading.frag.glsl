@@ -2,6 +2,7 @@
 // by src/render/shaderVariant.ts choose the style and include only what it needs.
 //   STYLE_LAMBERT | STYLE_BLINN_PHONG | STYLE_TOON | STYLE_GOOCH | STYLE_NORMAL_VIEW | STYLE_CURVATURE_VIEW
 //   USE_SHARPENING            smoothed-normal varying and unsharp masking (Eq. 6)
+//   SMOOTH_NORMAL_LEFT        (vertex stage) the smoothed normal comes from smoothNormalLeft
 //   USE_CURVATURE             screen-space mean curvature
 //   CURVATURE_METHOD_*        HESSIAN, VERTEX or SEED instead of the shape operator
 //   PASS_DEPTH_GRADIENT       pass 1 of the Hessian method: (g.xy, depth / L, 1)
@@ -9,6 +10,7 @@
 //   MEASURE_COLOR             unclamped colour, alpha 1, for float read-back (tests, reports)
 //   MEASURE_CURVATURE         (curvature, valid, 0, 1) for float read-back
 //   MEASURE_POSITION          (object-space position, 1): which surface point a pixel shows
+//   MEASURE_PROBE             the pixel probe's values (chunks/pixelProbe.glsl)
 
 layout(location = 0) out highp vec4 fragColor;
 
@@ -54,6 +56,10 @@ uniform float hessianForeshortening; // f in g = -n.xy / n.z^f
 #include "chunks/divergingColormap.glsl"
 #endif
 
+#ifdef MEASURE_PROBE
+#include "chunks/pixelProbe.glsl"
+#endif
+
 void main() {
   // Back faces of open meshes are shaded as seen, so their normal faces the viewer.
   float facing = gl_FrontFacing ? 1.0 : -1.0;
@@ -76,6 +82,9 @@ void main() {
 #ifdef USE_CURVATURE
   // Derivatives are taken here, in uniform control flow, never inside a branch.
   float curvature = meanCurvature(vViewPosition, shadedNormal, modelRadius);
+#ifdef MEASURE_PROBE
+  float curvatureOfNormal = meanCurvature(vViewPosition, normal, modelRadius);
+#endif
 #endif
 
 #ifdef USE_REFLECTANCE_SCALING
@@ -100,7 +109,9 @@ void main() {
   color = divergingColor(curvature / curvatureRange);
 #endif
 
-#if defined(MEASURE_CURVATURE) && defined(USE_CURVATURE)
+#if defined(MEASURE_PROBE)
+  fragColor = probeValues(normal, smoothedNormal, shadedNormal, curvatureOfNormal, curvature, curvatureP);
+#elif defined(MEASURE_CURVATURE) && defined(USE_CURVATURE)
   fragColor = vec4(curvature, curvatureValid, 0.0, 1.0);
 #elif defined(MEASURE_POSITION)
   fragColor = vec4(vObjectPosition, 1.0);

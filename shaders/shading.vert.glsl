@@ -17,7 +17,14 @@ out float vVertexCurvature;
 #endif
 
 #ifdef USE_SHARPENING
+// The left side of a comparison with a sigma of its own reads a second buffer.
+#ifdef SMOOTH_NORMAL_LEFT
+in vec3 smoothNormalLeft;
+#define SMOOTHED_NORMAL smoothNormalLeft
+#else
 in vec3 smoothNormal;
+#define SMOOTHED_NORMAL smoothNormal
+#endif
 out vec3 vSmoothNormal; // view space
 #endif
 
@@ -26,7 +33,7 @@ void main() {
   vViewPosition = viewPosition.xyz / modelRadius;
   vNormal = normalMatrix * normal;
 #ifdef USE_SHARPENING
-  vSmoothNormal = normalMatrix * smoothNormal;
+  vSmoothNormal = normalMatrix * SMOOTHED_NORMAL;
 #endif
 #ifdef MEASURE_POSITION
   vObjectPosition = position;

@@ -7,6 +7,7 @@ import type { ControlPanel } from './ui/ControlPanel.ts';
 import { CurvatureLegend } from './ui/CurvatureLegend.ts';
 import { CompareOverlay } from './ui/CompareOverlay.ts';
 import { ShortcutHelp } from './ui/ShortcutHelp.ts';
+import { PixelProbe } from './ui/PixelProbe.ts';
 import { StatusOverlay } from './ui/StatusOverlay.ts';
 import { installKeyboardShortcuts } from './ui/keyboardShortcuts.ts';
 import { createAutomationApi } from './api/automationApi.ts';
@@ -136,7 +137,8 @@ function start(): void {
 
   installKeyboardShortcuts(window, () => app.get().mode, (mode) => void app.set({ mode }));
   new ShortcutHelp(root);
-  window.shading = createAutomationApi(app, warn);
+  const pixelProbe = new PixelProbe(root, canvas, (x, y) => app.probe(x, y), () => app.get());
+  window.shading = createAutomationApi(app, warn, { probe: (x, y) => pixelProbe.probeAt(x, y) });
   installEmbedMessaging(window.shading, embedAccessFromQuery(window.location.search, window.location.origin), {
     onError: (listener) => app.on('error', listener),
   });

@@ -7,8 +7,9 @@
  *   measure(kind)   float read-back of colour or curvature (see FloatReadback)
  *   modelInfo()     vertex and triangle counts, radius, mean edge length
  *   resources()     GPU objects alive now (renderer.info) and the mesh's attributes
+ *   probe(x, y)     the pixel probe at a canvas point (CSS px from the top left), also shown in the page
  */
-import type { ShadingApp } from '../app/ShadingApp.ts';
+import type { ProbeReading, ShadingApp } from '../app/ShadingApp.ts';
 import type { Settings } from '../settings/Settings.ts';
 import { validatePatch } from '../settings/validateSettings.ts';
 import type { Measurement } from '../render/shaderVariant.ts';
@@ -22,6 +23,7 @@ export interface ShadingApi {
   measure(kind: Measurement, width?: number, height?: number): Promise<FloatImage>;
   modelInfo(): ReturnType<ShadingApp['modelInfo']>;
   resources(): ReturnType<ShadingApp['resources']>;
+  probe(x: number, y: number): Promise<ProbeReading | null>;
 }
 
 declare global {
@@ -30,7 +32,7 @@ declare global {
   }
 }
 
-export function createAutomationApi(app: ShadingApp, warn: (message: string) => void): ShadingApi {
+export function createAutomationApi(app: ShadingApp, warn: (message: string) => void, ui: { probe?: ShadingApi['probe'] } = {}): ShadingApi {
   return {
     ready: () => app.ready(),
     get: () => app.get(),
@@ -42,5 +44,9 @@ export function createAutomationApi(app: ShadingApp, warn: (message: string) => 
     },
     modelInfo: () => app.modelInfo(),
     resources: () => app.resources(),
+    probe: (x, y) => {
+      if (!Number.isFinite(x) || !Number.isFinite(y)) return Promise.reject(new Error('probe: x and y must be finite numbers (CSS pixels)'));
+      return ui.probe ? ui.probe(x, y) : app.probe(x, y);
+    },
   };
 }

@@ -24,7 +24,8 @@ export class GeometryWorkerClient {
   private readonly pending = new Map<number, Pending>();
   private nextJobId = 1;
   private latestPrepare = 0;
-  private latestSmooth = 0;
+  /** Newest smoothing job per channel: the two sides of a comparison smooth independently. */
+  private readonly latestSmooth = new Map<string, number>();
   /** Job id of the prepare the Worker is running, 0 when none. */
   private preparing = 0;
   private lastPrepared: PreparedGeometry | null = null;
@@ -75,11 +76,14 @@ export class GeometryWorkerClient {
     return { curvature: response.curvature, milliseconds: response.milliseconds };
   }
 
-  async smooth(sigma: number): Promise<Float32Array> {
+  /** Smoothed normals of the last prepared mesh; a newer request on the same channel supersedes this one. */
+  async smooth(sigma: number, channel = 'main'): Promise<Float32Array> {
     const jobId = this.nextJobId++;
-    this.latestSmooth = jobId;
+    const preparedWith = this.latestPrepare;
+    this.latestSmooth.set(channel, jobId);
     const response = await this.request({ type: 'smooth', jobId, sigma });
-    if (jobId !== this.latestSmooth) throw new SupersededError();
+    // a prepare sent after this job makes its answer belong to the previous mesh
+    if (jobId !== this.latestSmooth.get(channel) || preparedWith !== this.latestPrepare) throw new SupersededError();
     if (response.type !== 'smoothed') throw new Error('unexpected worker reply');
     return response.smoothedNormals;
   }

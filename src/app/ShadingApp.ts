@@ -6,14 +6,15 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { Settings } from '../settings/Settings.ts';
-import { plainCounterpart, type ModeId } from '../settings/modes.ts';
 import { applyPatch } from '../settings/validateSettings.ts';
+import { sideSettings, type CompareSide } from '../settings/compareSides.ts';
 import { ShadingMaterials, hexToVector } from '../render/ShadingMaterials.ts';
 import { shaderVariant, type Measurement } from '../render/shaderVariant.ts';
 import { viewSpaceLightDirection } from '../render/lightDirection.ts';
-import { renderToFloatImage, type FloatImage } from '../render/FloatReadback.ts';
+import { renderFloatPixel, renderToFloatImage, type FloatImage } from '../render/FloatReadback.ts';
 import { DepthGradientPass } from '../render/DepthGradientPass.ts';
-import type { ShaderVariant } from '../render/shaderVariant.ts';
+import { DifferencePass } from '../render/DifferencePass.ts';
+import type { ShaderVariant, VariantOptions } from '../render/shaderVariant.ts';
 import { GeometryWorkerClient, SupersededError } from './GeometryWorkerClient.ts';
 import type { PreparedGeometry } from '../workers/geometryProtocol.ts';
 
@@ -30,6 +31,25 @@ export interface AppEvents {
   rendered: () => void;
 }
 
+/** The pixel probe's reading: view-space normals, dimensionless curvature, the style's delta. */
+export interface ProbeReading {
+  /** The comparison side probed, or null when not comparing. */
+  side: CompareSide | null;
+  mode: Settings['mode'];
+  covered: boolean;
+  normal: [number, number, number];
+  smoothedNormal: [number, number, number];
+  sharpenedNormal: [number, number, number];
+  curvatureOfNormal: number;
+  curvatureOfSharpened: number;
+  deltaOfNormal: number;
+  deltaOfSharpened: number;
+  /** P = (lambda_c |k(n')|)^alpha */
+  curvatureMapping: number;
+  /** G(delta of n', P) */
+  reflectanceScale: number;
+}
+
 type Listeners = { [K in keyof AppEvents]: Set<AppEvents[K]> };
 
 export class ShadingApp {
@@ -44,13 +64,19 @@ export class ShadingApp {
 
   private settings: Settings;
   private geometryInfo: PreparedGeometry | null = null;
-  private smoothedNormals: Float32Array | null = null;
-  private smoothedSigma = NaN;
+  /**
+   * Smoothed normals shown, per side. The right side's always exist; the left side has
+   * its own only while it is compared with a sigma of its own.
+   */
+  private readonly smoothed: Record<CompareSide, { sigma: number; normals: Float32Array } | null> = { right: null, left: null };
+  /** The sigma being computed per side, NaN when none. */
+  private readonly smoothingFor: Record<CompareSide, number> = { right: NaN, left: NaN };
   /** Per-vertex curvature of the current mesh, computed in the Worker on first need. */
   private vertexCurvature: Float32Array | null = null;
   private vertexCurvatureMilliseconds = NaN;
   private vertexCurvatureRequested = false;
   private depthGradientPass: DepthGradientPass | null = null;
+  private differencePass: DifferencePass | null = null;
   private variant: ShaderVariant;
   /** The left side's variant while comparing, else null. */
   private compareVariant: ShaderVariant | null = null;
@@ -83,6 +109,7 @@ export class ShadingApp {
     canvas.addEventListener('webglcontextrestored', () => {
       this.contextLost = false;
       this.depthGradientPass = null; // its target died with the context
+      this.differencePass = null;
       this.emit('progress', '', null);
       this.applyAll();
     });
@@ -97,7 +124,7 @@ export class ShadingApp {
   }
 
   get(): Settings {
-    return { ...this.settings };
+    return { ...this.settings, left: { ...this.settings.left } };
   }
 
   /** Applies a validated patch; resolves once its effect has been drawn. */
@@ -106,8 +133,7 @@ export class ShadingApp {
     this.settings = applyPatch(previous, patch);
     const changed = (key: keyof Settings) => previous[key] !== this.settings[key];
     if (changed('model') || (changed('tessellation') && isAnalytic(this.settings.model))) this.track(this.loadModel());
-    else if (changed('sigma')) this.track(this.resmooth());
-    this.applyAll();
+    this.applyAll(); // starts any smoothing a new sigma needs
     this.emit('settingsChanged', this.get(), false);
     await this.ready();
   }
@@ -131,7 +157,7 @@ export class ShadingApp {
     const size = this.renderer.getDrawingBufferSize(new THREE.Vector2());
     const [targetWidth, targetHeight] = [width ?? size.x, height ?? size.y];
     const previous = this.mesh.material;
-    const variant = this.effectiveVariant(kind);
+    const variant = this.effectiveVariant(this.settings, kind);
     try {
       this.updateLight();
       this.renderDepthGradientPass(variant, targetWidth, targetHeight);
@@ -142,8 +168,64 @@ export class ShadingApp {
     }
   }
 
+  /**
+   * The pixel probe: n, n_s, n', curvature, delta, P and G at a canvas point (CSS pixels
+   * from the top left), for the side of the comparison that point shows. Null outside the
+   * canvas; `covered` is false on the background.
+   */
+  async probe(x: number, y: number): Promise<ProbeReading | null> {
+    await this.ready();
+    const css = this.renderer.getSize(new THREE.Vector2());
+    if (!(x >= 0 && x < css.x && y >= 0 && y < css.y) || !this.geometryInfo || this.contextLost) return null;
+    const view = this.sideViews().find((v) => x >= v.x0 && x < v.x1) ?? this.sideViews()[0];
+    const settings = sideSettings(this.settings, view.side);
+    const ownSmoothing = view.side === 'left' && this.compareVariant?.readsLeftSmoothedNormal === true;
+    const variant = this.effectiveVariant(settings, 'probe', { leftSmoothedNormal: ownSmoothing });
+    const shown = this.compareVariant ? [this.variant, this.compareVariant] : [this.variant];
+    const ratio = this.renderer.getPixelRatio();
+    const size = this.renderer.getDrawingBufferSize(new THREE.Vector2());
+    const viewport = view.viewport.map((v) => Math.round(v * ratio)) as [number, number, number, number];
+    const pixel = { x: Math.min(size.x - 1, Math.floor(x * ratio)), y: Math.max(0, size.y - 1 - Math.floor(y * ratio)) };
+    const previous = this.mesh.material;
+    let values: Float32Array[];
+    try {
+      this.syncAttributes([...shown, variant]); // a plain mode has no smoothed normals on the GPU
+      this.materials.update(settings);
+      this.useSideCamera(view);
+      this.updateLight();
+      this.renderDepthGradientPass(variant, size.x, size.y, viewport);
+      this.mesh.material = this.materials.material(variant);
+      values = renderFloatPixel(this.renderer, this.scene, this.camera, { width: size.x, height: size.y, viewport }, pixel, 4, (index) => {
+        this.materials.uniforms.probeOutput.value = index;
+      });
+    } finally {
+      this.mesh.material = previous;
+      this.materials.uniforms.probeOutput.value = 0;
+      this.materials.update(this.settings);
+      this.restoreCamera();
+      this.syncAttributes(shown);
+      this.requestRender();
+    }
+    const [normal, smoothed, sharpened, shading] = values;
+    const triple = (v: Float32Array): [number, number, number] => [v[0], v[1], v[2]];
+    return {
+      side: this.settings.compare === 'off' ? null : view.side,
+      mode: settings.mode,
+      covered: normal[3] > 0.5,
+      normal: triple(normal),
+      smoothedNormal: triple(smoothed),
+      sharpenedNormal: triple(sharpened),
+      curvatureOfNormal: smoothed[3],
+      curvatureOfSharpened: sharpened[3],
+      deltaOfNormal: shading[0],
+      deltaOfSharpened: shading[1],
+      curvatureMapping: shading[2],
+      reflectanceScale: shading[3],
+    };
+  }
+
   /** What exists on the GPU now: renderer.info counts and the mesh's vertex attributes. */
-  resources(): { geometries: number; textures: number; programs: number; attributes: string[]; depthGradientPass: boolean } {
+  resources(): { geometries: number; textures: number; programs: number; attributes: string[]; depthGradientPass: boolean; differencePass: boolean } {
     const info = this.renderer.info;
     return {
       geometries: info.memory.geometries,
@@ -151,6 +233,7 @@ export class ShadingApp {
       programs: info.programs?.length ?? 0,
       attributes: Object.keys(this.mesh.geometry.attributes).sort(),
       depthGradientPass: this.depthGradientPass !== null,
+      differencePass: this.differencePass !== null,
     };
   }
 
@@ -220,13 +303,41 @@ export class ShadingApp {
     if (this.contextLost) return;
     this.updateLight();
     const size = this.renderer.getDrawingBufferSize(new THREE.Vector2());
+    this.updateDifferencePass();
     if (!this.compareVariant) {
       this.renderDepthGradientPass(this.variant, size.x, size.y);
       this.mesh.material = this.materials.material(this.variant);
       this.renderer.render(this.scene, this.camera);
       return;
     }
-    this.drawComparison(this.compareVariant, this.variant);
+    if (this.differencePass) this.drawDifference(this.differencePass, this.compareVariant, this.variant, size);
+    else this.drawComparison(this.compareVariant, this.variant);
+  }
+
+  /** The difference view's targets exist only while it is shown. */
+  private updateDifferencePass(): void {
+    const wanted = this.settings.compare === 'difference';
+    if (wanted) this.differencePass ??= new DifferencePass(this.renderer);
+    else if (this.differencePass) {
+      this.differencePass.dispose();
+      this.differencePass = null;
+    }
+  }
+
+  /** Both sides full-frame into their targets, then right minus left onto the canvas. */
+  private drawDifference(pass: DifferencePass, left: ShaderVariant, right: ShaderVariant, size: THREE.Vector2): void {
+    const background = new THREE.Color(...hexToVector(this.settings.background).toArray());
+    try {
+      for (const [side, variant] of [['left', left], ['right', right]] as const) {
+        this.materials.update(sideSettings(this.settings, side));
+        this.renderDepthGradientPass(variant, size.x, size.y);
+        this.mesh.material = this.materials.material(variant);
+        pass.renderSide(side, this.scene, this.camera, size.x, size.y, background);
+      }
+    } finally {
+      this.materials.update(this.settings);
+    }
+    pass.composite(this.settings.differenceGain);
   }
 
   /**
@@ -237,35 +348,57 @@ export class ShadingApp {
     const renderer = this.renderer;
     const css = renderer.getSize(new THREE.Vector2());
     const ratio = renderer.getPixelRatio();
-    const split = this.settings.compare === 'split';
-    const divider = Math.round(css.x * (split ? this.settings.splitPosition : 0.5));
-    const sides: [ShaderVariant, number, number][] = [
-      [left, 0, divider],
-      [right, divider, css.x],
-    ];
-    const aspect = this.camera.aspect;
+    const variants = { left, right };
     renderer.setScissorTest(true);
     try {
-      for (const [variant, x0, x1] of sides) {
-        const viewport = split ? [0, 0, css.x, css.y] : [x0, 0, x1 - x0, css.y];
-        this.camera.aspect = viewport[2] / viewport[3];
-        // a side narrower than tall would cut the model: widen the view to fit the width
-        this.camera.zoom = Math.min(1, this.camera.aspect);
-        this.camera.updateProjectionMatrix();
-        renderer.setViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-        renderer.setScissor(x0, 0, x1 - x0, css.y);
-        const devicePixels = viewport.map((v) => Math.round(v * ratio)) as [number, number, number, number];
+      for (const view of this.sideViews()) {
+        const variant = variants[view.side];
+        this.materials.update(sideSettings(this.settings, view.side));
+        this.useSideCamera(view);
+        const [x, y, width, height] = view.viewport;
+        renderer.setViewport(x, y, width, height);
+        renderer.setScissor(view.x0, 0, view.x1 - view.x0, css.y);
+        const devicePixels = view.viewport.map((v) => Math.round(v * ratio)) as [number, number, number, number];
         this.renderDepthGradientPass(variant, Math.round(css.x * ratio), Math.round(css.y * ratio), devicePixels);
         this.mesh.material = this.materials.material(variant);
         renderer.render(this.scene, this.camera);
       }
     } finally {
+      this.materials.update(this.settings);
       renderer.setScissorTest(false);
       renderer.setViewport(0, 0, css.x, css.y);
-      this.camera.aspect = aspect;
-      this.camera.zoom = 1;
-      this.camera.updateProjectionMatrix();
+      this.restoreCamera();
     }
+  }
+
+  /**
+   * Where each side is drawn, in CSS pixels: the columns it covers and its viewport (the
+   * whole canvas in the split and difference views, its own half side by side).
+   */
+  private sideViews(): { side: CompareSide; x0: number; x1: number; viewport: [number, number, number, number] }[] {
+    const css = this.renderer.getSize(new THREE.Vector2());
+    const layout = this.settings.compare;
+    if (layout === 'off' || layout === 'difference') return [{ side: 'right', x0: 0, x1: css.x, viewport: [0, 0, css.x, css.y] }];
+    const split = layout === 'split';
+    const divider = Math.round(css.x * (split ? this.settings.splitPosition : 0.5));
+    return [
+      { side: 'left', x0: 0, x1: divider, viewport: split ? [0, 0, css.x, css.y] : [0, 0, divider, css.y] },
+      { side: 'right', x0: divider, x1: css.x, viewport: split ? [0, 0, css.x, css.y] : [divider, 0, css.x - divider, css.y] },
+    ];
+  }
+
+  private useSideCamera(view: { viewport: [number, number, number, number] }): void {
+    this.camera.aspect = view.viewport[2] / view.viewport[3];
+    // a side narrower than tall would cut the model: widen the view to fit the width
+    this.camera.zoom = Math.min(1, this.camera.aspect);
+    this.camera.updateProjectionMatrix();
+  }
+
+  private restoreCamera(): void {
+    const css = this.renderer.getSize(new THREE.Vector2());
+    this.camera.aspect = css.x / css.y;
+    this.camera.zoom = 1;
+    this.camera.updateProjectionMatrix();
   }
 
   /** Pass 1 of the hessian estimator, only while a variant needs it. */
@@ -289,11 +422,11 @@ export class ShadingApp {
   }
 
   /** The variant to draw: the vertex estimator falls back to the shape operator until its data arrive. */
-  private effectiveVariant(measurement?: Measurement, mode: ModeId = this.settings.mode): ShaderVariant {
-    const wanted = shaderVariant({ ...this.settings, mode }, measurement);
+  private effectiveVariant(settings: Settings, measurement?: Measurement, options?: VariantOptions): ShaderVariant {
+    const wanted = shaderVariant(settings, measurement, options);
     if (wanted.needsVertexCurvature && !this.vertexCurvature) {
       this.requestVertexCurvature();
-      return shaderVariant({ ...this.settings, mode, curvatureMethod: 'shape-operator' }, measurement);
+      return shaderVariant({ ...settings, curvatureMethod: 'shape-operator' }, measurement, options);
     }
     return wanted;
   }
@@ -324,7 +457,8 @@ export class ShadingApp {
   private syncAttributes(variants: ShaderVariant[]): void {
     if (!this.geometryInfo) return;
     const wanted: Record<string, Float32Array | null> = {
-      smoothNormal: variants.some((v) => v.needsSmoothedNormal) ? this.smoothedNormals : null,
+      smoothNormal: variants.some((v) => v.needsSmoothedNormal && !v.readsLeftSmoothedNormal) ? (this.smoothed.right?.normals ?? null) : null,
+      smoothNormalLeft: variants.some((v) => v.readsLeftSmoothedNormal) ? (this.smoothed.left?.normals ?? null) : null,
       vertexCurvature: variants.some((v) => v.needsVertexCurvature) ? this.vertexCurvature : null,
     };
     const current = this.mesh.geometry;
@@ -365,18 +499,33 @@ export class ShadingApp {
     }
   }
 
-  private async resmooth(): Promise<void> {
-    if (!this.geometryInfo) return;
-    const sigma = this.settings.sigma;
-    this.emit('progress', 'Smoothing normals', 0);
+  private async resmooth(side: CompareSide, sigma: number): Promise<void> {
+    this.smoothingFor[side] = sigma;
+    this.emit('progress', side === 'left' ? 'Smoothing normals (left side)' : 'Smoothing normals', 0);
     try {
-      this.smoothedNormals = await this.worker.smooth(sigma);
-      this.smoothedSigma = sigma;
+      const normals = await this.worker.smooth(sigma, side);
+      this.smoothed[side] = { sigma, normals };
       this.applyAll();
     } catch (error) {
       if (!(error instanceof SupersededError)) this.emit('error', `Could not smooth the normals: ${messageOf(error)}`);
     } finally {
+      if (this.smoothingFor[side] === sigma) this.smoothingFor[side] = NaN;
       this.emit('progress', '', null);
+    }
+  }
+
+  /**
+   * Starts the smoothing each side's sigma needs. The left side gets a buffer of its own
+   * only while it is compared, reads smoothed normals, and its sigma differs.
+   */
+  private ensureSmoothedNormals(leftNeedsOwn: boolean, leftSigma: number): void {
+    if (!this.geometryInfo) return;
+    if (!leftNeedsOwn) this.smoothed.left = null;
+    const wanted: [CompareSide, number][] = [['right', this.settings.sigma]];
+    if (leftNeedsOwn) wanted.push(['left', leftSigma]);
+    for (const [side, sigma] of wanted) {
+      if (this.smoothed[side]?.sigma === sigma || this.smoothingFor[side] === sigma) continue;
+      this.track(this.resmooth(side, sigma));
     }
   }
 
@@ -385,22 +534,30 @@ export class ShadingApp {
     this.mesh.geometry = new THREE.BufferGeometry(); // syncAttributes fills it
     this.mesh.visible = true;
     this.geometryInfo = prepared;
-    this.smoothedNormals = prepared.smoothedNormals;
-    this.smoothedSigma = sigma;
+    this.smoothed.right = { sigma, normals: prepared.smoothedNormals };
+    this.smoothed.left = null;
+    this.smoothingFor.right = this.smoothingFor.left = NaN;
     this.vertexCurvature = null;
     this.vertexCurvatureMilliseconds = NaN;
     this.vertexCurvatureRequested = false;
-    this.applyAll();
-    // sigma may have moved while the model was being prepared
-    if (this.settings.sigma !== this.smoothedSigma) this.track(this.resmooth());
+    this.applyAll(); // also re-smooths if sigma moved while the model was being prepared
   }
 
   /** Pushes the whole state into three.js objects: uniforms, variant, transforms, camera. */
   private applyAll(): void {
     const s = this.settings;
     this.materials.update(s);
-    this.variant = this.effectiveVariant();
-    this.compareVariant = s.compare === 'off' ? null : this.effectiveVariant(undefined, s.compareLeftMode === 'auto' ? plainCounterpart(s.mode) : s.compareLeftMode);
+    this.variant = this.effectiveVariant(s);
+    this.compareVariant = null;
+    if (s.compare !== 'off') {
+      const left = sideSettings(s, 'left');
+      const leftNeedsOwn = shaderVariant(left).needsSmoothedNormal && left.sigma !== s.sigma;
+      this.ensureSmoothedNormals(leftNeedsOwn, left.sigma);
+      // until its own buffer arrives, the left side shows the right side's smoothing
+      this.compareVariant = this.effectiveVariant(left, undefined, { leftSmoothedNormal: leftNeedsOwn && this.smoothed.left !== null });
+    } else {
+      this.ensureSmoothedNormals(false, NaN);
+    }
     this.syncAttributes(this.compareVariant ? [this.variant, this.compareVariant] : [this.variant]);
     this.mesh.material = this.materials.material(this.variant);
     this.renderer.setClearColor(new THREE.Color().setRGB(...hexToVector(s.background).toArray(), THREE.SRGBColorSpace), 1);

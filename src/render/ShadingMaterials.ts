@@ -51,6 +51,7 @@ export class ShadingMaterials {
     goochA: { value: 0 },
     goochB: { value: 0 },
     goochWarmOnLit: { value: true },
+    probeOutput: { value: 0 },
   };
 
   private readonly materials = new Map<string, THREE.ShaderMaterial>();

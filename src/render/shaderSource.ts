@@ -4,6 +4,8 @@
  */
 import vertexShader from '../../shaders/shading.vert.glsl?raw';
 import fragmentShader from '../../shaders/shading.frag.glsl?raw';
+import fullscreenVertexShader from '../../shaders/fullscreen.vert.glsl?raw';
+import differenceFragmentShader from '../../shaders/difference.frag.glsl?raw';
 
 const chunkFiles = import.meta.glob('../../shaders/chunks/*.glsl', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
 
@@ -24,3 +26,5 @@ export function resolveIncludes(source: string, seen: readonly string[] = []): s
 
 export const SHADING_VERTEX_SHADER = resolveIncludes(vertexShader);
 export const SHADING_FRAGMENT_SHADER = resolveIncludes(fragmentShader);
+export const FULLSCREEN_VERTEX_SHADER = resolveIncludes(fullscreenVertexShader);
+export const DIFFERENCE_FRAGMENT_SHADER = resolveIncludes(differenceFragmentShader);

@@ -11,6 +11,8 @@ export interface ShaderVariant {
   key: string;
   defines: Record<string, string>;
   needsSmoothedNormal: boolean;
+  /** Reads the left side's own smoothed normals (attribute smoothNormalLeft) instead of smoothNormal. */
+  readsLeftSmoothedNormal: boolean;
   /** The per-vertex curvature attribute (vertex estimator). */
   needsVertexCurvature: boolean;
   /** The depth-gradient pass must run first (hessian estimator); its variant. */
@@ -36,37 +38,49 @@ const METHOD_DEFINES: Record<CurvatureMethod, string | null> = {
 export type VariantSettings = Pick<Settings, 'mode' | 'curvatureMethod' | 'reflectanceScaling'>;
 
 /** What a float read-back measures instead of the displayed colour. */
-export type Measurement = 'color' | 'curvature' | 'position';
+export type Measurement = 'color' | 'curvature' | 'position' | 'probe';
 
 function variantOf(names: string[], extra: Omit<ShaderVariant, 'key' | 'defines'>): ShaderVariant {
   names.sort();
   return { key: names.join('|'), defines: Object.fromEntries(names.map((name) => [name, ''])), ...extra };
 }
 
-export function shaderVariant(settings: VariantSettings, measurement?: Measurement): ShaderVariant {
+export interface VariantOptions {
+  /** The left side of a comparison has a sigma of its own, in a second attribute. */
+  leftSmoothedNormal?: boolean;
+}
+
+export function shaderVariant(settings: VariantSettings, measurement?: Measurement, options: VariantOptions = {}): ShaderVariant {
   const { style } = modeInfo(settings.mode);
-  const needs = modeNeeds(settings.mode);
-  const scalingHere = needs.reflectanceScaling && (settings.reflectanceScaling === 'all-styles' || style === 'blinn-phong');
+  const probe = measurement === 'probe';
+  // the probe reports n_s, n', P and G whatever the mode shades with
+  const needs = probe ? { smoothedNormal: true, curvature: true, reflectanceScaling: true } : modeNeeds(settings.mode);
+  const scalingHere = probe || (needs.reflectanceScaling && (settings.reflectanceScaling === 'all-styles' || style === 'blinn-phong'));
   const curvature = style === 'curvature-view' || scalingHere || measurement === 'curvature';
   const methodDefine = curvature ? METHOD_DEFINES[settings.curvatureMethod] : null;
   const names = [STYLE_DEFINES[style]];
+  const leftSmoothed = needs.smoothedNormal && options.leftSmoothedNormal === true;
   if (needs.smoothedNormal) names.push('USE_SHARPENING');
+  if (leftSmoothed) names.push('SMOOTH_NORMAL_LEFT');
   if (curvature) names.push('USE_CURVATURE');
   if (methodDefine) names.push(methodDefine);
   if (scalingHere) names.push('USE_REFLECTANCE_SCALING');
   if (measurement === 'color') names.push('MEASURE_COLOR');
   if (measurement === 'curvature') names.push('MEASURE_CURVATURE');
   if (measurement === 'position') names.push('MEASURE_POSITION');
+  if (probe) names.push('MEASURE_PROBE');
   const hessian = methodDefine === 'CURVATURE_METHOD_HESSIAN';
   const depthGradientPass = hessian
-    ? variantOf(needs.smoothedNormal ? ['PASS_DEPTH_GRADIENT', 'USE_SHARPENING'] : ['PASS_DEPTH_GRADIENT'], {
+    ? variantOf(['PASS_DEPTH_GRADIENT', ...(needs.smoothedNormal ? ['USE_SHARPENING'] : []), ...(leftSmoothed ? ['SMOOTH_NORMAL_LEFT'] : [])], {
         needsSmoothedNormal: needs.smoothedNormal,
+        readsLeftSmoothedNormal: leftSmoothed,
         needsVertexCurvature: false,
         depthGradientPass: null,
       })
     : null;
   return variantOf(names, {
     needsSmoothedNormal: needs.smoothedNormal,
+    readsLeftSmoothedNormal: leftSmoothed,
     needsVertexCurvature: methodDefine === 'CURVATURE_METHOD_VERTEX',
     depthGradientPass,
   });

@@ -2,8 +2,9 @@
  * The comparison's labels and, in the split view, its draggable divider. Dragging writes
  * `splitPosition`; everything else follows the settings. Text only, never markup.
  */
-import type { Settings } from '../settings/Settings.ts';
-import { modeInfo, plainCounterpart } from '../settings/modes.ts';
+import { SETTINGS_SCHEMA, SIDE_PARAMETER_KEYS, type Settings } from '../settings/Settings.ts';
+import { modeInfo } from '../settings/modes.ts';
+import { leftMode } from '../settings/compareSides.ts';
 
 export class CompareOverlay {
   private readonly leftLabel = document.createElement('div');
@@ -42,13 +43,30 @@ export class CompareOverlay {
     this.leftLabel.hidden = this.rightLabel.hidden = !visible;
     this.divider.hidden = layout !== 'split';
     if (!settings || !visible) return;
-    const left = settings.compareLeftMode === 'auto' ? plainCounterpart(settings.mode) : settings.compareLeftMode;
-    this.leftLabel.textContent = modeInfo(left).label;
-    this.rightLabel.textContent = modeInfo(settings.mode).label;
+    const left = `${modeInfo(leftMode(settings)).label}${ownParameters(settings)}`;
+    const right = modeInfo(settings.mode).label;
+    if (layout === 'difference') {
+      this.leftLabel.hidden = true;
+      this.rightLabel.textContent = `${right} − ${left}: luminance × ${settings.differenceGain}`;
+      this.rightLabel.style.left = '50%';
+      this.rightLabel.classList.add('compare-label--centred');
+      return;
+    }
+    this.rightLabel.classList.remove('compare-label--centred');
+    this.leftLabel.textContent = left;
+    this.rightLabel.textContent = right;
     this.position = layout === 'split' ? settings.splitPosition : 0.5;
     const percent = `${(100 * this.position).toFixed(2)}%`;
     this.divider.style.left = percent;
     this.leftLabel.style.right = `calc(100% - ${percent} + 8px)`;
     this.rightLabel.style.left = `calc(${percent} + 8px)`;
   }
+}
+
+/** The left side's own values that differ from the right side's, e.g. " (lambda sharpen 0, sigma 4)". */
+function ownParameters(settings: Settings): string {
+  const own = SIDE_PARAMETER_KEYS.filter((key) => settings.left[key] !== undefined && settings.left[key] !== settings[key]);
+  if (own.length === 0) return '';
+  const shown = own.slice(0, 3).map((key) => `${SETTINGS_SCHEMA[key].label.replace(/ \(.*\)$/, '')} ${String(settings.left[key])}`);
+  return ` (${shown.join(', ')}${own.length > 3 ? ', …' : ''})`;
 }

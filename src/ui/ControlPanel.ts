@@ -1,16 +1,25 @@
 /**
  * The lil-gui panel, generated from SETTINGS_SCHEMA: one controller per setting, with
  * the schema's help text as its tooltip. It edits a copy and sends each change to the app.
+ * "edit side" points the shading parameters at the left side of a comparison: they then
+ * show and write `left`, the left side's own values.
  */
 import GUI, { type Controller } from 'lil-gui';
-import { SETTINGS_SCHEMA, SETTING_KEYS, type Settings } from '../settings/Settings.ts';
+import { SETTINGS_SCHEMA, SETTING_KEYS, SIDE_PARAMETER_KEYS, type ParameterKey, type Settings, type SideParameterKey } from '../settings/Settings.ts';
+import { sideSettings, type CompareSide } from '../settings/compareSides.ts';
 import { MODES } from '../settings/modes.ts';
 import { PRESETS } from '../settings/presets.ts';
+
+const SIDE_KEYS: ReadonlySet<string> = new Set<SideParameterKey>(SIDE_PARAMETER_KEYS);
+const SIDE_FOLDERS = [...new Set(SIDE_PARAMETER_KEYS.map((key) => SETTINGS_SCHEMA[key].folder))];
 
 export class ControlPanel {
   readonly gui: GUI;
   private readonly values: Settings;
-  private readonly controllers = new Map<keyof Settings, Controller>();
+  private readonly controllers = new Map<ParameterKey, Controller>();
+  private readonly folders = new Map<string, GUI>();
+  private readonly editing: { side: CompareSide } = { side: 'right' };
+  private latest: Settings;
 
   constructor(
     initial: Settings,
@@ -19,8 +28,9 @@ export class ControlPanel {
     container?: HTMLElement,
   ) {
     this.values = { ...initial };
+    this.latest = initial;
     this.gui = new GUI({ title: 'Geometry-based shading', container, width: 300 });
-    const folders = new Map<string, GUI>();
+    const folders = this.folders;
     for (const key of SETTING_KEYS) {
       const spec = SETTINGS_SCHEMA[key];
       let folder = folders.get(spec.folder);
@@ -32,8 +42,18 @@ export class ControlPanel {
       const controller = this.addController(folder, key);
       controller.name(spec.label);
       controller.domElement.title = spec.help;
-      controller.onChange((value: unknown) => this.onChange({ [key]: value } as Partial<Settings>));
+      controller.onChange((value: unknown) => this.onChange(this.patchFor(key, value)));
       this.controllers.set(key, controller);
+    }
+    const compare = folders.get('Compare');
+    if (compare) {
+      compare
+        .add(this.editing, 'side', ['right', 'left'])
+        .name('edit side')
+        .onChange(() => this.update(this.latest)).domElement.title =
+        'Which side of the comparison the Enhancement, Blinn-Phong, Toon and Gooch controls edit. The left side keeps its own values; the model, camera and light are shared.';
+      const reset = { 'left = right': () => this.onChange({ left: {} }) };
+      compare.add(reset, 'left = right').domElement.title = 'Drops the left side\'s own parameters: it follows the right side again (its mode stays).';
     }
     const presets = this.gui.addFolder('Presets');
     const presetActions = {
@@ -50,11 +70,26 @@ export class ControlPanel {
 
   /** Shows settings changed elsewhere (URL, API, keys, orbit). */
   update(settings: Settings): void {
+    this.latest = settings;
+    const left = this.editing.side === 'left' && settings.compare !== 'off';
     Object.assign(this.values, settings);
+    if (left) {
+      const leftSettings = sideSettings(settings, 'left');
+      for (const key of SIDE_PARAMETER_KEYS) (this.values as unknown as Record<string, unknown>)[key] = leftSettings[key];
+    }
+    for (const name of SIDE_FOLDERS) this.folders.get(name)?.title(left ? `${name} — left side` : name);
     for (const controller of this.controllers.values()) controller.updateDisplay();
   }
 
-  private addController(folder: GUI, key: keyof Settings): Controller {
+  /** A change of one control: to the left side's own values while that side is edited. */
+  private patchFor(key: ParameterKey, value: unknown): Partial<Settings> {
+    if (this.editing.side === 'left' && this.latest.compare !== 'off' && SIDE_KEYS.has(key)) {
+      return { left: { ...this.latest.left, [key]: value } };
+    }
+    return { [key]: value } as Partial<Settings>;
+  }
+
+  private addController(folder: GUI, key: ParameterKey): Controller {
     const spec = SETTINGS_SCHEMA[key];
     switch (spec.kind) {
       case 'number':

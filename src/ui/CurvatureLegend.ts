@@ -1,4 +1,7 @@
-/** The curvature views' colour legend: the diverging map with its range, in the app's units. */
+/**
+ * The diverging map's legend: the curvature views' range in the app's units, or the
+ * difference view's luminance difference.
+ */
 import { DIVERGING_COLORMAP } from '../render/divergingColormap.ts';
 import type { Settings } from '../settings/Settings.ts';
 import { modeInfo } from '../settings/modes.ts';
@@ -25,6 +28,15 @@ export class CurvatureLegend {
   }
 
   update(settings: Settings): void {
+    if (settings.compare === 'difference') {
+      const reach = format(1 / settings.differenceGain);
+      this.element.hidden = false;
+      this.title.textContent = `luminance difference, right − left (× ${settings.differenceGain})`;
+      this.minLabel.textContent = `−${reach} right darker`;
+      this.zeroLabel.textContent = '0';
+      this.maxLabel.textContent = `right brighter +${reach}`;
+      return;
+    }
     const visible = modeInfo(settings.mode).style === 'curvature-view';
     this.element.hidden = !visible;
     if (!visible) return;

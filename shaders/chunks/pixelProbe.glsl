@@ -1,0 +1,27 @@
+// The pixel probe: the method's quantities at one pixel, four floats per draw, chosen by
+// probeOutput. Its variant always sharpens and scales, so n_s, n', P and G exist for
+// every style; delta is the style's diffuse term (Lambert and Blinn-Phong rho_d, toon the
+// quantised delta_d, Gooch the blend weight t).
+//   0: (n, 1)            1: (n_s, k of n)        2: (n', k of n')
+//   3: (delta of n, delta of n', P, G(delta of n', P))
+
+uniform int probeOutput;
+
+float probeDelta(vec3 normal) {
+  float cosine = dot(normal, lightDirection);
+#if defined(STYLE_TOON)
+  return floor(0.5 + toonQ * safePow(max(cosine, 0.0), toonR)) / toonQ;
+#elif defined(STYLE_GOOCH)
+  return 0.5 * (1.0 + cosine);
+#else
+  return max(cosine, 0.0);
+#endif
+}
+
+vec4 probeValues(vec3 normal, vec3 smoothedNormal, vec3 sharpenedNormal, float curvatureOfNormal, float curvatureOfSharpened, float P) {
+  if (probeOutput == 0) return vec4(normal, 1.0);
+  if (probeOutput == 1) return vec4(smoothedNormal, curvatureOfNormal);
+  if (probeOutput == 2) return vec4(sharpenedNormal, curvatureOfSharpened);
+  float delta = probeDelta(sharpenedNormal);
+  return vec4(probeDelta(normal), delta, P, reflectanceScaling(delta, P));
+}

@@ -1,0 +1,55 @@
+/**
+ * The pixel probe's readout as lines of text: what each quantity is, in the method's
+ * terms, with the value at the probed pixel. Pure, so that it is tested in Node.
+ */
+import type { ProbeReading } from '../app/ShadingApp.ts';
+import type { Settings } from '../settings/Settings.ts';
+import { modeInfo } from '../settings/modes.ts';
+
+export interface ProbeLine {
+  label: string;
+  value: string;
+}
+
+const DELTA_NAMES = { lambert: 'ρ_d = n·l', 'blinn-phong': 'ρ_d = n·l', toon: 'δ_d, quantised', gooch: 't = (1 + n·l)/2', 'normal-view': 'ρ_d = n·l', 'curvature-view': 'ρ_d = n·l' } as const;
+
+export function probeLines(reading: ProbeReading, settings: Settings): ProbeLine[] {
+  const info = modeInfo(reading.mode);
+  const side = reading.side ? ` (${reading.side} side)` : '';
+  if (!reading.covered) return [{ label: info.label + side, value: 'background: no surface here' }];
+  const delta = DELTA_NAMES[info.style];
+  const lambdaCurv = settings.linkLambdas ? settings.lambdaSharp : settings.lambdaCurv;
+  const gUsed = info.enhanced && info.style !== 'normal-view' && info.style !== 'curvature-view' && (settings.reflectanceScaling === 'all-styles' || info.style === 'blinn-phong');
+  const hessian = settings.curvatureMethod === 'hessian';
+  const lines: ProbeLine[] = [
+    { label: 'mode', value: info.label + side },
+    { label: 'n (view space)', value: vector(reading.normal) },
+    { label: `n_s (σ = ${number(settings.sigma)})`, value: vector(reading.smoothedNormal) },
+    { label: `n′ = normalize(n + ${number(settings.lambdaSharp)} (n − n_s))`, value: vector(reading.sharpenedNormal) },
+    // pass 1 of the hessian method holds n' only, so its k(n) would repeat k(n')
+    { label: 'k(n), mean curvature × radius', value: hessian ? 'n/a: the hessian method’s pass 1 holds n′ only' : number(reading.curvatureOfNormal) },
+    { label: "k(n′)", value: number(reading.curvatureOfSharpened) },
+    { label: `δ(n): ${delta}`, value: number(reading.deltaOfNormal) },
+    { label: 'δ(n′)', value: number(reading.deltaOfSharpened) },
+    { label: `P = (${number(lambdaCurv)} |k(n′)|)^${number(settings.alpha)}`, value: number(reading.curvatureMapping) },
+    { label: "G(δ(n′), P)", value: number(reading.reflectanceScale) },
+  ];
+  lines.push({
+    label: 'this mode uses',
+    value: info.enhanced
+      ? `n′${info.style === 'curvature-view' ? ', k(n′)' : ''}${gUsed ? ' and G' : info.style === 'normal-view' || info.style === 'curvature-view' ? '' : ', not G (G applies to Blinn-Phong only)'}`
+      : `n${info.style === 'curvature-view' ? ' and k(n)' : ' and δ(n)'}; the enhanced values show its enhanced form`,
+  });
+  return lines;
+}
+
+function number(value: number): string {
+  if (!Number.isFinite(value)) return String(value);
+  if (value === 0) return '0';
+  const magnitude = Math.abs(value);
+  return magnitude >= 1e4 || magnitude < 1e-3 ? value.toExponential(2) : Number(value.toPrecision(4)).toString();
+}
+
+function vector(v: readonly number[]): string {
+  return `(${v.map((c) => c.toFixed(3)).join(', ')})`;
+}
