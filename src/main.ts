@@ -8,7 +8,10 @@ import { CurvatureLegend } from './ui/CurvatureLegend.ts';
 import { CompareOverlay } from './ui/CompareOverlay.ts';
 import { ShortcutHelp } from './ui/ShortcutHelp.ts';
 import { EquationsPanel } from './ui/EquationsPanel.ts';
+import { PixelProbe } from './ui/PixelProbe.ts';
 import { StatusOverlay } from './ui/StatusOverlay.ts';
+import { OverlayLayout } from './ui/overlayLayout.ts';
+import { OneSheetAtATime } from './ui/narrowScreen.ts';
 import { installKeyboardShortcuts } from './ui/keyboardShortcuts.ts';
 import { createAutomationApi } from './api/automationApi.ts';
 import { ModelLoader } from './loaders/ModelLoader.ts';
@@ -34,7 +37,9 @@ function start(): void {
 
   const initial = settingsFromQuery(window.location.search, { ...DEFAULT_SETTINGS }, warn);
   const app = new ShadingApp(canvas, initial);
-  const legend = new CurvatureLegend(root);
+  const layout = new OverlayLayout(root);
+  const sheets = new OneSheetAtATime();
+  const legend = new CurvatureLegend(layout.bottom);
   const copyLink = () => {
     navigator.clipboard.writeText(window.location.href).then(
       () => status.showNotice('Link copied: it reproduces this view.'),
@@ -49,8 +54,20 @@ function start(): void {
     if (panel) return panel;
     const { ControlPanel } = await import('./ui/ControlPanel.ts');
     if (panel) return panel;
-    const created = new ControlPanel(app.get(), (patch) => void app.set(validatePatch(patch, warn)), { copyLink, toggleEquations: () => equations.toggle() });
+    const created = new ControlPanel(app.get(), (patch) => void app.set(validatePatch(patch, warn)), {
+      copyLink,
+      toggleEquations: () => equations.toggle(),
+      editSide: (side) => equations.showSide(side),
+    });
     panel = created;
+    // on a phone the panel starts folded to its title bar, and gives way to the equations and the probe
+    if (sheets.isNarrow) created.gui.close();
+    sheets.add({
+      onOpen: (listener) => created.gui.onOpenClose((changed) => {
+        if (changed === created.gui && !changed._closed && !changed._hidden) listener();
+      }),
+      close: () => created.gui.close(),
+    });
     modelInput?.addToPanel(created.gui);
     return created;
   };
@@ -73,9 +90,11 @@ function start(): void {
     void openPanel();
   }
   legend.update(initial);
-  const equations = new EquationsPanel(root, initial, { hidden: embedded });
+  const equations = new EquationsPanel(layout.stack, initial, { hidden: embedded });
+  sheets.add(equations);
   const compare = new CompareOverlay(root, (splitPosition) => void app.set(validatePatch({ splitPosition: Math.min(0.95, Math.max(0.05, splitPosition)) }, warn)));
   compare.update(initial);
+  layout.watchLabels([...root.querySelectorAll<HTMLElement>('.compare-label')]);
 
   // Models from outside: file picker, drop, catalog, ?model=<url>. The URL of a downloaded model stays in the address bar.
   let modelUrl: string | null = null;
@@ -114,6 +133,7 @@ function start(): void {
     loadUrl: (url) => void loader.loadUrl(url),
     problem: (message) => status.showError(message),
   });
+  layout.bottom.append(modelInput.statusLine);
   const queryModelUrl = modelUrlFromQuery(window.location.search);
   if (queryModelUrl !== null) void loader.loadUrl(queryModelUrl);
 
@@ -139,7 +159,9 @@ function start(): void {
 
   installKeyboardShortcuts(window, () => app.get().mode, (mode) => void app.set({ mode }), { toggleEquations: () => equations.toggle() });
   new ShortcutHelp(root);
-  window.shading = createAutomationApi(app, warn);
+  const pixelProbe = new PixelProbe(root, canvas, (x, y) => app.probe(x, y), () => app.get(), layout.stack);
+  sheets.add(pixelProbe);
+  window.shading = createAutomationApi(app, warn, { probe: (x, y) => pixelProbe.probeAt(x, y) });
   installEmbedMessaging(window.shading, embedAccessFromQuery(window.location.search, window.location.origin), {
     onError: (listener) => app.on('error', listener),
   });

@@ -13,7 +13,7 @@ export const CURVATURE_METHODS = ['shape-operator', 'hessian', 'vertex', 'seed']
 export type CurvatureMethod = (typeof CURVATURE_METHODS)[number];
 
 export const REFLECTANCE_SCALING_SCOPES = ['all-styles', 'blinn-phong-only'] as const;
-export const COMPARE_LAYOUTS = ['off', 'split', 'side-by-side'] as const;
+export const COMPARE_LAYOUTS = ['off', 'split', 'side-by-side', 'difference'] as const;
 export type CompareLayout = (typeof COMPARE_LAYOUTS)[number];
 export const COMPARE_LEFT_MODES = ['auto', ...MODE_IDS] as const;
 export type CompareLeftMode = (typeof COMPARE_LEFT_MODES)[number];
@@ -31,7 +31,10 @@ export interface Settings {
 
   compare: CompareLayout;
   compareLeftMode: CompareLeftMode;
+  /** The left side's own shading parameters; a key absent here follows the right side. */
+  left: SideOverrides;
   splitPosition: number;
+  differenceGain: number;
 
   sigma: number;
   lambdaSharp: number;
@@ -79,6 +82,22 @@ export interface Settings {
   background: HexColor;
 }
 
+/**
+ * What each side of a comparison may set for itself: every shading parameter. The model,
+ * camera, light and background are shared, so that both sides show the same view.
+ */
+export const SIDE_PARAMETER_KEYS = [
+  'sigma', 'lambdaSharp', 'lambdaCurv', 'linkLambdas', 'alpha', 'curvatureMethod', 'hessianForeshortening', 'curvatureRange', 'reflectanceScaling',
+  'ka', 'kd', 'ks', 'shininess', 'ambientColor', 'diffuseColor', 'specularColor',
+  'toonQ', 'toonR', 'toonAmbientWeight', 'toonDiffuseWeight', 'toonBand1', 'toonBand2', 'toonBand3', 'toonColor1', 'toonColor2', 'toonColor3', 'toonColor4',
+  'goochSurface', 'goochWarm', 'goochCool', 'goochA', 'goochB', 'goochWarmOnLit',
+] as const satisfies readonly (keyof Settings)[];
+export type SideParameterKey = (typeof SIDE_PARAMETER_KEYS)[number];
+export type SideOverrides = Partial<Pick<Settings, SideParameterKey>>;
+
+/** The settings that are single parameters (everything but the left side's overrides). */
+export type ParameterKey = Exclude<keyof Settings, 'left'>;
+
 interface ParamBase {
   label: string;
   /** What it does, in the method's terms: tooltips and README. */
@@ -108,15 +127,16 @@ const num = (folder: ParamBase['folder'], label: string, min: number, max: numbe
 });
 const color = (folder: ParamBase['folder'], label: string, help: string): ColorParam => ({ kind: 'color', folder, label, help });
 
-export const SETTINGS_SCHEMA: { readonly [K in keyof Settings]: ParamSpec } = {
+export const SETTINGS_SCHEMA: { readonly [K in ParameterKey]: ParamSpec } = {
   mode: { kind: 'enum', folder: 'Model', label: 'mode', options: MODE_IDS, help: 'Shading style or diagnostic view (keys 0-9 and L).' },
   model: { kind: 'enum', folder: 'Model', label: 'model', options: MODEL_IDS, help: 'Built-in model. "bumpy" has fine bumps, concavities and convexities at several scales; the others after "bunny" are analytic test shapes with closed-form curvature.' },
   tessellation: num('Model', 'tessellation (triangles)', 200, 1_000_000, 100, 'Target triangle count of the analytic shapes (sphere, capsule, torus, ellipsoid, saddle, wave).'),
   modelScale: num('Model', 'model scale', 1e-6, 1e6, 0.001, 'Multiplies the model size. Every parameter is in model-relative units, so the picture must not change.'),
 
-  compare: { kind: 'enum', folder: 'Compare', label: 'compare', options: COMPARE_LAYOUTS, help: 'Before and after: a split view with a draggable divider, or two views side by side. Both sides share the camera, the light and the parameters.' },
+  compare: { kind: 'enum', folder: 'Compare', label: 'compare', options: COMPARE_LAYOUTS, help: 'Before and after: a split view with a draggable divider, two views side by side, or their difference. Both sides share the model, camera and light; each has its own mode and parameters (edit the left side with "edit side").' },
   compareLeftMode: { kind: 'enum', folder: 'Compare', label: 'left side', options: COMPARE_LEFT_MODES, help: 'The mode on the left; "auto" is the plain style of the mode on the right (enhanced Gooch -> Gooch).' },
   splitPosition: num('Compare', 'divider', 0.05, 0.95, 0.01, 'Where the split view divides, as a fraction of the width (drag the divider).'),
+  differenceGain: num('Compare', 'difference gain', 1, 64, 1, 'Difference view: luminance of right minus left, times this gain, on the diverging map (red: the right side is brighter, blue: darker, grey: equal).'),
 
   sigma: num('Enhancement', 'sigma (edge lengths)', 0, 8, 0.1, 'Width of the Gaussian that smooths the normal field (Eq. 5), in mean edge lengths, measured on the surface. 0 = the seed\'s one-ring average.'),
   lambdaSharp: num('Enhancement', 'lambda sharpen', -1, 8, 0.05, 'Unsharp-mask strength (Eq. 6): n\' = normalize(n + lambda (n - n_s)). Negative values smooth.'),
@@ -128,31 +148,31 @@ export const SETTINGS_SCHEMA: { readonly [K in keyof Settings]: ParamSpec } = {
   curvatureRange: num('Enhancement', 'curvature view range', 0.1, 200, 0.1, 'Curvature value shown at the ends of the colour map (dimensionless: mean curvature x model radius).'),
   reflectanceScaling: { kind: 'enum', folder: 'Enhancement', label: 'G applies to', options: REFLECTANCE_SCALING_SCOPES, help: 'Which enhanced styles apply the reflectance scaling G. The seed applied it in Blinn-Phong only.' },
 
-  ka: num('Blinn-Phong', 'Ka', 0, 1, 0.01, 'Ambient weight.'),
-  kd: num('Blinn-Phong', 'Kd', 0, 1, 0.01, 'Diffuse weight.'),
-  ks: num('Blinn-Phong', 'Ks', 0, 1, 0.01, 'Specular weight (also the Gooch highlight).'),
+  ka: num('Blinn-Phong', 'Ka', 0, 1, 0.01, 'Ambient weight K_a in Eq. 12: I = K_a G L_a + K_d G(rho_d) L_d + K_s G(rho_s) L_s (G only in the enhanced modes).'),
+  kd: num('Blinn-Phong', 'Kd', 0, 1, 0.01, 'Diffuse weight K_d in Eq. 12, of rho_d = max(n\'.l, 0); also the Lambert mode\'s weight.'),
+  ks: num('Blinn-Phong', 'Ks', 0, 1, 0.01, 'Specular weight K_s in Eq. 12, of rho_s = (n\'.h)^shininess; also the Gooch highlight (Eq. 14).'),
   shininess: num('Blinn-Phong', 'shininess', 0, 1024, 1, 'Specular exponent: rho_s = (n\'.h)^shininess.'),
-  ambientColor: color('Blinn-Phong', 'ambient colour', 'L_a.'),
-  diffuseColor: color('Blinn-Phong', 'diffuse colour', 'L_d.'),
-  specularColor: color('Blinn-Phong', 'specular colour', 'L_s.'),
+  ambientColor: color('Blinn-Phong', 'ambient colour', 'L_a, the ambient light colour in Eq. 12 (and Lambert).'),
+  diffuseColor: color('Blinn-Phong', 'diffuse colour', 'L_d, the diffuse light colour in Eq. 12 (and Lambert).'),
+  specularColor: color('Blinn-Phong', 'specular colour', 'L_s, the specular light colour in Eq. 12 and the Gooch highlight.'),
 
   toonQ: num('Toon', 'Q (levels)', 1, 16, 1, 'Cartoon quantisation (Eq. 13): delta_d = floor(0.5 + Q rho_d^r) / Q.'),
-  toonR: num('Toon', 'r', 0.05, 4, 0.05, 'Cartoon exponent (Eq. 13).'),
+  toonR: num('Toon', 'r', 0.05, 4, 0.05, 'Cartoon exponent r (Eq. 13): delta_d = floor(0.5 + Q rho_d^r) / Q.'),
   toonAmbientWeight: num('Toon', 'ambient weight', 0, 1, 0.01, 'Weight of delta_a in the toon intensity (the seed: 0.1).'),
   toonDiffuseWeight: num('Toon', 'diffuse weight', 0, 1, 0.01, 'Weight of delta_d in the toon intensity (the seed: 0.9).'),
   toonBand1: num('Toon', 'band 1 above', 0, 2, 0.01, 'Intensity above which the first toon colour is used.'),
   toonBand2: num('Toon', 'band 2 above', 0, 2, 0.01, 'Intensity above which the second toon colour is used.'),
   toonBand3: num('Toon', 'band 3 above', 0, 2, 0.01, 'Intensity above which the third toon colour is used; the fourth below.'),
-  toonColor1: color('Toon', 'colour 1', 'Brightest band.'),
-  toonColor2: color('Toon', 'colour 2', 'Second band.'),
-  toonColor3: color('Toon', 'colour 3', 'Third band.'),
-  toonColor4: color('Toon', 'colour 4', 'Darkest band.'),
+  toonColor1: color('Toon', 'colour 1', 'Toon colour c_1: where the toon intensity i is above band 1 (Eq. 13).'),
+  toonColor2: color('Toon', 'colour 2', 'Toon colour c_2: where i is above band 2.'),
+  toonColor3: color('Toon', 'colour 3', 'Toon colour c_3: where i is above band 3.'),
+  toonColor4: color('Toon', 'colour 4', 'Toon colour c_4: where i is at or below band 3.'),
 
-  goochSurface: color('Gooch', 'surface k_d', 'Surface colour mixed into both tones.'),
+  goochSurface: color('Gooch', 'surface k_d', 'Surface colour k_d of Eq. 14, mixed into both tones (shares a and b).'),
   goochWarm: color('Gooch', 'warm k_yellow', 'Warm tone: k_warm = k_yellow + b k_d.'),
   goochCool: color('Gooch', 'cool k_blue', 'Cool tone: k_cool = k_blue + a k_d.'),
-  goochA: num('Gooch', 'a (cool)', 0, 1, 0.01, 'Share of k_d in the cool tone.'),
-  goochB: num('Gooch', 'b (warm)', 0, 1, 0.01, 'Share of k_d in the warm tone.'),
+  goochA: num('Gooch', 'a (cool)', 0, 1, 0.01, 'Share a of k_d in the cool tone: k_cool = k_blue + a k_d (Eq. 14).'),
+  goochB: num('Gooch', 'b (warm)', 0, 1, 0.01, 'Share b of k_d in the warm tone: k_warm = k_yellow + b k_d (Eq. 14).'),
   goochWarmOnLit: { kind: 'boolean', folder: 'Gooch', label: 'warm on lit side', help: 'Gooch 1998 and the seed put warm on lit areas; Eq. 14 read literally puts cool there.' },
 
   lightAzimuth: num('Light & view', 'light azimuth', -180, 180, 1, 'Light direction around the vertical axis, degrees.'),
@@ -161,7 +181,7 @@ export const SETTINGS_SCHEMA: { readonly [K in keyof Settings]: ParamSpec } = {
   cameraAzimuth: num('Light & view', 'camera azimuth', -180, 180, 0.1, 'Camera position around the vertical axis through the model centre, degrees (orbit with the mouse).'),
   cameraElevation: num('Light & view', 'camera elevation', -89, 89, 0.1, 'Camera position above the horizontal, degrees.'),
   cameraDistance: num('Light & view', 'camera distance', 1.05, 100, 0.01, 'Camera distance from the model centre, in model radii (scroll to zoom).'),
-  background: color('Light & view', 'background', 'Background colour.'),
+  background: color('Light & view', 'background', 'Colour behind the model (not shaded; also what the difference view compares there).'),
 };
 
-export const SETTING_KEYS = Object.keys(SETTINGS_SCHEMA) as (keyof Settings)[];
+export const SETTING_KEYS = Object.keys(SETTINGS_SCHEMA) as ParameterKey[];

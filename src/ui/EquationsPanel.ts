@@ -4,18 +4,24 @@
  * embed it starts hidden, so the figure shows only the canvas. Text nodes only, no markup.
  */
 import type { Settings } from '../settings/Settings.ts';
+import type { CompareSide } from '../settings/compareSides.ts';
 import { equationsFor, type EquationLine } from './equationText.ts';
+import { NARROW_SCREEN, type Sheet } from './narrowScreen.ts';
 
-export class EquationsPanel {
+export class EquationsPanel implements Sheet {
   readonly element = document.createElement('section');
   private readonly header = document.createElement('button');
   private readonly body = document.createElement('div');
   private readonly title = document.createElement('h2');
   private readonly list = document.createElement('ol');
   private readonly notes = document.createElement('ul');
+  private readonly openListeners: (() => void)[] = [];
+  private side: CompareSide = 'right';
+  private latest: Settings;
 
   /** hidden: the whole panel starts hidden (embeds); else it starts open on wide screens only. */
   constructor(parent: HTMLElement, initial: Settings, private readonly options: { hidden: boolean }) {
+    this.latest = initial;
     this.element.className = 'equations-panel';
     this.element.setAttribute('aria-label', 'equations of the current mode');
     this.header.type = 'button';
@@ -30,7 +36,7 @@ export class EquationsPanel {
     parent.append(this.element);
     this.element.hidden = options.hidden;
     // On a phone the open panel would cover much of the model: start collapsed there.
-    this.setOpen(!options.hidden && window.matchMedia('(min-width: 640px)').matches);
+    this.setOpen(!options.hidden && !window.matchMedia(NARROW_SCREEN).matches);
     this.update(initial);
   }
 
@@ -49,8 +55,23 @@ export class EquationsPanel {
     }
   }
 
+  onOpen(listener: () => void): void {
+    this.openListeners.push(listener);
+  }
+
+  close(): void {
+    if (this.open) this.toggle();
+  }
+
+  /** The comparison side whose values are shown (the panel's "edit side"). */
+  showSide(side: CompareSide): void {
+    this.side = side;
+    this.update(this.latest);
+  }
+
   update(settings: Settings): void {
-    const equations = equationsFor(settings);
+    this.latest = settings;
+    const equations = equationsFor(settings, this.side);
     this.title.textContent = equations.title;
     this.list.replaceChildren(...equations.lines.map((line) => lineElement(line)));
     this.notes.replaceChildren(
@@ -64,9 +85,11 @@ export class EquationsPanel {
   }
 
   private setOpen(open: boolean): void {
+    const opening = open && this.body.hidden;
     this.body.hidden = !open;
     this.header.setAttribute('aria-expanded', String(open));
     this.header.classList.toggle('equations-panel__toggle--open', open);
+    if (opening && !this.element.hidden) for (const listener of this.openListeners) listener();
   }
 }
 

@@ -20,7 +20,8 @@ export interface ModelInputHandlers {
 export class ModelInput {
   readonly fileInput = document.createElement('input');
   private readonly dropZone = document.createElement('div');
-  private readonly statusLine = document.createElement('div');
+  /** What is shown, bottom right; main.ts puts it into the overlays' bottom bar. */
+  readonly statusLine = document.createElement('div');
   private loads = 0;
   private dragDepth = 0;
 

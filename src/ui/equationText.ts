@@ -2,10 +2,11 @@
  * The formula of the current mode with the live parameter values, as lines of text with
  * sub- and superscripts. Pure: settings in, lines out (the EquationsPanel draws them, the
  * unit test reads them). The formulas are the shaders' (shaders/chunks/*.glsl), in the
- * README's notation.
+ * README's notation. In a comparison they are of one side: the one the panel edits.
  */
-import { SETTINGS_SCHEMA, type Settings } from '../settings/Settings.ts';
+import { SETTINGS_SCHEMA, type ParameterKey, type Settings } from '../settings/Settings.ts';
 import { modeInfo, modeNeeds } from '../settings/modes.ts';
+import { sideSettings, type CompareSide } from '../settings/compareSides.ts';
 
 /** Plain text, or a subscript / superscript run. */
 export type Segment = string | { sub: string } | { sup: string };
@@ -30,7 +31,7 @@ export function lineText(line: EquationLine): string {
 }
 
 /** A number with the decimals of its slider step, more only if the value needs them. */
-export function formatValue(key: keyof Settings, value: number): string {
+export function formatValue(key: ParameterKey, value: number): string {
   const spec = SETTINGS_SCHEMA[key];
   const step = spec.kind === 'number' ? spec.step : 0.01;
   const decimals = Math.max(0, -Math.floor(Math.log10(step) + 1e-9));
@@ -39,13 +40,17 @@ export function formatValue(key: keyof Settings, value: number): string {
   return text.replace('-', MINUS);
 }
 
-export function equationsFor(settings: Settings): Equations {
+/** The equations of `side` (the right side, i.e. the settings themselves, unless comparing). */
+export function equationsFor(all: Settings, side: CompareSide = 'right'): Equations {
+  const comparing = all.compare !== 'off';
+  const shown: CompareSide = comparing ? side : 'right';
+  const settings = sideSettings(all, shown);
   const info = modeInfo(settings.mode);
   const enhanced = info.enhanced;
   const needs = modeNeeds(settings.mode);
   // the shader applies G only where both the mode and the "G applies to" scope say so (shaderVariant.ts)
   const scaled = needs.reflectanceScaling && (settings.reflectanceScaling === 'all-styles' || info.style === 'blinn-phong');
-  const v = (key: keyof Settings) => formatValue(key, settings[key] as number);
+  const v = (key: ParameterKey) => formatValue(key, settings[key] as number);
   const n = enhanced ? "n'" : 'n';
   const lines: EquationLine[] = [];
   const notes: string[] = [];
@@ -103,6 +108,13 @@ export function equationsFor(settings: Settings): Equations {
 
   if (needs.reflectanceScaling && !scaled) notes.push(`G is not applied: "G applies to" is ${settings.reflectanceScaling}, so only enhanced Blinn-Phong scales; this mode uses n' alone.`);
   if (scaled && settings.linkLambdas) notes.push("one lambda for both: the curvature mapping uses lambda sharpen.");
+  if (all.compare === 'difference') {
+    lines.push([`difference view: colour = diverging(${formatValue('differenceGain', all.differenceGain)}\u00B7(Y`, sub('right'), ` ${MINUS} Y`, sub('left'), ')), Y = 0.2126R + 0.7152G + 0.0722B']);
+  }
+  if (comparing) {
+    title += ` \u2014 ${shown} side`;
+    notes.push(`values of the ${shown} side of the comparison ("edit side" in the Compare folder chooses which).`);
+  }
   return { title, lines, notes };
 }
 
