@@ -1,12 +1,13 @@
 /**
  * The "equations" overlay: the current mode's formula with the live parameter values
- * (text from equationText.ts). Collapsible with its header button or the E key; in an
- * embed it starts hidden, so the figure shows only the canvas. Text nodes only, no markup.
+ * (text from equationText.ts). Opened and folded by its header button, the panel's
+ * "equations (E)" or the E key; in an embed it starts hidden, so the figure shows only the
+ * canvas. Text nodes only, no markup.
  */
 import type { Settings } from '../settings/Settings.ts';
 import type { CompareSide } from '../settings/compareSides.ts';
 import { equationsFor, type EquationLine } from './equationText.ts';
-import { NARROW_SCREEN, type Sheet } from './narrowScreen.ts';
+import type { Sheet } from './narrowScreen.ts';
 
 export class EquationsPanel implements Sheet {
   readonly element = document.createElement('section');
@@ -19,7 +20,7 @@ export class EquationsPanel implements Sheet {
   private side: CompareSide = 'right';
   private latest: Settings;
 
-  /** hidden: the whole panel starts hidden (embeds); else it starts open on wide screens only. */
+  /** hidden: the whole panel starts hidden (embeds: only the canvas); else it starts folded to its button. */
   constructor(parent: HTMLElement, initial: Settings, private readonly options: { hidden: boolean }) {
     this.latest = initial;
     this.element.className = 'equations-panel';
@@ -35,8 +36,8 @@ export class EquationsPanel implements Sheet {
     this.element.append(this.header, this.body);
     parent.append(this.element);
     this.element.hidden = options.hidden;
-    // On a phone the open panel would cover much of the model: start collapsed there.
-    this.setOpen(!options.hidden && !window.matchMedia(NARROW_SCREEN).matches);
+    // Folded to its button: the model comes first; the button, the panel's "equations (E)" or E opens it.
+    this.setOpen(false);
     this.update(initial);
   }
 
