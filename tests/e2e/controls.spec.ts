@@ -54,7 +54,8 @@ test('keys 0-9 and L select the modes as in the seed, [ and ] step through them'
     ['0', 'blinn-phong'], ['1', 'enhanced-blinn-phong'], ['2', 'toon'], ['3', 'enhanced-toon'], ['4', 'gooch'],
     ['5', 'enhanced-gooch'], ['6', 'curvature'], ['7', 'enhanced-curvature'], ['8', 'normal'], ['9', 'enhanced-normal'], ['l', 'lambert'],
   ];
-  await page.locator('#viewport').click({ position: { x: 20, y: 20 } });
+  // an empty spot of the canvas (the top left holds the equations button)
+  await page.locator('#viewport').click({ position: { x: 20, y: 300 } });
   for (const [key, mode] of cases) {
     await page.keyboard.press(key);
     expect(await page.evaluate(() => window.shading.get().mode), `key ${key}`).toBe(mode);
