@@ -14,6 +14,9 @@ import { ModelLoader } from './loaders/ModelLoader.ts';
 import { ModelInput } from './ui/ModelInput.ts';
 import { checkWebGL2 } from './app/checkWebGL2.ts';
 import { embedAccessFromQuery, installEmbedMessaging } from './api/embedMessaging.ts';
+import { Exporter } from './export/Exporter.ts';
+import { downloadBlob } from './export/download.ts';
+import type { Settings } from './settings/Settings.ts';
 import './style.css';
 
 const warn = (message: string) => console.warn(`[shading] ${message}`);
@@ -40,6 +43,25 @@ function start(): void {
       () => status.showError(`Could not copy to the clipboard; the link is the page address: ${window.location.href}`),
     );
   };
+  // Exports carry the same query as the address bar (a downloaded model's URL included).
+  const permalinkQuery = (settings: Settings) => queryWithModelUrl(queryFromSettings(settings, DEFAULT_SETTINGS), modelUrl);
+  const exporter = new Exporter(app, {
+    permalinkQuery,
+    link: (query) => `${window.location.origin}${window.location.pathname}${query ? `?${query}` : ''}`,
+    modelName: () => loadedModelName,
+    notice: (text) => status.showNotice(text),
+    progress: (label, fraction) => status.setProgress(label, fraction),
+    restored: () => onSettingsChanged(app.get(), false),
+  });
+  const saveExport = async (kind: 'image' | 'figure', scale: number) => {
+    try {
+      const result = kind === 'image' ? await exporter.png(scale) : await exporter.figure(scale);
+      downloadBlob(result.blob, result.fileName);
+      status.showNotice(`Saved ${result.fileName} (${result.width} × ${result.height} px).`);
+    } catch (error) {
+      status.showError(`Could not export the ${kind}: ${error instanceof Error ? error.message : String(error)}`);
+    }
+  };
   // The panel (and lil-gui with it) is a chunk of its own: an embed without it never loads it.
   const embedded = new URLSearchParams(window.location.search).get('embed') === '1';
   let panel: ControlPanel | null = null;
@@ -48,7 +70,11 @@ function start(): void {
     if (panel) return panel;
     const { ControlPanel } = await import('./ui/ControlPanel.ts');
     if (panel) return panel;
-    const created = new ControlPanel(app.get(), (patch) => void app.set(validatePatch(patch, warn)), { copyLink });
+    const created = new ControlPanel(app.get(), (patch) => void app.set(validatePatch(patch, warn)), {
+      copyLink,
+      savePng: (scale) => saveExport('image', scale),
+      saveFigure: (scale) => saveExport('figure', scale),
+    });
     panel = created;
     modelInput?.addToPanel(created.gui);
     return created;
@@ -77,6 +103,7 @@ function start(): void {
 
   // Models from outside: file picker, drop, catalog, ?model=<url>. The URL of a downloaded model stays in the address bar.
   let modelUrl: string | null = null;
+  let loadedModelName: string | null = null;
   let builtinModel = initial.model;
   // A new model, mode or comparison is a history entry (back and forward step through
   // them); parameter drags and orbiting only rewrite the current entry.
@@ -101,6 +128,7 @@ function start(): void {
     error: (message) => status.showError(message),
     loaded: (model) => {
       modelUrl = model.url;
+      loadedModelName = model.name;
       modelInput?.setLoaded(model);
       writeUrl();
     },
@@ -116,12 +144,15 @@ function start(): void {
   if (queryModelUrl !== null) void loader.loadUrl(queryModelUrl);
 
   let urlTimer = 0;
-  app.on('settingsChanged', (settings, fromView) => {
+  const onSettingsChanged = (settings: Settings, fromView: boolean) => {
+    // the figure export's own mode switches are not the user's: no history, no UI echo
+    if (exporter.switchingModes && !fromView) return;
     if (settings.model !== builtinModel) {
       // A built-in model was chosen: it replaces (and cancels) any loaded one.
       builtinModel = settings.model;
       loader.cancel();
       modelUrl = null;
+      loadedModelName = null;
       modelInput?.clear();
     }
     legend.update(settings);
@@ -130,13 +161,14 @@ function start(): void {
     // Orbiting fires many changes; write the URL once it settles.
     window.clearTimeout(urlTimer);
     urlTimer = window.setTimeout(() => writeUrl(settings), fromView ? 250 : 0);
-  });
+  };
+  app.on('settingsChanged', onSettingsChanged);
   app.on('progress', (label, fraction) => status.setProgress(label, fraction));
   app.on('error', (message) => status.showError(message));
 
   installKeyboardShortcuts(window, () => app.get().mode, (mode) => void app.set({ mode }));
   new ShortcutHelp(root);
-  window.shading = createAutomationApi(app, warn);
+  window.shading = createAutomationApi(app, warn, exporter);
   installEmbedMessaging(window.shading, embedAccessFromQuery(window.location.search, window.location.origin), {
     onError: (listener) => app.on('error', listener),
   });

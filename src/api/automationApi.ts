@@ -7,12 +7,29 @@
  *   measure(kind)   float read-back of colour or curvature (see FloatReadback)
  *   modelInfo()     vertex and triangle counts, radius, mean edge length
  *   resources()     GPU objects alive now (renderer.info) and the mesh's attributes
+ *   exportPng(scale)     the view as a PNG at 1x, 2x or 4x, the state in its metadata and name
+ *   exportFigure(scale)  the styles x plain | enhanced grid as one PNG
  */
 import type { ShadingApp } from '../app/ShadingApp.ts';
 import type { Settings } from '../settings/Settings.ts';
 import { validatePatch } from '../settings/validateSettings.ts';
 import type { Measurement } from '../render/shaderVariant.ts';
 import type { FloatImage } from '../render/FloatReadback.ts';
+import type { Exporter, ExportResult } from '../export/Exporter.ts';
+import type { FigureCell } from '../export/figureLayout.ts';
+
+/** An export as the API returns it: the PNG (text chunks included) as a data URL. */
+export interface ExportedPng {
+  fileName: string;
+  dataUrl: string;
+  width: number;
+  height: number;
+  requested: { width: number; height: number };
+  /** Why the size was reduced below scale x the drawing buffer, or null. */
+  limitedBy: string | null;
+  /** exportFigure only: each mode's picture in the figure. */
+  cells?: FigureCell[];
+}
 
 export interface ShadingApi {
   ready(): Promise<void>;
@@ -22,6 +39,8 @@ export interface ShadingApi {
   measure(kind: Measurement, width?: number, height?: number): Promise<FloatImage>;
   modelInfo(): ReturnType<ShadingApp['modelInfo']>;
   resources(): ReturnType<ShadingApp['resources']>;
+  exportPng(scale?: number): Promise<ExportedPng>;
+  exportFigure(scale?: number): Promise<ExportedPng>;
 }
 
 declare global {
@@ -30,7 +49,7 @@ declare global {
   }
 }
 
-export function createAutomationApi(app: ShadingApp, warn: (message: string) => void): ShadingApi {
+export function createAutomationApi(app: ShadingApp, warn: (message: string) => void, exporter: Exporter): ShadingApi {
   return {
     ready: () => app.ready(),
     get: () => app.get(),
@@ -42,5 +61,17 @@ export function createAutomationApi(app: ShadingApp, warn: (message: string) => 
     },
     modelInfo: () => app.modelInfo(),
     resources: () => app.resources(),
+    exportPng: async (scale = 1) => exported(await exporter.png(scale)),
+    exportFigure: async (scale = 1) => exported(await exporter.figure(scale)),
   };
+}
+
+async function exported({ fileName, blob, width, height, requested, limitedBy, cells }: ExportResult): Promise<ExportedPng> {
+  const dataUrl = await new Promise<string>((resolve, reject) => {
+    const reader = new FileReader();
+    reader.onload = () => resolve(String(reader.result));
+    reader.onerror = () => reject(reader.error ?? new Error('could not read the exported PNG'));
+    reader.readAsDataURL(blob);
+  });
+  return { fileName, dataUrl, width, height, requested, limitedBy, ...(cells ? { cells } : {}) };
 }

@@ -15,6 +15,7 @@ import { renderToFloatImage, type FloatImage } from '../render/FloatReadback.ts'
 import { DepthGradientPass } from '../render/DepthGradientPass.ts';
 import type { ShaderVariant } from '../render/shaderVariant.ts';
 import { GeometryWorkerClient, SupersededError } from './GeometryWorkerClient.ts';
+import { fitCaptureSize, type CapturedImage } from '../export/captureSize.ts';
 import type { PreparedGeometry } from '../workers/geometryProtocol.ts';
 
 const FIELD_OF_VIEW_DEGREES = 35;
@@ -207,6 +208,48 @@ export class ShadingApp {
       for (const resolve of waiters) resolve();
       this.emit('rendered');
     });
+  }
+
+  /**
+   * The view as drawn now (comparison included) at `scale` x the drawing buffer, copied
+   * into a 2D canvas. The drawing buffer is enlarged, drawn once, copied and restored and
+   * redrawn in one task, so the page never shows the large frame and no frame is queued.
+   * Sizes beyond the GPU's limits or the pixel budget are reduced (fitCaptureSize).
+   */
+  async captureImage(scale: number): Promise<CapturedImage> {
+    await this.ready();
+    if (this.contextLost) throw new Error('the graphics context is lost; export again once the picture is back');
+    const renderer = this.renderer;
+    const gl = renderer.getContext();
+    const css = renderer.getSize(new THREE.Vector2());
+    const ratio = renderer.getPixelRatio();
+    const base = renderer.getDrawingBufferSize(new THREE.Vector2());
+    const viewportDims = gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array;
+    const fitted = fitCaptureSize({ width: base.x, height: base.y }, scale, {
+      maxRenderbufferSize: gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number,
+      maxTextureSize: gl.getParameter(gl.MAX_TEXTURE_SIZE) as number,
+      maxViewportDims: [viewportDims[0], viewportDims[1]],
+    });
+    const copy = document.createElement('canvas');
+    try {
+      // pixel ratio 1 over a "CSS" size of the target: draw() and drawComparison() work in those units
+      renderer.setDrawingBufferSize(fitted.width, fitted.height, 1);
+      // the browser may give a smaller drawing buffer than asked (its own canvas limit)
+      if (gl.drawingBufferWidth !== fitted.width || gl.drawingBufferHeight !== fitted.height) {
+        Object.assign(fitted, { width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, limitedBy: "the browser's largest WebGL canvas" });
+        renderer.setDrawingBufferSize(fitted.width, fitted.height, 1);
+      }
+      copy.width = fitted.width;
+      copy.height = fitted.height;
+      this.draw();
+      const context = copy.getContext('2d');
+      if (!context) throw new Error('this browser could not create a 2D canvas for the export');
+      context.drawImage(this.canvas, 0, 0);
+    } finally {
+      renderer.setDrawingBufferSize(css.x, css.y, ratio);
+      this.draw();
+    }
+    return { ...fitted, canvas: copy };
   }
 
   private nextFrame(): Promise<void> {

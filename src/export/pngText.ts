@@ -94,7 +94,7 @@ export function encodeTextChunk({ keyword, text }: PngText): Uint8Array {
 }
 
 /** A copy of the PNG with the entries as text chunks right after IHDR (readers see them before the image data). */
-export function insertTextChunks(png: Uint8Array, entries: PngText[]): Uint8Array {
+export function insertTextChunks(png: Uint8Array, entries: PngText[]): Uint8Array<ArrayBuffer> {
   const chunks = readChunks(png);
   const afterHeader = chunks[1].offset;
   const encoded = entries.map(encodeTextChunk);

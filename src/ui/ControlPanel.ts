@@ -6,6 +6,14 @@ import GUI, { type Controller } from 'lil-gui';
 import { SETTINGS_SCHEMA, SETTING_KEYS, type Settings } from '../settings/Settings.ts';
 import { MODES } from '../settings/modes.ts';
 import { PRESETS } from '../settings/presets.ts';
+import { EXPORT_SCALES, type ExportScale } from '../export/captureSize.ts';
+
+export interface PanelActions {
+  copyLink?: () => void;
+  /** Saves the view as a PNG at the scale; resolves when done (the button is disabled meanwhile). */
+  savePng?: (scale: ExportScale) => Promise<void>;
+  saveFigure?: (scale: ExportScale) => Promise<void>;
+}
 
 export class ControlPanel {
   readonly gui: GUI;
@@ -15,7 +23,7 @@ export class ControlPanel {
   constructor(
     initial: Settings,
     private readonly onChange: (patch: Partial<Settings>) => void,
-    actions: { copyLink?: () => void } = {},
+    actions: PanelActions = {},
     container?: HTMLElement,
   ) {
     this.values = { ...initial };
@@ -46,6 +54,29 @@ export class ControlPanel {
       const share = { 'copy link': actions.copyLink };
       this.gui.add(share, 'copy link').domElement.title = 'Copies a link to exactly this view: model, mode, every parameter, camera and light.';
     }
+    this.addExportFolder(actions);
+  }
+
+  /** Export scale is a choice of the moment, not a setting: it is not in the URL. */
+  private addExportFolder({ savePng, saveFigure }: PanelActions): void {
+    if (!savePng || !saveFigure) return;
+    const folder = this.gui.addFolder('Export');
+    folder.close();
+    const values = { scale: 2 as ExportScale };
+    const scales = Object.fromEntries(EXPORT_SCALES.map((s) => [`${s}x`, s]));
+    folder.add(values, 'scale', scales).domElement.title = 'Pixels per pixel of the canvas: 2x and 4x render the same view at a higher resolution.';
+    const button = (label: string, help: string, action: (scale: ExportScale) => Promise<void>) => {
+      const run = {
+        [label]: () => {
+          controller.disable();
+          void action(values.scale).finally(() => controller.enable());
+        },
+      };
+      const controller = folder.add(run, label);
+      controller.domElement.title = help;
+    };
+    button('save PNG', 'Saves what the canvas shows as a PNG; its metadata and file name hold the state (the link and every setting).', savePng);
+    button('save figure', 'Saves one PNG with Blinn-Phong, toon and Gooch (rows), plain and enhanced (columns), labelled, with the parameters as a caption.', saveFigure);
   }
 
   /** Shows settings changed elsewhere (URL, API, keys, orbit). */

@@ -1,0 +1,96 @@
+/**
+ * What an exported PNG says about itself: its file name (the state in short form), its
+ * title and caption, and the text metadata (permalink query and full settings).
+ */
+import type { Settings } from '../settings/Settings.ts';
+import { modeInfo, plainCounterpart, type ModeId } from '../settings/modes.ts';
+import type { PngText } from './pngText.ts';
+
+export const SOFTWARE = 'Geometry-based shading (WebGL2 implementation of Al-Rousan, Sunar & Kolivand 2017)';
+
+/** File names stay below this many characters (common file systems allow 255 bytes). */
+export const MAX_FILE_NAME_LENGTH = 120;
+
+export type ExportKind = 'view' | 'figure';
+
+/** The left side of a comparison. */
+export function compareLeftOf(settings: Settings): ModeId {
+  return settings.compareLeftMode === 'auto' ? plainCounterpart(settings.mode) : settings.compareLeftMode;
+}
+
+/** A number in a file name: 4 significant digits, '.' as 'p' and '-' as 'm' (0.08 -> 0p08). */
+function nameNumber(value: number): string {
+  return String(Number(value.toPrecision(4))).replace(/\./g, 'p').replace(/-/g, 'm');
+}
+
+/** Lower case letters, digits and single hyphens only. */
+function safePart(text: string, maxLength: number): string {
+  const safe = text
+    .toLowerCase()
+    .replace(/[^a-z0-9]+/g, '-')
+    .replace(/^-+|-+$/g, '');
+  return safe.slice(0, maxLength).replace(/-+$/, '') || 'model';
+}
+
+/**
+ * e.g. gbs_enhanced-gooch_bumpy_s2-ls2-lc0p08-a2_2x.png: mode (or left-vs-right and the
+ * layout when comparing, or "figure"), model, sigma, lambdaSharp, lambdaCurv, alpha, scale.
+ * `modelName` is a loaded file's or URL's name, which the settings do not hold.
+ */
+export function exportFileName(settings: Settings, kind: ExportKind, scale: number, modelName: string | null = null): string {
+  const view =
+    kind === 'figure'
+      ? 'figure'
+      : settings.compare === 'off'
+        ? settings.mode
+        : `${compareLeftOf(settings)}-vs-${settings.mode}-${settings.compare === 'split' ? 'split' : 'sbs'}`;
+  const parameters = `s${nameNumber(settings.sigma)}-ls${nameNumber(settings.lambdaSharp)}-lc${nameNumber(settings.lambdaCurv)}-a${nameNumber(settings.alpha)}`;
+  const suffix = `_${parameters}_${nameNumber(scale)}x.png`;
+  const prefix = `gbs_${view}_`;
+  const room = Math.max(8, MAX_FILE_NAME_LENGTH - prefix.length - suffix.length);
+  return `${prefix}${safePart(modelName ?? settings.model, room)}${suffix}`;
+}
+
+export function modelLabel(settings: Settings, modelName: string | null): string {
+  return modelName ?? settings.model;
+}
+
+/** "Enhanced Gooch on bumpy", "Gooch | Enhanced Gooch (split view) on bumpy", or the figure's title. */
+export function exportTitle(settings: Settings, kind: ExportKind, modelName: string | null): string {
+  const model = modelLabel(settings, modelName);
+  if (kind === 'figure') return `Blinn-Phong, toon and Gooch shading, plain and enhanced, on ${model}`;
+  if (settings.compare === 'off') return `${modeInfo(settings.mode).label} on ${model}`;
+  const layout = settings.compare === 'split' ? 'split view' : 'side by side';
+  return `${modeInfo(compareLeftOf(settings)).label} | ${modeInfo(settings.mode).label} (${layout}) on ${model}`;
+}
+
+/** The key parameters in the paper's symbols: the figure's caption and the PNG's Description. */
+export function parameterCaption(settings: Settings, modelName: string | null): string {
+  const g = settings.reflectanceScaling === 'all-styles' ? 'G in all styles' : 'G in Blinn-Phong only';
+  return [
+    modelLabel(settings, modelName),
+    `σ = ${settings.sigma}`,
+    `λ_sharp = ${settings.lambdaSharp}`,
+    `λ_curv = ${settings.lambdaCurv}`,
+    `α = ${settings.alpha}`,
+    `curvature: ${settings.curvatureMethod}`,
+    g,
+    `light ${settings.lightAzimuth}°, ${settings.lightElevation}°${settings.lightFollowsCamera ? ' (view)' : ''}`,
+  ].join(' · ');
+}
+
+/**
+ * The PNG's text chunks. `Permalink query` is the query the address bar holds for this
+ * state (v= included); `Settings` is every setting as JSON, exact to the bit.
+ */
+export function exportTextEntries(options: { settings: Settings; kind: ExportKind; modelName: string | null; query: string; link: string; size: { width: number; height: number } }): PngText[] {
+  const { settings, kind, modelName, query, link, size } = options;
+  return [
+    { keyword: 'Software', text: SOFTWARE },
+    { keyword: 'Title', text: exportTitle(settings, kind, modelName) },
+    { keyword: 'Description', text: `${parameterCaption(settings, modelName)} · ${size.width} × ${size.height} px` },
+    { keyword: 'Permalink query', text: query },
+    { keyword: 'Permalink', text: link },
+    { keyword: 'Settings', text: JSON.stringify(settings) },
+  ];
+}
