@@ -50,6 +50,7 @@ function start(): void {
     permalinkQuery,
     link: (query) => `${window.location.origin}${window.location.pathname}${query ? `?${query}` : ''}`,
     modelName: () => loadedModelName,
+    modelInLink: () => modelUrl !== null,
     notice: (text) => status.showNotice(text),
     progress: (label, fraction) => status.setProgress(label, fraction),
     restored: () => onSettingsChanged(app.get(), false),

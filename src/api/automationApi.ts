@@ -26,7 +26,7 @@ export interface ExportedPng {
   width: number;
   height: number;
   requested: { width: number; height: number };
-  /** Why the size was reduced below scale x the drawing buffer, or null. */
+  /** Why the size was reduced below scale x the canvas's CSS size, or null. */
   limitedBy: string | null;
   /** exportFigure only: each mode's picture in the figure. */
   cells?: FigureCell[];

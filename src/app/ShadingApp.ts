@@ -294,10 +294,11 @@ export class ShadingApp {
   }
 
   /**
-   * The view as drawn now (comparison included) at `scale` x the drawing buffer, copied
-   * into a 2D canvas. The drawing buffer is enlarged, drawn once, copied and restored and
-   * redrawn in one task, so the page never shows the large frame and no frame is queued.
-   * Sizes beyond the GPU's limits or the pixel budget are reduced (fitCaptureSize).
+   * The view as drawn now (comparison included) at `scale` x the canvas's CSS size,
+   * rendered at that size (not upscaled) and copied into a 2D canvas. The drawing buffer
+   * is enlarged, drawn once, copied, restored and redrawn in one task, so the page never
+   * shows the large frame. Sizes beyond the GPU's limits or the pixel budget are reduced
+   * (fitCaptureSize, which says why).
    */
   async captureImage(scale: number): Promise<CapturedImage> {
     await this.ready();
@@ -306,9 +307,8 @@ export class ShadingApp {
     const gl = renderer.getContext();
     const css = renderer.getSize(new THREE.Vector2());
     const ratio = renderer.getPixelRatio();
-    const base = renderer.getDrawingBufferSize(new THREE.Vector2());
     const viewportDims = gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array;
-    const fitted = fitCaptureSize({ width: base.x, height: base.y }, scale, {
+    const fitted = fitCaptureSize({ width: css.x, height: css.y }, scale, {
       maxRenderbufferSize: gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number,
       maxTextureSize: gl.getParameter(gl.MAX_TEXTURE_SIZE) as number,
       maxViewportDims: [viewportDims[0], viewportDims[1]],
@@ -332,7 +332,20 @@ export class ShadingApp {
       renderer.setDrawingBufferSize(css.x, css.y, ratio);
       this.draw();
     }
-    return { ...fitted, canvas: copy };
+    return { ...fitted, base: { width: css.x, height: css.y }, canvas: copy };
+  }
+
+  /** The canvas's size in CSS pixels (what an export's scale multiplies). */
+  canvasSize(): { width: number; height: number } {
+    const css = this.renderer.getSize(new THREE.Vector2());
+    return { width: css.x, height: css.y };
+  }
+
+  /** The GPU as WebGL names it (unmasked where the browser allows), for exported metadata. */
+  rendererName(): string {
+    const gl = this.renderer.getContext();
+    const debug = gl.getExtension('WEBGL_debug_renderer_info');
+    return String(gl.getParameter(debug ? debug.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
   }
 
   private nextFrame(): Promise<void> {

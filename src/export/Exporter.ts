@@ -1,17 +1,18 @@
 /**
  * PNG exports of the view and of the figure grid, with the state in their text metadata
  * and file name. The figure is made by switching the app's mode, capturing each cell, and
- * restoring the user's mode and comparison afterwards.
+ * restoring the user's mode and comparison afterwards; the camera is not touched, so all
+ * cells show the same view.
  */
 import type { ShadingApp } from '../app/ShadingApp.ts';
 import type { Settings } from '../settings/Settings.ts';
 import { modeInfo } from '../settings/modes.ts';
-import { MAX_EXPORT_PIXELS, isExportScale, reductionNotice, type CapturedImage, type Size } from './captureSize.ts';
+import { EXPORT_SCALES, MAX_EXPORT_PIXELS, isExportScale, reductionNotice, type CapturedImage, type Size } from './captureSize.ts';
 import { exportFileName, exportTextEntries, parameterCaption, type ExportKind } from './exportDescription.ts';
-import { FIGURE_ROWS, figureCellScale, figureLayout, type FigureCell } from './figureLayout.ts';
+import { FIGURE_ROWS, figureCellScale, figureLayout, type FigureCell, type FigureLayout } from './figureLayout.ts';
 import { insertTextChunks } from './pngText.ts';
 
-export type ExportSource = Pick<ShadingApp, 'get' | 'set' | 'captureImage' | 'renderer'>;
+export type ExportSource = Pick<ShadingApp, 'get' | 'set' | 'captureImage' | 'canvasSize' | 'rendererName'>;
 
 export interface ExportContext {
   /** The query the address bar holds for these settings. */
@@ -20,6 +21,8 @@ export interface ExportContext {
   link(query: string): string;
   /** The name of a loaded file or URL model, or null for a built-in one. */
   modelName(): string | null;
+  /** Whether the permalink loads that model again (it has its URL). */
+  modelInLink(): boolean;
   notice(text: string): void;
   progress(label: string, fraction: number | null): void;
   /** The figure export has put the user's mode and comparison back (listeners skipped its switches). */
@@ -54,14 +57,14 @@ export class Exporter {
     return this.switching;
   }
 
-  /** What the canvas shows, at scale x its drawing buffer. */
+  /** What the canvas shows, at scale x its CSS size. */
   png(scale: number): Promise<ExportResult> {
     return this.exclusive(scale, async () => {
       const capture = await this.source.captureImage(scale);
       const settings = this.source.get();
       const notice = reductionNotice('The image was', capture);
       if (notice) this.context.notice(notice);
-      return this.encode(capture.canvas, settings, 'view', this.givenScale(capture, scale), capture);
+      return this.encode(capture.canvas, settings, 'view', givenScale(capture, scale), capture);
     });
   }
 
@@ -69,7 +72,7 @@ export class Exporter {
   figure(scale: number): Promise<ExportResult> {
     return this.exclusive(scale, async () => {
       const saved = this.source.get();
-      const base = this.drawingBuffer();
+      const base = this.source.canvasSize();
       const cellScale = figureCellScale(base, scale, MAX_EXPORT_PIXELS);
       const captures: CapturedImage[] = [];
       this.switching = true;
@@ -88,7 +91,7 @@ export class Exporter {
           this.context.restored();
         }
       }
-      const settings = { ...this.source.get(), mode: saved.mode, compare: saved.compare };
+      const settings = this.source.get();
       const cell = captures[0];
       const layout = figureLayout(cell.width, cell.height);
       const asked = figureLayout(Math.round(base.width * scale), Math.round(base.height * scale));
@@ -96,37 +99,28 @@ export class Exporter {
       const size = { width: layout.width, height: layout.height, requested: { width: asked.width, height: asked.height }, limitedBy };
       const notice = reductionNotice('The figure was', size);
       if (notice) this.context.notice(notice);
-      const canvas = this.drawFigure(layout, captures, parameterCaption(settings, this.context.modelName()));
-      const result = await this.encode(canvas, settings, 'figure', this.givenScale(cell, scale), size);
+      const canvas = drawFigure(layout, captures, parameterCaption(settings, this.context.modelName()));
+      const result = await this.encode(canvas, settings, 'figure', givenScale(cell, scale), size);
       return { ...result, cells: layout.cells };
     });
   }
 
-  private drawFigure(layout: ReturnType<typeof figureLayout>, captures: CapturedImage[], caption: string): HTMLCanvasElement {
-    const canvas = document.createElement('canvas');
-    canvas.width = layout.width;
-    canvas.height = layout.height;
-    const g = canvas.getContext('2d');
-    if (!g) throw new Error('this browser could not create a 2D canvas for the figure');
-    g.fillStyle = '#ffffff';
-    g.fillRect(0, 0, layout.width, layout.height);
-    g.fillStyle = '#111111';
-    g.font = `${layout.fontPx}px system-ui, sans-serif`;
-    layout.cells.forEach((cell, i) => {
-      // same size as the capture, so the copy is exact (no resampling)
-      g.drawImage(captures[i].canvas, cell.x, cell.y, cell.width, cell.height);
-      g.fillText(modeInfo(cell.mode).label, cell.labelX, cell.labelY, cell.width);
-    });
-    g.fillText(caption, layout.captionX, layout.captionY, layout.captionWidth);
-    return canvas;
-  }
-
-  private async encode(canvas: HTMLCanvasElement, settings: Settings, kind: ExportKind, scale: number, size: { width: number; height: number; requested: Size; limitedBy: string | null }): Promise<ExportResult> {
+  private async encode(canvas: HTMLCanvasElement, settings: Settings, kind: ExportKind, scale: number, size: { requested: Size; limitedBy: string | null }): Promise<ExportResult> {
     const encoded = await new Promise<Blob | null>((resolve) => canvas.toBlob(resolve, 'image/png'));
     if (!encoded) throw new Error(`this browser could not encode a ${canvas.width} × ${canvas.height} PNG`);
     const query = this.context.permalinkQuery(settings);
     const modelName = this.context.modelName();
-    const entries = exportTextEntries({ settings, kind, modelName, query, link: this.context.link(query), size: canvas });
+    const entries = exportTextEntries({
+      settings,
+      kind,
+      modelName,
+      modelInLink: this.context.modelInLink(),
+      query,
+      link: this.context.link(query),
+      size: canvas,
+      renderer: this.source.rendererName(),
+      created: new Date(),
+    });
     const bytes = insertTextChunks(new Uint8Array(await encoded.arrayBuffer()), entries);
     return {
       fileName: exportFileName(settings, kind, scale, modelName),
@@ -139,18 +133,8 @@ export class Exporter {
     };
   }
 
-  private drawingBuffer(): Size {
-    const canvas = this.source.renderer.domElement;
-    return { width: canvas.width, height: canvas.height };
-  }
-
-  /** The scale the image has: the one asked for, or two decimals of the reduced one. */
-  private givenScale(capture: { width: number; limitedBy: string | null }, asked: number): number {
-    return capture.limitedBy || capture.width !== Math.round(this.drawingBuffer().width * asked) ? Math.round((100 * capture.width) / this.drawingBuffer().width) / 100 : asked;
-  }
-
   private async exclusive(scale: number, work: () => Promise<ExportResult>): Promise<ExportResult> {
-    if (!isExportScale(scale)) throw new Error(`export scale must be 1, 2 or 4, got ${JSON.stringify(scale)}`);
+    if (!isExportScale(scale)) throw new Error(`the export scale must be ${EXPORT_SCALES.join(', ')}; got ${JSON.stringify(scale)}`);
     if (this.running) throw new Error('an export is already running; wait for it to finish');
     this.running = true;
     try {
@@ -159,4 +143,29 @@ export class Exporter {
       this.running = false;
     }
   }
+}
+
+/** White page, each capture copied 1:1 into its cell, its label above it, the caption below the grid. */
+function drawFigure(layout: FigureLayout, captures: CapturedImage[], caption: string): HTMLCanvasElement {
+  const canvas = document.createElement('canvas');
+  canvas.width = layout.width;
+  canvas.height = layout.height;
+  const g = canvas.getContext('2d');
+  if (!g) throw new Error('this browser could not create a 2D canvas for the figure');
+  g.fillStyle = '#ffffff';
+  g.fillRect(0, 0, layout.width, layout.height);
+  g.fillStyle = '#111111';
+  g.font = `${layout.fontPx}px system-ui, sans-serif`;
+  layout.cells.forEach((cell, i) => {
+    // same size as the capture, so the copy is exact (no resampling)
+    g.drawImage(captures[i].canvas, cell.x, cell.y);
+    g.fillText(modeInfo(cell.mode).label, cell.labelX, cell.labelY, cell.width);
+  });
+  g.fillText(caption, layout.captionX, layout.captionY, layout.captionWidth);
+  return canvas;
+}
+
+/** The scale the image has: the one asked for, or two decimals of the reduced one (for the file name). */
+function givenScale(capture: CapturedImage, asked: number): number {
+  return capture.width === Math.round(capture.base.width * asked) ? asked : Math.round((100 * capture.width) / capture.base.width) / 100;
 }

@@ -1,5 +1,5 @@
 /**
- * How large an exported image may be: scale x the drawing buffer, reduced (keeping the
+ * How large an exported image may be: scale x the canvas's CSS size, reduced (keeping the
  * aspect) to what the GPU can render in one pass and to a pixel budget.
  */
 
@@ -64,5 +64,7 @@ export function reductionNotice(what: string, size: FittedSize): string | null {
 
 /** A captured view: the pixels in a 2D canvas of the given size. */
 export interface CapturedImage extends FittedSize {
+  /** The canvas's CSS size the scale applies to. */
+  base: Size;
   canvas: HTMLCanvasElement;
 }
