@@ -179,7 +179,16 @@ export class ShadingApp {
     if (!(x >= 0 && x < css.x && y >= 0 && y < css.y) || !this.geometryInfo || this.contextLost) return null;
     const view = this.sideViews().find((v) => x >= v.x0 && x < v.x1) ?? this.sideViews()[0];
     const settings = sideSettings(this.settings, view.side);
-    const ownSmoothing = view.side === 'left' && this.compareVariant?.readsLeftSmoothedNormal === true;
+    const ownSmoothing = view.side === 'left' && settings.sigma !== this.settings.sigma;
+    if (ownSmoothing && this.smoothed.left?.sigma !== settings.sigma) {
+      // a plain left side has no buffer of its own, but its n_s is still that of its sigma
+      try {
+        this.smoothed.left = { sigma: settings.sigma, normals: await this.worker.smooth(settings.sigma, 'left') };
+      } catch (error) {
+        if (error instanceof SupersededError) return null;
+        throw error;
+      }
+    }
     const variant = this.effectiveVariant(settings, 'probe', { leftSmoothedNormal: ownSmoothing });
     const shown = this.compareVariant ? [this.variant, this.compareVariant] : [this.variant];
     const ratio = this.renderer.getPixelRatio();

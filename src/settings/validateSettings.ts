@@ -80,7 +80,8 @@ export function validateSideOverrides(raw: unknown, warn: Warn): SideOverrides |
       warn(`setting "left.${key}": not a per-side parameter (the model, camera and light are shared); ignored`);
       continue;
     }
-    const parsed = parseSettingValue(key, value, warn);
+    // the messages name the key as the URL spells it
+    const parsed = parseSettingValue(key, value, (message) => warn(message.replace(`"${key}"`, `"left.${key}"`)));
     if (parsed !== undefined) valid[key] = parsed;
   }
   return valid as SideOverrides;

@@ -5,6 +5,7 @@
 import type { ProbeReading } from '../app/ShadingApp.ts';
 import type { Settings } from '../settings/Settings.ts';
 import { modeInfo } from '../settings/modes.ts';
+import { sideSettings } from '../settings/compareSides.ts';
 
 export interface ProbeLine {
   label: string;
@@ -13,7 +14,9 @@ export interface ProbeLine {
 
 const DELTA_NAMES = { lambert: 'ρ_d = n·l', 'blinn-phong': 'ρ_d = n·l', toon: 'δ_d, quantised', gooch: 't = (1 + n·l)/2', 'normal-view': 'ρ_d = n·l', 'curvature-view': 'ρ_d = n·l' } as const;
 
-export function probeLines(reading: ProbeReading, settings: Settings): ProbeLine[] {
+/** `settings` are the app's; a reading from the left side is labelled with that side's own values. */
+export function probeLines(reading: ProbeReading, appSettings: Settings): ProbeLine[] {
+  const settings = reading.side ? sideSettings(appSettings, reading.side) : appSettings;
   const info = modeInfo(reading.mode);
   const side = reading.side ? ` (${reading.side} side)` : '';
   if (!reading.covered) return [{ label: info.label + side, value: 'background: no surface here' }];
