@@ -3,6 +3,7 @@
  * difference view's luminance difference.
  */
 import { DIVERGING_COLORMAP } from '../render/divergingColormap.ts';
+import { sideSettings } from '../settings/compareSides.ts';
 import type { Settings } from '../settings/Settings.ts';
 import { modeInfo } from '../settings/modes.ts';
 
@@ -37,22 +38,29 @@ export class CurvatureLegend {
       this.maxLabel.textContent = `right brighter +${reach}`;
       return;
     }
-    const visible = modeInfo(settings.mode).style === 'curvature-view';
-    this.element.hidden = !visible;
-    if (!visible) return;
-    const range = settings.curvatureRange;
-    const seed = settings.curvatureMethod === 'seed';
-    const normal = modeInfo(settings.mode).enhanced ? "of n'" : 'of n';
-    const estimator = ESTIMATOR_NAMES[settings.curvatureMethod];
-    // The vertex tensor is of the mesh itself: sharpening does not enter it.
-    const of = settings.curvatureMethod === 'vertex' ? 'of the mesh' : normal;
-    this.title.textContent = seed
-      ? `seed heuristic curvature ${normal} (screen-dependent, clamped to ±1)`
-      : `mean curvature × model radius ${of} — ${estimator}`;
-    this.minLabel.textContent = `−${format(range)} concave`;
+    // each side that shows curvature, with its own mode, estimator and range
+    const sides: [string, Settings][] = settings.compare === 'off' ? [['', settings]] : [['left: ', sideSettings(settings, 'left')], ['right: ', settings]];
+    const shown = sides.filter(([, side]) => modeInfo(side.mode).style === 'curvature-view');
+    this.element.hidden = shown.length === 0;
+    if (shown.length === 0) return;
+    const titles = shown.map(([, side]) => curvatureTitle(side));
+    const ranges = shown.map(([, side]) => format(side.curvatureRange));
+    const same = (values: string[]) => values.every((v) => v === values[0]);
+    const named = (values: string[]) => (same(values) ? values[0] : values.map((v, i) => `${shown[i][0]}${v}`).join('; '));
+    this.title.textContent = shown.length === 1 && settings.compare !== 'off' ? `${shown[0][0]}${titles[0]}` : named(titles);
+    const range = same(ranges) ? ranges[0] : ranges.join(' / ');
+    this.minLabel.textContent = `−${range} concave`;
     this.zeroLabel.textContent = '0';
-    this.maxLabel.textContent = `convex +${format(range)}`;
+    this.maxLabel.textContent = `convex +${range}`;
   }
+}
+
+function curvatureTitle(settings: Settings): string {
+  const normal = modeInfo(settings.mode).enhanced ? "of n'" : 'of n';
+  if (settings.curvatureMethod === 'seed') return `seed heuristic curvature ${normal} (screen-dependent, clamped to ±1)`;
+  // The vertex tensor is of the mesh itself: sharpening does not enter it.
+  const of = settings.curvatureMethod === 'vertex' ? 'of the mesh' : normal;
+  return `mean curvature × model radius ${of} — ${ESTIMATOR_NAMES[settings.curvatureMethod]}`;
 }
 
 const ESTIMATOR_NAMES: Record<Settings['curvatureMethod'], string> = {
