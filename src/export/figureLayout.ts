@@ -1,7 +1,7 @@
 /**
  * The figure's grid, as in the paper's figures: rows = styles, columns = plain | enhanced.
  * Each cell has its label in a band above it (so the picture itself is untouched) and the
- * figure ends with a caption line. Pure geometry; figure.ts draws it.
+ * figure ends with a caption line. Pure geometry; Exporter draws it.
  */
 import type { ModeId } from '../settings/modes.ts';
 
