@@ -8,12 +8,29 @@
  *   modelInfo()     vertex and triangle counts, radius, mean edge length
  *   resources()     GPU objects alive now (renderer.info) and the mesh's attributes
  *   probe(x, y)     the pixel probe at a canvas point (CSS px from the top left), also shown in the page
+ *   exportPng(scale)     the view as a PNG at 1x, 2x or 4x, the state in its metadata and name
+ *   exportFigure(scale)  the styles x plain | enhanced grid as one PNG
  */
 import type { ProbeReading, ShadingApp } from '../app/ShadingApp.ts';
 import type { Settings } from '../settings/Settings.ts';
 import { validatePatch } from '../settings/validateSettings.ts';
 import type { Measurement } from '../render/shaderVariant.ts';
 import type { FloatImage } from '../render/FloatReadback.ts';
+import type { Exporter, ExportResult } from '../export/Exporter.ts';
+import type { FigureCell } from '../export/figureLayout.ts';
+
+/** An export as the API returns it: the PNG (text chunks included) as a data URL. */
+export interface ExportedPng {
+  fileName: string;
+  dataUrl: string;
+  width: number;
+  height: number;
+  requested: { width: number; height: number };
+  /** Why the size was reduced below scale x the canvas's CSS size, or null. */
+  limitedBy: string | null;
+  /** exportFigure only: each mode's picture in the figure. */
+  cells?: FigureCell[];
+}
 
 export interface ShadingApi {
   ready(): Promise<void>;
@@ -24,6 +41,8 @@ export interface ShadingApi {
   modelInfo(): ReturnType<ShadingApp['modelInfo']>;
   resources(): ReturnType<ShadingApp['resources']>;
   probe(x: number, y: number): Promise<ProbeReading | null>;
+  exportPng(scale?: number): Promise<ExportedPng>;
+  exportFigure(scale?: number): Promise<ExportedPng>;
 }
 
 declare global {
@@ -32,7 +51,7 @@ declare global {
   }
 }
 
-export function createAutomationApi(app: ShadingApp, warn: (message: string) => void, ui: { probe?: ShadingApi['probe'] } = {}): ShadingApi {
+export function createAutomationApi(app: ShadingApp, warn: (message: string) => void, exporter: Exporter, ui: { probe?: ShadingApi['probe'] } = {}): ShadingApi {
   return {
     ready: () => app.ready(),
     get: () => app.get(),
@@ -48,5 +67,17 @@ export function createAutomationApi(app: ShadingApp, warn: (message: string) => 
       if (!Number.isFinite(x) || !Number.isFinite(y)) return Promise.reject(new Error('probe: x and y must be finite numbers (CSS pixels)'));
       return ui.probe ? ui.probe(x, y) : app.probe(x, y);
     },
+    exportPng: async (scale = 1) => exported(await exporter.png(scale)),
+    exportFigure: async (scale = 1) => exported(await exporter.figure(scale)),
   };
+}
+
+async function exported({ fileName, blob, width, height, requested, limitedBy, cells }: ExportResult): Promise<ExportedPng> {
+  const dataUrl = await new Promise<string>((resolve, reject) => {
+    const reader = new FileReader();
+    reader.onload = () => resolve(String(reader.result));
+    reader.onerror = () => reject(reader.error ?? new Error('could not read the exported PNG'));
+    reader.readAsDataURL(blob);
+  });
+  return { fileName, dataUrl, width, height, requested, limitedBy, ...(cells ? { cells } : {}) };
 }

@@ -16,6 +16,7 @@ import { DepthGradientPass } from '../render/DepthGradientPass.ts';
 import { DifferencePass } from '../render/DifferencePass.ts';
 import type { ShaderVariant, VariantOptions } from '../render/shaderVariant.ts';
 import { GeometryWorkerClient, SupersededError } from './GeometryWorkerClient.ts';
+import { fitCaptureSize, type CapturedImage } from '../export/captureSize.ts';
 import type { PreparedGeometry } from '../workers/geometryProtocol.ts';
 
 const FIELD_OF_VIEW_DEGREES = 35;
@@ -179,7 +180,16 @@ export class ShadingApp {
     if (!(x >= 0 && x < css.x && y >= 0 && y < css.y) || !this.geometryInfo || this.contextLost) return null;
     const view = this.sideViews().find((v) => x >= v.x0 && x < v.x1) ?? this.sideViews()[0];
     const settings = sideSettings(this.settings, view.side);
-    const ownSmoothing = view.side === 'left' && this.compareVariant?.readsLeftSmoothedNormal === true;
+    const ownSmoothing = view.side === 'left' && settings.sigma !== this.settings.sigma;
+    if (ownSmoothing && this.smoothed.left?.sigma !== settings.sigma) {
+      // a plain left side has no buffer of its own, but its n_s is still that of its sigma
+      try {
+        this.smoothed.left = { sigma: settings.sigma, normals: await this.worker.smooth(settings.sigma, 'left') };
+      } catch (error) {
+        if (error instanceof SupersededError) return null;
+        throw error;
+      }
+    }
     const variant = this.effectiveVariant(settings, 'probe', { leftSmoothedNormal: ownSmoothing });
     const shown = this.compareVariant ? [this.variant, this.compareVariant] : [this.variant];
     const ratio = this.renderer.getPixelRatio();
@@ -290,6 +300,61 @@ export class ShadingApp {
       for (const resolve of waiters) resolve();
       this.emit('rendered');
     });
+  }
+
+  /**
+   * The view as drawn now (comparison included) at `scale` x the canvas's CSS size,
+   * rendered at that size (not upscaled) and copied into a 2D canvas. The drawing buffer
+   * is enlarged, drawn once, copied, restored and redrawn in one task, so the page never
+   * shows the large frame. Sizes beyond the GPU's limits or the pixel budget are reduced
+   * (fitCaptureSize, which says why).
+   */
+  async captureImage(scale: number): Promise<CapturedImage> {
+    await this.ready();
+    if (this.contextLost) throw new Error('the graphics context is lost; export again once the picture is back');
+    const renderer = this.renderer;
+    const gl = renderer.getContext();
+    const css = renderer.getSize(new THREE.Vector2());
+    const ratio = renderer.getPixelRatio();
+    const viewportDims = gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array;
+    const fitted = fitCaptureSize({ width: css.x, height: css.y }, scale, {
+      maxRenderbufferSize: gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number,
+      maxTextureSize: gl.getParameter(gl.MAX_TEXTURE_SIZE) as number,
+      maxViewportDims: [viewportDims[0], viewportDims[1]],
+    });
+    const copy = document.createElement('canvas');
+    try {
+      // pixel ratio 1 over a "CSS" size of the target: draw() and drawComparison() work in those units
+      renderer.setDrawingBufferSize(fitted.width, fitted.height, 1);
+      // the browser may give a smaller drawing buffer than asked (its own canvas limit)
+      if (gl.drawingBufferWidth !== fitted.width || gl.drawingBufferHeight !== fitted.height) {
+        Object.assign(fitted, { width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, limitedBy: "the browser's largest WebGL canvas" });
+        renderer.setDrawingBufferSize(fitted.width, fitted.height, 1);
+      }
+      copy.width = fitted.width;
+      copy.height = fitted.height;
+      this.draw();
+      const context = copy.getContext('2d');
+      if (!context) throw new Error('this browser could not create a 2D canvas for the export');
+      context.drawImage(this.canvas, 0, 0);
+    } finally {
+      renderer.setDrawingBufferSize(css.x, css.y, ratio);
+      this.draw();
+    }
+    return { ...fitted, base: { width: css.x, height: css.y }, canvas: copy };
+  }
+
+  /** The canvas's size in CSS pixels (what an export's scale multiplies). */
+  canvasSize(): { width: number; height: number } {
+    const css = this.renderer.getSize(new THREE.Vector2());
+    return { width: css.x, height: css.y };
+  }
+
+  /** The GPU as WebGL names it (unmasked where the browser allows), for exported metadata. */
+  rendererName(): string {
+    const gl = this.renderer.getContext();
+    const debug = gl.getExtension('WEBGL_debug_renderer_info');
+    return String(gl.getParameter(debug ? debug.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
   }
 
   private nextFrame(): Promise<void> {

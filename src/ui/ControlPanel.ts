@@ -9,6 +9,18 @@ import { SETTINGS_SCHEMA, SETTING_KEYS, SIDE_PARAMETER_KEYS, type ParameterKey, 
 import { sideSettings, type CompareSide } from '../settings/compareSides.ts';
 import { MODES } from '../settings/modes.ts';
 import { PRESETS } from '../settings/presets.ts';
+import { EXPORT_SCALES, type ExportScale } from '../export/captureSize.ts';
+
+export interface PanelActions {
+  copyLink?: () => void;
+  /** Saves the view as a PNG at the scale; resolves when done (the button is disabled meanwhile). */
+  savePng?: (scale: ExportScale) => Promise<void>;
+  saveFigure?: (scale: ExportScale) => Promise<void>;
+  /** Shows or hides the equations panel. */
+  toggleEquations?: () => void;
+  /** "edit side" changed: the equations show that side's values. */
+  editSide?: (side: CompareSide) => void;
+}
 
 const SIDE_KEYS: ReadonlySet<string> = new Set<SideParameterKey>(SIDE_PARAMETER_KEYS);
 const SIDE_FOLDERS = [...new Set(SIDE_PARAMETER_KEYS.map((key) => SETTINGS_SCHEMA[key].folder))];
@@ -24,7 +36,7 @@ export class ControlPanel {
   constructor(
     initial: Settings,
     private readonly onChange: (patch: Partial<Settings>) => void,
-    actions: { copyLink?: () => void; toggleEquations?: () => void; editSide?: (side: CompareSide) => void } = {},
+    actions: PanelActions = {},
     container?: HTMLElement,
   ) {
     this.values = { ...initial };
@@ -73,6 +85,29 @@ export class ControlPanel {
       const equations = { 'equations (E)': actions.toggleEquations };
       this.gui.add(equations, 'equations (E)').domElement.title = 'Shows or hides the current mode\'s equations (sharpening n\', curvature mapping P, reflectance scale G, the style\'s shading formula) with the live parameter values, of the side being edited.';
     }
+    this.addExportFolder(actions);
+  }
+
+  /** Export scale is a choice of the moment, not a setting: it is not in the URL. */
+  private addExportFolder({ savePng, saveFigure }: PanelActions): void {
+    if (!savePng || !saveFigure) return;
+    const folder = this.gui.addFolder('Export');
+    folder.close();
+    const values = { scale: 2 as ExportScale };
+    const scales = Object.fromEntries(EXPORT_SCALES.map((s) => [`${s}x`, s]));
+    folder.add(values, 'scale', scales).domElement.title = 'Pixels per pixel of the canvas: 2x and 4x render the same view at a higher resolution.';
+    const button = (label: string, help: string, action: (scale: ExportScale) => Promise<void>) => {
+      const run = {
+        [label]: () => {
+          controller.disable();
+          void action(values.scale).finally(() => controller.enable());
+        },
+      };
+      const controller = folder.add(run, label);
+      controller.domElement.title = help;
+    };
+    button('save PNG', 'Saves what the canvas shows as a PNG; its metadata and file name hold the state (the link and every setting).', savePng);
+    button('save figure', 'Saves one PNG with Blinn-Phong, toon and Gooch (rows), plain and enhanced (columns), labelled, with the parameters as a caption.', saveFigure);
   }
 
   /** Shows settings changed elsewhere (URL, API, keys, orbit). */
