@@ -108,7 +108,7 @@ function start(): void {
   });
   // the panel arrives later (openPanel adds the model controls to it)
   modelInput = new ModelInput(root, null, {
-    loadFile: (file) => void loader.loadFile(file),
+    loadFile: (file, siblings) => void loader.loadFile(file, siblings),
     loadUrl: (url) => void loader.loadUrl(url),
     problem: (message) => status.showError(message),
   });

@@ -49,15 +49,18 @@ export class ModelLoader {
 
   constructor(private readonly target: LoadTarget, private readonly events: LoaderEvents) {}
 
-  /** Loads a file from the picker or a drop. Resolves when done, failed or cancelled; never rejects. */
-  async loadFile(file: File): Promise<LoadedModel | null> {
+  /**
+   * Loads a file from the picker or a drop; `siblings` are the other files given with it
+   * (a .gltf's .bin). Resolves when done, failed or cancelled; never rejects.
+   */
+  async loadFile(file: File, siblings: readonly File[] = []): Promise<LoadedModel | null> {
     return this.run(file.name, async (generation) => {
       const problem = fileSizeProblem(file.size);
       if (problem) throw new UserProblem(problem);
       this.events.progress(`Reading ${file.name}`, 0);
       const bytes = await file.arrayBuffer();
       this.check(generation);
-      return { bytes, source: 'file' as const, url: null, downloadMilliseconds: 0 };
+      return { bytes, source: 'file' as const, url: null, downloadMilliseconds: 0, siblings };
     });
   }
 
@@ -91,16 +94,16 @@ export class ModelLoader {
 
   private async run(
     name: string,
-    obtain: (generation: number, name: string) => Promise<{ bytes: ArrayBuffer; source: LoadedModel['source']; url: string | null; downloadMilliseconds: number }>,
+    obtain: (generation: number, name: string) => Promise<{ bytes: ArrayBuffer; source: LoadedModel['source']; url: string | null; downloadMilliseconds: number; siblings?: readonly File[] }>,
   ): Promise<LoadedModel | null> {
     this.cancel();
     const generation = this.generation;
     this.events.busy(name);
     try {
-      const { bytes, source, url, downloadMilliseconds } = await obtain(generation, name);
+      const { bytes, source, url, downloadMilliseconds, siblings = [] } = await obtain(generation, name);
       const byteLength = bytes.byteLength;
       this.events.progress(`Reading ${name}`, 0);
-      const parsed = await this.parse(bytes, name, url, generation);
+      const parsed = await this.parse(bytes, name, url, siblings, generation);
       this.check(generation);
       const label = `"${name}" (${parsed.formatName}, ${parsed.triangleCount.toLocaleString('en-US')} triangles)`;
       const prepareStart = performance.now();
@@ -136,7 +139,7 @@ export class ModelLoader {
     if (generation !== this.generation) throw new LoadCancelled();
   }
 
-  private parse(bytes: ArrayBuffer, fileName: string, baseUrl: string | null, generation: number): Promise<Parsed> {
+  private parse(bytes: ArrayBuffer, fileName: string, baseUrl: string | null, siblings: readonly File[], generation: number): Promise<Parsed> {
     this.worker ??= new Worker(new URL('./parseWorker.ts', import.meta.url), { type: 'module' });
     const worker = this.worker;
     this.workerBusy = true;
@@ -174,7 +177,7 @@ export class ModelLoader {
       };
       worker.addEventListener('message', onMessage);
       worker.addEventListener('error', onError);
-      const request: ParseRequest = { jobId: generation, fileName, bytes, ...(baseUrl ? { baseUrl } : {}) };
+      const request: ParseRequest = { jobId: generation, fileName, bytes, ...(baseUrl ? { baseUrl } : {}), ...(siblings.length ? { siblings: [...siblings] } : {}) };
       worker.postMessage(request, [bytes]);
     });
   }

@@ -4,6 +4,8 @@ export interface ParseRequest {
   fileName: string;
   bytes: ArrayBuffer;
   baseUrl?: string;
+  /** The other files given with it (a .gltf's .bin); cloned, not read, until a URI names one. */
+  siblings?: File[];
 }
 
 export type ParseResponse =

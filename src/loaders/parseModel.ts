@@ -2,10 +2,12 @@
  * Reads a model file into one triangle mesh: PLY (ascii and binary), OBJ, STL (ascii and
  * binary) and glTF/GLB, each through three.js's own loader, after checks of our own that
  * turn bad input into a sentence saying what is wrong. Every mesh of the file is merged
- * into one, with its node transforms (and glTF instancing) applied. Runs in the loader
+ * into one, with its node transforms (and glTF instancing) applied. A .gltf's external
+ * buffers come from the files given with it (a drop or pick of several files) or, for a URL,
+ * from beside it on the server. Runs in the loader
  * Worker (see parseWorker.ts) and in Node (unit tests, benchmark).
  */
-import { BufferGeometry, Matrix4, MeshBasicMaterial, Vector3, type InstancedMesh, type Mesh, type Object3D } from 'three';
+import { BufferGeometry, LoadingManager, Matrix4, MeshBasicMaterial, Vector3, type InstancedMesh, type Mesh, type Object3D } from 'three';
 import { PLYLoader } from 'three/addons/loaders/PLYLoader.js';
 import { STLLoader } from 'three/addons/loaders/STLLoader.js';
 import { OBJLoader } from 'three/addons/loaders/OBJLoader.js';
@@ -18,6 +20,7 @@ import { readPlyHeader, minimumBinarySize } from './plyHeader.ts';
 import { fileSizeProblem, formatBytes, formatCount, triangleCountProblem } from './limits.ts';
 import { validateTriangles } from '../geometry/validateTriangles.ts';
 import { parseObj } from '../geometry/parseObj.ts';
+import { findSibling } from './siblingFiles.ts';
 
 export interface ParsedModel {
   positions: Float32Array;
@@ -34,8 +37,13 @@ export interface ParsedModel {
 }
 
 export interface ParseOptions {
-  /** Where relative URIs of a .gltf resolve (a URL load); without it they are refused. */
+  /** Where relative URIs of a .gltf resolve (a URL load). */
   baseUrl?: string;
+  /**
+   * The other files dropped or picked with this one (a .gltf's .bin, its textures). Without
+   * baseUrl, a relative buffer URI must name one of them; they are read only when named.
+   */
+  siblings?: readonly File[];
   /**
    * Whether Draco-compressed glTF may be decoded. three's DRACOLoader finds its decoder
    * (three/addons/libs/draco) through `new URL(..., import.meta.url)`, which Vite bundles as
@@ -68,9 +76,11 @@ export async function parseModel(buffer: ArrayBuffer, fileName: string, options:
       break;
     case 'gltf':
     case 'glb':
-      mesh = await parseGltf(buffer, bytes, format, notes, options);
+      mesh = await parseGltf(buffer, bytes, format, fileName, notes, options);
       break;
   }
+  const unused = (options.siblings ?? []).filter((file) => !mesh.usedSiblings?.has(file));
+  if (unused.length > 0) notes.push(`${unused.length === 1 ? 'the other file' : `the ${unused.length} other files`} given with it ${unused.length === 1 ? 'was' : 'were'} not used: ${listNames(unused.map((f) => f.name))}`);
   options.onStage?.('checking triangles');
   const limit = triangleCountProblem((mesh.indices ? mesh.indices.length : mesh.positions.length / 3) / 3);
   if (limit) throw new ModelLoadProblem(limit);
@@ -98,6 +108,8 @@ interface RawMesh {
   positions: Float32Array;
   indices: Uint32Array | null;
   meshCount: number;
+  /** Which of options.siblings were read (a .gltf's buffers). */
+  usedSiblings?: Set<File>;
 }
 
 // ---------------------------------------------------------------------------- PLY
@@ -292,16 +304,13 @@ const SUPPORTED_REQUIRED_EXTENSIONS = new Set([
   'KHR_texture_transform', 'KHR_materials_unlit', 'KHR_texture_basisu', 'EXT_texture_webp', 'EXT_texture_avif',
 ]);
 
-async function parseGltf(buffer: ArrayBuffer, bytes: Uint8Array, format: 'gltf' | 'glb', notes: string[], options: ParseOptions): Promise<RawMesh> {
+async function parseGltf(buffer: ArrayBuffer, bytes: Uint8Array, format: 'gltf' | 'glb', fileName: string, notes: string[], options: ParseOptions): Promise<RawMesh> {
   const json = format === 'glb' ? glbJson(bytes) : parseJson(new TextDecoder().decode(bytes));
   if (typeof json !== 'object' || json === null || Array.isArray(json)) throw new ModelLoadProblem('its JSON is not a glTF document (not an object)');
   const version = json.asset?.version;
   if (typeof version !== 'string' || !version.startsWith('2')) throw new ModelLoadProblem(`it is not glTF 2.0 (asset.version is ${JSON.stringify(version ?? null)})`);
-  for (const buf of json.buffers ?? []) {
-    if (buf.uri !== undefined && !buf.uri.startsWith('data:') && !options.baseUrl) {
-      throw new ModelLoadProblem(`it refers to the external file "${buf.uri}", which a single file cannot bring along; use a .glb, or a .gltf with embedded buffers, or load it by URL`);
-    }
-  }
+  // External buffers of a dropped or picked file: each must be one of the files given with it.
+  const buffersFromSiblings = options.baseUrl ? new Map<string, File>() : siblingBuffers(json, fileName, buffer.byteLength, options.siblings ?? []);
   for (const extension of json.extensionsRequired ?? []) {
     if (!SUPPORTED_REQUIRED_EXTENSIONS.has(extension)) throw new ModelLoadProblem(`it requires the glTF extension ${extension}, which is not supported`);
     if (extension === 'KHR_draco_mesh_compression' && !options.draco) throw new ModelLoadProblem('it is Draco-compressed, and no Draco decoder is available here');
@@ -331,7 +340,12 @@ async function parseGltf(buffer: ArrayBuffer, bytes: Uint8Array, format: 'gltf' 
   }
   if (otherModes.size > 0) notes.push('point and line primitives were skipped');
 
-  const loader = new GLTFLoader();
+  // three's documented way to load a .gltf from dropped files: its loaders fetch object URLs of them.
+  const objectUrls = new Map<string, string>();
+  for (const [uri, file] of buffersFromSiblings) objectUrls.set(uri, URL.createObjectURL(file));
+  const manager = new LoadingManager();
+  manager.setURLModifier((url) => objectUrls.get(url) ?? url);
+  const loader = new GLTFLoader(manager);
   loader.setMeshoptDecoder(MeshoptDecoder);
   let draco: DRACOLoader | null = null;
   if ((json.extensionsUsed ?? []).includes('KHR_draco_mesh_compression') && options.draco) {
@@ -350,8 +364,41 @@ async function parseGltf(buffer: ArrayBuffer, bytes: Uint8Array, format: 'gltf' 
     throw new ModelLoadProblem(`three's GLTFLoader could not read it: ${messageOf(error).replace(/^THREE\.GLTFLoader:\s*/, '')}`);
   } finally {
     draco?.dispose();
+    for (const url of objectUrls.values()) URL.revokeObjectURL(url);
   }
-  return mergeObject3D(scene, notes, format === 'glb' ? 'GLB' : 'glTF');
+  return { ...mergeObject3D(scene, notes, format === 'glb' ? 'GLB' : 'glTF'), usedSiblings: new Set(buffersFromSiblings.values()) };
+}
+
+/**
+ * For each relative buffer URI of a file load, the given file it names. Refuses, naming
+ * them, URIs that no given file matches, and buffers that together exceed the size limit.
+ */
+function siblingBuffers(json: GltfJson, fileName: string, ownBytes: number, siblings: readonly File[]): Map<string, File> {
+  const found = new Map<string, File>();
+  const missing: string[] = [];
+  for (const { uri } of json.buffers ?? []) {
+    if (uri === undefined || /^data:/i.test(uri) || found.has(uri)) continue;
+    const file = findSibling(uri, siblings);
+    if (file) found.set(uri, file);
+    else if (!missing.includes(uri)) missing.push(uri);
+  }
+  if (missing.length > 0) {
+    const given = siblings.length > 0 ? ` (given with it: ${listNames(siblings.map((f) => f.name))})` : '';
+    const files = missing.length === 1 ? `the separate file ${listNames(missing)}, which was` : `the separate files ${listNames(missing)}, which were`;
+    throw new ModelLoadProblem(`its mesh data is in ${files} not given with it${given}: drop "${fileName}" together with ${missing.length === 1 ? 'that file' : 'those files'}, or select them all in the file picker`);
+  }
+  const total = ownBytes + [...new Set(found.values())].reduce((sum, file) => sum + file.size, 0);
+  const sizeProblem = fileSizeProblem(total);
+  if (sizeProblem) throw new ModelLoadProblem(sizeProblem.replace('the file is', `with its buffer files it is`));
+  return found;
+}
+
+/** "a", "a" and "b", "a", "b" and 3 more. */
+function listNames(names: string[]): string {
+  const quoted = names.map((n) => `"${n}"`);
+  if (quoted.length <= 1) return quoted.join('');
+  if (quoted.length <= 3) return `${quoted.slice(0, -1).join(', ')} and ${quoted[quoted.length - 1]}`;
+  return `${quoted.slice(0, 2).join(', ')} and ${quoted.length - 2} more`;
 }
 
 function parseJson(text: string): GltfJson {

@@ -14,11 +14,12 @@ function reply(message: ParseResponse, transfer: Transferable[] = []): void {
 }
 
 self.onmessage = async (event: MessageEvent<ParseRequest>) => {
-  const { jobId, fileName, bytes, baseUrl } = event.data;
+  const { jobId, fileName, bytes, baseUrl, siblings } = event.data;
   const start = performance.now();
   try {
     const parsed = await parseModel(bytes, fileName, {
       baseUrl,
+      siblings,
       draco: true,
       onStage: (stage) => reply({ type: 'stage', jobId, stage }),
     });

@@ -5,13 +5,15 @@
  * markup built from file names.
  */
 import type GUI from 'lil-gui';
-import { ACCEPTED_EXTENSIONS, extensionOf } from '../loaders/detectFormat.ts';
+import { ACCEPTED_EXTENSIONS } from '../loaders/detectFormat.ts';
+import { chooseModelFile } from '../loaders/siblingFiles.ts';
 import { CATALOG, catalogLabel } from '../loaders/catalog.ts';
 import { formatBytes, formatCount, MAX_FILE_BYTES, MAX_TRIANGLES } from '../loaders/limits.ts';
 import type { LoadedModel } from '../loaders/ModelLoader.ts';
 
 export interface ModelInputHandlers {
-  loadFile: (file: File) => void;
+  /** `siblings`: the other files given at the same time (a .gltf's .bin and textures). */
+  loadFile: (file: File, siblings: File[]) => void;
   loadUrl: (url: string) => void;
   /** Something was dropped that is not a file we can use. */
   problem: (message: string) => void;
@@ -27,12 +29,13 @@ export class ModelInput {
   /** gui may come later (the panel loads on demand): see addToPanel. */
   constructor(root: HTMLElement, gui: GUI | null, private readonly handlers: ModelInputHandlers) {
     this.fileInput.type = 'file';
-    this.fileInput.accept = ACCEPTED_EXTENSIONS.join(',');
+    // .bin and images may come along with a .gltf.
+    this.fileInput.accept = [...ACCEPTED_EXTENSIONS, '.bin', 'image/*'].join(',');
+    this.fileInput.multiple = true;
     this.fileInput.className = 'model-file-input';
     this.fileInput.hidden = true;
     this.fileInput.addEventListener('change', () => {
-      const file = this.fileInput.files?.[0];
-      if (file) handlers.loadFile(file);
+      this.loadFiles(Array.from(this.fileInput.files ?? []));
       this.fileInput.value = ''; // choosing the same file again loads it again
     });
 
@@ -45,7 +48,7 @@ export class ModelInput {
     });
     this.dropZone.hidden = true;
     const dropText = document.createElement('div');
-    dropText.textContent = `Drop a PLY, OBJ, STL, glTF or GLB file to shade it (up to ${formatBytes(MAX_FILE_BYTES)}, ${formatCount(MAX_TRIANGLES)} triangles)`;
+    dropText.textContent = `Drop a PLY, OBJ, STL, glTF or GLB file (a .gltf together with its .bin) to shade it (up to ${formatBytes(MAX_FILE_BYTES)}, ${formatCount(MAX_TRIANGLES)} triangles)`;
     this.dropZone.append(dropText);
 
     this.statusLine.className = 'model-status';
@@ -106,7 +109,7 @@ export class ModelInput {
       url: '',
     };
     folder.add(actions, 'open').name('open file… (or drop one)').domElement.title =
-      `PLY (ascii, binary), OBJ, STL (ascii, binary), glTF, GLB (also meshopt or Draco compressed). Up to ${formatBytes(MAX_FILE_BYTES)} and ${formatCount(MAX_TRIANGLES)} triangles.`;
+      `PLY (ascii, binary), OBJ, STL (ascii, binary), glTF, GLB (also meshopt or Draco compressed); select a .gltf together with its .bin. Up to ${formatBytes(MAX_FILE_BYTES)} and ${formatCount(MAX_TRIANGLES)} triangles.`;
     folder.add(actions, 'url').name('URL (http/https)').onFinishChange((value: string) => {
       if (value.trim()) this.handlers.loadUrl(value.trim());
     }).domElement.title = 'A model on a server that sends CORS headers; it is cached in the browser for next time.';
@@ -116,6 +119,12 @@ export class ModelInput {
       controller.domElement.title = `${entry.source}${entry.exactSize ? '' : ' (size approximate)'}\n${entry.url}`;
     }
     catalog.close();
+  }
+
+  /** Several files at once: the model and the files it may refer to (see chooseModelFile). */
+  private loadFiles(files: File[]): void {
+    const chosen = chooseModelFile(files);
+    if (chosen) this.handlers.loadFile(chosen.model, chosen.siblings);
   }
 
   private listenForDrops(target: Window): void {
@@ -141,9 +150,7 @@ export class ModelInput {
       this.dropZone.hidden = true;
       const files = Array.from(event.dataTransfer?.files ?? []);
       if (files.length > 0) {
-        // Several files: the first one with a model extension (a .gltf's .bin cannot come along).
-        const file = files.find((f) => ACCEPTED_EXTENSIONS.includes(`.${extensionOf(f.name)}`)) ?? files[0];
-        this.handlers.loadFile(file);
+        this.loadFiles(files);
         return;
       }
       const uri = event.dataTransfer?.getData('text/uri-list').split(/\r?\n/).find((line) => line && !line.startsWith('#'));

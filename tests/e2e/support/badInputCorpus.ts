@@ -152,6 +152,18 @@ export function writeGltf(mesh: MeshData, options: GltfOptions = {}): string {
 
 export function writeGlb(mesh: MeshData, options: GltfOptions = {}): Uint8Array {
   const { json, bin } = gltfParts(mesh, options);
+  return packGlb(json, bin);
+}
+
+/** A .gltf whose buffer is the separate file `binName` (returned with it). */
+export function writeGltfWithBin(mesh: MeshData, binName: string): { gltf: string; bin: Uint8Array } {
+  const { json, bin } = gltfParts(mesh, {});
+  (json.buffers as { uri?: string }[])[0].uri = encodeURIComponent(binName);
+  return { gltf: JSON.stringify(json), bin };
+}
+
+/** The GLB container: a JSON chunk and, when given, the BIN chunk (buffer 0). */
+export function packGlb(json: object, bin: Uint8Array): Uint8Array {
   const jsonBytes = pad(text(JSON.stringify(json)), 0x20);
   const binBytes = pad(bin, 0);
   const out = new DataView(new ArrayBuffer(12 + 8 + jsonBytes.length + 8 + binBytes.length));
@@ -276,7 +288,7 @@ export function badInputCorpus(): BadInput[] {
     { what: 'an OBJ with points only', name: 'points.obj', bytes: text('v 0 0 0\nv 1 0 0\nv 0 1 0\np 1 2 3\n'), expected: /point object/ },
     { what: 'an OBJ with only degenerate faces', name: 'degenerate.obj', bytes: text('v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\nf 1 1 2\n'), expected: /degenerate/ },
     { what: 'a glTF cut short', name: 'truncated.gltf', bytes: text(writeGltf(tet).slice(0, 200)), expected: /not valid JSON/ },
-    { what: 'a glTF with an external buffer', name: 'external.gltf', bytes: text(writeGltf(tet, { externalBuffer: true })), expected: /external file "mesh\.bin"/ },
+    { what: 'a glTF whose .bin was not given with it', name: 'external.gltf', bytes: text(writeGltf(tet, { externalBuffer: true })), expected: /separate file "mesh\.bin", which was not given with it: drop "external\.gltf" together with that file/ },
     { what: 'a glTF of points', name: 'points.gltf', bytes: text(writeGltf(tet, { mode: 0 })), expected: /points only/ },
     { what: 'a GLB of line strips', name: 'lines.glb', bytes: writeGlb(tet, { mode: 3 }), expected: /line strips only/ },
     { what: 'a GLB cut short', name: 'truncated.glb', bytes: glb.subarray(0, glb.length - 30), expected: /truncated/ },
@@ -303,23 +315,32 @@ async function waitForLoads(page: Page, count: number): Promise<void> {
 
 /** Chooses a file with the panel's file input; resolves when the load finished (or failed). */
 export async function chooseFile(page: Page, file: ModelFile, wait = true): Promise<void> {
+  await chooseFiles(page, [file], wait);
+}
+
+/** Chooses several files at once in the file input (it is `multiple`), as a user selecting them. */
+export async function chooseFiles(page: Page, files: ModelFile[], wait = true): Promise<void> {
   const before = await finishedLoads(page);
-  await page.setInputFiles('input.model-file-input', { name: file.name, mimeType: 'application/octet-stream', buffer: Buffer.from(file.bytes) });
+  await page.setInputFiles('input.model-file-input', files.map((file) => ({ name: file.name, mimeType: 'application/octet-stream', buffer: Buffer.from(file.bytes) })));
   if (wait) await waitForLoads(page, before + 1);
 }
 
 /** Drops a file on the canvas, with a DataTransfer built in the page as a browser would. */
 export async function dropFile(page: Page, file: ModelFile, wait = true): Promise<void> {
+  await dropFiles(page, [file], wait);
+}
+
+/** Drops several files at once (one DataTransfer holding all of them). */
+export async function dropFiles(page: Page, files: ModelFile[], wait = true): Promise<void> {
   const before = await finishedLoads(page);
-  await page.evaluate(({ name, base64 }) => {
-    const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
+  await page.evaluate((list) => {
     const transfer = new DataTransfer();
-    transfer.items.add(new File([bytes], name));
+    for (const { name, base64 } of list) transfer.items.add(new File([Uint8Array.from(atob(base64), (c) => c.charCodeAt(0))], name));
     const target = document.getElementById('viewport')!;
     for (const type of ['dragenter', 'dragover', 'drop']) {
       target.dispatchEvent(new DragEvent(type, { bubbles: true, cancelable: true, dataTransfer: transfer }));
     }
-  }, { name: file.name, base64: toBase64(file.bytes) });
+  }, files.map((file) => ({ name: file.name, base64: toBase64(file.bytes) })));
   if (wait) await waitForLoads(page, before + 1);
 }
 
