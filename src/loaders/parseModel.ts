@@ -20,7 +20,7 @@ import { readPlyHeader, minimumBinarySize } from './plyHeader.ts';
 import { fileSizeProblem, formatBytes, formatCount, triangleCountProblem } from './limits.ts';
 import { validateTriangles } from '../geometry/validateTriangles.ts';
 import { parseObj } from '../geometry/parseObj.ts';
-import { findSibling } from './siblingFiles.ts';
+import { findSibling, uriFileName } from './siblingFiles.ts';
 
 export interface ParsedModel {
   positions: Float32Array;
@@ -380,7 +380,7 @@ function siblingBuffers(json: GltfJson, fileName: string, ownBytes: number, sibl
     if (uri === undefined || /^data:/i.test(uri) || found.has(uri)) continue;
     const file = findSibling(uri, siblings);
     if (file) found.set(uri, file);
-    else if (!missing.includes(uri)) missing.push(uri);
+    else if (!missing.includes(uriFileName(uri))) missing.push(uriFileName(uri));
   }
   if (missing.length > 0) {
     const given = siblings.length > 0 ? ` (given with it: ${listNames(siblings.map((f) => f.name))})` : '';

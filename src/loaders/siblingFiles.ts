@@ -19,11 +19,12 @@ export function chooseModelFile<F extends { name: string }>(files: readonly F[])
 
 /** The given file a relative URI refers to, or null. */
 export function findSibling<F extends { name: string }>(uri: string, files: readonly F[]): F | null {
-  const name = lastSegment(uri);
+  const name = uriFileName(uri);
   return files.find((f) => f.name === name) ?? files.find((f) => f.name.toLowerCase() === name.toLowerCase()) ?? null;
 }
 
-function lastSegment(uri: string): string {
+/** The file name a relative URI ends in, decoded: "buffers/a%20b.bin" is "a b.bin". */
+export function uriFileName(uri: string): string {
   const path = uri.split(/[?#]/)[0];
   const segment = path.split(/[\\/]/).pop() ?? path;
   try {

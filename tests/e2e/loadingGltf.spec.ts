@@ -1,0 +1,175 @@
+/**
+ * glTF beyond a single plain file: Draco- and meshopt-compressed GLB (encoded in this test
+ * with the reference encoders) load through a drop or the file picker and weld back to the
+ * uncompressed original, with decoders that come from the app's own origin; a .gltf
+ * dropped or picked together with its .bin loads, a missing .bin is named.
+ */
+import { test, expect, type Page, type BrowserContext } from '@playwright/test';
+import { existsSync, readdirSync, readFileSync } from 'node:fs';
+import { dirname, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { openApp } from './support/appPage.ts';
+import { createSphere } from '../../src/geometry/analyticSurfaces.ts';
+import {
+  chooseFile, chooseFiles, dropFile, dropFiles, shownMessages, writeGlb, writeGltf, writeGltfWithBin, type ModelFile,
+} from './support/badInputCorpus.ts';
+import { writeDracoGlb, writeMeshoptGlb } from './support/compressedGltf.ts';
+
+const repositoryRoot = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
+const sphere = createSphere(1, 4); // 2562 vertices, 5120 triangles
+const encode = (s: string) => new TextEncoder().encode(s);
+
+function collectPageErrors(page: Page): string[] {
+  const errors: string[] = [];
+  page.on('pageerror', (error) => errors.push(error.message));
+  return errors;
+}
+
+/** Every request of the context (pages and their Workers); anything outside the app's origin is refused. */
+async function logRequests(context: BrowserContext, appOrigin: string): Promise<{ all: string[]; foreign: string[] }> {
+  const log = { all: [] as string[], foreign: [] as string[] };
+  context.on('request', (request) => log.all.push(request.url()));
+  await context.route((url) => url.origin !== appOrigin && /^https?:$/.test(url.protocol), (route) => {
+    log.foreign.push(route.request().url());
+    return route.abort();
+  });
+  return log;
+}
+
+interface View {
+  vertexCount: number;
+  triangleCount: number;
+  radius: number;
+  /** Float colour read-back of the default view. */
+  color: number[];
+}
+
+async function currentView(page: Page): Promise<View> {
+  return page.evaluate(async () => {
+    const info = window.shading.modelInfo()!;
+    const image = await window.shading.measure('color', 160, 120);
+    return { vertexCount: info.vertexCount, triangleCount: info.triangleCount, radius: info.radius, color: Array.from(image.data) };
+  });
+}
+
+/** Pixels covered in one picture only, and the mean colour difference where both are covered. */
+function pictureDifference(a: number[], b: number[]): { coverageMismatch: number; meanColorDifference: number; covered: number } {
+  let mismatch = 0, both = 0, sum = 0;
+  for (let i = 0; i < a.length; i += 4) {
+    const inA = a[i + 3] > 0.5, inB = b[i + 3] > 0.5;
+    if (inA !== inB) mismatch++;
+    else if (inA) {
+      both++;
+      sum += (Math.abs(a[i] - b[i]) + Math.abs(a[i + 1] - b[i + 1]) + Math.abs(a[i + 2] - b[i + 2])) / 3;
+    }
+  }
+  return { coverageMismatch: mismatch / (a.length / 4), meanColorDifference: sum / Math.max(1, both), covered: both / (a.length / 4) };
+}
+
+test.describe('compressed glTF', () => {
+  test('Draco and meshopt GLB weld back to the uncompressed original, and their decoders come from the app itself', async ({ page, context, baseURL }) => {
+    const appOrigin = new URL(baseURL!).origin;
+    const requests = await logRequests(context, appOrigin);
+    const errors = collectPageErrors(page);
+    const draco = await writeDracoGlb(sphere, 16);
+    const meshopt = await writeMeshoptGlb(sphere);
+    // 16-bit steps (2/65535 of the extent for Draco, 1/32767 for the int16 quantization) are
+    // far below the shortest edge of this icosphere (~0.05): no two vertices collapse into one.
+    expect([draco.distinctPositions, draco.triangles]).toEqual([2562, 5120]);
+    expect([meshopt.distinctPositions, meshopt.triangles]).toEqual([2562, 5120]);
+    expect(draco.maxPositionError).toBeLessThan(3e-5);
+    expect(meshopt.maxPositionError).toBeLessThan(3e-5);
+
+    await openApp(page);
+    await dropFile(page, { name: 'sphere.glb', bytes: writeGlb(sphere) });
+    const original = await currentView(page);
+    expect(original).toMatchObject({ vertexCount: 2562, triangleCount: 5120 });
+
+    const beforeDecoding = requests.all.length;
+    await dropFile(page, { name: 'sphere-draco.glb', bytes: draco.bytes });
+    await expect(page.locator('.model-status')).toContainText('Showing sphere-draco.glb: GLB, 5,120 triangles');
+    const fromDraco = await currentView(page);
+    const dracoRequests = requests.all.slice(beforeDecoding);
+
+    await chooseFile(page, { name: 'sphere-meshopt.glb', bytes: meshopt.bytes });
+    await expect(page.locator('.model-status')).toContainText('Showing sphere-meshopt.glb: GLB, 5,120 triangles');
+    const fromMeshopt = await currentView(page);
+
+    for (const [name, view, error] of [['draco', fromDraco, draco.maxPositionError], ['meshopt', fromMeshopt, meshopt.maxPositionError]] as const) {
+      expect({ vertexCount: view.vertexCount, triangleCount: view.triangleCount }, name).toEqual({ vertexCount: original.vertexCount, triangleCount: original.triangleCount });
+      expect(Math.abs(view.radius - original.radius), name).toBeLessThanOrEqual(error + 1e-6);
+      const difference = pictureDifference(original.color, view.color);
+      console.log(`${name}: ${(difference.coverageMismatch * 100).toFixed(3)} % of pixels covered in one picture only, mean colour difference ${difference.meanColorDifference.toExponential(2)} over ${(difference.covered * 100).toFixed(1)} % covered`);
+      expect(difference.covered, name).toBeGreaterThan(0.2);
+      expect(difference.coverageMismatch, name).toBeLessThan(0.002);
+      expect(difference.meanColorDifference, name).toBeLessThan(2e-3);
+    }
+
+    // The Draco decoder was fetched while decoding, from this app's own assets; nothing left the origin.
+    const decoderFiles = dracoRequests.filter((url) => /draco_(decoder|wasm_wrapper)[^/]*\.(wasm|js)$/.test(url));
+    expect(decoderFiles.some((url) => url.endsWith('.wasm')), `requests while decoding Draco: ${dracoRequests.join(', ')}`).toBe(true);
+    expect(decoderFiles.every((url) => url.startsWith(`${appOrigin}/`)), decoderFiles.join(', ')).toBe(true);
+    const outside = requests.all.filter((url) => /^https?:/.test(url) && !url.startsWith(`${appOrigin}/`));
+    expect(outside).toEqual([]);
+    expect(requests.foreign).toEqual([]);
+    expect(await shownMessages(page)).toEqual([]);
+    expect(errors).toEqual([]);
+  });
+
+  test('the built app contains three\'s Draco decoder (wasm and its JavaScript wrapper)', () => {
+    const assets = resolve(repositoryRoot, process.env.PW_OUT_DIR ?? 'dist', 'assets');
+    expect(existsSync(assets), assets).toBe(true);
+    const files = readdirSync(assets);
+    const library = resolve(repositoryRoot, 'node_modules/three/examples/jsm/libs/draco');
+    for (const [prefix, extension, source] of [['draco_decoder-', '.wasm', 'draco_decoder.wasm'], ['draco_wasm_wrapper-', '.js', 'draco_wasm_wrapper.js']]) {
+      const reference = readFileSync(resolve(library, source));
+      const bundled = files.filter((f) => f.startsWith(prefix) && f.endsWith(extension));
+      // The same bytes as three's own copy (Vite copies it as an asset; the gltf/ variant is bundled too).
+      expect(bundled.some((f) => readFileSync(resolve(assets, f)).equals(reference)), `${source} among ${bundled.join(', ')}`).toBe(true);
+    }
+  });
+});
+
+test.describe('.gltf with a separate .bin', () => {
+  const { gltf, bin } = writeGltfWithBin(sphere, 'sphere data.bin');
+  const gltfFile: ModelFile = { name: 'sphere.gltf', bytes: encode(gltf) };
+  const binFile: ModelFile = { name: 'sphere data.bin', bytes: bin };
+  const texture: ModelFile = { name: 'albedo.png', bytes: new Uint8Array([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]) };
+
+  test('dropped or picked together, the .gltf loads with its .bin; textures given with it are ignored', async ({ page }) => {
+    const errors = collectPageErrors(page);
+    await openApp(page);
+    // The .bin first: the .gltf is found among the files whatever their order.
+    await dropFiles(page, [binFile, gltfFile]);
+    expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({ vertexCount: 2562, triangleCount: 5120 });
+    await expect(page.locator('.model-status')).toContainText('Showing sphere.gltf: glTF, 5,120 triangles');
+
+    await page.evaluate(() => window.shading.set({ model: 'torus' }));
+    await chooseFiles(page, [gltfFile, texture, binFile]);
+    expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({ vertexCount: 2562, triangleCount: 5120 });
+    await expect(page.locator('.model-status')).toContainText('the other file given with it was not used: "albedo.png"');
+    expect(await shownMessages(page)).toEqual([]);
+    expect(errors).toEqual([]);
+  });
+
+  test('a missing .bin is named, and the previous model stays', async ({ page }) => {
+    const errors = collectPageErrors(page);
+    await openApp(page);
+    const before = await page.evaluate(() => window.shading.modelInfo());
+    await dropFiles(page, [gltfFile, texture]);
+    const dropped = (await shownMessages(page)).pop() ?? '';
+    expect(dropped).toContain('Could not load "sphere.gltf": its mesh data is in the separate file "sphere data.bin", which was not given with it (given with it: "albedo.png"): drop "sphere.gltf" together with that file, or select them all in the file picker.');
+    await chooseFile(page, gltfFile);
+    expect((await shownMessages(page)).pop()).toContain('the separate file "sphere data.bin", which was not given with it: drop "sphere.gltf"');
+    expect(await page.evaluate(() => window.shading.modelInfo())).toEqual(before);
+    expect(errors).toEqual([]);
+  });
+
+  test('a .gltf with a data: URI still loads, alone or with other files', async ({ page }) => {
+    await openApp(page);
+    await chooseFiles(page, [{ name: 'embedded.gltf', bytes: encode(writeGltf(sphere)) }, binFile]);
+    expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({ vertexCount: 2562, triangleCount: 5120 });
+    await expect(page.locator('.model-status')).toContainText('the other file given with it was not used: "sphere data.bin"');
+    expect(await shownMessages(page)).toEqual([]);
+  });
+});
