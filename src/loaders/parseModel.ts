@@ -310,7 +310,12 @@ async function parseGltf(buffer: ArrayBuffer, bytes: Uint8Array, format: 'gltf' 
   const version = json.asset?.version;
   if (typeof version !== 'string' || !version.startsWith('2')) throw new ModelLoadProblem(`it is not glTF 2.0 (asset.version is ${JSON.stringify(version ?? null)})`);
   // External buffers of a dropped or picked file: each must be one of the files given with it.
+  // Those of a URL load are fetched from beside it by three's loader: their declared sizes
+  // are checked first.
   const buffersFromSiblings = options.baseUrl ? new Map<string, File>() : siblingBuffers(json, fileName, buffer.byteLength, options.siblings ?? []);
+  if (options.baseUrl) checkDeclaredBufferSizes(json, buffer.byteLength);
+  // GLTFLoader resolves relative URIs against a folder, not against the file's own URL.
+  const resourcePath = options.baseUrl ? new URL('./', options.baseUrl).href : '';
   for (const extension of json.extensionsRequired ?? []) {
     if (!SUPPORTED_REQUIRED_EXTENSIONS.has(extension)) throw new ModelLoadProblem(`it requires the glTF extension ${extension}, which is not supported`);
     if (extension === 'KHR_draco_mesh_compression' && !options.draco) throw new ModelLoadProblem('it is Draco-compressed, and no Draco decoder is available here');
@@ -356,11 +361,15 @@ async function parseGltf(buffer: ArrayBuffer, bytes: Uint8Array, format: 'gltf' 
   loader.register(() => ({ name: 'geometry_only', loadMaterial: () => Promise.resolve(new MeshBasicMaterial()) }) as never);
   let scene: Object3D;
   try {
-    const gltf = await loader.parseAsync(buffer, options.baseUrl ?? '');
+    const gltf = await loader.parseAsync(buffer, resourcePath);
     scene = gltf.scene ?? gltf.scenes?.[0];
     if (!scene) throw new Error('it has no scene');
   } catch (error) {
     if (error instanceof ModelLoadProblem) throw error;
+    const failedBuffer = /Failed to load buffer "([^"]+)"/.exec(messageOf(error))?.[1];
+    if (failedBuffer !== undefined && options.baseUrl) {
+      throw new ModelLoadProblem(`its mesh data is in the separate file "${uriFileName(failedBuffer)}", which could not be downloaded from ${new URL(failedBuffer, resourcePath).href}`);
+    }
     throw new ModelLoadProblem(`three's GLTFLoader could not read it: ${messageOf(error).replace(/^THREE\.GLTFLoader:\s*/, '')}`);
   } finally {
     draco?.dispose();
@@ -391,6 +400,16 @@ function siblingBuffers(json: GltfJson, fileName: string, ownBytes: number, sibl
   const sizeProblem = fileSizeProblem(total);
   if (sizeProblem) throw new ModelLoadProblem(sizeProblem.replace('the file is', `with its buffer files it is`));
   return found;
+}
+
+/** Refuses a URL-loaded glTF whose external buffers, by their declared byteLength, exceed the size limit. */
+function checkDeclaredBufferSizes(json: GltfJson, ownBytes: number): void {
+  let total = ownBytes;
+  for (const { uri, byteLength } of json.buffers ?? []) {
+    if (uri !== undefined && !/^data:/i.test(uri) && typeof byteLength === 'number' && byteLength > 0) total += byteLength;
+  }
+  const sizeProblem = fileSizeProblem(total);
+  if (sizeProblem) throw new ModelLoadProblem(sizeProblem.replace('the file is', 'with the buffer files it declares it is'));
 }
 
 /** "a", "a" and "b", "a", "b" and 3 more. */

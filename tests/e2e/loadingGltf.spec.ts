@@ -11,7 +11,7 @@ import { fileURLToPath } from 'node:url';
 import { openApp } from './support/appPage.ts';
 import { createSphere } from '../../src/geometry/analyticSurfaces.ts';
 import {
-  chooseFile, chooseFiles, dropFile, dropFiles, shownMessages, writeGlb, writeGltf, writeGltfWithBin, type ModelFile,
+  chooseFile, chooseFiles, dropFile, dropFiles, finishedLoads, shownMessages, waitForNextLoad, writeGlb, writeGltf, writeGltfWithBin, type ModelFile,
 } from './support/badInputCorpus.ts';
 import { writeDracoGlb, writeMeshoptGlb } from './support/compressedGltf.ts';
 
@@ -171,5 +171,48 @@ test.describe('.gltf with a separate .bin', () => {
     expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({ vertexCount: 2562, triangleCount: 5120 });
     await expect(page.locator('.model-status')).toContainText('the other file given with it was not used: "sphere data.bin"');
     expect(await shownMessages(page)).toEqual([]);
+  });
+
+  test('?model=<url of a .gltf> fetches its .bin from beside it; a missing .bin is named and the model stays', async ({ page, context }) => {
+    const host = 'https://models.test.invalid';
+    const served: string[] = [];
+    await context.route(`${host}/**`, (route) => {
+      const path = decodeURIComponent(new URL(route.request().url()).pathname);
+      served.push(path);
+      const cors = { 'access-control-allow-origin': '*', 'content-type': 'application/octet-stream' };
+      if (path === '/scans/sphere.gltf' || path === '/broken/sphere.gltf') return route.fulfill({ status: 200, body: gltf, headers: cors });
+      if (path === '/huge/sphere.gltf') {
+        const huge = JSON.parse(gltf) as { buffers: { byteLength: number }[] };
+        huge.buffers[0].byteLength = 300 * 1024 * 1024 - gltf.length;
+        return route.fulfill({ status: 200, body: JSON.stringify(huge), headers: cors });
+      }
+      if (path === '/scans/sphere data.bin') return route.fulfill({ status: 200, body: Buffer.from(bin), headers: cors });
+      return route.fulfill({ status: 404, body: 'not here', headers: cors });
+    });
+    const errors = collectPageErrors(page);
+    await openApp(page, `model=${encodeURIComponent(`${host}/scans/sphere.gltf`)}`);
+    await page.waitForFunction(() => (document.querySelector('.model-status') as HTMLElement).dataset.state === 'loaded');
+    await page.evaluate(() => window.shading.ready());
+    expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({ vertexCount: 2562, triangleCount: 5120 });
+    expect(served).toEqual(['/scans/sphere.gltf', '/scans/sphere data.bin']);
+
+    const before = await page.evaluate(() => window.shading.modelInfo());
+    const loads = await finishedLoads(page);
+    await page.locator('.lil-gui input[type=text]').last().fill(`${host}/broken/sphere.gltf`);
+    await page.locator('.lil-gui input[type=text]').last().press('Enter');
+    await waitForNextLoad(page, loads);
+    const last = (await shownMessages(page)).pop() ?? '';
+    expect(last).toContain(`Could not load "sphere.gltf": its mesh data is in the separate file "sphere data.bin", which could not be downloaded from ${host}/broken/sphere%20data.bin`);
+    expect(await page.evaluate(() => window.shading.modelInfo())).toEqual(before);
+
+    // A .bin declared larger than the limit is refused before it is fetched.
+    const fetchedBefore = served.length;
+    await page.locator('.lil-gui input[type=text]').last().fill(`${host}/huge/sphere.gltf`);
+    await page.locator('.lil-gui input[type=text]').last().press('Enter');
+    await waitForNextLoad(page, loads + 1);
+    expect((await shownMessages(page)).pop()).toContain('"sphere.gltf": with the buffer files it declares it is 300.0 MB, above the limit of 256.0 MB per model');
+    expect(served.slice(fetchedBefore)).toEqual(['/huge/sphere.gltf']);
+    expect(await page.evaluate(() => window.shading.modelInfo())).toEqual(before);
+    expect(errors).toEqual([]);
   });
 });
