@@ -192,6 +192,7 @@ function start(): void {
   new ShortcutHelp(root);
   const pixelProbe = new PixelProbe(root, canvas, (x, y) => app.probe(x, y), () => app.get(), layout.stack);
   sheets.add(pixelProbe);
+  app.on('settingsChanged', () => pixelProbe.refresh());
   window.shading = createAutomationApi(app, warn, exporter, { probe: (x, y) => pixelProbe.probeAt(x, y) });
   installEmbedMessaging(window.shading, embedAccessFromQuery(window.location.search, window.location.origin), {
     onError: (listener) => app.on('error', listener),

@@ -10,6 +10,8 @@ import type { Sheet } from './narrowScreen.ts';
 
 /** A press that moves less than this (CSS px) is a click, not an orbit. */
 const CLICK_SLOP = 4;
+/** After a change, the open probe reads its pixel again once changes pause this long (an orbit sends many). */
+const REFRESH_DELAY_MS = 150;
 
 export class PixelProbe implements Sheet {
   readonly element = document.createElement('section');
@@ -17,6 +19,8 @@ export class PixelProbe implements Sheet {
   private readonly marker = document.createElement('div');
   private pressed: { x: number; y: number; id: number } | null = null;
   private request = 0;
+  private probed: { x: number; y: number } | null = null;
+  private refreshTimer: ReturnType<typeof setTimeout> | undefined;
   private readonly openListeners: (() => void)[] = [];
 
   constructor(
@@ -73,6 +77,14 @@ export class PixelProbe implements Sheet {
     return reading;
   }
 
+  /** The settings or the view changed: an open probe reads its pixel again, so it never shows a stale mode. */
+  refresh(): void {
+    clearTimeout(this.refreshTimer);
+    const point = this.probed;
+    if (this.element.hidden || !point) return;
+    this.refreshTimer = setTimeout(() => void this.probeAt(point.x, point.y), REFRESH_DELAY_MS);
+  }
+
   onOpen(listener: () => void): void {
     this.openListeners.push(listener);
   }
@@ -83,11 +95,14 @@ export class PixelProbe implements Sheet {
 
   hide(): void {
     this.request++;
+    this.probed = null;
+    clearTimeout(this.refreshTimer);
     this.element.hidden = true;
     this.marker.hidden = true;
   }
 
   private show(reading: ProbeReading, x: number, y: number): void {
+    this.probed = { x, y };
     const rows = probeLines(reading, this.settings()).flatMap(({ label, value }) => {
       const term = document.createElement('dt');
       term.textContent = label;

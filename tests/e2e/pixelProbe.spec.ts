@@ -85,3 +85,17 @@ test('a click on the model shows the probe panel with the values; Escape closes 
   await expect(panel).toBeHidden();
   expectCleanConsole(log);
 });
+
+test('an open probe follows changes: a new mode or parameter is read again at the same pixel', async ({ page }) => {
+  await openApp(page, 'model=sphere&tessellation=10000&mode=enhanced-blinn-phong');
+  await page.mouse.click(400, 300);
+  const panel = page.locator('.pixel-probe');
+  await expect(panel.locator('dd').first()).toHaveText('Enhanced Blinn-Phong');
+  await page.evaluate(() => window.shading.set({ mode: 'toon', lambdaSharp: 4 }));
+  await expect(panel.locator('dd').first()).toHaveText('Toon');
+  await expect(panel).toContainText('n′ = normalize(n + 4 (n − n_s))');
+  await page.keyboard.press('Escape');
+  await page.evaluate(() => window.shading.set({ mode: 'gooch' }));
+  await page.waitForTimeout(400);
+  await expect(panel).toBeHidden();
+});
