@@ -1,17 +1,5 @@
 import { test, expect } from '@playwright/test';
-import { openApp, snapshotPixels, type Pixels } from './support/appPage.ts';
-
-/** Largest per-channel difference between two pictures over the columns [x0, x1). */
-function columnsDifference(a: Pixels, b: Pixels, x0: number, x1: number): number {
-  let max = 0;
-  for (let y = 0; y < a.height; y++) {
-    for (let x = x0; x < x1; x++) {
-      const i = 4 * (y * a.width + x);
-      for (let c = 0; c < 3; c++) max = Math.max(max, Math.abs(a.data[i + c] - b.data[i + c]));
-    }
-  }
-  return max;
-}
+import { openApp, snapshotPixels, columnsDifference } from './support/appPage.ts';
 
 test('split view: plain style left of the divider, enhanced right, labelled, sharing camera and light', async ({ page }) => {
   await openApp(page, 'model=bumpy&mode=enhanced-blinn-phong&compare=split&splitPosition=0.4');

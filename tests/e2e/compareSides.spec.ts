@@ -1,18 +1,6 @@
 import { test, expect } from '@playwright/test';
-import { openApp, snapshotPixels, compareImages, expectCleanConsole, type Pixels } from './support/appPage.ts';
+import { openApp, snapshotPixels, compareImages, expectCleanConsole, type Pixels, columnsDifference } from './support/appPage.ts';
 import { divergingColor } from '../../src/render/divergingColormap.ts';
-
-/** Largest per-channel difference between two pictures over the columns [x0, x1). */
-function columnsDifference(a: Pixels, b: Pixels, x0: number, x1: number): number {
-  let max = 0;
-  for (let y = 0; y < a.height; y++) {
-    for (let x = x0; x < x1; x++) {
-      const i = 4 * (y * a.width + x);
-      for (let c = 0; c < 3; c++) max = Math.max(max, Math.abs(a.data[i + c] - b.data[i + c]));
-    }
-  }
-  return max;
-}
 
 test('each side has its own parameters: the left half equals a plain rendering with the left values', async ({ page }) => {
   const log = await openApp(page, 'model=bumpy&mode=enhanced-blinn-phong&compare=split&compareLeftMode=enhanced-blinn-phong&left.sigma=4&left.lambdaSharp=0.5');

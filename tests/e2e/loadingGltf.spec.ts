@@ -8,7 +8,7 @@ import { test, expect, type Page, type BrowserContext } from '@playwright/test';
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { openApp } from './support/appPage.ts';
+import { openApp, pictureDifference } from './support/appPage.ts';
 import { createSphere } from '../../src/geometry/analyticSurfaces.ts';
 import {
   chooseFile, chooseFiles, dropFile, dropFiles, finishedLoads, shownMessages, waitForNextLoad, writeGlb, writeGltf, writeGltfWithBin, type ModelFile,
@@ -50,20 +50,6 @@ async function currentView(page: Page): Promise<View> {
     const image = await window.shading.measure('color', 160, 120);
     return { vertexCount: info.vertexCount, triangleCount: info.triangleCount, radius: info.radius, color: Array.from(image.data) };
   });
-}
-
-/** Pixels covered in one picture only, and the mean colour difference where both are covered. */
-function pictureDifference(a: number[], b: number[]): { coverageMismatch: number; meanColorDifference: number; covered: number } {
-  let mismatch = 0, both = 0, sum = 0;
-  for (let i = 0; i < a.length; i += 4) {
-    const inA = a[i + 3] > 0.5, inB = b[i + 3] > 0.5;
-    if (inA !== inB) mismatch++;
-    else if (inA) {
-      both++;
-      sum += (Math.abs(a[i] - b[i]) + Math.abs(a[i + 1] - b[i + 1]) + Math.abs(a[i + 2] - b[i + 2])) / 3;
-    }
-  }
-  return { coverageMismatch: mismatch / (a.length / 4), meanColorDifference: sum / Math.max(1, both), covered: both / (a.length / 4) };
 }
 
 test.describe('compressed glTF', () => {

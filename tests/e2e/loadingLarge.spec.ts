@@ -6,7 +6,7 @@
  */
 import { test, expect, type Browser, type Page } from '@playwright/test';
 import { readFileSync, writeFileSync } from 'node:fs';
-import { openApp } from './support/appPage.ts';
+import { openApp, pictureDifference } from './support/appPage.ts';
 import { finishedLoads, shownMessages, waitForNextLoad, writePlyBinary } from './support/badInputCorpus.ts';
 import { createTorus } from '../../src/geometry/analyticSurfaces.ts';
 import { TORUS_MAJOR, TORUS_MINOR } from '../../src/geometry/curvatureTestSurfaces.ts';
@@ -22,20 +22,6 @@ function collectPageErrors(page: Page): string[] {
 /** Float colour read-back of the current view: covered share and the pixels themselves. */
 async function colorImage(page: Page): Promise<number[]> {
   return page.evaluate(async () => Array.from((await window.shading.measure('color', 160, 120)).data));
-}
-
-function pictureDifference(a: number[], b: number[]): { coverageMismatch: number; covered: number; meanColorDifference: number } {
-  let mismatch = 0, both = 0, sum = 0;
-  for (let i = 0; i < a.length; i += 4) {
-    const inA = a[i + 3] > 0.5, inB = b[i + 3] > 0.5;
-    if (inA !== inB) mismatch++;
-    else if (inA) {
-      both++;
-      sum += (Math.abs(a[i] - b[i]) + Math.abs(a[i + 1] - b[i + 1]) + Math.abs(a[i + 2] - b[i + 2])) / 3;
-    }
-  }
-  const pixels = a.length / 4;
-  return { coverageMismatch: mismatch / pixels, covered: both / pixels, meanColorDifference: sum / Math.max(1, both) };
 }
 
 /** Resident memory of the browser's renderer and GPU processes (Linux /proc): now and peak. */

@@ -55,6 +55,32 @@ export function compareImages(a: Pixels, b: Pixels, tolerance = 1): { maxDiffere
   return { maxDifference, differingFraction: differing / (a.data.length / 4) };
 }
 
+/** Largest per-channel difference between two pictures over the columns [x0, x1). */
+export function columnsDifference(a: Pixels, b: Pixels, x0: number, x1: number): number {
+  let max = 0;
+  for (let y = 0; y < a.height; y++) {
+    for (let x = x0; x < x1; x++) {
+      const i = 4 * (y * a.width + x);
+      for (let c = 0; c < 3; c++) max = Math.max(max, Math.abs(a.data[i + c] - b.data[i + c]));
+    }
+  }
+  return max;
+}
+
+/** Pixels covered in one picture only, and the mean colour difference where both are covered. */
+export function pictureDifference(a: number[], b: number[]): { coverageMismatch: number; meanColorDifference: number; covered: number } {
+  let mismatch = 0, both = 0, sum = 0;
+  for (let i = 0; i < a.length; i += 4) {
+    const inA = a[i + 3] > 0.5, inB = b[i + 3] > 0.5;
+    if (inA !== inB) mismatch++;
+    else if (inA) {
+      both++;
+      sum += (Math.abs(a[i] - b[i]) + Math.abs(a[i + 1] - b[i + 1]) + Math.abs(a[i + 2] - b[i + 2])) / 3;
+    }
+  }
+  return { coverageMismatch: mismatch / (a.length / 4), meanColorDifference: sum / Math.max(1, both), covered: both / (a.length / 4) };
+}
+
 export function expectCleanConsole(log: ConsoleLog): void {
   expect(log.errors, 'console errors').toEqual([]);
   const shaderWarnings = log.warnings.filter((w) => /shader|program|webgl/i.test(w));
