@@ -77,7 +77,11 @@ function start(): void {
     if (panel) return panel;
     const { ControlPanel } = await import('./ui/ControlPanel.ts');
     if (panel) return panel;
-    const created = new ControlPanel(app.get(), (patch) => void app.set(validatePatch(patch, warn)), {
+    const created = new ControlPanel(app.get(), (patch) => {
+      // the built-in model the settings still name, chosen while a file is shown: show it again
+      if (patch.model !== undefined && loadedModelName !== null && patch.model === app.get().model) showBuiltinModelAgain();
+      else void app.set(validatePatch(patch, warn));
+    }, {
       copyLink,
       savePng: (scale) => saveExport('image', scale),
       saveFigure: (scale) => saveExport('figure', scale),
@@ -94,6 +98,7 @@ function start(): void {
       close: () => created.gui.close(),
     });
     modelInput?.addToPanel(created.gui);
+    if (loadedModelName !== null) created.showLoadedModel(loadedModelName);
     return created;
   };
   if (embedded) {
@@ -143,6 +148,18 @@ function start(): void {
     restoringFromHistory = true;
     void app.set(settingsFromQuery(window.location.search, { ...DEFAULT_SETTINGS }, warn));
   });
+  const forgetLoadedModel = () => {
+    loader.cancel();
+    modelUrl = null;
+    loadedModelName = null;
+    modelInput?.clear();
+    panel?.showLoadedModel(null);
+  };
+  const showBuiltinModelAgain = () => {
+    forgetLoadedModel();
+    writeUrl();
+    void app.showBuiltinModel();
+  };
   const loader = new ModelLoader(app, {
     progress: (label, fraction) => status.setProgress(label, fraction),
     error: (message) => status.showError(message),
@@ -150,6 +167,7 @@ function start(): void {
       modelUrl = model.url;
       loadedModelName = model.name;
       modelInput?.setLoaded(model);
+      panel?.showLoadedModel(model.name);
       writeUrl();
     },
     busy: (name) => modelInput?.setBusy(name),
@@ -171,10 +189,7 @@ function start(): void {
     if (settings.model !== builtinModel) {
       // A built-in model was chosen: it replaces (and cancels) any loaded one.
       builtinModel = settings.model;
-      loader.cancel();
-      modelUrl = null;
-      loadedModelName = null;
-      modelInput?.clear();
+      forgetLoadedModel();
     }
     legend.update(settings);
     equations.update(settings);

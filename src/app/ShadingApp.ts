@@ -139,6 +139,12 @@ export class ShadingApp {
     await this.ready();
   }
 
+  /** Shows the settings' built-in model again, in place of a loaded file. */
+  async showBuiltinModel(): Promise<void> {
+    this.track(this.loadModel());
+    await this.ready();
+  }
+
   /** Resolves when no geometry work is pending and the current state has been drawn. */
   async ready(): Promise<void> {
     while (this.pendingWork.size > 0) await Promise.allSettled([...this.pendingWork]);

@@ -22,6 +22,9 @@ export interface PanelActions {
   editSide?: (side: CompareSide) => void;
 }
 
+/** The model control's value while a loaded file is shown: it is not a setting, so it never leaves the panel. */
+const LOADED_FILE = '(loaded file)';
+
 const SIDE_KEYS: ReadonlySet<string> = new Set<SideParameterKey>(SIDE_PARAMETER_KEYS);
 const SIDE_FOLDERS = [...new Set(SIDE_PARAMETER_KEYS.map((key) => SETTINGS_SCHEMA[key].folder))];
 
@@ -32,6 +35,7 @@ export class ControlPanel {
   private readonly folders = new Map<string, GUI>();
   private readonly editing: { side: CompareSide } = { side: 'right' };
   private latest: Settings;
+  private loadedModelName: string | null = null;
 
   constructor(
     initial: Settings,
@@ -110,6 +114,19 @@ export class ControlPanel {
     button('save figure', 'Saves one PNG with Blinn-Phong, toon and Gooch (rows), plain and enhanced (columns), labelled, with the parameters as a caption.', saveFigure);
   }
 
+  /**
+   * A file is shown (its name) or a built-in model again (null): the model control then
+   * names the file first, so it never claims a built-in model that is not on screen.
+   */
+  showLoadedModel(name: string | null): void {
+    this.loadedModelName = name;
+    const builtin = SETTINGS_SCHEMA.model.kind === 'enum' ? SETTINGS_SCHEMA.model.options : [];
+    const options: Record<string, string> = name === null ? {} : { [`${name} (file)`]: LOADED_FILE };
+    for (const id of builtin) options[id] = id;
+    this.controllers.get('model')?.options(options);
+    this.update(this.latest);
+  }
+
   /** Shows settings changed elsewhere (URL, API, keys, orbit). */
   update(settings: Settings): void {
     this.latest = settings;
@@ -119,6 +136,7 @@ export class ControlPanel {
       const leftSettings = sideSettings(settings, 'left');
       for (const key of SIDE_PARAMETER_KEYS) (this.values as unknown as Record<string, unknown>)[key] = leftSettings[key];
     }
+    if (this.loadedModelName !== null) (this.values as unknown as Record<string, unknown>).model = LOADED_FILE;
     for (const name of SIDE_FOLDERS) this.folders.get(name)?.title(left ? `${name} — left side` : name);
     for (const controller of this.controllers.values()) controller.updateDisplay();
   }

@@ -305,3 +305,21 @@ test.describe('progress and cancellation', () => {
     console.log(`cancelling a 327,680-triangle preparation and showing an 80-triangle model took ${cancelMs} ms`);
   });
 });
+
+test('the model control names a loaded file, and choosing the built-in model it replaced shows that again', async ({ page }) => {
+  const errors = collectPageErrors(page);
+  await openApp(page, 'model=sphere&tessellation=10000');
+  const builtinTriangles = await page.evaluate(() => window.shading.modelInfo()!.triangleCount);
+  const modelControl = page.locator('.lil-controller').filter({ has: page.locator('.lil-name', { hasText: /^model$/ }) });
+  await expect(modelControl.locator('.lil-display')).toHaveText('sphere');
+  await chooseFile(page, { name: 'my scan.obj', bytes: encode(writeObj(sphere, 4)) });
+  await expect(modelControl.locator('.lil-display')).toHaveText('my scan.obj (file)');
+  expect(await page.evaluate(() => window.shading.modelInfo()!.triangleCount)).toBe(SPHERE_TRIANGLES);
+
+  await modelControl.locator('select').selectOption('sphere');
+  await page.evaluate(() => window.shading.ready());
+  await expect(modelControl.locator('.lil-display')).toHaveText('sphere');
+  expect(await page.evaluate(() => window.shading.modelInfo()!.triangleCount)).toBe(builtinTriangles);
+  expect(builtinTriangles).not.toBe(SPHERE_TRIANGLES);
+  expect(errors).toEqual([]);
+});
