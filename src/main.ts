@@ -135,7 +135,7 @@ function start(): void {
   let lastEntry = { model: initial.model, mode: initial.mode, compare: initial.compare };
   let restoringFromHistory = false;
   const writeUrl = (settings = app.get()) => {
-    const query = queryWithModelUrl(queryFromSettings(settings, DEFAULT_SETTINGS), modelUrl);
+    const query = permalinkQuery(settings);
     const entry = { model: settings.model, mode: settings.mode, compare: settings.compare };
     const address = query ? `?${query}` : window.location.pathname;
     const newEntry = !restoringFromHistory && (Object.keys(entry) as (keyof typeof entry)[]).some((key) => entry[key] !== lastEntry[key]);
@@ -192,7 +192,7 @@ function start(): void {
       forgetLoadedModel();
     }
     legend.update(settings);
-    equations.update(settings);
+    if (!fromView) equations.update(settings); // the equations do not depend on the camera
     compare.update(settings);
     panel?.update(settings);
     // Orbiting fires many changes; write the URL once it settles.
@@ -207,7 +207,9 @@ function start(): void {
   new ShortcutHelp(root);
   const pixelProbe = new PixelProbe(root, canvas, (x, y) => app.probe(x, y), () => app.get(), layout.stack);
   sheets.add(pixelProbe);
-  app.on('settingsChanged', () => pixelProbe.refresh());
+  app.on('settingsChanged', () => {
+    if (!exporter.switchingModes) pixelProbe.refresh(); // the figure's own mode switches are not the user's
+  });
   window.shading = createAutomationApi(app, warn, exporter, { probe: (x, y) => pixelProbe.probeAt(x, y) });
   installEmbedMessaging(window.shading, embedAccessFromQuery(window.location.search, window.location.origin), {
     onError: (listener) => app.on('error', listener),

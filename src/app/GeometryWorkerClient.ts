@@ -77,7 +77,7 @@ export class GeometryWorkerClient {
   }
 
   /** Smoothed normals of the last prepared mesh; a newer request on the same channel supersedes this one. */
-  async smooth(sigma: number, channel = 'main'): Promise<Float32Array> {
+  async smooth(sigma: number, channel: string): Promise<Float32Array> {
     const jobId = this.nextJobId++;
     const preparedWith = this.latestPrepare;
     this.latestSmooth.set(channel, jobId);

@@ -72,6 +72,8 @@ export class ShadingApp {
   private readonly smoothed: Record<CompareSide, { sigma: number; normals: Float32Array } | null> = { right: null, left: null };
   /** The sigma being computed per side, NaN when none. */
   private readonly smoothingFor: Record<CompareSide, number> = { right: NaN, left: NaN };
+  /** Models being prepared: they come with the current sigma's smoothing, so none is started meanwhile. */
+  private preparingModels = 0;
   /** Per-vertex curvature of the current mesh, computed in the Worker on first need. */
   private vertexCurvature: Float32Array | null = null;
   private vertexCurvatureMilliseconds = NaN;
@@ -184,18 +186,22 @@ export class ShadingApp {
     await this.ready();
     const css = this.renderer.getSize(new THREE.Vector2());
     if (!(x >= 0 && x < css.x && y >= 0 && y < css.y) || !this.geometryInfo || this.contextLost) return null;
-    const view = this.sideViews().find((v) => x >= v.x0 && x < v.x1) ?? this.sideViews()[0];
-    const settings = sideSettings(this.settings, view.side);
-    const ownSmoothing = view.side === 'left' && settings.sigma !== this.settings.sigma;
-    if (ownSmoothing && this.smoothed.left?.sigma !== settings.sigma) {
-      // a plain left side has no buffer of its own, but its n_s is still that of its sigma
+    const sideAt = () => this.sideViews().find((v) => x >= v.x0 && x < v.x1) ?? this.sideViews()[0];
+    const leftSigma = sideSettings(this.settings, 'left').sigma;
+    if (sideAt().side === 'left' && leftSigma !== this.settings.sigma && this.smoothed.left?.sigma !== leftSigma) {
+      // A plain left side has no buffer of its own, but its n_s is still that of its sigma.
+      // The probe's own channel never cancels the left side's smoothing.
       try {
-        this.smoothed.left = { sigma: settings.sigma, normals: await this.worker.smooth(settings.sigma, 'left') };
+        this.smoothed.left = { sigma: leftSigma, normals: await this.worker.smooth(leftSigma, 'probe') };
       } catch (error) {
         if (error instanceof SupersededError) return null;
         throw error;
       }
     }
+    // from here on nothing awaits: the side and its settings are those drawn now
+    const view = sideAt();
+    const settings = sideSettings(this.settings, view.side);
+    const ownSmoothing = view.side === 'left' && settings.sigma !== this.settings.sigma && this.smoothed.left?.sigma === settings.sigma;
     const variant = this.effectiveVariant(settings, 'probe', { leftSmoothedNormal: ownSmoothing });
     const shown = this.compareVariant ? [this.variant, this.compareVariant] : [this.variant];
     const ratio = this.renderer.getPixelRatio();
@@ -271,6 +277,7 @@ export class ShadingApp {
     const sigma = this.settings.sigma;
     const work = (async () => {
       this.emit('progress', `Preparing ${label}`, 0);
+      this.preparingModels++;
       try {
         const geometry = await this.worker.prepareTriangles(positions, indices, sigma, (stage, fraction) => this.emit('progress', `${label}: ${stage}`, fraction));
         this.useGeometry(geometry, sigma);
@@ -281,6 +288,7 @@ export class ShadingApp {
         throw new Error(message);
       } finally {
         this.emit('progress', '', null);
+        this.modelPrepared();
       }
     })();
     this.track(work.catch(() => undefined));
@@ -459,9 +467,11 @@ export class ShadingApp {
   }
 
   private useSideCamera(view: { viewport: [number, number, number, number] }): void {
+    const css = this.renderer.getSize(new THREE.Vector2());
     this.camera.aspect = view.viewport[2] / view.viewport[3];
-    // a side narrower than tall would cut the model: widen the view to fit the width
-    this.camera.zoom = Math.min(1, this.camera.aspect);
+    // a half-width side narrower than tall would cut the model: widen its view to fit the
+    // width; a full-width view (off, split, difference) is drawn as the plain view is
+    this.camera.zoom = view.viewport[2] < css.x ? Math.min(1, this.camera.aspect) : 1;
     this.camera.updateProjectionMatrix();
   }
 
@@ -560,6 +570,7 @@ export class ShadingApp {
   private async loadModel(): Promise<void> {
     const { model, sigma, tessellation } = this.settings;
     this.emit('progress', `Preparing ${model}`, 0);
+    this.preparingModels++;
     try {
       const geometry = await this.worker.prepareBuiltin(model, tessellation, sigma, (stage, fraction) => this.emit('progress', `${model}: ${stage}`, fraction));
       this.useGeometry(geometry, sigma);
@@ -567,7 +578,13 @@ export class ShadingApp {
       if (!(error instanceof SupersededError)) this.emit('error', `Could not prepare model "${model}": ${messageOf(error)}`);
     } finally {
       this.emit('progress', '', null);
+      this.modelPrepared();
     }
+  }
+
+  /** The last pending model is done (or failed, keeping the old one): smooth what the shown mesh still needs. */
+  private modelPrepared(): void {
+    if (--this.preparingModels === 0) this.applyAll();
   }
 
   private async resmooth(side: CompareSide, sigma: number): Promise<void> {
@@ -581,7 +598,8 @@ export class ShadingApp {
       if (!(error instanceof SupersededError)) this.emit('error', `Could not smooth the normals: ${messageOf(error)}`);
     } finally {
       if (this.smoothingFor[side] === sigma) this.smoothingFor[side] = NaN;
-      this.emit('progress', '', null);
+      // both sides may smooth at once: the bar goes when the last one is done
+      if (Number.isNaN(this.smoothingFor.left) && Number.isNaN(this.smoothingFor.right)) this.emit('progress', '', null);
     }
   }
 
@@ -592,6 +610,7 @@ export class ShadingApp {
   private ensureSmoothedNormals(leftNeedsOwn: boolean, leftSigma: number): void {
     if (!this.geometryInfo) return;
     if (!leftNeedsOwn) this.smoothed.left = null;
+    if (this.preparingModels > 0) return;
     const wanted: [CompareSide, number][] = [['right', this.settings.sigma]];
     if (leftNeedsOwn) wanted.push(['left', leftSigma]);
     for (const [side, sigma] of wanted) {

@@ -80,6 +80,8 @@ export class Exporter {
         for (const mode of FIGURE_ROWS.flat()) {
           this.context.progress(`Figure: ${modeInfo(mode).label}`, captures.length / 6);
           await this.source.set({ mode, compare: 'off' });
+          // a key or panel edit meanwhile would put another mode under this cell's label
+          if (this.source.get().mode !== mode || this.source.get().compare !== 'off') throw new Error('the view changed while the figure was being drawn; try again');
           captures.push(await this.source.captureImage(cellScale));
         }
       } finally {

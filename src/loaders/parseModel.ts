@@ -21,6 +21,7 @@ import { fileSizeProblem, formatBytes, formatCount, triangleCountProblem } from 
 import { validateTriangles } from '../geometry/validateTriangles.ts';
 import { parseObj } from '../geometry/parseObj.ts';
 import { findSibling, uriFileName } from './siblingFiles.ts';
+import { checkModelUrl } from './modelUrl.ts';
 
 export interface ParsedModel {
   positions: Float32Array;
@@ -309,13 +310,14 @@ async function parseGltf(buffer: ArrayBuffer, bytes: Uint8Array, format: 'gltf' 
   if (typeof json !== 'object' || json === null || Array.isArray(json)) throw new ModelLoadProblem('its JSON is not a glTF document (not an object)');
   const version = json.asset?.version;
   if (typeof version !== 'string' || !version.startsWith('2')) throw new ModelLoadProblem(`it is not glTF 2.0 (asset.version is ${JSON.stringify(version ?? null)})`);
-  // External buffers of a dropped or picked file: each must be one of the files given with it.
-  // Those of a URL load are fetched from beside it by three's loader: their declared sizes
-  // are checked first.
-  const buffersFromSiblings = options.baseUrl ? new Map<string, File>() : siblingBuffers(json, fileName, buffer.byteLength, options.siblings ?? []);
-  if (options.baseUrl) checkDeclaredBufferSizes(json, buffer.byteLength);
   // GLTFLoader resolves relative URIs against a folder, not against the file's own URL.
   const resourcePath = options.baseUrl ? new URL('./', options.baseUrl).href : '';
+  // External buffers of a dropped or picked file: each must be one of the files given with it.
+  // Those of a URL load are fetched here, http(s) only and under the size limit (a file's
+  // declared sizes are checked first, the bytes that arrive as they come), not by three's
+  // loader, which would fetch any URI without a limit.
+  const siblingFiles = options.baseUrl ? new Map<string, File>() : siblingBuffers(json, fileName, buffer.byteLength, options.siblings ?? []);
+  if (options.baseUrl) checkDeclaredBufferSizes(json, buffer.byteLength);
   for (const extension of json.extensionsRequired ?? []) {
     if (!SUPPORTED_REQUIRED_EXTENSIONS.has(extension)) throw new ModelLoadProblem(`it requires the glTF extension ${extension}, which is not supported`);
     if (extension === 'KHR_draco_mesh_compression' && !options.draco) throw new ModelLoadProblem('it is Draco-compressed, and no Draco decoder is available here');
@@ -346,8 +348,9 @@ async function parseGltf(buffer: ArrayBuffer, bytes: Uint8Array, format: 'gltf' 
   if (otherModes.size > 0) notes.push('point and line primitives were skipped');
 
   // three's documented way to load a .gltf from dropped files: its loaders fetch object URLs of them.
+  const externalBuffers: Map<string, Blob> = options.baseUrl ? await downloadBuffers(json, resourcePath, buffer.byteLength) : siblingFiles;
   const objectUrls = new Map<string, string>();
-  for (const [uri, file] of buffersFromSiblings) objectUrls.set(uri, URL.createObjectURL(file));
+  for (const [uri, file] of externalBuffers) objectUrls.set(uri, URL.createObjectURL(file));
   const manager = new LoadingManager();
   manager.setURLModifier((url) => objectUrls.get(url) ?? url);
   const loader = new GLTFLoader(manager);
@@ -375,7 +378,7 @@ async function parseGltf(buffer: ArrayBuffer, bytes: Uint8Array, format: 'gltf' 
     draco?.dispose();
     for (const url of objectUrls.values()) URL.revokeObjectURL(url);
   }
-  return { ...mergeObject3D(scene, notes, format === 'glb' ? 'GLB' : 'glTF'), usedSiblings: new Set(buffersFromSiblings.values()) };
+  return { ...mergeObject3D(scene, notes, format === 'glb' ? 'GLB' : 'glTF'), usedSiblings: new Set(siblingFiles.values()) };
 }
 
 /**
@@ -403,6 +406,47 @@ function siblingBuffers(json: GltfJson, fileName: string, ownBytes: number, sibl
 }
 
 /** Refuses a URL-loaded glTF whose external buffers, by their declared byteLength, exceed the size limit. */
+/** A URL-loaded glTF's external buffers, by URI: http(s) only, the size limit counted over the bytes received. */
+async function downloadBuffers(json: GltfJson, resourcePath: string, ownBytes: number): Promise<Map<string, Blob>> {
+  const buffers = new Map<string, Blob>();
+  let total = ownBytes;
+  for (const { uri } of json.buffers ?? []) {
+    if (uri === undefined || /^data:/i.test(uri) || buffers.has(uri)) continue;
+    const name = uriFileName(uri);
+    let href: string;
+    try {
+      href = new URL(uri, resourcePath).href;
+    } catch {
+      throw new ModelLoadProblem(`its buffer URI "${name}" is not a valid address`);
+    }
+    const { url, problem } = checkModelUrl(href);
+    if (!url) throw new ModelLoadProblem(`its mesh data "${name}" cannot be loaded: ${problem}`);
+    const unreachable = (why: string) => new ModelLoadProblem(`its mesh data is in the separate file "${name}", which could not be downloaded from ${url.href} (${why})`);
+    let response: Response;
+    try {
+      response = await fetch(url);
+    } catch (error) {
+      throw unreachable(messageOf(error));
+    }
+    if (!response.ok || !response.body) throw unreachable(`HTTP ${response.status}`);
+    const chunks: Uint8Array[] = [];
+    const reader = response.body.getReader();
+    for (;;) {
+      const { done, value } = await reader.read();
+      if (done) break;
+      total += value.length;
+      const sizeProblem = fileSizeProblem(total);
+      if (sizeProblem) {
+        await reader.cancel();
+        throw new ModelLoadProblem(sizeProblem.replace('the file is', 'with the buffer files it downloads it is'));
+      }
+      chunks.push(value);
+    }
+    buffers.set(uri, new Blob(chunks as BlobPart[]));
+  }
+  return buffers;
+}
+
 function checkDeclaredBufferSizes(json: GltfJson, ownBytes: number): void {
   let total = ownBytes;
   for (const { uri, byteLength } of json.buffers ?? []) {

@@ -8,6 +8,7 @@ import * as THREE from 'three';
 import type { CompareSide } from '../settings/compareSides.ts';
 import { DIFFERENCE_FRAGMENT_SHADER, FULLSCREEN_VERTEX_SHADER } from './shaderSource.ts';
 import { DIVERGING_COLORMAP } from './divergingColormap.ts';
+import { renderInto } from './renderInto.ts';
 
 export class DifferencePass {
   private readonly targets: Record<CompareSide, THREE.WebGLRenderTarget>;
@@ -44,21 +45,9 @@ export class DifferencePass {
   renderSide(side: CompareSide, scene: THREE.Scene, camera: THREE.Camera, width: number, height: number, background: THREE.Color): void {
     const target = this.targets[side];
     if (target.width !== width || target.height !== height) target.setSize(width, height);
-    const renderer = this.renderer;
-    const previousTarget = renderer.getRenderTarget();
-    const previousClear = renderer.getClearColor(new THREE.Color());
-    const previousAlpha = renderer.getClearAlpha();
-    try {
-      // A target without a colour space is cleared with working-space (linear) values:
-      // give it the display values so that it holds what the canvas would.
-      renderer.setClearColor(new THREE.Color().setRGB(background.r, background.g, background.b, THREE.LinearSRGBColorSpace), 1);
-      renderer.setRenderTarget(target);
-      renderer.clear();
-      renderer.render(scene, camera);
-    } finally {
-      renderer.setRenderTarget(previousTarget);
-      renderer.setClearColor(previousClear, previousAlpha);
-    }
+    // A target without a colour space is cleared with working-space (linear) values:
+    // give it the display values so that it holds what the canvas would.
+    renderInto(this.renderer, scene, camera, target, new THREE.Color().setRGB(background.r, background.g, background.b, THREE.LinearSRGBColorSpace));
   }
 
   /** Maps right minus left onto the current target (the canvas). */

@@ -3,7 +3,7 @@
  * (no curvature or derivatives in plain styles, no smoothed normal unless sharpening,
  * no depth-gradient pass unless the hessian estimator is in use).
  */
-import { modeInfo, modeNeeds, type ShadingStyle } from '../settings/modes.ts';
+import { modeInfo, modeNeeds, scalesReflectance, type ShadingStyle } from '../settings/modes.ts';
 import type { CurvatureMethod, Settings } from '../settings/Settings.ts';
 
 export interface ShaderVariant {
@@ -55,7 +55,7 @@ export function shaderVariant(settings: VariantSettings, measurement?: Measureme
   const probe = measurement === 'probe';
   // the probe reports n_s, n', P and G whatever the mode shades with
   const needs = probe ? { smoothedNormal: true, curvature: true, reflectanceScaling: true } : modeNeeds(settings.mode);
-  const scalingHere = probe || (needs.reflectanceScaling && (settings.reflectanceScaling === 'all-styles' || style === 'blinn-phong'));
+  const scalingHere = probe || scalesReflectance(settings.mode, settings.reflectanceScaling);
   const curvature = style === 'curvature-view' || scalingHere || measurement === 'curvature';
   const methodDefine = curvature ? METHOD_DEFINES[settings.curvatureMethod] : null;
   const names = [STYLE_DEFINES[style]];

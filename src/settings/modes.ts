@@ -57,6 +57,11 @@ export function plainCounterpart(id: ModeId): ModeId {
 }
 
 /** What a mode's shader needs: drives the #defines and which data exist. */
+/** Whether G scales this mode's shading: an enhanced shading style within the chosen scope. */
+export function scalesReflectance(id: ModeId, scope: 'all-styles' | 'blinn-phong-only'): boolean {
+  return modeNeeds(id).reflectanceScaling && (scope === 'all-styles' || modeInfo(id).style === 'blinn-phong');
+}
+
 export function modeNeeds(id: ModeId): { smoothedNormal: boolean; curvature: boolean; reflectanceScaling: boolean } {
   const { style, enhanced } = modeInfo(id);
   const shades = style !== 'normal-view' && style !== 'curvature-view';

@@ -5,7 +5,7 @@
  * README's notation. In a comparison they are of one side: the one the panel edits.
  */
 import { SETTINGS_SCHEMA, type ParameterKey, type Settings } from '../settings/Settings.ts';
-import { modeInfo, modeNeeds } from '../settings/modes.ts';
+import { modeInfo, modeNeeds, scalesReflectance } from '../settings/modes.ts';
 import { sideSettings, type CompareSide } from '../settings/compareSides.ts';
 
 /** Plain text, or a subscript / superscript run. */
@@ -49,7 +49,7 @@ export function equationsFor(all: Settings, side: CompareSide = 'right'): Equati
   const enhanced = info.enhanced;
   const needs = modeNeeds(settings.mode);
   // the shader applies G only where both the mode and the "G applies to" scope say so (shaderVariant.ts)
-  const scaled = needs.reflectanceScaling && (settings.reflectanceScaling === 'all-styles' || info.style === 'blinn-phong');
+  const scaled = scalesReflectance(settings.mode, settings.reflectanceScaling);
   const v = (key: ParameterKey) => formatValue(key, settings[key] as number);
   const n = enhanced ? "n'" : 'n';
   const lines: EquationLine[] = [];

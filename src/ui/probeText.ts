@@ -4,7 +4,7 @@
  */
 import type { ProbeReading } from '../app/ShadingApp.ts';
 import type { Settings } from '../settings/Settings.ts';
-import { modeInfo } from '../settings/modes.ts';
+import { modeInfo, scalesReflectance } from '../settings/modes.ts';
 import { sideSettings } from '../settings/compareSides.ts';
 
 export interface ProbeLine {
@@ -22,7 +22,7 @@ export function probeLines(reading: ProbeReading, appSettings: Settings): ProbeL
   if (!reading.covered) return [{ label: info.label + side, value: 'background: no surface here' }];
   const delta = DELTA_NAMES[info.style];
   const lambdaCurv = settings.linkLambdas ? settings.lambdaSharp : settings.lambdaCurv;
-  const gUsed = info.enhanced && info.style !== 'normal-view' && info.style !== 'curvature-view' && (settings.reflectanceScaling === 'all-styles' || info.style === 'blinn-phong');
+  const gUsed = scalesReflectance(reading.mode, settings.reflectanceScaling);
   const hessian = settings.curvatureMethod === 'hessian';
   const lines: ProbeLine[] = [
     { label: 'mode', value: info.label + side },

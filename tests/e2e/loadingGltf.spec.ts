@@ -172,6 +172,11 @@ test.describe('.gltf with a separate .bin', () => {
         huge.buffers[0].byteLength = 300 * 1024 * 1024 - gltf.length;
         return route.fulfill({ status: 200, body: JSON.stringify(huge), headers: cors });
       }
+      if (path === '/file-uri/sphere.gltf') {
+        const local = JSON.parse(gltf) as { buffers: { uri: string }[] };
+        local.buffers[0].uri = 'file:///etc/passwd';
+        return route.fulfill({ status: 200, body: JSON.stringify(local), headers: cors });
+      }
       if (path === '/scans/sphere data.bin') return route.fulfill({ status: 200, body: Buffer.from(bin), headers: cors });
       return route.fulfill({ status: 404, body: 'not here', headers: cors });
     });
@@ -198,6 +203,13 @@ test.describe('.gltf with a separate .bin', () => {
     await waitForNextLoad(page, loads + 1);
     expect((await shownMessages(page)).pop()).toContain('"sphere.gltf": with the buffer files it declares it is 300.0 MB, above the limit of 256.0 MB per model');
     expect(served.slice(fetchedBefore)).toEqual(['/huge/sphere.gltf']);
+    expect(await page.evaluate(() => window.shading.modelInfo())).toEqual(before);
+
+    // Buffer URIs are held to the same rule as model URLs: http(s) only.
+    await page.locator('.lil-gui input[type=text]').last().fill(`${host}/file-uri/sphere.gltf`);
+    await page.locator('.lil-gui input[type=text]').last().press('Enter');
+    await waitForNextLoad(page, loads + 2);
+    expect((await shownMessages(page)).pop()).toContain('"sphere.gltf": its mesh data "passwd" cannot be loaded: only http:// and https:// URLs can be loaded, not file:');
     expect(await page.evaluate(() => window.shading.modelInfo())).toEqual(before);
     expect(errors).toEqual([]);
   });

@@ -99,3 +99,19 @@ test('an open probe follows changes: a new mode or parameter is read again at th
   await page.waitForTimeout(400);
   await expect(panel).toBeHidden();
 });
+
+test('on a portrait canvas the probe reads the pixel as drawn (no side-by-side zoom outside side by side)', async ({ page }) => {
+  await page.setViewportSize({ width: 360, height: 640 });
+  await openApp(page, 'model=bumpy&mode=enhanced-toon');
+  for (const [x, y] of [[180, 320], [120, 250]]) {
+    const reading = (await page.evaluate(([px, py]) => window.shading.probe(px, py), [x, y]))!;
+    const curvature = await page.evaluate(async ([px, py]) => {
+      const image = await window.shading.measure('curvature');
+      const ratio = image.width / window.innerWidth;
+      const row = image.height - 1 - Math.floor(py * ratio);
+      return image.data[4 * (row * image.width + Math.floor(px * ratio))];
+    }, [x, y]);
+    expect(reading.covered).toBe(true);
+    expect(reading.curvatureOfSharpened).toBeCloseTo(curvature, 4);
+  }
+});
