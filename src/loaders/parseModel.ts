@@ -352,7 +352,16 @@ async function parseGltf(buffer: ArrayBuffer, bytes: Uint8Array, format: 'gltf' 
   const objectUrls = new Map<string, string>();
   for (const [uri, file] of externalBuffers) objectUrls.set(uri, URL.createObjectURL(file));
   const manager = new LoadingManager();
-  manager.setURLModifier((url) => objectUrls.get(url) ?? url);
+  // three asks for buffer URLs it resolved itself: match them as absolute addresses. A URL
+  // load's buffers were all fetched above, so nothing else leaves for the network.
+  const absolute = (url: string) => {
+    try {
+      return new URL(url, resourcePath || undefined).href;
+    } catch {
+      return url;
+    }
+  };
+  manager.setURLModifier((url) => objectUrls.get(url) ?? objectUrls.get(absolute(url)) ?? (options.baseUrl && !/^(data|blob):/i.test(url) ? 'data:application/octet-stream,' : url));
   const loader = new GLTFLoader(manager);
   loader.setMeshoptDecoder(MeshoptDecoder);
   let draco: DRACOLoader | null = null;
@@ -406,12 +415,12 @@ function siblingBuffers(json: GltfJson, fileName: string, ownBytes: number, sibl
 }
 
 /** Refuses a URL-loaded glTF whose external buffers, by their declared byteLength, exceed the size limit. */
-/** A URL-loaded glTF's external buffers, by URI: http(s) only, the size limit counted over the bytes received. */
+/** A URL-loaded glTF's external buffers, by absolute address: http(s) only, the size limit counted over the bytes received. */
 async function downloadBuffers(json: GltfJson, resourcePath: string, ownBytes: number): Promise<Map<string, Blob>> {
   const buffers = new Map<string, Blob>();
   let total = ownBytes;
   for (const { uri } of json.buffers ?? []) {
-    if (uri === undefined || /^data:/i.test(uri) || buffers.has(uri)) continue;
+    if (uri === undefined || /^data:/i.test(uri)) continue;
     const name = uriFileName(uri);
     let href: string;
     try {
@@ -421,6 +430,7 @@ async function downloadBuffers(json: GltfJson, resourcePath: string, ownBytes: n
     }
     const { url, problem } = checkModelUrl(href);
     if (!url) throw new ModelLoadProblem(`its mesh data "${name}" cannot be loaded: ${problem}`);
+    if (buffers.has(url.href)) continue;
     const unreachable = (why: string) => new ModelLoadProblem(`its mesh data is in the separate file "${name}", which could not be downloaded from ${url.href} (${why})`);
     let response: Response;
     try {
@@ -442,7 +452,7 @@ async function downloadBuffers(json: GltfJson, resourcePath: string, ownBytes: n
       }
       chunks.push(value);
     }
-    buffers.set(uri, new Blob(chunks as BlobPart[]));
+    buffers.set(url.href, new Blob(chunks as BlobPart[]));
   }
   return buffers;
 }
