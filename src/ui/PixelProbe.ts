@@ -6,6 +6,7 @@
 import type { ProbeReading } from '../app/ShadingApp.ts';
 import type { Settings } from '../settings/Settings.ts';
 import { probeLines } from './probeText.ts';
+import { closeButton } from './closeButton.ts';
 import type { Sheet } from './narrowScreen.ts';
 
 /** A press that moves less than this (CSS px) is a click, not an orbit. */
@@ -36,12 +37,7 @@ export class PixelProbe implements Sheet {
     this.element.hidden = true;
     const title = document.createElement('h2');
     title.textContent = 'Pixel probe';
-    const close = document.createElement('button');
-    close.type = 'button';
-    close.textContent = '×';
-    close.setAttribute('aria-label', 'close the pixel probe');
-    close.addEventListener('click', () => this.hide());
-    title.append(close);
+    title.append(closeButton('close the pixel probe', () => this.hide()));
     this.element.append(title, this.list);
     this.marker.className = 'pixel-probe__marker';
     this.marker.hidden = true;

@@ -1,4 +1,6 @@
 /** Progress bar and messages in the page (never alert()). Text only: no markup from input. */
+import { closeButton } from './closeButton.ts';
+
 export class StatusOverlay {
   private readonly progress = document.createElement('div');
   private readonly progressBar = document.createElement('progress');
@@ -35,12 +37,7 @@ export class StatusOverlay {
     const message = document.createElement('div');
     message.className = 'status-message';
     message.textContent = text;
-    const close = document.createElement('button');
-    close.type = 'button';
-    close.textContent = '×';
-    close.setAttribute('aria-label', 'dismiss');
-    close.addEventListener('click', () => message.remove());
-    message.append(close);
+    message.append(closeButton('dismiss', () => message.remove()));
     this.messages.append(message);
     while (this.messages.childElementCount > 4) this.messages.firstElementChild?.remove();
   }
