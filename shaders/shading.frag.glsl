@@ -5,6 +5,8 @@
 //   SMOOTH_NORMAL_LEFT        (vertex stage) the smoothed normal comes from smoothNormalLeft
 //   USE_CURVATURE             screen-space mean curvature
 //   CURVATURE_METHOD_*        HESSIAN, VERTEX or SEED instead of the shape operator
+//   VERTEX_CURVATURE_EXACT    (vertex) n' has its own per-vertex tensor, not the combination
+//   SHARPENING_CURVATURE_LEFT (vertex stage) the left side's K(n_s) / K(n'_v) attribute
 //   PASS_DEPTH_GRADIENT       pass 1 of the Hessian method: (g.xy, depth / L, 1)
 //   USE_REFLECTANCE_SCALING   G(delta, P) on each term (Eq. 8)
 //   MEASURE_COLOR             unclamped colour, alpha 1, for float read-back (tests, reports)
@@ -81,9 +83,14 @@ void main() {
 
 #ifdef USE_CURVATURE
   // Derivatives are taken here, in uniform control flow, never inside a branch.
-  float curvature = meanCurvature(vViewPosition, shadedNormal, modelRadius);
+#ifdef USE_SHARPENING
+  float sharpening = lambdaSharp;
+#else
+  float sharpening = 0.0;
+#endif
+  float curvature = meanCurvature(vViewPosition, shadedNormal, modelRadius, sharpening);
 #ifdef MEASURE_PROBE
-  float curvatureOfNormal = meanCurvature(vViewPosition, normal, modelRadius);
+  float curvatureOfNormal = meanCurvature(vViewPosition, normal, modelRadius, 0.0);
 #endif
 #endif
 

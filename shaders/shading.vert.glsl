@@ -12,8 +12,19 @@ out vec3 vObjectPosition;
 #endif
 
 #ifdef CURVATURE_METHOD_VERTEX
-in float vertexCurvature; // mean curvature x model radius, from the CPU tensor
+in float vertexCurvature; // K(n): mean curvature x model radius, from the Worker's tensor
 out float vVertexCurvature;
+#ifdef USE_SHARPENING
+// K(n_s), or K(n'_v) for vertex-exact; the left side of a comparison has its own.
+#ifdef SHARPENING_CURVATURE_LEFT
+in float sharpeningCurvatureLeft;
+#define SHARPENING_CURVATURE sharpeningCurvatureLeft
+#else
+in float sharpeningCurvature;
+#define SHARPENING_CURVATURE sharpeningCurvature
+#endif
+out float vSharpeningCurvature;
+#endif
 #endif
 
 #ifdef USE_SHARPENING
@@ -40,6 +51,9 @@ void main() {
 #endif
 #ifdef CURVATURE_METHOD_VERTEX
   vVertexCurvature = vertexCurvature;
+#ifdef USE_SHARPENING
+  vSharpeningCurvature = SHARPENING_CURVATURE;
+#endif
 #endif
   gl_Position = projectionMatrix * viewPosition;
 }

@@ -2,7 +2,8 @@
 // convex > 0. One estimator per variant:
 //   (default)                 shape operator from dFdx/dFdy, single pass
 //   CURVATURE_METHOD_HESSIAN  the paper's image-space method, from a depth-gradient pass
-//   CURVATURE_METHOD_VERTEX   the per-vertex tensor computed on the CPU, interpolated
+//   CURVATURE_METHOD_VERTEX   per-vertex tensors computed in the Worker, interpolated
+//                             (VERTEX_CURVATURE_EXACT: of the sharpened vertex normals)
 //   CURVATURE_METHOD_SEED     the seed's heuristic
 // curvatureValid is set to 0 where the estimator has nothing to measure (edge-on
 // footprints, pixels across silhouettes); the curvature is then 0.
@@ -62,7 +63,23 @@ float hessianCurvature() {
 }
 
 #elif defined(CURVATURE_METHOD_VERTEX)
-in float vVertexCurvature;
+// Per-vertex tensors, interpolated: no 2x2-quad or per-triangle steps. The tensor fit is
+// linear in the normal field, so unsharp masking of n carries over to its curvature:
+// K(n + lambda (n - n_s)) = (1 + lambda) K(n) - lambda K(n_s), up to the normalisation.
+in float vVertexCurvature; // K(n)
+#ifdef USE_SHARPENING
+in float vSharpeningCurvature; // K(n_s); with VERTEX_CURVATURE_EXACT, K(n'_v) itself
+#endif
+
+float vertexCurvatureOf(float sharpening) {
+#if defined(USE_SHARPENING) && defined(VERTEX_CURVATURE_EXACT)
+  return sharpening == 0.0 ? vVertexCurvature : vSharpeningCurvature;
+#elif defined(USE_SHARPENING)
+  return (1.0 + sharpening) * vVertexCurvature - sharpening * vSharpeningCurvature;
+#else
+  return vVertexCurvature;
+#endif
+}
 
 #else
 // Over a pixel step the surface moves by dp and its normal by dn = S dp. With
@@ -86,7 +103,9 @@ float shapeOperatorCurvature(vec3 position, vec3 normal) {
 }
 #endif
 
-float meanCurvature(vec3 positionOverRadius, vec3 normal, float radius) {
+// sharpening: the lambda that made `normal` from n (0 for n itself); only the vertex
+// estimators need it, the screen-space ones differentiate `normal` directly.
+float meanCurvature(vec3 positionOverRadius, vec3 normal, float radius, float sharpening) {
   curvatureValid = 0.0;
 #if defined(CURVATURE_METHOD_SEED)
   curvatureValid = 1.0;
@@ -95,7 +114,7 @@ float meanCurvature(vec3 positionOverRadius, vec3 normal, float radius) {
   return hessianCurvature();
 #elif defined(CURVATURE_METHOD_VERTEX)
   curvatureValid = 1.0;
-  return vVertexCurvature;
+  return vertexCurvatureOf(sharpening);
 #else
   return shapeOperatorCurvature(positionOverRadius, normal);
 #endif

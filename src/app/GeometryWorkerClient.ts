@@ -24,7 +24,7 @@ export class GeometryWorkerClient {
   private readonly pending = new Map<number, Pending>();
   private nextJobId = 1;
   private latestPrepare = 0;
-  /** Newest smoothing job per channel: the two sides of a comparison smooth independently. */
+  /** Newest smoothing or curvature job per channel: the two sides of a comparison work independently. */
   private readonly latestSmooth = new Map<string, number>();
   /** Job id of the prepare the Worker is running, 0 when none. */
   private preparing = 0;
@@ -66,12 +66,19 @@ export class GeometryWorkerClient {
     return this.prepare({ kind: 'triangles', positions, indices }, sigma, onProgress);
   }
 
-  /** Mean curvature x model radius per vertex of the last prepared mesh, and its CPU cost. */
-  async vertexCurvature(): Promise<{ curvature: Float32Array; milliseconds: number }> {
+  /**
+   * Mean curvature x model radius per vertex of the last prepared mesh, and its CPU cost:
+   * of its shading normals, or of `normals` (sent as a copy). A newer request on the same
+   * channel supersedes this one.
+   */
+  async vertexCurvature(normals?: Float32Array, channel = 'shading'): Promise<{ curvature: Float32Array; milliseconds: number }> {
     const jobId = this.nextJobId++;
     const preparedWith = this.latestPrepare;
-    const response = await this.request({ type: 'vertexCurvature', jobId });
-    if (preparedWith !== this.latestPrepare) throw new SupersededError();
+    const key = `curvature:${channel}`;
+    this.latestSmooth.set(key, jobId);
+    const copy = normals?.slice();
+    const response = await this.request(copy ? { type: 'curvatureOfNormals', jobId, normals: copy } : { type: 'vertexCurvature', jobId }, copy ? [copy.buffer] : []);
+    if (jobId !== this.latestSmooth.get(key) || preparedWith !== this.latestPrepare) throw new SupersededError();
     if (response.type !== 'vertexCurvature') throw new Error('unexpected worker reply');
     return { curvature: response.curvature, milliseconds: response.milliseconds };
   }

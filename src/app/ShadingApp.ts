@@ -16,6 +16,7 @@ import { DepthGradientPass } from '../render/DepthGradientPass.ts';
 import { DifferencePass } from '../render/DifferencePass.ts';
 import type { ShaderVariant, VariantOptions } from '../render/shaderVariant.ts';
 import { GeometryWorkerClient, SupersededError } from './GeometryWorkerClient.ts';
+import { VertexCurvatureCache } from './VertexCurvatureCache.ts';
 import { fitCaptureSize, type CapturedImage } from '../export/captureSize.ts';
 import type { PreparedGeometry } from '../workers/geometryProtocol.ts';
 
@@ -74,10 +75,12 @@ export class ShadingApp {
   private readonly smoothingFor: Record<CompareSide, number> = { right: NaN, left: NaN };
   /** Models being prepared: they come with the current sigma's smoothing, so none is started meanwhile. */
   private preparingModels = 0;
-  /** Per-vertex curvature of the current mesh, computed in the Worker on first need. */
-  private vertexCurvature: Float32Array | null = null;
-  private vertexCurvatureMilliseconds = NaN;
-  private vertexCurvatureRequested = false;
+  /** Per-vertex curvatures of the current mesh (vertex estimators), computed in the Worker on first need. */
+  private readonly vertexCurvatures = new VertexCurvatureCache(this.worker, {
+    arrived: () => this.applyAll(),
+    failed: (message) => this.emit('error', message),
+    track: (work) => this.track(work),
+  });
   private depthGradientPass: DepthGradientPass | null = null;
   private differencePass: DifferencePass | null = null;
   private variant: ShaderVariant;
@@ -166,14 +169,16 @@ export class ShadingApp {
     const size = this.renderer.getDrawingBufferSize(new THREE.Vector2());
     const [targetWidth, targetHeight] = [width ?? size.x, height ?? size.y];
     const previous = this.mesh.material;
-    const variant = this.effectiveVariant(this.settings, kind);
+    const variant = await this.variantWhenReady(this.settings, kind);
     try {
+      this.syncAttributes([...this.shownVariants(), variant]);
       this.updateLight();
       this.renderDepthGradientPass(variant, targetWidth, targetHeight);
       this.mesh.material = this.materials.material(variant);
       return renderToFloatImage(this.renderer, this.scene, this.camera, targetWidth, targetHeight);
     } finally {
       this.mesh.material = previous;
+      this.syncAttributes(this.shownVariants());
     }
   }
 
@@ -198,12 +203,20 @@ export class ShadingApp {
         throw error;
       }
     }
+    const optionsAt = () => {
+      const side = sideAt().side;
+      const settings = sideSettings(this.settings, side);
+      const ownSmoothing = side === 'left' && settings.sigma !== this.settings.sigma && this.smoothed.left?.sigma === settings.sigma;
+      return { settings, options: { leftSmoothedNormal: ownSmoothing, leftSide: side === 'left' } };
+    };
+    // the probe reads n_s, K(n) and K(n_s) even where the mode does not draw them
+    const first = optionsAt();
+    await this.variantWhenReady(first.settings, 'probe', first.options);
     // from here on nothing awaits: the side and its settings are those drawn now
     const view = sideAt();
-    const settings = sideSettings(this.settings, view.side);
-    const ownSmoothing = view.side === 'left' && settings.sigma !== this.settings.sigma && this.smoothed.left?.sigma === settings.sigma;
-    const variant = this.effectiveVariant(settings, 'probe', { leftSmoothedNormal: ownSmoothing });
-    const shown = this.compareVariant ? [this.variant, this.compareVariant] : [this.variant];
+    const { settings, options } = optionsAt();
+    const variant = this.effectiveVariant(settings, 'probe', options);
+    const shown = this.shownVariants();
     const ratio = this.renderer.getPixelRatio();
     const size = this.renderer.getDrawingBufferSize(new THREE.Vector2());
     const viewport = view.viewport.map((v) => Math.round(v * ratio)) as [number, number, number, number];
@@ -259,9 +272,14 @@ export class ShadingApp {
     };
   }
 
-  /** CPU cost of the last per-vertex curvature computation (vertex estimator), or NaN. */
+  /** Worker cost of the last per-vertex K(n) (vertex estimators), or NaN. */
   vertexCurvatureCost(): number {
-    return this.vertexCurvatureMilliseconds;
+    return this.vertexCurvatures.shadingMilliseconds;
+  }
+
+  /** Worker cost of the last per-vertex K(n_s) or K(n'_v), the work a sigma (or, for vertex-exact, lambda) change costs; or NaN. */
+  sharpeningCurvatureCost(): number {
+    return this.vertexCurvatures.sharpeningMilliseconds;
   }
 
   /** Draws the current state at once (for frame timing); returns after issuing the GL calls. */
@@ -502,45 +520,63 @@ export class ShadingApp {
     }
   }
 
-  /** The variant to draw: the vertex estimator falls back to the shape operator until its data arrive. */
+  /** The variant to draw: the vertex estimators fall back to the shape operator until their first data arrive. */
   private effectiveVariant(settings: Settings, measurement?: Measurement, options?: VariantOptions): ShaderVariant {
     const wanted = shaderVariant(settings, measurement, options);
-    if (wanted.needsVertexCurvature && !this.vertexCurvature) {
-      this.requestVertexCurvature();
+    if (wanted.needsVertexCurvature && !this.vertexCurvatureData(wanted)) {
       return shaderVariant({ ...settings, curvatureMethod: 'shape-operator' }, measurement, options);
     }
     return wanted;
   }
 
-  private requestVertexCurvature(): void {
-    if (this.vertexCurvatureRequested || !this.geometryInfo) return;
-    this.vertexCurvatureRequested = true;
-    this.track(
-      (async () => {
-        try {
-          const { curvature, milliseconds } = await this.worker.vertexCurvature();
-          this.vertexCurvature = curvature;
-          this.vertexCurvatureMilliseconds = milliseconds;
-          this.applyAll();
-        } catch (error) {
-          this.vertexCurvatureRequested = false;
-          if (!(error instanceof SupersededError)) this.emit('error', `Could not compute the vertex curvature: ${messageOf(error)}`);
-        }
-      })(),
-    );
+  /** As effectiveVariant, but waits once for the vertex curvatures a measurement needs and no shown variant asked for. */
+  private async variantWhenReady(settings: Settings, measurement?: Measurement, options?: VariantOptions): Promise<ShaderVariant> {
+    const wanted = shaderVariant(settings, measurement, options);
+    if (wanted.needsVertexCurvature && !this.vertexCurvatureData(wanted)) await this.ready();
+    return this.effectiveVariant(settings, measurement, options);
+  }
+
+  private shownVariants(): ShaderVariant[] {
+    return this.compareVariant ? [this.variant, this.compareVariant] : [this.variant];
   }
 
   /**
-   * Gives the mesh exactly the optional attributes the variant reads (smoothed normal,
-   * vertex curvature). A change builds a new BufferGeometry over the same arrays and
-   * disposes the old one, which frees its GPU buffers.
+   * K(n) and the curvature a vertex-estimator variant needs for n' (K(n_s), or K(n'_v) for
+   * vertex-exact, of the side it draws); null while any is missing (its computation is then started).
+   */
+  private vertexCurvatureData(variant: ShaderVariant): { shading: Float32Array; sharpening: Float32Array | null } | null {
+    if (!this.geometryInfo || !variant.needsVertexCurvature) return null;
+    const shading = this.vertexCurvatures.ofShadingNormals(this.geometryInfo.shadingNormals);
+    let sharpening: Float32Array | null = null;
+    if (variant.sharpeningCurvature) {
+      const side: CompareSide = variant.readsLeftSharpeningCurvature ? 'left' : 'right';
+      const smoothed = (variant.readsLeftSmoothedNormal ? this.smoothed.left : this.smoothed.right)?.normals;
+      if (!smoothed) return null;
+      sharpening =
+        variant.sharpeningCurvature === 'smoothed'
+          ? this.vertexCurvatures.ofSmoothedNormals(side, smoothed)
+          : this.vertexCurvatures.ofSharpenedNormals(side, this.geometryInfo.shadingNormals, smoothed, sideSettings(this.settings, side).lambdaSharp);
+      if (!sharpening) return null;
+    }
+    return shading ? { shading, sharpening } : null;
+  }
+
+  /**
+   * Gives the mesh exactly the optional attributes the variants read (smoothed normals,
+   * vertex curvatures). A change builds a new BufferGeometry over the same arrays and
+   * disposes the old one, which frees its GPU buffers. Two names over the same array share
+   * one buffer.
    */
   private syncAttributes(variants: ShaderVariant[]): void {
     if (!this.geometryInfo) return;
+    const vertexData = variants.map((v) => ({ variant: v, data: this.vertexCurvatureData(v) }));
+    const sharpeningFor = (left: boolean) => vertexData.find(({ variant, data }) => data?.sharpening && variant.readsLeftSharpeningCurvature === left)?.data?.sharpening ?? null;
     const wanted: Record<string, Float32Array | null> = {
       smoothNormal: variants.some((v) => v.needsSmoothedNormal && !v.readsLeftSmoothedNormal) ? (this.smoothed.right?.normals ?? null) : null,
       smoothNormalLeft: variants.some((v) => v.readsLeftSmoothedNormal) ? (this.smoothed.left?.normals ?? null) : null,
-      vertexCurvature: variants.some((v) => v.needsVertexCurvature) ? this.vertexCurvature : null,
+      vertexCurvature: vertexData.find(({ data }) => data)?.data?.shading ?? null,
+      sharpeningCurvature: sharpeningFor(false),
+      sharpeningCurvatureLeft: sharpeningFor(true),
     };
     const current = this.mesh.geometry;
     const same = Object.entries(wanted).every(([name, array]) => (current.getAttribute(name)?.array ?? null) === array);
@@ -549,10 +585,12 @@ export class ShadingApp {
     geometry.setIndex(current.index ?? new THREE.BufferAttribute(this.geometryInfo.indices, 1));
     geometry.setAttribute('position', current.getAttribute('position') ?? new THREE.BufferAttribute(this.geometryInfo.positions, 3));
     geometry.setAttribute('normal', current.getAttribute('normal') ?? new THREE.BufferAttribute(this.geometryInfo.shadingNormals, 3));
+    const existing = new Map(Object.values(current.attributes).map((attribute) => [attribute.array, attribute] as const));
     for (const [name, array] of Object.entries(wanted)) {
       if (!array) continue;
-      const existing = current.getAttribute(name);
-      geometry.setAttribute(name, existing?.array === array ? existing : new THREE.BufferAttribute(array, name === 'vertexCurvature' ? 1 : 3));
+      const attribute = (existing.get(array) as THREE.BufferAttribute | undefined) ?? new THREE.BufferAttribute(array, name.startsWith('smoothNormal') ? 3 : 1);
+      existing.set(array, attribute);
+      geometry.setAttribute(name, attribute);
     }
     current.dispose();
     this.mesh.geometry = geometry;
@@ -627,9 +665,7 @@ export class ShadingApp {
     this.smoothed.right = { sigma, normals: prepared.smoothedNormals };
     this.smoothed.left = null;
     this.smoothingFor.right = this.smoothingFor.left = NaN;
-    this.vertexCurvature = null;
-    this.vertexCurvatureMilliseconds = NaN;
-    this.vertexCurvatureRequested = false;
+    this.vertexCurvatures.reset();
     this.applyAll(); // also re-smooths if sigma moved while the model was being prepared
   }
 
@@ -644,11 +680,11 @@ export class ShadingApp {
       const leftNeedsOwn = shaderVariant(left).needsSmoothedNormal && left.sigma !== s.sigma;
       this.ensureSmoothedNormals(leftNeedsOwn, left.sigma);
       // until its own buffer arrives, the left side shows the right side's smoothing
-      this.compareVariant = this.effectiveVariant(left, undefined, { leftSmoothedNormal: leftNeedsOwn && this.smoothed.left !== null });
+      this.compareVariant = this.effectiveVariant(left, undefined, { leftSmoothedNormal: leftNeedsOwn && this.smoothed.left !== null, leftSide: true });
     } else {
       this.ensureSmoothedNormals(false, NaN);
     }
-    this.syncAttributes(this.compareVariant ? [this.variant, this.compareVariant] : [this.variant]);
+    this.syncAttributes(this.shownVariants());
     this.mesh.material = this.materials.material(this.variant);
     this.renderer.setClearColor(new THREE.Color().setRGB(...hexToVector(s.background).toArray(), THREE.SRGBColorSpace), 1);
     if (this.geometryInfo) {

@@ -13,8 +13,15 @@ export interface ShaderVariant {
   needsSmoothedNormal: boolean;
   /** Reads the left side's own smoothed normals (attribute smoothNormalLeft) instead of smoothNormal. */
   readsLeftSmoothedNormal: boolean;
-  /** The per-vertex curvature attribute (vertex estimator). */
+  /** The per-vertex curvature K(n) attribute (vertex estimators). */
   needsVertexCurvature: boolean;
+  /**
+   * The second per-vertex curvature the vertex estimators need for n': K(n_s) ('smoothed',
+   * combined per fragment) or K(n'_v) ('sharpened', vertex-exact). Null when not sharpening.
+   */
+  sharpeningCurvature: 'smoothed' | 'sharpened' | null;
+  /** That curvature comes from the left side's attribute (sharpeningCurvatureLeft). */
+  readsLeftSharpeningCurvature: boolean;
   /** The depth-gradient pass must run first (hessian estimator); its variant. */
   depthGradientPass: ShaderVariant | null;
 }
@@ -28,11 +35,12 @@ const STYLE_DEFINES: Record<ShadingStyle, string> = {
   'curvature-view': 'STYLE_CURVATURE_VIEW',
 };
 
-const METHOD_DEFINES: Record<CurvatureMethod, string | null> = {
-  'shape-operator': null,
-  hessian: 'CURVATURE_METHOD_HESSIAN',
-  vertex: 'CURVATURE_METHOD_VERTEX',
-  seed: 'CURVATURE_METHOD_SEED',
+const METHOD_DEFINES: Record<CurvatureMethod, string[]> = {
+  'shape-operator': [],
+  hessian: ['CURVATURE_METHOD_HESSIAN'],
+  vertex: ['CURVATURE_METHOD_VERTEX'],
+  'vertex-exact': ['CURVATURE_METHOD_VERTEX', 'VERTEX_CURVATURE_EXACT'],
+  seed: ['CURVATURE_METHOD_SEED'],
 };
 
 export type VariantSettings = Pick<Settings, 'mode' | 'curvatureMethod' | 'reflectanceScaling'>;
@@ -48,6 +56,8 @@ function variantOf(names: string[], extra: Omit<ShaderVariant, 'key' | 'defines'
 export interface VariantOptions {
   /** The left side of a comparison has a sigma of its own, in a second attribute. */
   leftSmoothedNormal?: boolean;
+  /** The variant draws the left side of a comparison (its vertex curvature of n' is its own). */
+  leftSide?: boolean;
 }
 
 export function shaderVariant(settings: VariantSettings, measurement?: Measurement, options: VariantOptions = {}): ShaderVariant {
@@ -57,31 +67,39 @@ export function shaderVariant(settings: VariantSettings, measurement?: Measureme
   const needs = probe ? { smoothedNormal: true, curvature: true, reflectanceScaling: true } : modeNeeds(settings.mode);
   const scalingHere = probe || scalesReflectance(settings.mode, settings.reflectanceScaling);
   const curvature = style === 'curvature-view' || scalingHere || measurement === 'curvature';
-  const methodDefine = curvature ? METHOD_DEFINES[settings.curvatureMethod] : null;
+  const methodDefines = curvature ? METHOD_DEFINES[settings.curvatureMethod] : [];
   const names = [STYLE_DEFINES[style]];
   const leftSmoothed = needs.smoothedNormal && options.leftSmoothedNormal === true;
   if (needs.smoothedNormal) names.push('USE_SHARPENING');
   if (leftSmoothed) names.push('SMOOTH_NORMAL_LEFT');
   if (curvature) names.push('USE_CURVATURE');
-  if (methodDefine) names.push(methodDefine);
+  names.push(...methodDefines);
+  const vertexMethod = methodDefines.includes('CURVATURE_METHOD_VERTEX');
+  const sharpeningCurvature = vertexMethod && needs.smoothedNormal ? (methodDefines.includes('VERTEX_CURVATURE_EXACT') ? 'sharpened' : 'smoothed') : null;
+  const leftSharpening = sharpeningCurvature !== null && options.leftSide === true;
+  if (leftSharpening) names.push('SHARPENING_CURVATURE_LEFT');
   if (scalingHere) names.push('USE_REFLECTANCE_SCALING');
   if (measurement === 'color') names.push('MEASURE_COLOR');
   if (measurement === 'curvature') names.push('MEASURE_CURVATURE');
   if (measurement === 'position') names.push('MEASURE_POSITION');
   if (probe) names.push('MEASURE_PROBE');
-  const hessian = methodDefine === 'CURVATURE_METHOD_HESSIAN';
+  const hessian = methodDefines.includes('CURVATURE_METHOD_HESSIAN');
   const depthGradientPass = hessian
     ? variantOf(['PASS_DEPTH_GRADIENT', ...(needs.smoothedNormal ? ['USE_SHARPENING'] : []), ...(leftSmoothed ? ['SMOOTH_NORMAL_LEFT'] : [])], {
         needsSmoothedNormal: needs.smoothedNormal,
         readsLeftSmoothedNormal: leftSmoothed,
         needsVertexCurvature: false,
+        sharpeningCurvature: null,
+        readsLeftSharpeningCurvature: false,
         depthGradientPass: null,
       })
     : null;
   return variantOf(names, {
     needsSmoothedNormal: needs.smoothedNormal,
     readsLeftSmoothedNormal: leftSmoothed,
-    needsVertexCurvature: methodDefine === 'CURVATURE_METHOD_VERTEX',
+    needsVertexCurvature: vertexMethod,
+    sharpeningCurvature,
+    readsLeftSharpeningCurvature: leftSharpening,
     depthGradientPass,
   });
 }

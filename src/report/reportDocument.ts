@@ -10,6 +10,7 @@ const ESTIMATOR_COLORS: Record<CurvatureMethod, string> = {
   'shape-operator': '#1f77b4',
   hessian: '#d62728',
   vertex: '#2ca02c',
+  'vertex-exact': '#8c564b',
   seed: '#9467bd',
 };
 

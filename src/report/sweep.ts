@@ -19,7 +19,7 @@ export interface SweepConfig {
   bandPixels: number;
 }
 
-export const ESTIMATORS: CurvatureMethod[] = ['shape-operator', 'hessian', 'vertex', 'seed'];
+export const ESTIMATORS: CurvatureMethod[] = ['vertex', 'shape-operator', 'hessian', 'vertex-exact', 'seed'];
 
 export const SWEEPS: Record<'tiny' | 'full', SweepConfig> = {
   tiny: {

@@ -9,7 +9,7 @@ import { TEST_SURFACE_IDS } from '../geometry/curvatureTestSurfaces.ts';
 export const MODEL_IDS = ['bumpy', 'bunny', ...TEST_SURFACE_IDS] as const;
 export type ModelId = (typeof MODEL_IDS)[number];
 
-export const CURVATURE_METHODS = ['shape-operator', 'hessian', 'vertex', 'seed'] as const;
+export const CURVATURE_METHODS = ['vertex', 'shape-operator', 'hessian', 'vertex-exact', 'seed'] as const;
 export type CurvatureMethod = (typeof CURVATURE_METHODS)[number];
 
 export const REFLECTANCE_SCALING_SCOPES = ['all-styles', 'blinn-phong-only'] as const;
@@ -143,7 +143,7 @@ export const SETTINGS_SCHEMA: { readonly [K in ParameterKey]: ParamSpec } = {
   lambdaCurv: num('Enhancement', 'lambda curvature', 0, 4, 0.005, 'Curvature mapping scale (Eq. 8): P = (lambda |k|)^alpha, k the dimensionless mean curvature.'),
   linkLambdas: { kind: 'boolean', folder: 'Enhancement', label: 'one lambda for both', help: 'Use lambda sharpen for the curvature mapping too, as the seed did.' },
   alpha: num('Enhancement', 'alpha', 0.1, 6, 0.05, 'Curvature mapping exponent (Eq. 8): P = (lambda |k|)^alpha.'),
-  curvatureMethod: { kind: 'enum', folder: 'Enhancement', label: 'curvature method', options: CURVATURE_METHODS, help: 'shape-operator: H = trace(G^-1 B)/2 from dFdx/dFdy of view position and normal, one pass. hessian: the paper\'s image-space method, Sobel derivatives of a depth-gradient pass. vertex: per-vertex curvature tensor (Rusinkiewicz 2004) computed on the CPU. seed: the student\'s screen-space heuristic (depends on resolution, field of view and distance; clamped to [-1, 1]). All but seed give mean curvature x model radius.' },
+  curvatureMethod: { kind: 'enum', folder: 'Enhancement', label: 'curvature method', options: CURVATURE_METHODS, help: 'vertex (default): per-vertex curvature tensors (Rusinkiewicz 2004) of n and of n_s, computed in the Worker and interpolated; the curvature of n\' is (1 + lambda) K(n) - lambda K(n_s), so it is smooth across pixels and triangles and lambda costs nothing to drag. shape-operator: H = trace(G^-1 B)/2 from dFdx/dFdy of view position and normal, one pass (constant over each 2x2 pixel quad and each triangle). hessian: the paper\'s image-space method, Sobel derivatives of a depth-gradient pass. vertex-exact: the vertex tensor of the sharpened vertex normals normalize(n + lambda (n - n_s)), recomputed in the Worker for each lambda and sigma (the reference the vertex default approximates). seed: the student\'s screen-space heuristic (depends on resolution, field of view and distance; clamped to [-1, 1]). All but seed give mean curvature x model radius.' },
   hessianForeshortening: num('Enhancement', 'hessian foreshortening f', 0, 1, 0.05, 'Pass 1 of the hessian method stores g = -n.xy / n.z^f: f = 1 is the depth gradient (the paper), f = 0 the projected normal (exact under orthographic projection), MeshLab uses 0.4.'),
   curvatureRange: num('Enhancement', 'curvature view range', 0.1, 200, 0.1, 'Curvature value shown at the ends of the colour map (dimensionless: mean curvature x model radius).'),
   reflectanceScaling: { kind: 'enum', folder: 'Enhancement', label: 'G applies to', options: REFLECTANCE_SCALING_SCOPES, help: 'Which enhanced styles apply the reflectance scaling G. The seed applied it in Blinn-Phong only.' },

@@ -43,7 +43,7 @@ export const DEFAULT_SETTINGS: Readonly<Settings> = Object.freeze({
   lambdaCurv: 0.08,
   linkLambdas: false,
   alpha: 2,
-  curvatureMethod: 'shape-operator',
+  curvatureMethod: 'vertex',
   hessianForeshortening: 0,
   curvatureRange: 10,
   reflectanceScaling: 'all-styles',

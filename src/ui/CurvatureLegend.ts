@@ -58,15 +58,14 @@ export class CurvatureLegend {
 function curvatureTitle(settings: Settings): string {
   const normal = modeInfo(settings.mode).enhanced ? "of n'" : 'of n';
   if (settings.curvatureMethod === 'seed') return `seed heuristic curvature ${normal} (screen-dependent, clamped to ±1)`;
-  // The vertex tensor is of the mesh itself: sharpening does not enter it.
-  const of = settings.curvatureMethod === 'vertex' ? 'of the mesh' : normal;
-  return `mean curvature × model radius ${of} — ${ESTIMATOR_NAMES[settings.curvatureMethod]}`;
+  return `mean curvature × model radius ${normal} — ${ESTIMATOR_NAMES[settings.curvatureMethod]}`;
 }
 
 const ESTIMATOR_NAMES: Record<Settings['curvatureMethod'], string> = {
   'shape-operator': 'shape operator (dFdx/dFdy)',
   hessian: 'Hessian of depth (Sobel, 2 passes)',
-  vertex: 'vertex tensor (Rusinkiewicz)',
+  vertex: 'vertex tensors of n and n_s (Rusinkiewicz)',
+  'vertex-exact': 'vertex tensor of the sharpened vertex normals',
   seed: 'seed heuristic',
 };
 

@@ -155,7 +155,19 @@ function curvatureLines(settings: Settings): EquationLine[] {
         [`g = ${MINUS}${n}.xy / ${n}.z`, sup(`f`), `, f = ${formatValue('hessianForeshortening', settings.hessianForeshortening)}`],
       ];
     case 'vertex':
-      return [['k = H\u00B7L (mean curvature \u00D7 model radius), H = \u00BD(\u03BA', sub('1'), ' + \u03BA', sub('2'), ') of the mesh\u2019s vertex curvature tensor (Rusinkiewicz)']];
+      return [
+        ['k = H\u00B7L (mean curvature \u00D7 model radius), H = \u00BD(\u03BA', sub('1'), ' + \u03BA', sub('2'), ') of per-vertex curvature tensors (Rusinkiewicz), interpolated'],
+        ...(modeInfo(settings.mode).enhanced
+          ? [[`K(n') = (1 + \u03BB)K(n) ${MINUS} \u03BBK(n`, sub('s'), `), \u03BB = ${formatValue('lambdaSharp', settings.lambdaSharp)}`] as EquationLine]
+          : []),
+      ];
+    case 'vertex-exact':
+      return [
+        ['k = H\u00B7L (mean curvature \u00D7 model radius), H = \u00BD(\u03BA', sub('1'), ' + \u03BA', sub('2'), `) of the vertex tensor of ${n}`, sub('v'), ' (Rusinkiewicz), interpolated'],
+        ...(modeInfo(settings.mode).enhanced
+          ? [[`n'`, sub('v'), ` = normalize(n + \u03BB(n ${MINUS} n`, sub('s'), ')) per vertex, recomputed for each \u03BB and \u03C3'] as EquationLine]
+          : []),
+      ];
     case 'seed':
       return [
         [`k = 4\u00B7(cross(${n} ${MINUS} \u2202`, sub('x'), `${n}, ${n} + \u2202`, sub('x'), `${n}).y ${MINUS} cross(${n} ${MINUS} \u2202`, sub('y'), `${n}, ${n} + \u2202`, sub('y'), `${n}).x) / depth`],

@@ -6,6 +6,8 @@ export type GeometryRequest =
   | { type: 'prepare'; jobId: number; source: { kind: 'triangles'; positions: Float32Array; indices: Uint32Array | null }; sigma: number }
   | { type: 'smooth'; jobId: number; sigma: number }
   | { type: 'vertexCurvature'; jobId: number }
+  /** Mean curvature of another normal field on the same mesh (n_s, or the sharpened vertex normals). */
+  | { type: 'curvatureOfNormals'; jobId: number; normals: Float32Array }
   /** A fresh Worker (after a cancel) takes over the mesh the app shows, for later re-smoothing. No reply. */
   | { type: 'adopt'; jobId: number; geometry: PreparedGeometry };
 

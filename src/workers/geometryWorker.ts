@@ -51,10 +51,12 @@ async function handle(request: GeometryRequest): Promise<void> {
         geometry.shadingNormals.buffer,
         geometry.smoothedNormals.buffer,
       ]);
-    } else if (request.type === 'vertexCurvature') {
+    } else if (request.type === 'vertexCurvature' || request.type === 'curvatureOfNormals') {
       if (!current) throw new Error('no mesh prepared yet');
+      const normals = request.type === 'curvatureOfNormals' ? request.normals : current.shadingNormals;
+      if (normals.length !== current.positions.length) throw new Error('the normals belong to another mesh');
       const start = performance.now();
-      const { meanCurvature } = computeVertexCurvature(current, current.shadingNormals);
+      const { meanCurvature } = computeVertexCurvature(current, normals);
       for (let i = 0; i < meanCurvature.length; i++) meanCurvature[i] *= current.radius;
       reply({ type: 'vertexCurvature', jobId, curvature: meanCurvature, milliseconds: performance.now() - start }, [meanCurvature.buffer]);
     } else {
