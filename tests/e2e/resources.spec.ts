@@ -15,8 +15,16 @@ test('data exist only while a mode needs them: smoothed normals, vertex curvatur
   expect(plain.attributes).toEqual(['normal', 'position']);
   expect(plain.depthGradientPass).toBe(false);
 
+  // the default vertex estimator: K(n) and K(n_s) beside n_s
   const sharpened = await at({ mode: 'enhanced-blinn-phong' });
-  expect(sharpened.attributes).toEqual(['normal', 'position', 'smoothNormal']);
+  expect(sharpened.attributes).toEqual(['normal', 'position', 'sharpeningCurvature', 'smoothNormal', 'vertexCurvature']);
+
+  const screenSpace = await at({ curvatureMethod: 'shape-operator' });
+  expect(screenSpace.attributes).toEqual(['normal', 'position', 'smoothNormal']);
+
+  // an enhanced normal view needs n_s, no curvature
+  const enhancedNormals = await at({ mode: 'enhanced-normal', curvatureMethod: 'vertex' });
+  expect(enhancedNormals.attributes).toEqual(['normal', 'position', 'smoothNormal']);
 
   const hessian = await at({ mode: 'curvature', curvatureMethod: 'hessian' });
   expect(hessian.depthGradientPass).toBe(true);
