@@ -40,7 +40,8 @@ const P = quick
 const FILL_SCENE = { model: 'sphere', tessellation: 10_000 };
 const KB = 1000; // kB as Vite prints them
 const MODES = ['lambert', 'blinn-phong', 'enhanced-blinn-phong', 'toon', 'enhanced-toon', 'gooch', 'enhanced-gooch', 'normal', 'enhanced-normal', 'curvature', 'enhanced-curvature'];
-const ESTIMATORS = ['shape-operator', 'hessian', 'vertex', 'seed'];
+// the first is the default (src/settings/presets.ts): the modes are timed with it
+const ESTIMATORS = ['vertex', 'shape-operator', 'hessian', 'vertex-exact', 'seed'];
 
 const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
 const log = (...args) => console.log(...args);
@@ -218,7 +219,7 @@ async function benchPage(context, width, height) {
 }
 function frameCases() {
   const cases = [{ label: 'flat-colour floor', floor: true }];
-  for (const mode of MODES) cases.push({ label: mode, patch: { mode, curvatureMethod: 'shape-operator' } });
+  for (const mode of MODES) cases.push({ label: mode, patch: { mode, curvatureMethod: ESTIMATORS[0] } });
   for (const method of ESTIMATORS.slice(1)) cases.push({ label: `enhanced-blinn-phong/${method}`, patch: { mode: 'enhanced-blinn-phong', curvatureMethod: method } });
   return cases;
 }
