@@ -1,5 +1,6 @@
 // Geometry-based shading: fragment stage. One source, many variants: the #defines set
-// by src/render/shaderVariant.ts choose the style and include only what it needs.
+// by src/render/shaderVariant.ts choose the style and include only what it needs. The
+// shading itself is chunks/shadeSurface.glsl, which the GPU test kernel runs too.
 //   STYLE_LAMBERT | STYLE_BLINN_PHONG | STYLE_TOON | STYLE_GOOCH | STYLE_NORMAL_VIEW | STYLE_CURVATURE_VIEW
 //   USE_SHARPENING            smoothed-normal varying and unsharp masking (Eq. 6)
 //   SMOOTH_NORMAL_LEFT        (vertex stage) the smoothed normal comes from smoothNormalLeft
@@ -31,32 +32,7 @@ uniform vec3 lightDirection; // view space, unit, towards the light
 uniform float hessianForeshortening; // f in g = -n.xy / n.z^f
 #endif
 
-#include "chunks/common.glsl"
-
-#ifdef USE_SHARPENING
-#include "chunks/sharpening.glsl"
-#endif
-
-#ifdef USE_CURVATURE
-#include "chunks/curvature.glsl"
-#endif
-
-#ifdef USE_REFLECTANCE_SCALING
-#include "chunks/reflectanceScaling.glsl"
-#define SCALED(delta) reflectanceScalingFromExp(delta, curvatureExpP)
-#else
-#define SCALED(delta) (delta)
-#endif
-
-#if defined(STYLE_LAMBERT) || defined(STYLE_BLINN_PHONG)
-#include "chunks/blinnPhong.glsl"
-#elif defined(STYLE_TOON)
-#include "chunks/toon.glsl"
-#elif defined(STYLE_GOOCH)
-#include "chunks/gooch.glsl"
-#elif defined(STYLE_CURVATURE_VIEW)
-#include "chunks/divergingColormap.glsl"
-#endif
+#include "chunks/shadeSurface.glsl"
 
 #ifdef MEASURE_PROBE
 #include "chunks/pixelProbe.glsl"
@@ -65,66 +41,29 @@ uniform float hessianForeshortening; // f in g = -n.xy / n.z^f
 void main() {
   // Back faces of open meshes are shaded as seen, so their normal faces the viewer.
   float facing = gl_FrontFacing ? 1.0 : -1.0;
-  // facing applied before normalising, so a vanished normal falls back towards the viewer
-  vec3 normal = safeNormalize(facing * vNormal, vec3(0.0, 0.0, 1.0));
-
 #ifdef USE_SHARPENING
-  vec3 smoothedNormal = safeNormalize(facing * vSmoothNormal, normal);
-  vec3 shadedNormal = sharpenNormal(normal, smoothedNormal, lambdaSharp);
+  vec3 interpolatedSmoothNormal = vSmoothNormal;
 #else
-  vec3 shadedNormal = normal;
+  vec3 interpolatedSmoothNormal = vec3(0.0);
 #endif
 
 #ifdef PASS_DEPTH_GRADIENT
+  vec3 shadedNormal = surfaceNormals(vNormal, interpolatedSmoothNormal, facing).shadedNormal;
   vec2 depthGradient = -shadedNormal.xy / pow(max(shadedNormal.z, 1e-3), hessianForeshortening);
   fragColor = vec4(depthGradient, -vViewPosition.z, 1.0);
-  return;
-#endif
-
-#ifdef USE_CURVATURE
-  // Derivatives are taken here, in uniform control flow, never inside a branch.
-#ifdef USE_SHARPENING
-  float sharpening = lambdaSharp;
 #else
-  float sharpening = 0.0;
-#endif
-  float curvature = meanCurvature(vViewPosition, shadedNormal, modelRadius, sharpening);
-#ifdef MEASURE_PROBE
-  float curvatureOfNormal = meanCurvature(vViewPosition, normal, modelRadius, 0.0);
-#endif
-#endif
-
-#ifdef USE_REFLECTANCE_SCALING
-  curvatureP = curvatureMapping(curvature);
-  curvatureExpP = expOfCurvatureMapping(curvatureP);
-#endif
-
-  vec3 viewDirection = safeNormalize(-vViewPosition, vec3(0.0, 0.0, 1.0));
-  vec3 color;
-
-#if defined(STYLE_LAMBERT)
-  color = lambertShading(shadedNormal, lightDirection);
-#elif defined(STYLE_BLINN_PHONG)
-  color = blinnPhongShading(shadedNormal, lightDirection, viewDirection);
-#elif defined(STYLE_TOON)
-  color = toonShading(shadedNormal, lightDirection, viewDirection);
-#elif defined(STYLE_GOOCH)
-  color = goochShading(shadedNormal, lightDirection, viewDirection);
-#elif defined(STYLE_NORMAL_VIEW)
-  color = 0.5 * shadedNormal + 0.5;
-#elif defined(STYLE_CURVATURE_VIEW)
-  color = divergingColor(curvature / curvatureRange);
-#endif
+  SurfaceShading surface = shadeSurface(vNormal, interpolatedSmoothNormal, facing, vViewPosition, modelRadius, lightDirection, 0.0);
 
 #if defined(MEASURE_PROBE)
-  fragColor = probeValues(normal, smoothedNormal, shadedNormal, curvatureOfNormal, curvature, curvatureP);
+  fragColor = probeValues(surface.normal, surface.smoothedNormal, surface.shadedNormal, surface.curvatureOfNormal, surface.curvature, surface.curvatureP);
 #elif defined(MEASURE_CURVATURE) && defined(USE_CURVATURE)
-  fragColor = vec4(curvature, curvatureValid, 0.0, 1.0);
+  fragColor = vec4(surface.curvature, curvatureValid, 0.0, 1.0);
 #elif defined(MEASURE_POSITION)
   fragColor = vec4(vObjectPosition, 1.0);
 #elif defined(MEASURE_COLOR)
-  fragColor = vec4(color, 1.0);
+  fragColor = vec4(surface.color, 1.0);
 #else
-  fragColor = vec4(clamp(color, 0.0, 1.0), 1.0);
+  fragColor = vec4(clamp(surface.color, 0.0, 1.0), 1.0);
+#endif
 #endif
 }

@@ -1,0 +1,105 @@
+// The shading of one fragment: n, n_s, n', curvature, P and the style's colour. Shared by
+// the shipped fragment stage (shaders/shading.frag.glsl) and the GPU test kernel
+// (shaders/tests/fragment.glsl), so the stability and harness tests run the code that ships.
+// The caller passes the interpolated inputs. With CURVATURE_GIVEN (the kernel) the
+// curvature is the caller's too; otherwise the selected estimator measures it here.
+
+#include "chunks/common.glsl"
+
+#ifdef USE_SHARPENING
+#include "chunks/sharpening.glsl"
+#endif
+
+#if defined(USE_CURVATURE) && !defined(CURVATURE_GIVEN)
+#include "chunks/curvature.glsl"
+#endif
+
+#ifdef USE_REFLECTANCE_SCALING
+#include "chunks/reflectanceScaling.glsl"
+#define SCALED(delta) reflectanceScalingFromExp(delta, curvatureExpP)
+#else
+#define SCALED(delta) (delta)
+#endif
+
+#if defined(STYLE_LAMBERT) || defined(STYLE_BLINN_PHONG)
+#include "chunks/blinnPhong.glsl"
+#elif defined(STYLE_TOON)
+#include "chunks/toon.glsl"
+#elif defined(STYLE_GOOCH)
+#include "chunks/gooch.glsl"
+#elif defined(STYLE_CURVATURE_VIEW)
+#include "chunks/divergingColormap.glsl"
+#endif
+
+struct SurfaceShading {
+  vec3 normal;             // n, turned towards the viewer
+  vec3 smoothedNormal;     // n_s (n without sharpening)
+  vec3 shadedNormal;       // n' (n without sharpening)
+  float curvature;         // of n' (0 where the variant has no curvature)
+  float curvatureOfNormal; // of n (MEASURE_PROBE only, else 0)
+  float curvatureP;        // P (0 without reflectance scaling)
+  vec3 color;              // unclamped
+};
+
+// n, n_s and n': all that the depth-gradient pass needs.
+SurfaceShading surfaceNormals(vec3 interpolatedNormal, vec3 interpolatedSmoothNormal, float facing) {
+  SurfaceShading surface;
+  // facing applied before normalising, so a vanished normal falls back towards the viewer
+  surface.normal = safeNormalize(facing * interpolatedNormal, vec3(0.0, 0.0, 1.0));
+#ifdef USE_SHARPENING
+  surface.smoothedNormal = safeNormalize(facing * interpolatedSmoothNormal, surface.normal);
+  surface.shadedNormal = sharpenNormal(surface.normal, surface.smoothedNormal, lambdaSharp);
+#else
+  surface.smoothedNormal = surface.normal;
+  surface.shadedNormal = surface.normal;
+#endif
+  surface.curvature = 0.0;
+  surface.curvatureOfNormal = 0.0;
+  surface.curvatureP = 0.0;
+  surface.color = vec3(0.0);
+  return surface;
+}
+
+// viewPosition is in model radii (radius: the model radius, for the seed heuristic's depth);
+// lightDir is in view space, towards the light.
+SurfaceShading shadeSurface(vec3 interpolatedNormal, vec3 interpolatedSmoothNormal, float facing, vec3 viewPosition, float radius, vec3 lightDir, float givenCurvature) {
+  SurfaceShading surface = surfaceNormals(interpolatedNormal, interpolatedSmoothNormal, facing);
+
+#if defined(CURVATURE_GIVEN)
+  surface.curvature = givenCurvature;
+#elif defined(USE_CURVATURE)
+#ifdef USE_SHARPENING
+  float sharpening = lambdaSharp;
+#else
+  float sharpening = 0.0;
+#endif
+  // Derivatives are taken here, in uniform control flow, never inside a branch.
+  surface.curvature = meanCurvature(viewPosition, surface.shadedNormal, radius, sharpening);
+#ifdef MEASURE_PROBE
+  surface.curvatureOfNormal = meanCurvature(viewPosition, surface.normal, radius, 0.0);
+#endif
+#endif
+
+#ifdef USE_REFLECTANCE_SCALING
+  curvatureP = curvatureMapping(surface.curvature);
+  curvatureExpP = expOfCurvatureMapping(curvatureP);
+  surface.curvatureP = curvatureP;
+#endif
+
+  vec3 n = surface.shadedNormal;
+  vec3 viewDirection = safeNormalize(-viewPosition, vec3(0.0, 0.0, 1.0));
+#if defined(STYLE_LAMBERT)
+  surface.color = lambertShading(n, lightDir);
+#elif defined(STYLE_BLINN_PHONG)
+  surface.color = blinnPhongShading(n, lightDir, viewDirection);
+#elif defined(STYLE_TOON)
+  surface.color = toonShading(n, lightDir, viewDirection);
+#elif defined(STYLE_GOOCH)
+  surface.color = goochShading(n, lightDir, viewDirection);
+#elif defined(STYLE_NORMAL_VIEW)
+  surface.color = 0.5 * n + 0.5;
+#elif defined(STYLE_CURVATURE_VIEW)
+  surface.color = divergingColor(surface.curvature / curvatureRange);
+#endif
+  return surface;
+}
