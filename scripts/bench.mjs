@@ -20,6 +20,7 @@ import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
 import { cpus } from 'node:os';
 import { chromiumPath, swiftShaderArgs } from './chromium.mjs';
+import { measureStartup, printStartup, startupTargets } from './benchStartup.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const argv = process.argv.slice(2);
@@ -36,7 +37,7 @@ const armadilloPath = join(modelsDir, 'armadillo.obj');
 
 const P = quick
   ? { fill: { width: 960, height: 540 }, vertex: { width: 800, height: 600 }, repetitions: 2, frames: 3, compileRepetitions: 2, startupRuns: 1, idleSeconds: 1, torus: [500, 250], normalRepetitions: 3 }
-  : { fill: { width: 1920, height: 1080 }, vertex: { width: 800, height: 600 }, repetitions: 5, frames: 7, compileRepetitions: 5, startupRuns: 5, idleSeconds: 2, torus: [1000, 500], normalRepetitions: 7 };
+  : { fill: { width: 1920, height: 1080 }, vertex: { width: 800, height: 600 }, repetitions: 5, frames: 7, compileRepetitions: 5, startupRuns: 7, idleSeconds: 2, torus: [1000, 500], normalRepetitions: 7 };
 const FILL_SCENE = { model: 'sphere', tessellation: 10_000 };
 const KB = 1000; // kB as Vite prints them
 const MODES = ['lambert', 'blinn-phong', 'enhanced-blinn-phong', 'toon', 'enhanced-toon', 'gooch', 'enhanced-gooch', 'normal', 'enhanced-normal', 'curvature', 'enhanced-curvature'];
@@ -275,11 +276,9 @@ try {
   }
   await context.close();
 
-  // start-up: index.html, no query; navigation start (performance.timeOrigin) to
-  // window.shading.ready() resolving. Cold: a fresh context (empty HTTP cache) per run.
-  // Warm: reload in the same context. The JS fetched before ready() is the initial JS.
-  note('start-up');
-  const startup = { cold: [], warm: [], fetchedJs: null };
+  // start-up against the bare three.js floor, cold and warm, interleaved (scripts/benchStartup.mjs)
+  note('start-up against the floor');
+  results.startup = await measureStartup(browser, baseUrl, { runs: P.startupRuns, onPageError: (message) => pageErrors.push(message) });
   const timeToReady = (page) =>
     page.waitForFunction(() => window.shading !== undefined, null, { polling: 5, timeout: 120_000 }).then(() =>
       page.evaluate(async () => {
@@ -287,30 +286,6 @@ try {
         return performance.now();
       }),
     );
-  for (let run = 0; run < P.startupRuns; run++) {
-    const ctx = await browser.newContext({ viewport: { width: 1280, height: 720 } });
-    const page = await ctx.newPage();
-    page.on('pageerror', (error) => pageErrors.push(error.message));
-    const fetched = [];
-    let ready = false;
-    ctx.on('response', async (response) => {
-      const url = response.url();
-      if (!/\.m?js(\?|$)/.test(new URL(url).pathname) || ready) return;
-      fetched.push(response.body().then((b) => ({ url: new URL(url).pathname, raw: b.length, gzip: gzipBytes(b) }), () => null));
-    });
-    await page.goto(baseUrl, { waitUntil: 'commit' });
-    startup.cold.push(await timeToReady(page));
-    ready = true;
-    if (run === 0) startup.fetchedJs = (await Promise.all(fetched)).filter(Boolean);
-    for (let w = 0; w < (run === 0 ? P.startupRuns : 0); w++) {
-      await page.reload({ waitUntil: 'commit' });
-      startup.warm.push(await timeToReady(page));
-    }
-    await ctx.close();
-  }
-  startup.coldMedianMs = median(startup.cold);
-  startup.warmMedianMs = median(startup.warm);
-  results.startup = startup;
 
   // idle cost, on the real app (index.html): rAF callbacks and WebGL draw calls counted by
   // an init script, main-thread task time from CDP Performance.getMetrics; then while
@@ -411,6 +386,7 @@ results.targets = [
   { name: 'initial JS of the default scene <= 200 kB gzip', measured: `${kb(initialGzip)} gzip (main thread ${kb(results.initialJs.mainThreadGzip)} + worker ${kb(initialGzip - results.initialJs.mainThreadGzip)}); three.js alone ${kb(results.threeFloor.gzip)}`, pass: initialGzip <= 200 * KB },
   { name: 'no frames while idle (render on demand)', measured: `${idleFrames} frames/rAF callbacks in ${2 * P.idleSeconds} s idle x 2 pages; CPU ${results.idle.app[0].cpuPercent.toFixed(1)} % idle`, pass: idleFrames === 0 },
 ];
+results.targets.push(...startupTargets(results.startup));
 results.seconds = (performance.now() - startedAt) / 1000;
 
 // ---------- print ----------
@@ -434,9 +410,7 @@ log(`compile: vertex + fragment + link in a fresh WebGL2 context, a unique comme
 log('vert chars  frag chars  compile ms  variant');
 for (const v of [...results.variants].sort((a, b) => a.name.localeCompare(b.name))) log(`${String(v.vertexChars).padStart(10)}  ${String(v.fragmentChars).padStart(10)}  ${fmt(v.compileMedianMs, 1, 10)}  ${v.name}`);
 
-log('\n## Start-up: default scene (index.html, no query), navigation start to window.shading.ready()');
-log(`cold (fresh browser context, empty cache): median ${results.startup.coldMedianMs.toFixed(0)} ms of [${results.startup.cold.map((t) => t.toFixed(0)).join(', ')}]`);
-log(`warm (reload, same context):               median ${results.startup.warmMedianMs.toFixed(0)} ms of [${results.startup.warm.map((t) => t.toFixed(0)).join(', ')}]`);
+printStartup(results.startup, log);
 
 log(`\n## Bundle (${results.bundle.dist}), gzip -9`);
 log('chunk                                              raw kB   gzip kB');

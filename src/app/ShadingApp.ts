@@ -91,6 +91,7 @@ export class ShadingApp {
   private frameWaiters: (() => void)[] = [];
   private applyingCamera = false;
   private contextLost = false;
+  private drewModel = false;
 
   constructor(private readonly canvas: HTMLCanvasElement, initial: Settings) {
     this.settings = { ...initial };
@@ -327,6 +328,11 @@ export class ShadingApp {
     requestAnimationFrame(() => {
       this.frameRequested = false;
       this.draw();
+      // for the bench's start-up timing against the bare three.js floor (floor.html)
+      if (this.mesh.visible && !this.drewModel) {
+        this.drewModel = true;
+        performance.mark('first-model-frame');
+      }
       const waiters = this.frameWaiters;
       this.frameWaiters = [];
       for (const resolve of waiters) resolve();

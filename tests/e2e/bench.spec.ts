@@ -64,8 +64,15 @@ test('npm run bench --quick runs end to end and writes sane results', async ({ b
   const enhanced = r.variants.find((v: { name: string }) => v.name.includes('STYLE_BLINN_PHONG') && v.name.includes('USE_SHARPENING') && !v.name.includes('CURVATURE_METHOD') && !v.name.includes('MEASURE'));
   expect(plain && enhanced).toBeTruthy();
 
-  expect(r.startup.cold[0]).toBeGreaterThan(0);
-  expect(r.startup.warm[0]).toBeGreaterThan(0);
+  // start-up against the floor page: both pages drew, the app's first picture came no later than ready()
+  for (const temperature of ['cold', 'warm']) {
+    const [floor, app] = [r.startup.samples.floor[temperature][0], r.startup.samples.app[temperature][0]];
+    expect(floor.finalMs).toBeGreaterThan(0);
+    expect(floor.firstPictureMs).toBeGreaterThan(0);
+    expect(app.firstPictureMs).toBeGreaterThan(0);
+    expect(app.firstPictureMs).toBeLessThanOrEqual(app.finalMs);
+    expect(r.startup.summary[temperature].readyToFloor).toBeGreaterThan(0);
+  }
 
   expect(r.bundle.chunks.length).toBeGreaterThan(1);
   for (const c of r.bundle.chunks) expect(c.gzip).toBeLessThan(c.raw);
@@ -85,6 +92,6 @@ test('npm run bench --quick runs end to end and writes sane results', async ({ b
   expect(r.idle.rendererInfo[0].rendererFrames).toBe(0);
   expect(r.idle.rendererInfo[1].rendererFrames).toBeGreaterThan(0);
 
-  expect(r.targets).toHaveLength(5);
+  expect(r.targets).toHaveLength(9);
   for (const t of r.targets) expect([true, false, null]).toContain(t.pass);
 });

@@ -1,0 +1,171 @@
+// Start-up against a floor (issue 14): the app (index.html, default scene) and a bare three.js
+// page (floor.html: WebGLRenderer, an 80k-triangle MeshPhongMaterial sphere, drawn once),
+// built by the same Vite and served by the same server, timed in the same run, interleaved:
+//   cold: a fresh browser context (empty HTTP cache) per load;
+//   warm: one context per page, loaded once unmeasured, then reloaded.
+// Per load, from navigation start (performance.timeOrigin): the first picture of the model
+// (the 'first-model-frame' mark both pages set) and the final frame (the app: window.shading.
+// ready() resolving; the floor: its one draw, which is also its first picture).
+// Used by scripts/bench.mjs; `node scripts/benchStartup.mjs [--runs N] [--base-url URL]`
+// runs this section alone (building and serving the app itself without --base-url).
+import { gzipSync } from 'node:zlib';
+
+const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
+const gzipBytes = (buffer) => gzipSync(buffer, { level: 9 }).length;
+const VIEWPORT = { width: 1280, height: 800 };
+
+async function firstModelFrame(page) {
+  return page.evaluate(() => performance.getEntriesByName('first-model-frame')[0]?.startTime ?? null);
+}
+
+/** One load of `page` (already navigating): { firstPictureMs, finalMs } from navigation start. */
+async function timeLoad(page, which) {
+  if (which === 'floor') {
+    await page.waitForFunction(() => window.floorDone !== undefined, null, { polling: 5, timeout: 120_000 });
+    const finalMs = await page.evaluate(() => window.floorDone);
+    return { firstPictureMs: await firstModelFrame(page), finalMs };
+  }
+  await page.waitForFunction(() => window.shading !== undefined, null, { polling: 5, timeout: 120_000 });
+  const finalMs = await page.evaluate(async () => {
+    await window.shading.ready();
+    return performance.now();
+  });
+  return { firstPictureMs: await firstModelFrame(page), finalMs };
+}
+
+/**
+ * Runs `runs` cold and `runs` warm loads of each page, alternating which goes first.
+ * Returns per-load samples, their medians, the ratios app / floor, and the JS the first
+ * cold app load fetched before ready() (the initial JS).
+ */
+export async function measureStartup(browser, baseUrl, { runs = 7, onPageError = () => {} } = {}) {
+  const urls = { floor: new URL('floor.html', baseUrl).href, app: new URL('./', baseUrl).href };
+  const samples = { floor: { cold: [], warm: [] }, app: { cold: [], warm: [] } };
+  let fetchedJs = null;
+  const order = (run) => (run % 2 === 0 ? ['floor', 'app'] : ['app', 'floor']);
+
+  for (let run = 0; run < runs; run++) {
+    for (const which of order(run)) {
+      const context = await browser.newContext({ viewport: VIEWPORT });
+      const page = await context.newPage();
+      page.on('pageerror', (error) => onPageError(`${which}: ${error.message}`));
+      const fetched = [];
+      let done = false;
+      if (which === 'app' && fetchedJs === null) {
+        context.on('response', (response) => {
+          const path = new URL(response.url()).pathname;
+          if (done || !/\.m?js$/.test(path)) return;
+          fetched.push(response.body().then((b) => ({ url: path, raw: b.length, gzip: gzipBytes(b) }), () => null));
+        });
+      }
+      await page.goto(urls[which], { waitUntil: 'commit' });
+      samples[which].cold.push(await timeLoad(page, which));
+      done = true;
+      if (which === 'app' && fetchedJs === null) fetchedJs = (await Promise.all(fetched)).filter(Boolean);
+      await context.close();
+    }
+  }
+
+  const warmPages = {};
+  for (const which of ['floor', 'app']) {
+    const context = await browser.newContext({ viewport: VIEWPORT });
+    const page = await context.newPage();
+    page.on('pageerror', (error) => onPageError(`${which}: ${error.message}`));
+    await page.goto(urls[which], { waitUntil: 'commit' });
+    await timeLoad(page, which); // fills the cache; not counted
+    warmPages[which] = { context, page };
+  }
+  for (let run = 0; run < runs; run++) {
+    for (const which of order(run)) {
+      const { page } = warmPages[which];
+      await page.reload({ waitUntil: 'commit' });
+      samples[which].warm.push(await timeLoad(page, which));
+    }
+  }
+  for (const { context } of Object.values(warmPages)) await context.close();
+
+  const summary = {};
+  for (const temperature of ['cold', 'warm']) {
+    const floor = samples.floor[temperature];
+    const app = samples.app[temperature];
+    const m = (list, key) => median(list.map((s) => s[key]));
+    const floorMs = m(floor, 'finalMs');
+    summary[temperature] = {
+      floorMs,
+      appFirstPictureMs: m(app, 'firstPictureMs'),
+      appReadyMs: m(app, 'finalMs'),
+      firstPictureToFloor: m(app, 'firstPictureMs') / floorMs,
+      readyToFloor: m(app, 'finalMs') / floorMs,
+      // paired with the floor load next to it (same moment of the shared machine)
+      pairedReadyToFloor: median(app.map((s, i) => s.finalMs / floor[i].finalMs)),
+    };
+  }
+  return { runs, viewport: VIEWPORT, samples, summary, fetchedJs };
+}
+
+export function printStartup(result, log = console.log) {
+  const r = (x) => (x === null || x === undefined ? 'n/a' : x.toFixed(0));
+  log(`\n## Start-up against the floor (floor.html: bare three.js, 80k-triangle Phong sphere drawn once), ${result.viewport.width}x${result.viewport.height}`);
+  log(`navigation start to: the first picture of the model ('first-model-frame' mark) and the final frame (app: window.shading.ready(); floor: its one draw)`);
+  log(`median of ${result.runs} interleaved loads each; cold: a fresh browser context (empty cache) per load; warm: reload`);
+  log('              floor ms   app first picture ms  x floor   app ready() ms  x floor  (paired x floor)');
+  for (const t of ['cold', 'warm']) {
+    const s = result.summary[t];
+    log(`${t.padEnd(12)} ${r(s.floorMs).padStart(9)}   ${r(s.appFirstPictureMs).padStart(20)}  ${s.firstPictureToFloor.toFixed(2).padStart(7)}   ${r(s.appReadyMs).padStart(14)}  ${s.readyToFloor.toFixed(2).padStart(7)}  (${s.pairedReadyToFloor.toFixed(2)})`);
+  }
+  for (const t of ['cold', 'warm']) {
+    log(`  ${t} samples: floor [${result.samples.floor[t].map((s) => r(s.finalMs)).join(', ')}]; app first picture [${result.samples.app[t].map((s) => r(s.firstPictureMs)).join(', ')}]; app ready [${result.samples.app[t].map((s) => r(s.finalMs)).join(', ')}]`);
+  }
+}
+
+/** The issue's targets: first picture <= 1.0x the floor, ready() <= 1.1x, warm and cold. */
+export function startupTargets(result) {
+  const targets = [];
+  for (const t of ['cold', 'warm']) {
+    const s = result.summary[t];
+    targets.push({ name: `start-up ${t}: first picture <= 1.0x the bare three.js floor`, measured: `${s.firstPictureToFloor.toFixed(2)}x (${s.appFirstPictureMs.toFixed(0)} vs ${s.floorMs.toFixed(0)} ms, median of ${result.runs})`, pass: s.firstPictureToFloor <= 1.0 });
+    targets.push({ name: `start-up ${t}: ready() <= 1.1x the floor`, measured: `${s.readyToFloor.toFixed(2)}x (${s.appReadyMs.toFixed(0)} vs ${s.floorMs.toFixed(0)} ms)`, pass: s.readyToFloor <= 1.1 });
+  }
+  return targets;
+}
+
+// ---------- alone: node scripts/benchStartup.mjs [--runs N] [--base-url URL] ----------
+import { pathToFileURL, fileURLToPath } from 'node:url';
+if (import.meta.url === pathToFileURL(process.argv[1]).href) {
+  const { chromium } = await import('@playwright/test');
+  const { spawn, execFileSync } = await import('node:child_process');
+  const { createServer } = await import('node:net');
+  const { dirname, resolve } = await import('node:path');
+  const { chromiumPath, swiftShaderArgs } = await import('./chromium.mjs');
+  const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
+  const argv = process.argv.slice(2);
+  const option = (name, fallback) => (argv.includes(`--${name}`) ? argv[argv.indexOf(`--${name}`) + 1] : fallback);
+  let baseUrl = option('base-url', null);
+  let preview = null;
+  if (!baseUrl) {
+    const vite = resolve(root, 'node_modules/.bin/vite');
+    const distDir = resolve(root, 'node_modules/.cache/bench-startup-dist');
+    execFileSync(vite, ['build', '--outDir', distDir, '--emptyOutDir', '--logLevel', 'warn', '--bypass-lock'], { cwd: root, stdio: ['ignore', 'ignore', 'inherit'] });
+    const port = await new Promise((r) => { const s = createServer().listen(0, '127.0.0.1', () => { const { port } = s.address(); s.close(() => r(port)); }); });
+    preview = spawn(vite, ['preview', '--outDir', distDir, '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'], { cwd: root, stdio: 'ignore' });
+    baseUrl = `http://127.0.0.1:${port}/`;
+    for (let i = 0; i < 150; i++) {
+      try { if ((await fetch(baseUrl)).ok) break; } catch {}
+      await new Promise((r) => setTimeout(r, 100));
+    }
+  }
+  const browser = await chromium.launch({ executablePath: chromiumPath, args: swiftShaderArgs });
+  const errors = [];
+  try {
+    const result = await measureStartup(browser, baseUrl, { runs: Number(option('runs', 7)), onPageError: (m) => errors.push(m) });
+    printStartup(result);
+    const gzip = result.fetchedJs.reduce((s, f) => s + f.gzip, 0);
+    console.log(`initial JS (fetched before ready(), first cold app load): ${(gzip / 1000).toFixed(1)} kB gzip in ${result.fetchedJs.length} files`);
+    for (const f of result.fetchedJs) console.log(`  ${f.url.padEnd(46)} ${(f.gzip / 1000).toFixed(1).padStart(7)} kB gz`);
+    for (const t of startupTargets(result)) console.log(`| ${t.name} | ${t.measured} | ${t.pass ? 'pass' : 'FAIL'} |`);
+    if (errors.length) console.log(`page errors: ${errors.join(' | ')}`);
+  } finally {
+    await browser.close();
+    preview?.kill();
+  }
+}
