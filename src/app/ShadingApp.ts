@@ -569,9 +569,9 @@ export class ShadingApp {
 
   /**
    * Gives the mesh exactly the optional attributes the variants read (smoothed normals,
-   * vertex curvatures). A change builds a new BufferGeometry over the same arrays and
-   * disposes the old one, which frees its GPU buffers. Two names over the same array share
-   * one buffer.
+   * vertex curvatures), on the one BufferGeometry the mesh keeps while it shows this model:
+   * index, position and normal are uploaded once per mesh, a derived attribute only when it
+   * is added. Two names over the same array share one BufferAttribute (one buffer).
    */
   private syncAttributes(variants: ShaderVariant[]): void {
     if (!this.geometryInfo) return;
@@ -584,22 +584,26 @@ export class ShadingApp {
       sharpeningCurvature: sharpeningFor(false),
       sharpeningCurvatureLeft: sharpeningFor(true),
     };
-    const current = this.mesh.geometry;
-    const same = Object.entries(wanted).every(([name, array]) => (current.getAttribute(name)?.array ?? null) === array);
-    if (same && current.index) return;
-    const geometry = new THREE.BufferGeometry();
-    geometry.setIndex(current.index ?? new THREE.BufferAttribute(this.geometryInfo.indices, 1));
-    geometry.setAttribute('position', current.getAttribute('position') ?? new THREE.BufferAttribute(this.geometryInfo.positions, 3));
-    geometry.setAttribute('normal', current.getAttribute('normal') ?? new THREE.BufferAttribute(this.geometryInfo.shadingNormals, 3));
-    const existing = new Map(Object.values(current.attributes).map((attribute) => [attribute.array, attribute] as const));
-    for (const [name, array] of Object.entries(wanted)) {
-      if (!array) continue;
-      const attribute = (existing.get(array) as THREE.BufferAttribute | undefined) ?? new THREE.BufferAttribute(array, name.startsWith('smoothNormal') ? 3 : 1);
-      existing.set(array, attribute);
-      geometry.setAttribute(name, attribute);
+    const geometry = this.mesh.geometry;
+    if (!geometry.index) {
+      geometry.setIndex(new THREE.BufferAttribute(this.geometryInfo.indices, 1));
+      geometry.setAttribute('position', new THREE.BufferAttribute(this.geometryInfo.positions, 3));
+      geometry.setAttribute('normal', new THREE.BufferAttribute(this.geometryInfo.shadingNormals, 3));
     }
-    current.dispose();
-    this.mesh.geometry = geometry;
+    const removed = new Set<THREE.BufferAttribute | THREE.InterleavedBufferAttribute>();
+    for (const [name, array] of Object.entries(wanted)) {
+      const present = geometry.getAttribute(name);
+      if ((present?.array ?? null) === array) continue;
+      if (present) {
+        geometry.deleteAttribute(name);
+        removed.add(present);
+      }
+      if (!array) continue;
+      const sharing = Object.values(geometry.attributes).find((attribute) => attribute.array === array);
+      geometry.setAttribute(name, sharing ?? new THREE.BufferAttribute(array, name.startsWith('smoothNormal') ? 3 : 1));
+    }
+    for (const attribute of Object.values(geometry.attributes)) removed.delete(attribute); // still read under another name
+    if (removed.size > 0) freeAttributeBuffers(geometry, [...removed]);
   }
 
   private track(work: Promise<unknown>): void {
@@ -759,6 +763,29 @@ export class ShadingApp {
     this.camera.aspect = width / height;
     this.camera.updateProjectionMatrix();
     this.requestRender();
+  }
+}
+
+/**
+ * Deletes the GPU buffers of attributes just taken off `geometry`, and only those.
+ * three r187 deletes buffers only when a geometry it has drawn is disposed: the dispose
+ * listener it added then (WebGLGeometries.get) removes the buffers of the index and the
+ * attributes the geometry holds at that moment (destroyGeometry -> WebGLAttributes.remove),
+ * and releases the geometry's vertex array objects (WebGLBindingStates
+ * .releaseStatesOfGeometry). So for the length of one dispose the geometry holds only the
+ * removed attributes. Its index, position and normal keep their buffers; at the next draw
+ * three registers the geometry again and builds a new VAO from those cached buffers, which
+ * uploads nothing (WebGLAttributes.update only uploads a new or changed attribute).
+ */
+function freeAttributeBuffers(geometry: THREE.BufferGeometry, removed: (THREE.BufferAttribute | THREE.InterleavedBufferAttribute)[]): void {
+  const { index, attributes } = geometry;
+  geometry.index = null;
+  geometry.attributes = Object.fromEntries(removed.map((attribute, i) => [`removed${i}`, attribute]));
+  try {
+    geometry.dispose();
+  } finally {
+    geometry.index = index;
+    geometry.attributes = attributes;
   }
 }
 
