@@ -21,6 +21,7 @@ import { gzipSync } from 'node:zlib';
 import { cpus } from 'node:os';
 import { chromiumPath, swiftShaderArgs } from './chromium.mjs';
 import { measureStartup, printStartup, startupTargets } from './benchStartup.mjs';
+import { measureUploads, printUploads, uploadTargets } from './benchUploads.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const argv = process.argv.slice(2);
@@ -279,6 +280,9 @@ try {
   // start-up against the bare three.js floor, cold and warm, interleaved (scripts/benchStartup.mjs)
   note('start-up against the floor');
   results.startup = await measureStartup(browser, baseUrl, { runs: P.startupRuns, onPageError: (message) => pageErrors.push(message) });
+  // buffer uploads of a probe in a plain mode (scripts/benchUploads.mjs)
+  note('buffer uploads');
+  results.uploads = await measureUploads(browser, baseUrl, { tessellation: quick ? 100_000 : 1_000_000, onPageError: (message) => pageErrors.push(message) });
   const timeToReady = (page) =>
     page.waitForFunction(() => window.shading !== undefined, null, { polling: 5, timeout: 120_000 }).then(() =>
       page.evaluate(async () => {
@@ -386,7 +390,7 @@ results.targets = [
   { name: 'initial JS of the default scene <= 200 kB gzip', measured: `${kb(initialGzip)} gzip (main thread ${kb(results.initialJs.mainThreadGzip)} + worker ${kb(initialGzip - results.initialJs.mainThreadGzip)}); three.js alone ${kb(results.threeFloor.gzip)}`, pass: initialGzip <= 200 * KB },
   { name: 'no frames while idle (render on demand)', measured: `${idleFrames} frames/rAF callbacks in ${2 * P.idleSeconds} s idle x 2 pages; CPU ${results.idle.app[0].cpuPercent.toFixed(1)} % idle`, pass: idleFrames === 0 },
 ];
-results.targets.push(...startupTargets(results.startup));
+results.targets.push(...startupTargets(results.startup), ...uploadTargets(results.uploads));
 results.seconds = (performance.now() - startedAt) / 1000;
 
 // ---------- print ----------
@@ -411,6 +415,7 @@ log('vert chars  frag chars  compile ms  variant');
 for (const v of [...results.variants].sort((a, b) => a.name.localeCompare(b.name))) log(`${String(v.vertexChars).padStart(10)}  ${String(v.fragmentChars).padStart(10)}  ${fmt(v.compileMedianMs, 1, 10)}  ${v.name}`);
 
 printStartup(results.startup, log);
+printUploads(results.uploads, log);
 
 log(`\n## Bundle (${results.bundle.dist}), gzip -9`);
 log('chunk                                              raw kB   gzip kB');

@@ -92,6 +92,11 @@ test('npm run bench --quick runs end to end and writes sane results', async ({ b
   expect(r.idle.rendererInfo[0].rendererFrames).toBe(0);
   expect(r.idle.rendererInfo[1].rendererFrames).toBeGreaterThan(0);
 
-  expect(r.targets).toHaveLength(9);
+  // a probe in blinn-phong uploads no index and no more than n_s, K(n), K(n_s)
+  expect(r.uploads.load.indexBytes).toBe(12 * r.uploads.model.triangleCount);
+  expect(r.uploads.probe.indexBytes).toBe(0);
+  expect(r.uploads.probe.vertexBytes).toBeLessThanOrEqual(r.uploads.probe.neededBytes);
+
+  expect(r.targets).toHaveLength(10);
   for (const t of r.targets) expect([true, false, null]).toContain(t.pass);
 });
