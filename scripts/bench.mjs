@@ -150,6 +150,8 @@ function startupThreeImports() {
     if (seen.has(file) || !existsSync(file)) continue;
     seen.add(file);
     const code = readFileSync(file, 'utf8');
+    // src/main.ts reaches the viewer through import('./startApp.ts')
+    for (const m of code.matchAll(/\bimport\(\s*'(\.[^']+)'\s*\)/g)) queue.push(resolve(dirname(file), m[1]));
     for (const m of code.matchAll(/^import\s+(?!type\b)([^'";]*?)\s*from\s*'([^']+)'/gm)) {
       const [clause, source] = [m[1], m[2]];
       if (source.startsWith('.')) {

@@ -5,7 +5,17 @@
  * given the last prepared mesh (so re-smoothing keeps working), then the new job.
  */
 import type { ModelId } from '../settings/Settings.ts';
-import type { GeometryRequest, GeometryResponse, PreparedGeometry } from '../workers/geometryProtocol.ts';
+import type { GeometryRequest, GeometryResponse, PreparedGeometry, UnsmoothedGeometry } from '../workers/geometryProtocol.ts';
+
+/**
+ * Test hook (tests/e2e/startup.spec.ts): while globalThis.__shadingTestHooks.smoothingReply
+ * is a pending promise, a prepare's smoothed normals are held back until it settles, so a
+ * test can look at the plain first frame.
+ */
+interface TestHooks {
+  smoothingReply?: Promise<unknown>;
+}
+const testHooks = () => (globalThis as { __shadingTestHooks?: TestHooks }).__shadingTestHooks;
 
 export class SupersededError extends Error {
   constructor() {
@@ -17,6 +27,7 @@ interface Pending {
   resolve: (response: GeometryResponse) => void;
   reject: (error: Error) => void;
   onProgress?: (stage: string, fraction: number) => void;
+  onUnsmoothed?: (geometry: UnsmoothedGeometry) => void;
 }
 
 export class GeometryWorkerClient {
@@ -58,12 +69,13 @@ export class GeometryWorkerClient {
     if (this.lastPrepared) this.worker.postMessage({ type: 'adopt', jobId: this.nextJobId++, geometry: this.lastPrepared } satisfies GeometryRequest);
   }
 
-  prepareBuiltin(id: ModelId, tessellation: number, sigma: number, onProgress?: Pending['onProgress']): Promise<PreparedGeometry> {
-    return this.prepare({ kind: 'builtin', id, tessellation }, sigma, onProgress);
+  /** `onUnsmoothed` gets the mesh before its smoothed normals (for a plain first frame); the promise the whole. */
+  prepareBuiltin(id: ModelId, tessellation: number, sigma: number, onProgress?: Pending['onProgress'], onUnsmoothed?: Pending['onUnsmoothed']): Promise<PreparedGeometry> {
+    return this.prepare({ kind: 'builtin', id, tessellation }, sigma, onProgress, onUnsmoothed);
   }
 
-  prepareTriangles(positions: Float32Array, indices: Uint32Array | null, sigma: number, onProgress?: Pending['onProgress']): Promise<PreparedGeometry> {
-    return this.prepare({ kind: 'triangles', positions, indices }, sigma, onProgress);
+  prepareTriangles(positions: Float32Array, indices: Uint32Array | null, sigma: number, onProgress?: Pending['onProgress'], onUnsmoothed?: Pending['onUnsmoothed']): Promise<PreparedGeometry> {
+    return this.prepare({ kind: 'triangles', positions, indices }, sigma, onProgress, onUnsmoothed);
   }
 
   /**
@@ -99,27 +111,39 @@ export class GeometryWorkerClient {
     this.worker.terminate();
   }
 
-  private async prepare(source: Extract<GeometryRequest, { type: 'prepare' }>['source'], sigma: number, onProgress?: Pending['onProgress']): Promise<PreparedGeometry> {
+  private async prepare(source: Extract<GeometryRequest, { type: 'prepare' }>['source'], sigma: number, onProgress?: Pending['onProgress'], onUnsmoothed?: Pending['onUnsmoothed']): Promise<PreparedGeometry> {
     if (this.preparing !== 0) this.restart();
     const jobId = this.nextJobId++;
     this.latestPrepare = jobId;
     this.preparing = jobId;
     const transfer = source.kind === 'triangles' ? [source.positions.buffer, ...(source.indices ? [source.indices.buffer] : [])] : [];
+    let unsmoothed: UnsmoothedGeometry | null = null;
+    const received = (geometry: UnsmoothedGeometry) => {
+      unsmoothed = geometry;
+      if (jobId !== this.latestPrepare) return;
+      // the app may show this mesh from now on: a restarted Worker must smooth this one
+      // (its smoothedNormals are never read there; the shading normals stand in)
+      this.lastPrepared = { ...geometry, smoothedNormals: geometry.shadingNormals, prepareMilliseconds: NaN };
+      onUnsmoothed?.(geometry);
+    };
     let response: GeometryResponse;
     try {
-      response = await this.request({ type: 'prepare', jobId, source, sigma } as GeometryRequest, transfer, onProgress);
+      response = await this.request({ type: 'prepare', jobId, source, sigma } as GeometryRequest, transfer, onProgress, received);
+      const hold = testHooks()?.smoothingReply;
+      if (hold) await hold;
     } finally {
       if (this.preparing === jobId) this.preparing = 0;
     }
     if (jobId !== this.latestPrepare) throw new SupersededError();
-    if (response.type !== 'prepared') throw new Error('unexpected worker reply');
-    this.lastPrepared = response.geometry;
-    return response.geometry;
+    if (response.type !== 'prepared' || !unsmoothed) throw new Error('unexpected worker reply');
+    const geometry: PreparedGeometry = { ...(unsmoothed as UnsmoothedGeometry), smoothedNormals: response.smoothedNormals, prepareMilliseconds: response.prepareMilliseconds };
+    this.lastPrepared = geometry;
+    return geometry;
   }
 
-  private request(message: GeometryRequest, transfer: Transferable[] = [], onProgress?: Pending['onProgress']): Promise<GeometryResponse> {
+  private request(message: GeometryRequest, transfer: Transferable[] = [], onProgress?: Pending['onProgress'], onUnsmoothed?: Pending['onUnsmoothed']): Promise<GeometryResponse> {
     return new Promise((resolve, reject) => {
-      this.pending.set(message.jobId, { resolve, reject, onProgress });
+      this.pending.set(message.jobId, { resolve, reject, onProgress, onUnsmoothed });
       this.worker.postMessage(message, transfer);
     });
   }
@@ -129,6 +153,10 @@ export class GeometryWorkerClient {
     if (!job) return;
     if (response.type === 'progress') {
       job.onProgress?.(response.stage, response.fraction);
+      return;
+    }
+    if (response.type === 'unsmoothed') {
+      job.onUnsmoothed?.(response.geometry);
       return;
     }
     this.pending.delete(response.jobId);

@@ -18,7 +18,9 @@ import type { ShaderVariant, VariantOptions } from '../render/shaderVariant.ts';
 import { GeometryWorkerClient, SupersededError } from './GeometryWorkerClient.ts';
 import { VertexCurvatureCache } from './VertexCurvatureCache.ts';
 import { fitCaptureSize, type CapturedImage } from '../export/captureSize.ts';
-import type { PreparedGeometry } from '../workers/geometryProtocol.ts';
+import type { PreparedGeometry, UnsmoothedGeometry } from '../workers/geometryProtocol.ts';
+import { takeEarlyPreparation, takeEarlyWorker } from './earlyStart.ts';
+import { plainCounterpart } from '../settings/modes.ts';
 
 const FIELD_OF_VIEW_DEGREES = 35;
 
@@ -60,12 +62,13 @@ export class ShadingApp {
   private readonly scene = new THREE.Scene();
   private readonly controls: OrbitControls;
   private readonly materials = new ShadingMaterials();
-  private readonly worker = new GeometryWorkerClient();
+  private readonly worker = takeEarlyWorker() ?? new GeometryWorkerClient();
   private readonly mesh = new THREE.Mesh(new THREE.BufferGeometry(), undefined);
   private readonly listeners: Listeners = { settingsChanged: new Set(), progress: new Set(), error: new Set(), rendered: new Set() };
 
   private settings: Settings;
-  private geometryInfo: PreparedGeometry | null = null;
+  /** The mesh shown; prepareMilliseconds is NaN while its smoothed normals are still coming. */
+  private geometryInfo: (UnsmoothedGeometry & { prepareMilliseconds: number }) | null = null;
   /**
    * Smoothed normals shown, per side. The right side's always exist; the left side has
    * its own only while it is compared with a sigma of its own.
@@ -298,7 +301,7 @@ export class ShadingApp {
       this.emit('progress', `Preparing ${label}`, 0);
       this.preparingModels++;
       try {
-        const geometry = await this.worker.prepareTriangles(positions, indices, sigma, (stage, fraction) => this.emit('progress', `${label}: ${stage}`, fraction));
+        const geometry = await this.worker.prepareTriangles(positions, indices, sigma, (stage, fraction) => this.emit('progress', `${label}: ${stage}`, fraction), (unsmoothed) => this.useGeometry(unsmoothed, null));
         this.useGeometry(geometry, sigma);
       } catch (error) {
         if (error instanceof SupersededError) return;
@@ -529,6 +532,10 @@ export class ShadingApp {
   /** The variant to draw: the vertex estimators fall back to the shape operator until their first data arrive. */
   private effectiveVariant(settings: Settings, measurement?: Measurement, options?: VariantOptions): ShaderVariant {
     const wanted = shaderVariant(settings, measurement, options);
+    // the first frame of a new mesh comes before its smoothed normals: plain until they arrive
+    if (wanted.needsSmoothedNormal && !this.smoothed.right && !measurement) {
+      return this.effectiveVariant({ ...settings, mode: plainCounterpart(settings.mode) }, measurement, options);
+    }
     if (wanted.needsVertexCurvature && !this.vertexCurvatureData(wanted)) {
       return shaderVariant({ ...settings, curvatureMethod: 'shape-operator' }, measurement, options);
     }
@@ -620,7 +627,10 @@ export class ShadingApp {
     this.emit('progress', `Preparing ${model}`, 0);
     this.preparingModels++;
     try {
-      const geometry = await this.worker.prepareBuiltin(model, tessellation, sigma, (stage, fraction) => this.emit('progress', `${model}: ${stage}`, fraction));
+      const progress = (stage: string, fraction: number) => this.emit('progress', `${model}: ${stage}`, fraction);
+      const unsmoothed = (geometry: UnsmoothedGeometry) => this.useGeometry(geometry, null);
+      // the entry module may have started this very preparation before the viewer existed
+      const geometry = await (takeEarlyPreparation(model, tessellation, sigma, { progress, unsmoothed }) ?? this.worker.prepareBuiltin(model, tessellation, sigma, progress, unsmoothed));
       this.useGeometry(geometry, sigma);
     } catch (error) {
       if (!(error instanceof SupersededError)) this.emit('error', `Could not prepare model "${model}": ${messageOf(error)}`);
@@ -667,15 +677,21 @@ export class ShadingApp {
     }
   }
 
-  private useGeometry(prepared: PreparedGeometry, sigma: number): void {
-    this.mesh.geometry.dispose();
-    this.mesh.geometry = new THREE.BufferGeometry(); // syncAttributes fills it
-    this.mesh.visible = true;
-    this.geometryInfo = prepared;
-    this.smoothed.right = { sigma, normals: prepared.smoothedNormals };
-    this.smoothed.left = null;
+  /**
+   * Shows a prepared mesh. First without its smoothed normals (sigma null): a plain frame
+   * is drawn at once; then the same mesh with them, which keeps its GPU buffers.
+   */
+  private useGeometry(prepared: UnsmoothedGeometry | PreparedGeometry, sigma: number | null): void {
+    if (this.geometryInfo?.positions !== prepared.positions) {
+      this.mesh.geometry.dispose();
+      this.mesh.geometry = new THREE.BufferGeometry(); // syncAttributes fills it
+      this.mesh.visible = true;
+      this.smoothed.left = null;
+      this.vertexCurvatures.reset();
+    }
+    this.geometryInfo = { ...prepared, prepareMilliseconds: 'prepareMilliseconds' in prepared ? prepared.prepareMilliseconds : NaN };
+    this.smoothed.right = sigma !== null && 'smoothedNormals' in prepared ? { sigma, normals: prepared.smoothedNormals } : null;
     this.smoothingFor.right = this.smoothingFor.left = NaN;
-    this.vertexCurvatures.reset();
     this.applyAll(); // also re-smooths if sigma moved while the model was being prepared
   }
 

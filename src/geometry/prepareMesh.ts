@@ -28,6 +28,9 @@ export interface PreparedMesh {
   triangleCount: number;
 }
 
+/** A prepared mesh before its smoothed normals: enough for a plain frame. */
+export type UnsmoothedMesh = Omit<PreparedMesh, 'smoothedNormals'>;
+
 interface SmoothingInputs {
   positions: Float32Array;
   adjacency: VertexAdjacency;
@@ -45,12 +48,15 @@ const smoothingCache = new WeakMap<Uint32Array, SmoothingInputs>();
  * @param indices triangle index triples, or null for a non-indexed triangle soup.
  * @param sigmaInEdgeLengths width of the normal smoothing, in mean edge lengths.
  * @param onProgress fraction in [0, 1] of the whole pipeline, and the current stage name.
+ * @param onUnsmoothed called before the smoothing with everything else, so that a plain
+ *   frame can be drawn while n_s is computed.
  */
 export function prepareMesh(
   positions: Float32Array,
   indices: Uint32Array | null,
   sigmaInEdgeLengths: number,
   onProgress?: (fraction: number, stage: string) => void,
+  onUnsmoothed?: (mesh: UnsmoothedMesh) => void,
 ): PreparedMesh {
   if (positions.length === 0) throw new Error('prepareMesh: the mesh has no vertices');
   if (indices !== null && indices.length === 0) throw new Error('prepareMesh: the mesh has no triangles');
@@ -73,6 +79,17 @@ export function prepareMesh(
   const adjacency = buildVertexAdjacency(welded);
   const oneRingNormals = computeOneRingNormals(welded);
   smoothingCache.set(welded.indices, { positions: welded.positions, adjacency, oneRingNormals });
+  const unsmoothed: UnsmoothedMesh = {
+    positions: welded.positions,
+    indices: welded.indices,
+    shadingNormals,
+    center: modelCenter(welded.positions),
+    radius: modelRadius(welded.positions),
+    meanEdgeLength: meanEdgeLength(welded),
+    vertexCount: welded.positions.length / 3,
+    triangleCount,
+  };
+  onUnsmoothed?.(unsmoothed);
 
   onProgress?.(SMOOTHING_START, 'smoothed normals');
   const smoothedNormals = computeSmoothedNormals(welded, sigmaInEdgeLengths, {
@@ -82,18 +99,7 @@ export function prepareMesh(
       onProgress?.(SMOOTHING_START * (1 - fraction) + SMOOTHING_END * fraction, 'smoothed normals'),
   });
 
-  onProgress?.(SMOOTHING_END, 'metrics');
-  const prepared: PreparedMesh = {
-    positions: welded.positions,
-    indices: welded.indices,
-    shadingNormals,
-    smoothedNormals,
-    center: modelCenter(welded.positions),
-    radius: modelRadius(welded.positions),
-    meanEdgeLength: meanEdgeLength(welded),
-    vertexCount: welded.positions.length / 3,
-    triangleCount,
-  };
+  const prepared: PreparedMesh = { ...unsmoothed, smoothedNormals };
   onProgress?.(1, 'done');
   return prepared;
 }

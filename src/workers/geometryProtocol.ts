@@ -24,9 +24,14 @@ export interface PreparedGeometry {
   prepareMilliseconds: number;
 }
 
+export type UnsmoothedGeometry = Omit<PreparedGeometry, 'smoothedNormals' | 'prepareMilliseconds'>;
+
 export type GeometryResponse =
   | { type: 'progress'; jobId: number; stage: string; fraction: number }
-  | { type: 'prepared'; jobId: number; geometry: PreparedGeometry }
+  /** A prepare's first answer, before the smoothing: the app draws a plain frame with it. */
+  | { type: 'unsmoothed'; jobId: number; geometry: UnsmoothedGeometry }
+  /** Its last: the smoothed normals of the mesh sent as 'unsmoothed'. */
+  | { type: 'prepared'; jobId: number; smoothedNormals: Float32Array; prepareMilliseconds: number }
   | { type: 'smoothed'; jobId: number; sigma: number; smoothedNormals: Float32Array; milliseconds: number }
   /** Mean curvature x model radius per vertex, from the Rusinkiewicz tensor. */
   | { type: 'vertexCurvature'; jobId: number; curvature: Float32Array; milliseconds: number }

@@ -32,25 +32,19 @@ async function handle(request: GeometryRequest): Promise<void> {
     if (request.type === 'prepare') {
       const start = performance.now();
       const raw = request.source.kind === 'builtin' ? await builtinModel(request.source.id, request.source.tessellation) : request.source;
-      const prepared = prepareMesh(raw.positions, raw.indices, request.sigma, (fraction, stage) =>
-        reply({ type: 'progress', jobId, stage, fraction }),
+      const prepared = prepareMesh(
+        raw.positions,
+        raw.indices,
+        request.sigma,
+        (fraction, stage) => reply({ type: 'progress', jobId, stage, fraction }),
+        (unsmoothed) => {
+          // Copies go to the app; the Worker keeps its own for the smoothing and later re-smoothing.
+          const geometry = { ...unsmoothed, positions: unsmoothed.positions.slice(), indices: unsmoothed.indices.slice(), shadingNormals: unsmoothed.shadingNormals.slice() };
+          reply({ type: 'unsmoothed', jobId, geometry }, [geometry.positions.buffer, geometry.indices.buffer, geometry.shadingNormals.buffer]);
+        },
       );
-      current = prepared;
-      // Copies go to the app; the Worker keeps its own for later re-smoothing.
-      const geometry = {
-        ...prepared,
-        positions: prepared.positions.slice(),
-        indices: prepared.indices.slice(),
-        shadingNormals: prepared.shadingNormals.slice(),
-        smoothedNormals: prepared.smoothedNormals.slice(),
-        prepareMilliseconds: performance.now() - start,
-      };
-      reply({ type: 'prepared', jobId, geometry }, [
-        geometry.positions.buffer,
-        geometry.indices.buffer,
-        geometry.shadingNormals.buffer,
-        geometry.smoothedNormals.buffer,
-      ]);
+      current = prepared; // its smoothedNormals go to the app: re-smoothing never reads them
+      reply({ type: 'prepared', jobId, smoothedNormals: prepared.smoothedNormals, prepareMilliseconds: performance.now() - start }, [prepared.smoothedNormals.buffer]);
     } else if (request.type === 'vertexCurvature' || request.type === 'curvatureOfNormals') {
       if (!current) throw new Error('no mesh prepared yet');
       const normals = request.type === 'curvatureOfNormals' ? request.normals : current.shadingNormals;

@@ -1,0 +1,60 @@
+import { test, expect, type Page } from '@playwright/test';
+import { PNG } from 'pngjs';
+
+// Issue 14, progressive first frame: the plain picture as soon as positions and normals
+// exist, the enhanced one when n_s arrives; ready() resolves only once that is drawn.
+// A test hook (GeometryWorkerClient) holds the smoothed normals back until the test lets go.
+
+declare global {
+  interface Window {
+    __shadingTestHooks?: { smoothingReply?: Promise<unknown> };
+    __releaseSmoothing?: () => void;
+    __readyResolved?: boolean;
+  }
+}
+
+/** The central 240 x 240 CSS pixels of the canvas (clear of the panel and the overlays), RGBA. */
+async function centre(page: Page): Promise<Uint8Array> {
+  const box = (await page.locator('#viewport').boundingBox())!;
+  const png = PNG.sync.read(await page.screenshot({ clip: { x: box.x + box.width / 2 - 120, y: box.y + box.height / 2 - 120, width: 240, height: 240 } }));
+  return new Uint8Array(png.data);
+}
+
+const meanDifference = (a: Uint8Array, b: Uint8Array) => {
+  let sum = 0;
+  for (let i = 0; i < a.length; i += 4) for (let c = 0; c < 3; c++) sum += Math.abs(a[i + c] - b[i + c]);
+  return sum / ((a.length / 4) * 3);
+};
+
+test('the default scene shows a plain frame before n_s is ready; ready() waits for the enhanced frame', async ({ page }) => {
+  const errors: string[] = [];
+  page.on('pageerror', (error) => errors.push(error.message));
+  await page.addInitScript(() => {
+    window.__shadingTestHooks = { smoothingReply: new Promise<void>((release) => (window.__releaseSmoothing = release)) };
+  });
+  await page.goto('./'); // the default scene: enhanced Blinn-Phong on the bumpy shape
+  await page.waitForFunction(() => performance.getEntriesByName('first-model-frame').length > 0 && window.shading !== undefined);
+  await page.evaluate(() => {
+    window.__readyResolved = false;
+    void window.shading.ready().then(() => (window.__readyResolved = true));
+  });
+  const first = await centre(page);
+  expect(await page.evaluate(() => window.shading.get().mode)).toBe('enhanced-blinn-phong');
+  // n_s is held back, so ready() cannot have resolved
+  expect(await page.evaluate(() => window.__readyResolved)).toBe(false);
+  expect(await page.evaluate(() => window.shading.resources().attributes)).toEqual(['normal', 'position']);
+
+  await page.evaluate(() => window.__releaseSmoothing!());
+  await page.waitForFunction(() => window.__readyResolved === true);
+  const enhanced = await centre(page);
+  expect(await page.evaluate(() => window.shading.resources().attributes)).toContain('smoothNormal');
+
+  // the first frame was plain Blinn-Phong of the same model and view, the final one is not
+  await page.evaluate(() => window.shading.set({ mode: 'blinn-phong' }));
+  const plain = await centre(page);
+  const background = new Uint8Array(plain.length);
+  expect(meanDifference(plain, background), 'the model covers the centre').toBeGreaterThan(20);
+  expect(meanDifference(first, plain), 'first frame vs plain Blinn-Phong').toBeLessThan(0.5);
+  expect(meanDifference(enhanced, plain), 'enhanced vs plain').toBeGreaterThan(2);
+  expect(errors).toEqual([]);
+});
