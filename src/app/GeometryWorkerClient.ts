@@ -2,9 +2,12 @@
  * Promise front of the geometry Worker. Every request gets a job id; an answer to a job
  * that a newer request of the same kind has superseded is dropped. A prepare that arrives
  * while another is still running cancels it: the Worker is terminated and a fresh one is
- * given the last prepared mesh (so re-smoothing keeps working), then the new job.
+ * given the last prepared mesh (so re-smoothing keeps working), then the new job. A
+ * re-preparation of the shown mesh (new crease setting) that arrives while a new model is
+ * being prepared does not cancel it: it is queued behind it and applies to that model.
  */
 import type { ModelId } from '../settings/Settings.ts';
+import type { CreaseSetting } from '../geometry/creaseChoice.ts';
 import type { GeometryRequest, GeometryResponse, PreparedGeometry } from '../workers/geometryProtocol.ts';
 
 export class SupersededError extends Error {
@@ -26,8 +29,10 @@ export class GeometryWorkerClient {
   private latestPrepare = 0;
   /** Newest smoothing job per channel: the two sides of a comparison smooth independently. */
   private readonly latestSmooth = new Map<string, number>();
-  /** Job id of the prepare the Worker is running, 0 when none. */
+  /** Job id of the newest prepare the Worker has not answered, 0 when none. */
   private preparing = 0;
+  /** Job id of the newest prepare of a new model (not of the shown mesh) not yet answered, 0 when none. */
+  private preparingModel = 0;
   private lastPrepared: PreparedGeometry | null = null;
 
   constructor() {
@@ -53,17 +58,22 @@ export class GeometryWorkerClient {
     const superseded = new SupersededError();
     for (const job of this.pending.values()) job.reject(superseded);
     this.pending.clear();
-    this.preparing = 0;
+    this.preparing = this.preparingModel = 0;
     this.worker = this.spawn();
     if (this.lastPrepared) this.worker.postMessage({ type: 'adopt', jobId: this.nextJobId++, geometry: this.lastPrepared } satisfies GeometryRequest);
   }
 
-  prepareBuiltin(id: ModelId, tessellation: number, sigma: number, onProgress?: Pending['onProgress']): Promise<PreparedGeometry> {
-    return this.prepare({ kind: 'builtin', id, tessellation }, sigma, onProgress);
+  prepareBuiltin(id: ModelId, tessellation: number, sigma: number, creases: CreaseSetting, onProgress?: Pending['onProgress']): Promise<PreparedGeometry> {
+    return this.prepare({ kind: 'builtin', id, tessellation }, sigma, creases, onProgress);
   }
 
-  prepareTriangles(positions: Float32Array, indices: Uint32Array | null, sigma: number, onProgress?: Pending['onProgress']): Promise<PreparedGeometry> {
-    return this.prepare({ kind: 'triangles', positions, indices }, sigma, onProgress);
+  prepareTriangles(positions: Float32Array, indices: Uint32Array | null, sigma: number, creases: CreaseSetting, onProgress?: Pending['onProgress']): Promise<PreparedGeometry> {
+    return this.prepare({ kind: 'triangles', positions, indices }, sigma, creases, onProgress);
+  }
+
+  /** The shown mesh (or the model being prepared, once it is) prepared again with another crease setting. */
+  prepareShown(sigma: number, creases: CreaseSetting, onProgress?: Pending['onProgress']): Promise<PreparedGeometry> {
+    return this.prepare({ kind: 'shown' }, sigma, creases, onProgress);
   }
 
   /** Mean curvature x model radius per vertex of the last prepared mesh, and its CPU cost. */
@@ -92,17 +102,20 @@ export class GeometryWorkerClient {
     this.worker.terminate();
   }
 
-  private async prepare(source: Extract<GeometryRequest, { type: 'prepare' }>['source'], sigma: number, onProgress?: Pending['onProgress']): Promise<PreparedGeometry> {
-    if (this.preparing !== 0) this.restart();
+  private async prepare(source: Extract<GeometryRequest, { type: 'prepare' }>['source'], sigma: number, creases: CreaseSetting, onProgress?: Pending['onProgress']): Promise<PreparedGeometry> {
+    // Cancelling a new model's preparation would lose it: the shown mesh's re-preparation waits behind it.
+    if (this.preparing !== 0 && !(source.kind === 'shown' && this.preparingModel !== 0)) this.restart();
     const jobId = this.nextJobId++;
     this.latestPrepare = jobId;
     this.preparing = jobId;
+    if (source.kind !== 'shown') this.preparingModel = jobId;
     const transfer = source.kind === 'triangles' ? [source.positions.buffer, ...(source.indices ? [source.indices.buffer] : [])] : [];
     let response: GeometryResponse;
     try {
-      response = await this.request({ type: 'prepare', jobId, source, sigma } as GeometryRequest, transfer, onProgress);
+      response = await this.request({ type: 'prepare', jobId, source, sigma, creases } as GeometryRequest, transfer, onProgress);
     } finally {
       if (this.preparing === jobId) this.preparing = 0;
+      if (this.preparingModel === jobId) this.preparingModel = 0;
     }
     if (jobId !== this.latestPrepare) throw new SupersededError();
     if (response.type !== 'prepared') throw new Error('unexpected worker reply');

@@ -18,6 +18,7 @@ import type { ShaderVariant, VariantOptions } from '../render/shaderVariant.ts';
 import { GeometryWorkerClient, SupersededError } from './GeometryWorkerClient.ts';
 import { fitCaptureSize, type CapturedImage } from '../export/captureSize.ts';
 import type { PreparedGeometry } from '../workers/geometryProtocol.ts';
+import type { CreaseSetting } from '../geometry/creaseChoice.ts';
 
 const FIELD_OF_VIEW_DEGREES = 35;
 
@@ -136,6 +137,7 @@ export class ShadingApp {
     this.settings = applyPatch(previous, patch);
     const changed = (key: keyof Settings) => previous[key] !== this.settings[key];
     if (changed('model') || (changed('tessellation') && isAnalytic(this.settings.model))) this.track(this.loadModel());
+    else if (changed('creases') || (changed('creaseAngle') && this.settings.creases !== 'off')) this.track(this.reprepareShown());
     this.applyAll(); // starts any smoothing a new sigma needs
     this.emit('settingsChanged', this.get(), false);
     await this.ready();
@@ -279,7 +281,7 @@ export class ShadingApp {
       this.emit('progress', `Preparing ${label}`, 0);
       this.preparingModels++;
       try {
-        const geometry = await this.worker.prepareTriangles(positions, indices, sigma, (stage, fraction) => this.emit('progress', `${label}: ${stage}`, fraction));
+        const geometry = await this.worker.prepareTriangles(positions, indices, sigma, this.creaseSetting(), (stage, fraction) => this.emit('progress', `${label}: ${stage}`, fraction));
         this.useGeometry(geometry, sigma);
       } catch (error) {
         if (error instanceof SupersededError) return;
@@ -297,10 +299,10 @@ export class ShadingApp {
   }
 
   /** Facts about the loaded mesh, for the UI and tests. */
-  modelInfo(): { vertexCount: number; triangleCount: number; radius: number; meanEdgeLength: number; prepareMilliseconds: number } | null {
+  modelInfo(): { vertexCount: number; triangleCount: number; radius: number; meanEdgeLength: number; prepareMilliseconds: number; creaseAngle: number; creaseEdgeCount: number } | null {
     if (!this.geometryInfo) return null;
-    const { vertexCount, triangleCount, radius, meanEdgeLength, prepareMilliseconds } = this.geometryInfo;
-    return { vertexCount, triangleCount, radius, meanEdgeLength, prepareMilliseconds };
+    const { vertexCount, triangleCount, radius, meanEdgeLength, prepareMilliseconds, creaseAngle, creaseEdgeCount } = this.geometryInfo;
+    return { vertexCount, triangleCount, radius, meanEdgeLength, prepareMilliseconds, creaseAngle, creaseEdgeCount };
   }
 
   requestRender(): void {
@@ -572,10 +574,31 @@ export class ShadingApp {
     this.emit('progress', `Preparing ${model}`, 0);
     this.preparingModels++;
     try {
-      const geometry = await this.worker.prepareBuiltin(model, tessellation, sigma, (stage, fraction) => this.emit('progress', `${model}: ${stage}`, fraction));
+      const geometry = await this.worker.prepareBuiltin(model, tessellation, sigma, this.creaseSetting(), (stage, fraction) => this.emit('progress', `${model}: ${stage}`, fraction));
       this.useGeometry(geometry, sigma);
     } catch (error) {
       if (!(error instanceof SupersededError)) this.emit('error', `Could not prepare model "${model}": ${messageOf(error)}`);
+    } finally {
+      this.emit('progress', '', null);
+      this.modelPrepared();
+    }
+  }
+
+  private creaseSetting(): CreaseSetting {
+    return { mode: this.settings.creases, angleDegrees: this.settings.creaseAngle };
+  }
+
+  /** The shown mesh (a loaded file too: the Worker holds it) split again at the new crease setting. */
+  private async reprepareShown(): Promise<void> {
+    if (!this.geometryInfo && this.preparingModels === 0) return; // the next model gets the setting
+    const sigma = this.settings.sigma;
+    this.emit('progress', 'Preparing the hard edges', 0);
+    this.preparingModels++;
+    try {
+      const geometry = await this.worker.prepareShown(sigma, this.creaseSetting(), (stage, fraction) => this.emit('progress', `hard edges: ${stage}`, fraction));
+      this.useGeometry(geometry, sigma);
+    } catch (error) {
+      if (!(error instanceof SupersededError)) this.emit('error', `Could not prepare the hard edges: ${messageOf(error)}`);
     } finally {
       this.emit('progress', '', null);
       this.modelPrepared();

@@ -1,6 +1,6 @@
 /**
  * The whole mesh pipeline the app runs (in a Worker) on a newly loaded model:
- * weld → shading normals n → smoothed normals n_s → metrics. Positions are not recentred:
+ * weld → split creases → shading normals n → smoothed normals n_s → metrics. Positions are not recentred:
  * the app frames the model with `center` and `radius`.
  *
  * The one-ring adjacency and one-ring normals are cached per prepared mesh (keyed on its
@@ -15,6 +15,11 @@ import { computeOneRingNormals, computeShadingNormals } from './vertexNormals.ts
 import { buildVertexAdjacency, type VertexAdjacency } from './vertexAdjacency.ts';
 import { computeSmoothedNormals } from './smoothedNormals.ts';
 import { meanEdgeLength, modelCenter, modelRadius } from './meshMetrics.ts';
+import { splitCreases } from './splitCreases.ts';
+import { chooseCreaseAngle, type CreaseSetting } from './creaseChoice.ts';
+
+/** What prepareMesh does without a crease setting: no splitting (the mesh as welded). */
+export const NO_CREASES: CreaseSetting = { mode: 'off', angleDegrees: 0 };
 
 export interface PreparedMesh {
   positions: Float32Array;
@@ -26,6 +31,10 @@ export interface PreparedMesh {
   meanEdgeLength: number;
   vertexCount: number;
   triangleCount: number;
+  /** The crease angle the mesh was split at (degrees), 0 when it was not split. */
+  creaseAngle: number;
+  /** Edges sharper than creaseAngle, whose vertices were split. */
+  creaseEdgeCount: number;
 }
 
 interface SmoothingInputs {
@@ -45,12 +54,15 @@ const smoothingCache = new WeakMap<Uint32Array, SmoothingInputs>();
  * @param indices triangle index triples, or null for a non-indexed triangle soup.
  * @param sigmaInEdgeLengths width of the normal smoothing, in mean edge lengths.
  * @param onProgress fraction in [0, 1] of the whole pipeline, and the current stage name.
+ * @param creases which edges are hard (creaseChoice.ts); their vertices are split after
+ *   welding, so that neither n nor n_s is averaged across them.
  */
 export function prepareMesh(
   positions: Float32Array,
   indices: Uint32Array | null,
   sigmaInEdgeLengths: number,
   onProgress?: (fraction: number, stage: string) => void,
+  creases: CreaseSetting = NO_CREASES,
 ): PreparedMesh {
   if (positions.length === 0) throw new Error('prepareMesh: the mesh has no vertices');
   if (indices !== null && indices.length === 0) throw new Error('prepareMesh: the mesh has no triangles');
@@ -67,15 +79,20 @@ export function prepareMesh(
     throw new Error('prepareMesh: every triangle has zero area (collinear corners): there is no surface to shade');
   }
 
+  onProgress?.(0.15, 'creases');
+  const creaseAngle = chooseCreaseAngle(welded, creases).angleDegrees;
+  const split = splitCreases(welded, creaseAngle);
+  const mesh = split.mesh; // welded, with vertices along creases split
+
   onProgress?.(0.25, 'shading normals');
-  const shadingNormals = computeShadingNormals(welded);
+  const shadingNormals = computeShadingNormals(mesh);
   onProgress?.(0.4, 'adjacency');
-  const adjacency = buildVertexAdjacency(welded);
-  const oneRingNormals = computeOneRingNormals(welded);
-  smoothingCache.set(welded.indices, { positions: welded.positions, adjacency, oneRingNormals });
+  const adjacency = buildVertexAdjacency(mesh);
+  const oneRingNormals = computeOneRingNormals(mesh);
+  smoothingCache.set(mesh.indices, { positions: mesh.positions, adjacency, oneRingNormals });
 
   onProgress?.(SMOOTHING_START, 'smoothed normals');
-  const smoothedNormals = computeSmoothedNormals(welded, sigmaInEdgeLengths, {
+  const smoothedNormals = computeSmoothedNormals(mesh, sigmaInEdgeLengths, {
     adjacency,
     oneRingNormals,
     onProgress: (fraction) =>
@@ -84,15 +101,17 @@ export function prepareMesh(
 
   onProgress?.(SMOOTHING_END, 'metrics');
   const prepared: PreparedMesh = {
-    positions: welded.positions,
-    indices: welded.indices,
+    positions: mesh.positions,
+    indices: mesh.indices,
     shadingNormals,
     smoothedNormals,
-    center: modelCenter(welded.positions),
-    radius: modelRadius(welded.positions),
-    meanEdgeLength: meanEdgeLength(welded),
-    vertexCount: welded.positions.length / 3,
+    center: modelCenter(mesh.positions),
+    radius: modelRadius(mesh.positions),
+    meanEdgeLength: meanEdgeLength(welded), // the split copies along creases would count those edges twice
+    vertexCount: mesh.positions.length / 3,
     triangleCount,
+    creaseAngle,
+    creaseEdgeCount: split.creaseEdgeCount,
   };
   onProgress?.(1, 'done');
   return prepared;

@@ -5,6 +5,7 @@
  */
 import { MODE_IDS, type ModeId } from './modes.ts';
 import { TEST_SURFACE_IDS } from '../geometry/curvatureTestSurfaces.ts';
+import { CREASE_MODES, type CreaseMode } from '../geometry/creaseChoice.ts';
 
 export const MODEL_IDS = ['bumpy', 'bunny', ...TEST_SURFACE_IDS] as const;
 export type ModelId = (typeof MODEL_IDS)[number];
@@ -28,6 +29,8 @@ export interface Settings {
   model: ModelId;
   tessellation: number;
   modelScale: number;
+  creases: CreaseMode;
+  creaseAngle: number;
 
   compare: CompareLayout;
   compareLeftMode: CompareLeftMode;
@@ -131,6 +134,8 @@ export const SETTINGS_SCHEMA: { readonly [K in ParameterKey]: ParamSpec } = {
   mode: { kind: 'enum', folder: 'Model', label: 'mode', options: MODE_IDS, help: 'Shading style or diagnostic view (keys 0-9 and L).' },
   model: { kind: 'enum', folder: 'Model', label: 'model', options: MODEL_IDS, help: 'Built-in model. "bumpy" has fine bumps, concavities and convexities at several scales; the others after "bunny" are analytic test shapes with closed-form curvature.' },
   tessellation: num('Model', 'tessellation (triangles)', 200, 1_000_000, 100, 'Target triangle count of the analytic shapes (sphere, capsule, torus, ellipsoid, saddle, wave).'),
+  creases: { kind: 'enum', folder: 'Model', label: 'hard edges', options: CREASE_MODES, help: 'Keeps the sharp edges of machined parts hard: where two faces meet at more than the crease angle, the normals (and their smoothed version) are not averaged across the edge, so the shading steps there and the enhancement does not blur it. auto: only on parts whose sharp edges stand apart from the rest of the surface (a CAD part such as fandisk), never on scans, whose sharp edges are noise; on: at every edge sharper than the crease angle; off: every edge is smoothed over. Changing it prepares the model again.' },
+  creaseAngle: num('Model', 'crease angle (degrees)', 1, 179, 1, 'How sharp an edge must be to stay hard: the angle between the two faces\' normals, 0 where the surface is flat, 90 at the edge of a cube. Used when hard edges is auto or on.'),
   modelScale: num('Model', 'model scale', 1e-6, 1e6, 0.001, 'Multiplies the model size. Every parameter is in model-relative units, so the picture must not change.'),
 
   compare: { kind: 'enum', folder: 'Compare', label: 'compare', options: COMPARE_LAYOUTS, help: 'Before and after: a split view with a draggable divider, two views side by side, or their difference. Both sides share the model, camera and light; each has its own mode and parameters (edit the left side with "edit side").' },

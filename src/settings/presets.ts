@@ -33,6 +33,9 @@ export const DEFAULT_SETTINGS: Readonly<Settings> = Object.freeze({
   model: 'bumpy',
   tessellation: 40_000,
   modelScale: 1,
+  // Measured (docs/creases.md): at 60 degrees 'auto' splits fandisk and no scan or built-in model.
+  creases: 'auto',
+  creaseAngle: 60,
   compare: 'off',
   compareLeftMode: 'auto',
   left: Object.freeze({}),

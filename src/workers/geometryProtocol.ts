@@ -1,9 +1,12 @@
 /** Messages between the app and the geometry Worker. Buffers travel as transferables. */
 import type { ModelId } from '../settings/Settings.ts';
+import type { CreaseSetting } from '../geometry/creaseChoice.ts';
 
 export type GeometryRequest =
-  | { type: 'prepare'; jobId: number; source: { kind: 'builtin'; id: ModelId; tessellation: number }; sigma: number }
-  | { type: 'prepare'; jobId: number; source: { kind: 'triangles'; positions: Float32Array; indices: Uint32Array | null }; sigma: number }
+  | { type: 'prepare'; jobId: number; source: { kind: 'builtin'; id: ModelId; tessellation: number }; sigma: number; creases: CreaseSetting }
+  | { type: 'prepare'; jobId: number; source: { kind: 'triangles'; positions: Float32Array; indices: Uint32Array | null }; sigma: number; creases: CreaseSetting }
+  /** The mesh the Worker holds, prepared again (new crease setting): welding joins its split copies back first. */
+  | { type: 'prepare'; jobId: number; source: { kind: 'shown' }; sigma: number; creases: CreaseSetting }
   | { type: 'smooth'; jobId: number; sigma: number }
   | { type: 'vertexCurvature'; jobId: number }
   /** A fresh Worker (after a cancel) takes over the mesh the app shows, for later re-smoothing. No reply. */
@@ -19,6 +22,9 @@ export interface PreparedGeometry {
   meanEdgeLength: number;
   vertexCount: number;
   triangleCount: number;
+  /** The crease angle the mesh was split at (degrees), 0 when it was not split. */
+  creaseAngle: number;
+  creaseEdgeCount: number;
   prepareMilliseconds: number;
 }
 

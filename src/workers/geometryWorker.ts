@@ -31,9 +31,11 @@ async function handle(request: GeometryRequest): Promise<void> {
   try {
     if (request.type === 'prepare') {
       const start = performance.now();
-      const raw = request.source.kind === 'builtin' ? await builtinModel(request.source.id, request.source.tessellation) : request.source;
+      const { source } = request;
+      if (source.kind === 'shown' && !current) throw new Error('no mesh prepared yet');
+      const raw = source.kind === 'builtin' ? await builtinModel(source.id, source.tessellation) : source.kind === 'shown' ? current! : source;
       const prepared = prepareMesh(raw.positions, raw.indices, request.sigma, (fraction, stage) =>
-        reply({ type: 'progress', jobId, stage, fraction }),
+        reply({ type: 'progress', jobId, stage, fraction }), request.creases,
       );
       current = prepared;
       // Copies go to the app; the Worker keeps its own for later re-smoothing.

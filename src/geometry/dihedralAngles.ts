@@ -1,0 +1,131 @@
+/**
+ * Dihedral angles of a triangle mesh: at an edge shared by two triangles, the angle between
+ * their unit normals (0 degrees where the surface is flat across the edge, 90 at the edge
+ * of a cube). It is what a crease angle is compared with (splitCreases.ts) and what
+ * `npm run measure:creases` histograms.
+ *
+ * Both triangles' normals are taken with the edge's orientation: where the two triangles
+ * run along the shared edge in the same direction (inconsistently oriented faces), the
+ * second normal is flipped, so the angle is that of the fold, not of the winding.
+ * An edge next to a zero-area triangle has no angle (NaN).
+ */
+
+import type { IndexedMesh } from './IndexedMesh.ts';
+
+/** The triangles around each vertex, in compressed sparse row form. */
+export interface VertexTriangles {
+  /** Length vertexCount + 1: the triangles of vertex v are triangles[offsets[v] .. offsets[v + 1]). */
+  offsets: Uint32Array;
+  triangles: Uint32Array;
+}
+
+export function buildVertexTriangles(mesh: IndexedMesh): VertexTriangles {
+  const vertexCount = Math.floor(mesh.positions.length / 3);
+  const { indices } = mesh;
+  const cornerCount = indices.length - (indices.length % 3);
+  const offsets = new Uint32Array(vertexCount + 1);
+  for (let c = 0; c < cornerCount; c++) offsets[indices[c] + 1]++;
+  for (let v = 0; v < vertexCount; v++) offsets[v + 1] += offsets[v];
+  const triangles = new Uint32Array(cornerCount);
+  const fill = offsets.slice(0, vertexCount);
+  for (let c = 0; c < cornerCount; c++) triangles[fill[indices[c]]++] = Math.floor(c / 3);
+  return { offsets, triangles };
+}
+
+/** Unit face normals as xyz triples; (0, 0, 0) for a zero-area triangle. */
+export function computeFaceNormals(mesh: IndexedMesh): Float64Array {
+  const { positions, indices } = mesh;
+  const triangleCount = Math.floor(indices.length / 3);
+  const normals = new Float64Array(triangleCount * 3);
+  for (let t = 0; t < triangleCount; t++) {
+    const a = indices[t * 3] * 3, b = indices[t * 3 + 1] * 3, c = indices[t * 3 + 2] * 3;
+    const abX = positions[b] - positions[a], abY = positions[b + 1] - positions[a + 1], abZ = positions[b + 2] - positions[a + 2];
+    const acX = positions[c] - positions[a], acY = positions[c + 1] - positions[a + 1], acZ = positions[c + 2] - positions[a + 2];
+    const x = abY * acZ - abZ * acY, y = abZ * acX - abX * acZ, z = abX * acY - abY * acX;
+    const length = Math.sqrt(x * x + y * y + z * z);
+    if (!(length > 0)) continue;
+    normals[t * 3] = x / length;
+    normals[t * 3 + 1] = y / length;
+    normals[t * 3 + 2] = z / length;
+  }
+  return normals;
+}
+
+/** True when triangle t runs from v to w (w follows v in its corner order). */
+function runsFromTo(indices: Uint32Array, t: number, v: number, w: number): boolean {
+  const a = indices[t * 3], b = indices[t * 3 + 1], c = indices[t * 3 + 2];
+  return (a === v && b === w) || (b === v && c === w) || (c === v && a === w);
+}
+
+/**
+ * The angle in degrees between triangles t1 and t2, which share the edge (v, w); NaN when
+ * either has zero area.
+ */
+export function dihedralAngleDegrees(
+  indices: Uint32Array,
+  faceNormals: Float64Array,
+  t1: number,
+  t2: number,
+  v: number,
+  w: number,
+): number {
+  const x1 = faceNormals[t1 * 3], y1 = faceNormals[t1 * 3 + 1], z1 = faceNormals[t1 * 3 + 2];
+  let x2 = faceNormals[t2 * 3], y2 = faceNormals[t2 * 3 + 1], z2 = faceNormals[t2 * 3 + 2];
+  if ((x1 === 0 && y1 === 0 && z1 === 0) || (x2 === 0 && y2 === 0 && z2 === 0)) return NaN;
+  // Consistent neighbours run along their shared edge in opposite directions.
+  if (runsFromTo(indices, t1, v, w) === runsFromTo(indices, t2, v, w)) {
+    x2 = -x2; y2 = -y2; z2 = -z2;
+  }
+  const crossX = y1 * z2 - z1 * y2, crossY = z1 * x2 - x1 * z2, crossZ = x1 * y2 - y1 * x2;
+  // atan2 stays accurate near 0 and 180 degrees, where acos of the dot product does not.
+  return (Math.atan2(Math.sqrt(crossX * crossX + crossY * crossY + crossZ * crossZ), x1 * x2 + y1 * y2 + z1 * z2) * 180) / Math.PI;
+}
+
+export interface EdgeAngleSurvey {
+  /** The dihedral angle (degrees) of every edge shared by exactly two triangles; NaN next to a zero-area triangle. */
+  angles: Float64Array;
+  /** Edges of one triangle only (holes, open borders). */
+  boundaryEdges: number;
+  /** Edges of three or more triangles. */
+  nonManifoldEdges: number;
+}
+
+/** The dihedral angle of every interior edge, each edge once. */
+export function surveyEdgeAngles(mesh: IndexedMesh): EdgeAngleSurvey {
+  const { indices } = mesh;
+  const { offsets, triangles } = buildVertexTriangles(mesh);
+  const faceNormals = computeFaceNormals(mesh);
+  const vertexCount = offsets.length - 1;
+  const angles: number[] = [];
+  let boundaryEdges = 0, nonManifoldEdges = 0;
+  // Per vertex v, the triangles of each edge (v, w > v): counted through a "last seen by v" stamp.
+  const stamp = new Int32Array(vertexCount).fill(-1);
+  const firstTriangle = new Uint32Array(vertexCount);
+  const triangleCount = new Uint32Array(vertexCount);
+  const secondTriangle = new Uint32Array(vertexCount);
+  for (let v = 0; v < vertexCount; v++) {
+    const touched: number[] = [];
+    for (let s = offsets[v]; s < offsets[v + 1]; s++) {
+      const t = triangles[s];
+      for (let c = 0; c < 3; c++) {
+        const w = indices[t * 3 + c];
+        if (w <= v) continue;
+        if (stamp[w] !== v) {
+          stamp[w] = v;
+          firstTriangle[w] = t;
+          triangleCount[w] = 1;
+          touched.push(w);
+        } else {
+          if (triangleCount[w] === 1) secondTriangle[w] = t;
+          triangleCount[w]++;
+        }
+      }
+    }
+    for (const w of touched) {
+      if (triangleCount[w] === 1) boundaryEdges++;
+      else if (triangleCount[w] > 2) nonManifoldEdges++;
+      else angles.push(dihedralAngleDegrees(indices, faceNormals, firstTriangle[w], secondTriangle[w], v, w));
+    }
+  }
+  return { angles: Float64Array.from(angles), boundaryEdges, nonManifoldEdges };
+}
