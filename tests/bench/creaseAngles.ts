@@ -75,12 +75,8 @@ if (histogramMesh) {
     const bar = '#'.repeat(Math.floor(share * 100)) || (count > 0 ? '+' : '');
     console.log(`${pad(low, 3)}-${pad(low + 5, 3)}  ${pad(count, 6)}  ${bar}`);
   }
-  // The empty stretch between the smooth parts and the creases.
-  let widestGap = { from: 0, to: 0 };
-  for (let i = 1; i < angles.length; i++) {
-    if (angles[i] - angles[i - 1] > widestGap.to - widestGap.from && angles[i - 1] > 1) widestGap = { from: angles[i - 1], to: angles[i] };
-  }
-  console.log(`widest empty interval above 1 degree: ${widestGap.from.toFixed(2)} to ${widestGap.to.toFixed(2)} degrees`);
+  const between = (low: number, high: number) => lowerBound(angles, high, true) - lowerBound(angles, low, true);
+  console.log(`edges in (25, 75] degrees: ${between(25, 75)}; in (75, 95]: ${between(75, 95)}; above 95: ${angles.length - lowerBound(angles, 95, true)}`);
 }
 
 /** Index of the first angle >= value (or > value when strict). */
