@@ -58,6 +58,26 @@ function runsFromTo(indices: Uint32Array, t: number, v: number, w: number): bool
 }
 
 /**
+ * The cosine of the dihedral angle between triangles t1 and t2, which share the edge
+ * (v, w); NaN when either has zero area. Cheaper than the angle, for comparing with a threshold.
+ */
+export function dihedralCosine(
+  indices: Uint32Array,
+  faceNormals: Float64Array,
+  t1: number,
+  t2: number,
+  v: number,
+  w: number,
+): number {
+  const o1 = t1 * 3, o2 = t2 * 3;
+  const x1 = faceNormals[o1], y1 = faceNormals[o1 + 1], z1 = faceNormals[o1 + 2];
+  const x2 = faceNormals[o2], y2 = faceNormals[o2 + 1], z2 = faceNormals[o2 + 2];
+  if ((x1 === 0 && y1 === 0 && z1 === 0) || (x2 === 0 && y2 === 0 && z2 === 0)) return NaN;
+  const dot = x1 * x2 + y1 * y2 + z1 * z2;
+  return runsFromTo(indices, t1, v, w) === runsFromTo(indices, t2, v, w) ? -dot : dot;
+}
+
+/**
  * The angle in degrees between triangles t1 and t2, which share the edge (v, w); NaN when
  * either has zero area.
  */
@@ -96,15 +116,20 @@ export function surveyEdgeAngles(mesh: IndexedMesh): EdgeAngleSurvey {
   const { offsets, triangles } = buildVertexTriangles(mesh);
   const faceNormals = computeFaceNormals(mesh);
   const vertexCount = offsets.length - 1;
-  const angles: number[] = [];
+  // Each edge is found from its smaller vertex, so there are at most as many as corners.
+  const angles = new Float64Array(indices.length);
+  let angleCount = 0;
   let boundaryEdges = 0, nonManifoldEdges = 0;
   // Per vertex v, the triangles of each edge (v, w > v): counted through a "last seen by v" stamp.
   const stamp = new Int32Array(vertexCount).fill(-1);
   const firstTriangle = new Uint32Array(vertexCount);
   const triangleCount = new Uint32Array(vertexCount);
   const secondTriangle = new Uint32Array(vertexCount);
+  let maxFan = 0;
+  for (let v = 0; v < vertexCount; v++) maxFan = Math.max(maxFan, offsets[v + 1] - offsets[v]);
+  const touched = new Uint32Array(2 * maxFan);
   for (let v = 0; v < vertexCount; v++) {
-    const touched: number[] = [];
+    let touchedCount = 0;
     for (let s = offsets[v]; s < offsets[v + 1]; s++) {
       const t = triangles[s];
       for (let c = 0; c < 3; c++) {
@@ -114,18 +139,19 @@ export function surveyEdgeAngles(mesh: IndexedMesh): EdgeAngleSurvey {
           stamp[w] = v;
           firstTriangle[w] = t;
           triangleCount[w] = 1;
-          touched.push(w);
+          touched[touchedCount++] = w;
         } else {
           if (triangleCount[w] === 1) secondTriangle[w] = t;
           triangleCount[w]++;
         }
       }
     }
-    for (const w of touched) {
+    for (let i = 0; i < touchedCount; i++) {
+      const w = touched[i];
       if (triangleCount[w] === 1) boundaryEdges++;
       else if (triangleCount[w] > 2) nonManifoldEdges++;
-      else angles.push(dihedralAngleDegrees(indices, faceNormals, firstTriangle[w], secondTriangle[w], v, w));
+      else angles[angleCount++] = dihedralAngleDegrees(indices, faceNormals, firstTriangle[w], secondTriangle[w], v, w);
     }
   }
-  return { angles: Float64Array.from(angles), boundaryEdges, nonManifoldEdges };
+  return { angles: angles.slice(0, angleCount), boundaryEdges, nonManifoldEdges };
 }

@@ -17,7 +17,7 @@
  */
 
 import type { IndexedMesh } from './IndexedMesh.ts';
-import { buildVertexTriangles, computeFaceNormals, dihedralAngleDegrees } from './dihedralAngles.ts';
+import { buildVertexTriangles, computeFaceNormals, dihedralCosine } from './dihedralAngles.ts';
 
 /** A crease angle that splits nothing: creases off. */
 export const CREASES_OFF = 0;
@@ -62,11 +62,11 @@ export function splitCreases(mesh: IndexedMesh, creaseAngleDegrees: number): Cre
   const fanOfSlot = new Uint32Array(triangles.length); // fan number of each (vertex, triangle) slot
   const fanCount = new Uint32Array(vertexCount);
   let creaseEdgeCount = 0;
-  let begin = 0;
+  // An angle above the crease angle is a cosine below its cosine; NaN (a zero-area triangle) is not a crease.
+  const creaseCosine = Math.cos((creaseAngleDegrees * Math.PI) / 180);
   /** Puts fan slots s and other (triangle t and the other triangle on edge v-w) in one fan unless the edge is a crease. */
-  const join = (s: number, other: number, t: number, v: number, w: number): void => {
-    // NaN (a zero-area triangle) is not a crease.
-    if (dihedralAngleDegrees(indices, faceNormals, triangles[begin + other], t, v, w) > creaseAngleDegrees) {
+  const join = (s: number, other: number, otherTriangle: number, t: number, v: number, w: number): void => {
+    if (dihedralCosine(indices, faceNormals, otherTriangle, t, v, w) < creaseCosine) {
       if (v < w) creaseEdgeCount++;
     } else {
       parent[find(s)] = find(other);
@@ -74,7 +74,7 @@ export function splitCreases(mesh: IndexedMesh, creaseAngleDegrees: number): Cre
   };
 
   for (let v = 0; v < vertexCount; v++) {
-    begin = offsets[v];
+    const begin = offsets[v];
     const end = offsets[v + 1];
     for (let s = 0; s < end - begin; s++) parent[s] = s;
     for (let s = 0; s < end - begin; s++) {
@@ -87,8 +87,8 @@ export function splitCreases(mesh: IndexedMesh, creaseAngleDegrees: number): Cre
           firstSlotWith[w] = lastSlotWith[w] = s;
           continue;
         }
-        join(s, firstSlotWith[w], t, v, w);
-        if (lastSlotWith[w] !== firstSlotWith[w]) join(s, lastSlotWith[w], t, v, w);
+        join(s, firstSlotWith[w], triangles[begin + firstSlotWith[w]], t, v, w);
+        if (lastSlotWith[w] !== firstSlotWith[w]) join(s, lastSlotWith[w], triangles[begin + lastSlotWith[w]], t, v, w);
         lastSlotWith[w] = s;
       }
     }
