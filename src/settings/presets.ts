@@ -46,7 +46,7 @@ export const DEFAULT_SETTINGS: Readonly<Settings> = Object.freeze({
   lambdaCurv: 0.08,
   linkLambdas: false,
   alpha: 2,
-  curvatureMethod: 'shape-operator',
+  curvatureMethod: 'vertex',
   hessianForeshortening: 0,
   curvatureRange: 10,
   reflectanceScaling: 'all-styles',

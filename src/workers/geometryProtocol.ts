@@ -9,6 +9,8 @@ export type GeometryRequest =
   | { type: 'prepare'; jobId: number; source: { kind: 'shown' }; sigma: number; creases: CreaseSetting }
   | { type: 'smooth'; jobId: number; sigma: number }
   | { type: 'vertexCurvature'; jobId: number }
+  /** Mean curvature of another normal field on the same mesh (n_s, or the sharpened vertex normals). */
+  | { type: 'curvatureOfNormals'; jobId: number; normals: Float32Array }
   /** A fresh Worker (after a cancel) takes over the mesh the app shows, for later re-smoothing. No reply. */
   | { type: 'adopt'; jobId: number; geometry: PreparedGeometry };
 
