@@ -9,7 +9,7 @@ import { startGeometryEarly } from './app/earlyStart.ts';
 
 if (typeof WebGL2RenderingContext !== 'undefined') {
   // warnings about the query come once, from the viewer's own reading of it
-  const { model, tessellation, sigma } = settingsFromQuery(window.location.search, { ...DEFAULT_SETTINGS }, () => {});
-  startGeometryEarly(model, tessellation, sigma);
+  const { model, tessellation, sigma, creases, creaseAngle } = settingsFromQuery(window.location.search, { ...DEFAULT_SETTINGS }, () => {});
+  startGeometryEarly(model, tessellation, sigma, { mode: creases, angleDegrees: creaseAngle }); // as ShadingApp.creaseSetting()
 }
 void import('./startApp.ts').then(({ start }) => start());

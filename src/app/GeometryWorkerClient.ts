@@ -2,9 +2,12 @@
  * Promise front of the geometry Worker. Every request gets a job id; an answer to a job
  * that a newer request of the same kind has superseded is dropped. A prepare that arrives
  * while another is still running cancels it: the Worker is terminated and a fresh one is
- * given the last prepared mesh (so re-smoothing keeps working), then the new job.
+ * given the last prepared mesh (so re-smoothing keeps working), then the new job. A
+ * re-preparation of the shown mesh (new crease setting) that arrives while a new model is
+ * being prepared does not cancel it: it is queued behind it and applies to that model.
  */
 import type { ModelId } from '../settings/Settings.ts';
+import type { CreaseSetting } from '../geometry/creaseChoice.ts';
 import type { GeometryRequest, GeometryResponse, PreparedGeometry, UnsmoothedGeometry } from '../workers/geometryProtocol.ts';
 
 /**
@@ -37,8 +40,10 @@ export class GeometryWorkerClient {
   private latestPrepare = 0;
   /** Newest smoothing or curvature job per channel: the two sides of a comparison work independently. */
   private readonly latestSmooth = new Map<string, number>();
-  /** Job id of the prepare the Worker is running, 0 when none. */
+  /** Job id of the newest prepare the Worker has not answered, 0 when none. */
   private preparing = 0;
+  /** Job id of the newest prepare of a new model (not of the shown mesh) not yet answered, 0 when none. */
+  private preparingModel = 0;
   private lastPrepared: PreparedGeometry | null = null;
 
   constructor() {
@@ -64,18 +69,23 @@ export class GeometryWorkerClient {
     const superseded = new SupersededError();
     for (const job of this.pending.values()) job.reject(superseded);
     this.pending.clear();
-    this.preparing = 0;
+    this.preparing = this.preparingModel = 0;
     this.worker = this.spawn();
     if (this.lastPrepared) this.worker.postMessage({ type: 'adopt', jobId: this.nextJobId++, geometry: this.lastPrepared } satisfies GeometryRequest);
   }
 
   /** `onUnsmoothed` gets the mesh before its smoothed normals (for a plain first frame); the promise the whole. */
-  prepareBuiltin(id: ModelId, tessellation: number, sigma: number, onProgress?: Pending['onProgress'], onUnsmoothed?: Pending['onUnsmoothed']): Promise<PreparedGeometry> {
-    return this.prepare({ kind: 'builtin', id, tessellation }, sigma, onProgress, onUnsmoothed);
+  prepareBuiltin(id: ModelId, tessellation: number, sigma: number, creases: CreaseSetting, onProgress?: Pending['onProgress'], onUnsmoothed?: Pending['onUnsmoothed']): Promise<PreparedGeometry> {
+    return this.prepare({ kind: 'builtin', id, tessellation }, sigma, creases, onProgress, onUnsmoothed);
   }
 
-  prepareTriangles(positions: Float32Array, indices: Uint32Array | null, sigma: number, onProgress?: Pending['onProgress'], onUnsmoothed?: Pending['onUnsmoothed']): Promise<PreparedGeometry> {
-    return this.prepare({ kind: 'triangles', positions, indices }, sigma, onProgress, onUnsmoothed);
+  prepareTriangles(positions: Float32Array, indices: Uint32Array | null, sigma: number, creases: CreaseSetting, onProgress?: Pending['onProgress'], onUnsmoothed?: Pending['onUnsmoothed']): Promise<PreparedGeometry> {
+    return this.prepare({ kind: 'triangles', positions, indices }, sigma, creases, onProgress, onUnsmoothed);
+  }
+
+  /** The shown mesh (or the model being prepared, once it is) prepared again with another crease setting. */
+  prepareShown(sigma: number, creases: CreaseSetting, onProgress?: Pending['onProgress']): Promise<PreparedGeometry> {
+    return this.prepare({ kind: 'shown' }, sigma, creases, onProgress);
   }
 
   /**
@@ -111,28 +121,31 @@ export class GeometryWorkerClient {
     this.worker.terminate();
   }
 
-  private async prepare(source: Extract<GeometryRequest, { type: 'prepare' }>['source'], sigma: number, onProgress?: Pending['onProgress'], onUnsmoothed?: Pending['onUnsmoothed']): Promise<PreparedGeometry> {
-    if (this.preparing !== 0) this.restart();
+  private async prepare(source: Extract<GeometryRequest, { type: 'prepare' }>['source'], sigma: number, creases: CreaseSetting, onProgress?: Pending['onProgress'], onUnsmoothed?: Pending['onUnsmoothed']): Promise<PreparedGeometry> {
+    // Cancelling a new model's preparation would lose it: the shown mesh's re-preparation waits behind it.
+    if (this.preparing !== 0 && !(source.kind === 'shown' && this.preparingModel !== 0)) this.restart();
     const jobId = this.nextJobId++;
     this.latestPrepare = jobId;
     this.preparing = jobId;
+    if (source.kind !== 'shown') this.preparingModel = jobId;
     const transfer = source.kind === 'triangles' ? [source.positions.buffer, ...(source.indices ? [source.indices.buffer] : [])] : [];
     let unsmoothed: UnsmoothedGeometry | null = null;
     const received = (geometry: UnsmoothedGeometry) => {
       unsmoothed = geometry;
-      if (jobId !== this.latestPrepare) return;
+      if (jobId !== this.latestPrepare || !onUnsmoothed) return;
       // the app may show this mesh from now on: a restarted Worker must smooth this one
       // (its smoothedNormals are never read there; the shading normals stand in)
       this.lastPrepared = { ...geometry, smoothedNormals: geometry.shadingNormals, prepareMilliseconds: NaN };
-      onUnsmoothed?.(geometry);
+      onUnsmoothed(geometry);
     };
     let response: GeometryResponse;
     try {
-      response = await this.request({ type: 'prepare', jobId, source, sigma } as GeometryRequest, transfer, onProgress, received);
+      response = await this.request({ type: 'prepare', jobId, source, sigma, creases } as GeometryRequest, transfer, onProgress, received);
       const hold = testHooks()?.smoothingReply;
       if (hold) await hold;
     } finally {
       if (this.preparing === jobId) this.preparing = 0;
+      if (this.preparingModel === jobId) this.preparingModel = 0;
     }
     if (jobId !== this.latestPrepare) throw new SupersededError();
     if (response.type !== 'prepared' || !unsmoothed) throw new Error('unexpected worker reply');

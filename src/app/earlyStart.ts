@@ -7,6 +7,7 @@
  */
 import { GeometryWorkerClient } from './GeometryWorkerClient.ts';
 import type { ModelId } from '../settings/Settings.ts';
+import type { CreaseSetting } from '../geometry/creaseChoice.ts';
 import type { PreparedGeometry, UnsmoothedGeometry } from '../workers/geometryProtocol.ts';
 
 interface Listeners {
@@ -24,16 +25,17 @@ interface EarlyPreparation {
 
 let earlyWorker: GeometryWorkerClient | null = null;
 let early: EarlyPreparation | null = null;
-const keyOf = (model: ModelId, tessellation: number, sigma: number) => `${model}/${tessellation}/${sigma}`;
+const keyOf = (model: ModelId, tessellation: number, sigma: number, creases: CreaseSetting) => JSON.stringify([model, tessellation, sigma, creases.mode, creases.angleDegrees]);
 
 /** Starts the Worker and the preparation of a built-in model now. */
-export function startGeometryEarly(model: ModelId, tessellation: number, sigma: number): void {
+export function startGeometryEarly(model: ModelId, tessellation: number, sigma: number, creases: CreaseSetting): void {
   earlyWorker = new GeometryWorkerClient();
-  const preparation: EarlyPreparation = { key: keyOf(model, tessellation, sigma), prepared: null!, lastProgress: null, unsmoothed: null, listeners: null };
+  const preparation: EarlyPreparation = { key: keyOf(model, tessellation, sigma, creases), prepared: null!, lastProgress: null, unsmoothed: null, listeners: null };
   preparation.prepared = earlyWorker.prepareBuiltin(
     model,
     tessellation,
     sigma,
+    creases,
     (stage, fraction) => {
       preparation.lastProgress = [stage, fraction];
       preparation.listeners?.progress(stage, fraction);
@@ -58,10 +60,10 @@ export function takeEarlyWorker(): GeometryWorkerClient | null {
  * The early preparation if it is of this model, once, with its listeners attached (what
  * already arrived is replayed); else null.
  */
-export function takeEarlyPreparation(model: ModelId, tessellation: number, sigma: number, listeners: Listeners): Promise<PreparedGeometry> | null {
+export function takeEarlyPreparation(model: ModelId, tessellation: number, sigma: number, creases: CreaseSetting, listeners: Listeners): Promise<PreparedGeometry> | null {
   const preparation = early;
   early = null;
-  if (!preparation || preparation.key !== keyOf(model, tessellation, sigma)) return null;
+  if (!preparation || preparation.key !== keyOf(model, tessellation, sigma, creases)) return null;
   preparation.listeners = listeners;
   if (preparation.lastProgress) listeners.progress(...preparation.lastProgress);
   if (preparation.unsmoothed) listeners.unsmoothed(preparation.unsmoothed);

@@ -31,12 +31,15 @@ async function handle(request: GeometryRequest): Promise<void> {
   try {
     if (request.type === 'prepare') {
       const start = performance.now();
-      const raw = request.source.kind === 'builtin' ? await builtinModel(request.source.id, request.source.tessellation) : request.source;
+      const { source } = request;
+      if (source.kind === 'shown' && !current) throw new Error('no mesh prepared yet');
+      const raw = source.kind === 'builtin' ? await builtinModel(source.id, source.tessellation) : source.kind === 'shown' ? current! : source;
       const prepared = prepareMesh(
         raw.positions,
         raw.indices,
         request.sigma,
         (fraction, stage) => reply({ type: 'progress', jobId, stage, fraction }),
+        request.creases,
         (unsmoothed) => {
           // Copies go to the app; the Worker keeps its own for the smoothing and later re-smoothing.
           const geometry = { ...unsmoothed, positions: unsmoothed.positions.slice(), indices: unsmoothed.indices.slice(), shadingNormals: unsmoothed.shadingNormals.slice() };
