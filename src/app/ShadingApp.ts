@@ -127,6 +127,25 @@ export class ShadingApp {
     this.resize();
     this.applyAll();
     this.track(this.loadModel());
+    this.compileEarly();
+  }
+
+  /**
+   * Compiles the programs the first frames will use (plain until n_s arrives, the
+   * screen-space fallback until the vertex curvatures do, then the requested variant)
+   * while the Worker prepares the model: renderer.compileAsync, which lets the driver
+   * link in parallel where the context has KHR_parallel_shader_compile. Nothing waits on it.
+   */
+  private compileEarly(): void {
+    const s = this.settings;
+    const variants = [shaderVariant({ ...s, mode: plainCounterpart(s.mode) }), shaderVariant({ ...s, curvatureMethod: 'shape-operator' }), shaderVariant(s)];
+    const scene = new THREE.Scene();
+    // never drawn; three's program key reads which of position and normal a geometry has
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3), 3));
+    geometry.setAttribute('normal', new THREE.BufferAttribute(new Float32Array(3), 3));
+    for (const variant of new Map(variants.map((v) => [v.key, v])).values()) scene.add(new THREE.Mesh(geometry, this.materials.material(variant)));
+    this.renderer.compileAsync(scene, this.camera).catch(() => undefined); // a failure shows at the first draw
   }
 
   on<K extends keyof AppEvents>(event: K, listener: AppEvents[K]): () => void {
