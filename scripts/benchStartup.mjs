@@ -10,7 +10,11 @@
 // runs this section alone (building and serving the app itself without --base-url).
 import { gzipSync } from 'node:zlib';
 
-const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
+// null samples (a page without the mark) are left out; none at all gives NaN
+const median = (values) => {
+  const known = values.filter((v) => v !== null && v !== undefined).sort((a, b) => a - b);
+  return known.length ? known[Math.floor(known.length / 2)] : NaN;
+};
 const gzipBytes = (buffer) => gzipSync(buffer, { level: 9 }).length;
 const VIEWPORT = { width: 1280, height: 800 };
 
@@ -104,7 +108,7 @@ export async function measureStartup(browser, baseUrl, { runs = 7, onPageError =
 }
 
 export function printStartup(result, log = console.log) {
-  const r = (x) => (x === null || x === undefined ? 'n/a' : x.toFixed(0));
+  const r = (x) => (x === null || x === undefined || Number.isNaN(x) ? 'n/a' : x.toFixed(0));
   log(`\n## Start-up against the floor (floor.html: bare three.js, 80k-triangle Phong sphere drawn once), ${result.viewport.width}x${result.viewport.height}`);
   log(`navigation start to: the first picture of the model ('first-model-frame' mark) and the final frame (app: window.shading.ready(); floor: its one draw)`);
   log(`median of ${result.runs} interleaved loads each; cold: a fresh browser context (empty cache) per load; warm: reload`);
