@@ -133,8 +133,8 @@ export class ShadingApp {
   /**
    * Compiles the programs the first frames will use (plain until n_s arrives, the
    * screen-space fallback until the vertex curvatures do, then the requested variant)
-   * while the Worker prepares the model: renderer.compileAsync, which lets the driver
-   * link in parallel where the context has KHR_parallel_shader_compile. Nothing waits on it.
+   * while the Worker prepares the model: renderer.compileAsync where the context has
+   * KHR_parallel_shader_compile (the driver links in parallel). Nothing waits on it.
    */
   private compileEarly(): void {
     const s = this.settings;
@@ -145,7 +145,10 @@ export class ShadingApp {
     geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3), 3));
     geometry.setAttribute('normal', new THREE.BufferAttribute(new Float32Array(3), 3));
     for (const variant of new Map(variants.map((v) => [v.key, v])).values()) scene.add(new THREE.Mesh(geometry, this.materials.material(variant)));
-    this.renderer.compileAsync(scene, this.camera).catch(() => undefined); // a failure shows at the first draw
+    // Without the extension (SwiftShader) compileAsync only warns and links anyway: link in
+    // the next task instead, still while the Worker works. A failure shows at the first draw.
+    if (this.renderer.extensions.has('KHR_parallel_shader_compile')) this.renderer.compileAsync(scene, this.camera).catch(() => undefined);
+    else setTimeout(() => this.contextLost || this.renderer.compile(scene, this.camera), 0);
   }
 
   on<K extends keyof AppEvents>(event: K, listener: AppEvents[K]): () => void {
