@@ -24,6 +24,7 @@ import { takeEarlyPreparation, takeEarlyWorker } from './earlyStart.ts';
 import { plainCounterpart } from '../settings/modes.ts';
 
 const FIELD_OF_VIEW_DEGREES = 35;
+type GeometryAttribute = THREE.BufferGeometry['attributes'][string];
 
 export interface AppEvents {
   /** Settings changed (by any source). `fromView` is true for orbiting, which should not echo back. */
@@ -621,7 +622,7 @@ export class ShadingApp {
       geometry.setAttribute('position', new THREE.BufferAttribute(this.geometryInfo.positions, 3));
       geometry.setAttribute('normal', new THREE.BufferAttribute(this.geometryInfo.shadingNormals, 3));
     }
-    const removed = new Set<THREE.BufferAttribute | THREE.InterleavedBufferAttribute>();
+    const removed = new Set<GeometryAttribute>();
     for (const [name, array] of Object.entries(wanted)) {
       const present = geometry.getAttribute(name);
       if ((present?.array ?? null) === array) continue;
@@ -839,7 +840,7 @@ export class ShadingApp {
  * three registers the geometry again and builds a new VAO from those cached buffers, which
  * uploads nothing (WebGLAttributes.update only uploads a new or changed attribute).
  */
-function freeAttributeBuffers(geometry: THREE.BufferGeometry, removed: (THREE.BufferAttribute | THREE.InterleavedBufferAttribute)[]): void {
+function freeAttributeBuffers(geometry: THREE.BufferGeometry, removed: (GeometryAttribute)[]): void {
   const { index, attributes } = geometry;
   geometry.index = null;
   geometry.attributes = Object.fromEntries(removed.map((attribute, i) => [`removed${i}`, attribute]));
