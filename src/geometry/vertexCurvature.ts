@@ -8,6 +8,11 @@
  * of its vertices (the face frame rotated onto the vertex's tangent plane) and averaged
  * with a third of the face area as weight. The mean curvature is half the trace, positive
  * where the surface bends away from its normal (a sphere of radius R gives 1/R).
+ *
+ * Written for speed (the Worker runs it on every load and every sigma change): flat typed
+ * arrays, no tuples, everything of a face computed once. The straightforward version it
+ * replaced is kept as tests/unit/referenceVertexCurvature.ts, and the unit tests hold the
+ * two together.
  */
 import type { IndexedMesh } from './IndexedMesh.ts';
 
@@ -18,115 +23,134 @@ export interface VertexCurvatureTensor {
   gaussianCurvature: Float32Array;
 }
 
-type Vec3 = [number, number, number];
+/** Below this |det| the face's 3x3 normal equations count as singular and the face is skipped. */
+const SINGULAR_DETERMINANT = 1e-300;
+/** Below this sine the vertex normal and the face normal count as parallel: no rotation. */
+const PARALLEL_SINE = 1e-12;
 
-const sub = (a: Vec3, b: Vec3): Vec3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-const dot = (a: Vec3, b: Vec3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-const cross = (a: Vec3, b: Vec3): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-const scale = (a: Vec3, s: number): Vec3 => [a[0] * s, a[1] * s, a[2] * s];
-function normalize(a: Vec3): Vec3 {
-  const length = Math.hypot(a[0], a[1], a[2]);
-  return length > 0 ? scale(a, 1 / length) : [0, 0, 0];
+function checkNormalField(mesh: IndexedMesh, normals: Float32Array, name: string): void {
+  if (normals.length !== mesh.positions.length) {
+    throw new RangeError(`${name}: a normal field has ${normals.length} values, the mesh has ${mesh.positions.length} position values (one xyz normal per vertex is needed)`);
+  }
 }
 
-/** Rodrigues rotation of w about from x to by the angle between them. */
-function rotateVector(w: Vec3, from: Vec3, to: Vec3, cosine: number): Vec3 {
-  const axis = cross(from, to);
-  const sine = Math.hypot(axis[0], axis[1], axis[2]);
-  if (sine < 1e-12) return w;
-  const k = scale(axis, 1 / sine);
-  const kxw = cross(k, w);
-  const kdw = dot(k, w);
-  return [
-    w[0] * cosine + kxw[0] * sine + k[0] * kdw * (1 - cosine),
-    w[1] * cosine + kxw[1] * sine + k[1] * kdw * (1 - cosine),
-    w[2] * cosine + kxw[2] * sine + k[2] * kdw * (1 - cosine),
-  ];
-}
-
-/** Solves the 3x3 symmetric system by Cramer's rule; null when singular. */
-function solve3(m: number[], r: number[]): Vec3 | null {
-  const [a, b, c, d, e, f, g, h, i] = m;
-  const det = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
-  if (!(Math.abs(det) > 1e-300)) return null;
-  const x = (r[0] * (e * i - f * h) - b * (r[1] * i - f * r[2]) + c * (r[1] * h - e * r[2])) / det;
-  const y = (a * (r[1] * i - f * r[2]) - r[0] * (d * i - f * g) + c * (d * r[2] - r[1] * g)) / det;
-  const z = (a * (e * r[2] - r[1] * h) - b * (d * r[2] - r[1] * g) + r[0] * (d * h - e * g)) / det;
-  return [x, y, z];
+/**
+ * Per-vertex tangent frame (u, v) of a normal field, 6 values per vertex: u = the unit
+ * vector of helper x n, v = n x u, with helper the x axis unless n is near it.
+ */
+function vertexFrames(normals: Float32Array, vertexCount: number): Float64Array {
+  const frames = new Float64Array(vertexCount * 6);
+  for (let i = 0; i < vertexCount; i++) {
+    const nx = normals[3 * i], ny = normals[3 * i + 1], nz = normals[3 * i + 2];
+    // helper x n with helper (1,0,0) or (0,1,0)
+    let ux: number, uy: number, uz: number;
+    if (Math.abs(nx) < 0.9) {
+      ux = 0; uy = -nz; uz = ny;
+    } else {
+      ux = nz; uy = 0; uz = -nx;
+    }
+    const length = Math.sqrt(ux * ux + uy * uy + uz * uz);
+    if (length > 0) {
+      const s = 1 / length;
+      ux *= s; uy *= s; uz *= s;
+    } else {
+      ux = 0; uy = 0; uz = 0;
+    }
+    const o = 6 * i;
+    frames[o] = ux; frames[o + 1] = uy; frames[o + 2] = uz;
+    frames[o + 3] = ny * uz - nz * uy;
+    frames[o + 4] = nz * ux - nx * uz;
+    frames[o + 5] = nx * uy - ny * ux;
+  }
+  return frames;
 }
 
 export function computeVertexCurvature(mesh: IndexedMesh, vertexNormals: Float32Array): VertexCurvatureTensor {
+  checkNormalField(mesh, vertexNormals, 'computeVertexCurvature');
   const { positions, indices } = mesh;
   const vertexCount = positions.length / 3;
-  const position = (i: number): Vec3 => [positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]];
-  const normal = (i: number): Vec3 => [vertexNormals[3 * i], vertexNormals[3 * i + 1], vertexNormals[3 * i + 2]];
-
-  // Per-vertex tangent frame (up, vp) and accumulated tensor [e f g] and weight.
-  const frameU = new Float64Array(vertexCount * 3);
-  const frameV = new Float64Array(vertexCount * 3);
-  for (let i = 0; i < vertexCount; i++) {
-    const n = normal(i);
-    const helper: Vec3 = Math.abs(n[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0];
-    const u = normalize(cross(helper, n));
-    const v = cross(n, u);
-    frameU.set(u, 3 * i);
-    frameV.set(v, 3 * i);
-  }
+  const n = vertexNormals;
+  const frames = vertexFrames(n, vertexCount);
+  // accumulated tensor [e f g] in each vertex frame, and its weight
   const tensor = new Float64Array(vertexCount * 3);
   const weight = new Float64Array(vertexCount);
+  const corners = new Uint32Array(3);
 
-  for (let t = 0; t < indices.length; t += 3) {
-    const corner = [indices[t], indices[t + 1], indices[t + 2]];
-    const p = corner.map(position);
-    const n = corner.map(normal);
-    const edges = [sub(p[2], p[1]), sub(p[0], p[2]), sub(p[1], p[0])];
-    const faceNormalRaw = cross(edges[0], edges[1]);
-    const doubleArea = Math.hypot(...faceNormalRaw);
+  for (let t = 0; t + 2 < indices.length; t += 3) {
+    const i0 = indices[t], i1 = indices[t + 1], i2 = indices[t + 2];
+    corners[0] = i0; corners[1] = i1; corners[2] = i2;
+    const a = 3 * i0, b = 3 * i1, c = 3 * i2;
+    // edges: 0 = p2 - p1, 1 = p0 - p2, 2 = p1 - p0 (edge k runs from corner k+1 to k+2)
+    const e0x = positions[c] - positions[b], e0y = positions[c + 1] - positions[b + 1], e0z = positions[c + 2] - positions[b + 2];
+    const e1x = positions[a] - positions[c], e1y = positions[a + 1] - positions[c + 1], e1z = positions[a + 2] - positions[c + 2];
+    const e2x = positions[b] - positions[a], e2y = positions[b + 1] - positions[a + 1], e2z = positions[b + 2] - positions[a + 2];
+    let fx = e0y * e1z - e0z * e1y, fy = e0z * e1x - e0x * e1z, fz = e0x * e1y - e0y * e1x;
+    const doubleArea = Math.sqrt(fx * fx + fy * fy + fz * fz);
     if (!(doubleArea > 0)) continue;
-    const faceNormal = scale(faceNormalRaw, 1 / doubleArea);
-    const tangent = normalize(edges[0]);
-    const bitangent = cross(faceNormal, tangent);
-    // Least squares for II = [[e, f], [f, g]] in the face frame.
-    const m = [0, 0, 0, 0, 0, 0, 0, 0, 0];
-    const r = [0, 0, 0];
-    for (let k = 0; k < 3; k++) {
-      const edge = edges[k];
-      const u = dot(edge, tangent);
-      const v = dot(edge, bitangent);
-      const dn = sub(n[(k + 2) % 3], n[(k + 1) % 3]); // edge k runs from corner k+1 to k+2
-      const dnu = dot(dn, tangent);
-      const dnv = dot(dn, bitangent);
-      // rows: (u, v, 0) . (e, f, g) = dnu ; (0, u, v) . (e, f, g) = dnv
-      m[0] += u * u;
-      m[1] += u * v;
-      m[4] += u * u + v * v;
-      m[5] += u * v;
-      m[8] += v * v;
-      r[0] += u * dnu;
-      r[1] += v * dnu + u * dnv;
-      r[2] += v * dnv;
-    }
-    m[3] = m[1];
-    m[7] = m[5];
-    const fit = solve3(m, r);
-    if (!fit) continue;
-    const [e, f, g] = fit;
+    const inverseArea = 1 / doubleArea;
+    fx *= inverseArea; fy *= inverseArea; fz *= inverseArea;
+    const inverseEdge = 1 / Math.sqrt(e0x * e0x + e0y * e0y + e0z * e0z);
+    const tx = e0x * inverseEdge, ty = e0y * inverseEdge, tz = e0z * inverseEdge;
+    const bx = fy * tz - fz * ty, by = fz * tx - fx * tz, bz = fx * ty - fy * tx;
+
+    const u0 = e0x * tx + e0y * ty + e0z * tz, v0 = e0x * bx + e0y * by + e0z * bz;
+    const u1 = e1x * tx + e1y * ty + e1z * tz, v1 = e1x * bx + e1y * by + e1z * bz;
+    const u2 = e2x * tx + e2y * ty + e2z * tz, v2 = e2x * bx + e2y * by + e2z * bz;
+    // normal changes along the edges, in the face frame
+    const d0x = n[c] - n[b], d0y = n[c + 1] - n[b + 1], d0z = n[c + 2] - n[b + 2];
+    const d1x = n[a] - n[c], d1y = n[a + 1] - n[c + 1], d1z = n[a + 2] - n[c + 2];
+    const d2x = n[b] - n[a], d2y = n[b + 1] - n[a + 1], d2z = n[b + 2] - n[a + 2];
+    const du0 = d0x * tx + d0y * ty + d0z * tz, dv0 = d0x * bx + d0y * by + d0z * bz;
+    const du1 = d1x * tx + d1y * ty + d1z * tz, dv1 = d1x * bx + d1y * by + d1z * bz;
+    const du2 = d2x * tx + d2y * ty + d2z * tz, dv2 = d2x * bx + d2y * by + d2z * bz;
+    // Least squares for II = [[e, f], [f, g]]: rows (u, v, 0).(e, f, g) = du, (0, u, v).(e, f, g) = dv
+    const m0 = u0 * u0 + u1 * u1 + u2 * u2;
+    const m1 = u0 * v0 + u1 * v1 + u2 * v2;
+    const m4 = u0 * u0 + v0 * v0 + (u1 * u1 + v1 * v1) + (u2 * u2 + v2 * v2);
+    const m8 = v0 * v0 + v1 * v1 + v2 * v2;
+    const r0 = u0 * du0 + u1 * du1 + u2 * du2;
+    const r1 = v0 * du0 + u0 * dv0 + (v1 * du1 + u1 * dv1) + (v2 * du2 + u2 * dv2);
+    const r2 = v0 * dv0 + v1 * dv1 + v2 * dv2;
+    // Cramer's rule on [[m0 m1 0] [m1 m4 m1] [0 m1 m8]]
+    const det = m0 * (m4 * m8 - m1 * m1) - m1 * (m1 * m8);
+    if (!(Math.abs(det) > SINGULAR_DETERMINANT)) continue;
+    const e = (r0 * (m4 * m8 - m1 * m1) - m1 * (r1 * m8 - m1 * r2)) / det;
+    const f = (m0 * (r1 * m8 - m1 * r2) - r0 * (m1 * m8)) / det;
+    const g = (m0 * (m4 * r2 - r1 * m1) - m1 * (m1 * r2) + r0 * (m1 * m1)) / det;
+
     const cornerWeight = doubleArea / 6;
     for (let k = 0; k < 3; k++) {
-      const vertex = corner[k];
-      const vu: Vec3 = [frameU[3 * vertex], frameU[3 * vertex + 1], frameU[3 * vertex + 2]];
-      const vv: Vec3 = [frameV[3 * vertex], frameV[3 * vertex + 1], frameV[3 * vertex + 2]];
-      // The vertex frame, turned into the face plane, in face coordinates.
-      const cosine = dot(n[k], faceNormal);
-      const ru = rotateVector(vu, n[k], faceNormal, cosine);
-      const rv = rotateVector(vv, n[k], faceNormal, cosine);
-      const u1 = dot(ru, tangent);
-      const v1 = dot(ru, bitangent);
-      const u2 = dot(rv, tangent);
-      const v2 = dot(rv, bitangent);
-      tensor[3 * vertex] += cornerWeight * (e * u1 * u1 + 2 * f * u1 * v1 + g * v1 * v1);
-      tensor[3 * vertex + 1] += cornerWeight * (e * u1 * u2 + f * (u1 * v2 + v1 * u2) + g * v1 * v2);
-      tensor[3 * vertex + 2] += cornerWeight * (e * u2 * u2 + 2 * f * u2 * v2 + g * v2 * v2);
+      const vertex = corners[k];
+      const nx = n[3 * vertex], ny = n[3 * vertex + 1], nz = n[3 * vertex + 2];
+      const o = 6 * vertex;
+      let pux = frames[o], puy = frames[o + 1], puz = frames[o + 2];
+      let pvx = frames[o + 3], pvy = frames[o + 4], pvz = frames[o + 5];
+      // Rodrigues rotation of the vertex frame about n x faceNormal, from n to the face normal
+      const cosine = nx * fx + ny * fy + nz * fz;
+      let ax = ny * fz - nz * fy, ay = nz * fx - nx * fz, az = nx * fy - ny * fx;
+      const sine = Math.sqrt(ax * ax + ay * ay + az * az);
+      if (!(sine < PARALLEL_SINE)) {
+        const s = 1 / sine;
+        ax *= s; ay *= s; az *= s;
+        const versine = 1 - cosine;
+        let kd = ax * pux + ay * puy + az * puz;
+        let cx = ay * puz - az * puy, cy = az * pux - ax * puz, cz = ax * puy - ay * pux;
+        pux = pux * cosine + cx * sine + ax * kd * versine;
+        puy = puy * cosine + cy * sine + ay * kd * versine;
+        puz = puz * cosine + cz * sine + az * kd * versine;
+        kd = ax * pvx + ay * pvy + az * pvz;
+        cx = ay * pvz - az * pvy; cy = az * pvx - ax * pvz; cz = ax * pvy - ay * pvx;
+        pvx = pvx * cosine + cx * sine + ax * kd * versine;
+        pvy = pvy * cosine + cy * sine + ay * kd * versine;
+        pvz = pvz * cosine + cz * sine + az * kd * versine;
+      }
+      // the rotated vertex frame in face coordinates
+      const uu = pux * tx + puy * ty + puz * tz, uv = pux * bx + puy * by + puz * bz;
+      const vu = pvx * tx + pvy * ty + pvz * tz, vv = pvx * bx + pvy * by + pvz * bz;
+      const q = 3 * vertex;
+      tensor[q] += cornerWeight * (e * uu * uu + 2 * f * uu * uv + g * uv * uv);
+      tensor[q + 1] += cornerWeight * (e * uu * vu + f * (uu * vv + uv * vu) + g * uv * vv);
+      tensor[q + 2] += cornerWeight * (e * vu * vu + 2 * f * vu * vv + g * vv * vv);
       weight[vertex] += cornerWeight;
     }
   }
@@ -142,4 +166,92 @@ export function computeVertexCurvature(mesh: IndexedMesh, vertexNormals: Float32
     gaussianCurvature[i] = e * g - f * f;
   }
   return { meanCurvature, gaussianCurvature };
+}
+
+/**
+ * The mean curvature per vertex of several normal fields on one mesh (the shading normals n
+ * and the smoothed normals n_s, say), in one pass over the faces: each face's frame, area
+ * and least-squares system are computed once and serve every field.
+ *
+ * No vertex frame is needed at all. The mean curvature is half the trace of the tensor,
+ * and the trace does not change when a face's tensor is rotated into a vertex's tangent
+ * frame (a rigid rotation), so the vertex's mean curvature is the area-weighted mean of
+ * its faces' (e + g) / 2, whatever frame computeVertexCurvature would have used. Every
+ * field is therefore treated exactly alike; the results differ from
+ * computeVertexCurvature(mesh, field).meanCurvature by rounding only (that one's frames are
+ * built from float32 normals that are unit to about 1e-7).
+ *
+ * Per face, (e + g) is linear in the three vertex normals: (e + g) = sum over corners of
+ * n_c . G_c, with G_c from the face's geometry alone. That is all a field costs per face.
+ */
+export function computeMeanCurvatures(mesh: IndexedMesh, normalFields: Float32Array[]): Float32Array[] {
+  for (const field of normalFields) checkNormalField(mesh, field, 'computeMeanCurvatures');
+  const { positions, indices } = mesh;
+  const vertexCount = positions.length / 3;
+  const fieldCount = normalFields.length;
+  const sums = normalFields.map(() => new Float64Array(vertexCount));
+  const weight = new Float64Array(vertexCount);
+
+  for (let t = 0; t + 2 < indices.length; t += 3) {
+    const i0 = indices[t], i1 = indices[t + 1], i2 = indices[t + 2];
+    const a = 3 * i0, b = 3 * i1, c = 3 * i2;
+    const e0x = positions[c] - positions[b], e0y = positions[c + 1] - positions[b + 1], e0z = positions[c + 2] - positions[b + 2];
+    const e1x = positions[a] - positions[c], e1y = positions[a + 1] - positions[c + 1], e1z = positions[a + 2] - positions[c + 2];
+    const e2x = positions[b] - positions[a], e2y = positions[b + 1] - positions[a + 1], e2z = positions[b + 2] - positions[a + 2];
+    let fx = e0y * e1z - e0z * e1y, fy = e0z * e1x - e0x * e1z, fz = e0x * e1y - e0y * e1x;
+    const doubleArea = Math.sqrt(fx * fx + fy * fy + fz * fz);
+    if (!(doubleArea > 0)) continue;
+    const inverseArea = 1 / doubleArea;
+    fx *= inverseArea; fy *= inverseArea; fz *= inverseArea;
+    const inverseEdge = 1 / Math.sqrt(e0x * e0x + e0y * e0y + e0z * e0z);
+    const tx = e0x * inverseEdge, ty = e0y * inverseEdge, tz = e0z * inverseEdge;
+    const bx = fy * tz - fz * ty, by = fz * tx - fx * tz, bz = fx * ty - fy * tx;
+    const u0 = e0x * tx + e0y * ty + e0z * tz, v0 = e0x * bx + e0y * by + e0z * bz;
+    const u1 = e1x * tx + e1y * ty + e1z * tz, v1 = e1x * bx + e1y * by + e1z * bz;
+    const u2 = e2x * tx + e2y * ty + e2z * tz, v2 = e2x * bx + e2y * by + e2z * bz;
+    const m0 = u0 * u0 + u1 * u1 + u2 * u2;
+    const m1 = u0 * v0 + u1 * v1 + u2 * v2;
+    const m4 = u0 * u0 + v0 * v0 + (u1 * u1 + v1 * v1) + (u2 * u2 + v2 * v2);
+    const m8 = v0 * v0 + v1 * v1 + v2 * v2;
+    const det = m0 * (m4 * m8 - m1 * m1) - m1 * (m1 * m8);
+    if (!(Math.abs(det) > SINGULAR_DETERMINANT)) continue;
+    // e + g = s . (r0, r1, r2): the sum of rows 0 and 2 of the inverse system matrix,
+    // here with the corner weight and the 1/2 of the mean folded in
+    const cornerWeight = doubleArea / 6;
+    const scale = (0.5 * cornerWeight) / det;
+    const s0 = m4 * m8 * scale;
+    const s1 = -m1 * (m0 + m8) * scale;
+    const s2 = m0 * m4 * scale;
+    // with r0 = sum u du, r1 = sum (v du + u dv), r2 = sum v dv: (e + g) = sum_k dn_k . W_k
+    const a0 = s0 * u0 + s1 * v0, b0 = s1 * u0 + s2 * v0;
+    const a1 = s0 * u1 + s1 * v1, b1 = s1 * u1 + s2 * v1;
+    const a2 = s0 * u2 + s1 * v2, b2 = s1 * u2 + s2 * v2;
+    const w0x = a0 * tx + b0 * bx, w0y = a0 * ty + b0 * by, w0z = a0 * tz + b0 * bz;
+    const w1x = a1 * tx + b1 * bx, w1y = a1 * ty + b1 * by, w1z = a1 * tz + b1 * bz;
+    const w2x = a2 * tx + b2 * bx, w2y = a2 * ty + b2 * by, w2z = a2 * tz + b2 * bz;
+    // dn_0 = n2 - n1, dn_1 = n0 - n2, dn_2 = n1 - n0, regrouped per corner
+    const g0x = w1x - w2x, g0y = w1y - w2y, g0z = w1z - w2z;
+    const g1x = w2x - w0x, g1y = w2y - w0y, g1z = w2z - w0z;
+    const g2x = w0x - w1x, g2y = w0y - w1y, g2z = w0z - w1z;
+    weight[i0] += cornerWeight;
+    weight[i1] += cornerWeight;
+    weight[i2] += cornerWeight;
+    for (let field = 0; field < fieldCount; field++) {
+      const n = normalFields[field];
+      const h =
+        n[a] * g0x + n[a + 1] * g0y + n[a + 2] * g0z +
+        (n[b] * g1x + n[b + 1] * g1y + n[b + 2] * g1z) +
+        (n[c] * g2x + n[c + 1] * g2y + n[c + 2] * g2z);
+      const sum = sums[field];
+      sum[i0] += h;
+      sum[i1] += h;
+      sum[i2] += h;
+    }
+  }
+
+  return sums.map((sum) => {
+    const mean = new Float32Array(vertexCount);
+    for (let i = 0; i < vertexCount; i++) if (weight[i] > 0) mean[i] = sum[i] / weight[i];
+    return mean;
+  });
 }

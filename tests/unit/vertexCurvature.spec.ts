@@ -1,7 +1,13 @@
 import { test, expect } from '@playwright/test';
-import { computeVertexCurvature } from '../../src/geometry/vertexCurvature.ts';
+import { computeMeanCurvatures, computeVertexCurvature } from '../../src/geometry/vertexCurvature.ts';
 import { computeShadingNormals } from '../../src/geometry/vertexNormals.ts';
 import { TEST_SURFACES, TEST_SURFACE_IDS } from '../../src/geometry/curvatureTestSurfaces.ts';
+import { prepareMesh, type PreparedMesh } from '../../src/geometry/prepareMesh.ts';
+import { builtinModel } from '../../src/models/builtinModels.ts';
+import { MODEL_IDS, type ModelId } from '../../src/settings/Settings.ts';
+import { DEFAULT_SETTINGS } from '../../src/settings/presets.ts';
+import { referenceVertexCurvature } from './referenceVertexCurvature.ts';
+import { loadObj, missingModelMessage, modelPath } from './support.ts';
 
 function median(values: number[]): number {
   const sorted = [...values].sort((a, b) => a - b);
@@ -47,4 +53,113 @@ test('vertex curvature is signed: convex sphere > 0, the torus inner ring < 0', 
   }
   expect(inner).toBeGreaterThan(50);
   expect(innerNegative).toBe(inner);
+});
+
+// ---------- the fast implementation against the straightforward one it replaced ----------
+
+/** The models the app ships (analytic ones at the default tessellation) and the shared armadillo. */
+const AGREEMENT_MODELS = [...MODEL_IDS.map((id) => ({ name: id, file: null as string | null })), { name: 'armadillo.obj', file: 'armadillo.obj' }];
+
+async function preparedModel(name: string, file: string | null): Promise<PreparedMesh | null> {
+  if (file !== null) {
+    const path = modelPath(file);
+    if (path === null) return null;
+    const raw = loadObj(path);
+    return prepareMesh(raw.positions, raw.indices, DEFAULT_SETTINGS.sigma);
+  }
+  const raw = await builtinModel(name as ModelId, DEFAULT_SETTINGS.tessellation);
+  return prepareMesh(raw.positions, raw.indices, DEFAULT_SETTINGS.sigma);
+}
+
+/**
+ * Largest |a - b| / max(1e-6 |b|, floor) over the vertices: <= 1 means within 1e-6
+ * relative or `floor` absolute. Also the largest |a - b| and the largest |a - b| / |b|.
+ */
+function worstDeviation(actual: ArrayLike<number>, expected: ArrayLike<number>, floor = 1e-9): { worst: number; maxAbsolute: number; maxRelative: number } {
+  let worst = 0;
+  let maxAbsolute = 0;
+  let maxRelative = 0;
+  for (let i = 0; i < expected.length; i++) {
+    const difference = Math.abs(actual[i] - expected[i]);
+    if (!(difference <= Number.MAX_VALUE)) return { worst: Infinity, maxAbsolute: Infinity, maxRelative: Infinity }; // NaN
+    worst = Math.max(worst, difference / Math.max(1e-6 * Math.abs(expected[i]), floor));
+    maxAbsolute = Math.max(maxAbsolute, difference);
+    if (expected[i] !== 0) maxRelative = Math.max(maxRelative, difference / Math.abs(expected[i]));
+  }
+  return { worst, maxAbsolute, maxRelative };
+}
+
+const maxMagnitude = (values: ArrayLike<number>) => Array.prototype.reduce.call(values, (m: number, x: number) => Math.max(m, Math.abs(x)), 0) as number;
+
+/** The normals renormalised in double precision: exactly unit, so the reference's vertex frames are orthonormal. */
+function unitInDouble(normals: Float32Array): Float32Array {
+  const unit = new Float64Array(normals.length);
+  for (let o = 0; o < normals.length; o += 3) {
+    const length = Math.hypot(normals[o], normals[o + 1], normals[o + 2]);
+    for (let k = 0; k < 3; k++) unit[o + k] = normals[o + k] / length;
+  }
+  return unit as unknown as Float32Array; // both implementations only index it
+}
+
+for (const { name, file } of AGREEMENT_MODELS) {
+  test(`fast vertex curvature equals the reference implementation on ${name} (n and n_s)`, async () => {
+    const prepared = await preparedModel(name, file);
+    test.skip(prepared === null, missingModelMessage(file ?? ''));
+    const mesh = prepared!;
+    const fields = { n: mesh.shadingNormals, n_s: mesh.smoothedNormals };
+    const means = computeMeanCurvatures(mesh, [fields.n, fields.n_s]);
+    for (const [k, [fieldName, normals]] of Object.entries(fields).entries()) {
+      const reference = referenceVertexCurvature(mesh, normals);
+      // the reference gives a curvature that is not flat everywhere: the comparison means something
+      const scale = maxMagnitude(reference.meanCurvature);
+      expect(scale).toBeGreaterThan(1e-3);
+      const fast = computeVertexCurvature(mesh, normals);
+      const mean = worstDeviation(fast.meanCurvature, reference.meanCurvature);
+      const gaussian = worstDeviation(fast.gaussianCurvature, reference.gaussianCurvature);
+      expect(mean.worst, 'mean curvature').toBeLessThanOrEqual(1);
+      expect(gaussian.worst, 'Gaussian curvature').toBeLessThanOrEqual(1);
+
+      // computeMeanCurvatures needs no vertex frame (the trace is rotation-invariant). The
+      // reference's frames come from float32 normals, unit to ~6e-8, which perturbs its trace
+      // by ~1e-7 of the face curvatures: so against float32 fields the two agree to 1e-6
+      // relative or 1e-6 of the model's largest |H| absolute, and with normals that are unit
+      // in double precision to 1e-6 relative or 1e-9 of the largest |H|.
+      const shared = worstDeviation(means[k], reference.meanCurvature, 1e-6 * scale);
+      const unit = unitInDouble(normals);
+      const [sharedUnit] = computeMeanCurvatures(mesh, [unit]);
+      const referenceUnit = referenceVertexCurvature(mesh, unit).meanCurvature;
+      const exact = worstDeviation(sharedUnit, referenceUnit, 1e-9 * scale);
+      console.log(
+        `${name} ${fieldName} (${mesh.vertexCount} vertices, max |H| ${scale.toPrecision(3)}): computeVertexCurvature max |dH| ${mean.maxAbsolute.toExponential(2)}, ` +
+        `max |dK| ${gaussian.maxAbsolute.toExponential(2)}; computeMeanCurvatures max |dH| ${shared.maxAbsolute.toExponential(2)} ` +
+        `(${(shared.maxAbsolute / scale).toExponential(2)} of max |H|), with unit-in-double normals ${exact.maxAbsolute.toExponential(2)} ` +
+        `(${(exact.maxAbsolute / scale).toExponential(2)} of max |H|)`,
+      );
+      expect(shared.worst, 'computeMeanCurvatures, float32 normals').toBeLessThanOrEqual(1);
+      expect(exact.worst, 'computeMeanCurvatures, unit normals').toBeLessThanOrEqual(1);
+    }
+  });
+}
+
+test('computeMeanCurvatures gives each field its own curvature, in the order given', () => {
+  const sphere = TEST_SURFACES.sphere.build(5_000);
+  const normals = computeShadingNormals(sphere);
+  // the inward normal field of the same sphere bends the other way: H flips sign
+  const inward = normals.map((x) => -x);
+  const [outer, inner, again] = computeMeanCurvatures(sphere, [normals, inward, normals]);
+  const radius = Math.hypot(sphere.positions[0], sphere.positions[1], sphere.positions[2]);
+  expect(Math.abs(median(Array.from(outer, (h) => h * radius)) - 1)).toBeLessThan(0.01);
+  const scaled = Array.from(outer, (h) => h * radius);
+  expect(Math.min(...scaled)).toBeGreaterThan(0.9);
+  expect(Math.max(...scaled)).toBeLessThan(1.1);
+  expect(maxMagnitude(inner.map((h, v) => h + outer[v]))).toBeLessThan(1e-6);
+  expect(Array.from(again)).toEqual(Array.from(outer));
+  expect(computeMeanCurvatures(sphere, [])).toEqual([]);
+});
+
+test('a normal field of the wrong length is refused with a message naming both lengths', () => {
+  const sphere = TEST_SURFACES.sphere.build(500);
+  const short = new Float32Array(sphere.positions.length - 3);
+  expect(() => computeVertexCurvature(sphere, short)).toThrow(/normal field has \d+ values, the mesh has \d+/);
+  expect(() => computeMeanCurvatures(sphere, [computeShadingNormals(sphere), short])).toThrow(RangeError);
 });
