@@ -89,7 +89,11 @@ function worstDeviation(actual: ArrayLike<number>, expected: ArrayLike<number>, 
   return { worst, maxAbsolute, maxRelative };
 }
 
-const maxMagnitude = (values: ArrayLike<number>) => Array.prototype.reduce.call(values, (m: number, x: number) => Math.max(m, Math.abs(x)), 0) as number;
+function maxMagnitude(values: ArrayLike<number>): number {
+  let max = 0;
+  for (let i = 0; i < values.length; i++) max = Math.max(max, Math.abs(values[i]));
+  return max;
+}
 
 /** The normals renormalised in double precision: exactly unit, so the reference's vertex frames are orthonormal. */
 function unitInDouble(normals: Float32Array): Float32Array {
