@@ -5,7 +5,9 @@
 //   plain Blinn-Phong, fill-bound and vertex-bound (bench.html drives ShadingApp);
 //   each shader variant's source length and compile time; start-up cold and warm; bundle
 //   sizes and the default scene's initial JS against three.js alone; smoothed-normal
-//   throughput against three's computeVertexNormals (Node); idle cost of render-on-demand.
+//   throughput against three's computeVertexNormals (Node); the per-vertex curvature
+//   precompute against the algorithm of three's webgl_materials_curvature example, and the
+//   Worker time per sigma change (Node, issue 11); idle cost of render-on-demand.
 // Writes OUT/results.json (OUT defaults to bench-results/). Without --base-url it builds
 // the app and serves it with vite preview on a free port. --dist names the built folder
 // the server serves (for bundle sizes); without it the app is built into a cache folder.
@@ -35,8 +37,8 @@ const modelsDir = resolve(root, process.env.MODELS_DIR ?? '../shared/models');
 const armadilloPath = join(modelsDir, 'armadillo.obj');
 
 const P = quick
-  ? { fill: { width: 960, height: 540 }, vertex: { width: 800, height: 600 }, repetitions: 2, frames: 3, compileRepetitions: 2, startupRuns: 1, idleSeconds: 1, torus: [500, 250], normalRepetitions: 3 }
-  : { fill: { width: 1920, height: 1080 }, vertex: { width: 800, height: 600 }, repetitions: 5, frames: 7, compileRepetitions: 5, startupRuns: 5, idleSeconds: 2, torus: [1000, 500], normalRepetitions: 7 };
+  ? { fill: { width: 960, height: 540 }, vertex: { width: 800, height: 600 }, repetitions: 2, frames: 3, compileRepetitions: 2, startupRuns: 1, idleSeconds: 1, torus: [500, 250], normalRepetitions: 3, curvatureRepetitions: 3 }
+  : { fill: { width: 1920, height: 1080 }, vertex: { width: 800, height: 600 }, repetitions: 5, frames: 7, compileRepetitions: 5, startupRuns: 5, idleSeconds: 2, torus: [1000, 500], normalRepetitions: 7, curvatureRepetitions: 7 };
 const FILL_SCENE = { model: 'sphere', tessellation: 10_000 };
 const KB = 1000; // kB as Vite prints them
 const MODES = ['lambert', 'blinn-phong', 'enhanced-blinn-phong', 'toon', 'enhanced-toon', 'gooch', 'enhanced-gooch', 'normal', 'enhanced-normal', 'curvature', 'enhanced-curvature'];
@@ -198,11 +200,28 @@ await build({
   root,
   configFile: false,
   logLevel: 'warn',
-  build: { ssr: resolve(root, 'tests/bench/normalsBench.ts'), outDir: benchBuildDir, emptyOutDir: true, target: 'node20', rollupOptions: { output: { entryFileNames: 'normalsBench.mjs' } } },
+  build: {
+    ssr: true,
+    outDir: benchBuildDir,
+    emptyOutDir: true,
+    target: 'node20',
+    rollupOptions: {
+      input: { normalsBench: resolve(root, 'tests/bench/normalsBench.ts'), curvatureBench: resolve(root, 'tests/bench/curvatureBench.ts') },
+      output: { entryFileNames: '[name].mjs' },
+    },
+  },
   ssr: { noExternal: true },
 });
 const normalsOut = execFileSync(process.execPath, ['--max-old-space-size=8192', join(benchBuildDir, 'normalsBench.mjs'), ...P.torus.map(String), String(P.normalRepetitions)], { encoding: 'utf8', maxBuffer: 1 << 24 });
 results.normals = JSON.parse(normalsOut.trim().split('\n').pop());
+
+// ---------- per-vertex curvature precompute (Node) ----------
+// On the armadillo; without it on a generated torus of the same size, so the code still runs
+// (the target is then not evaluated).
+note('per-vertex curvature precompute (Node)');
+const hasArmadillo = existsSync(armadilloPath);
+const curvatureOut = execFileSync(process.execPath, ['--max-old-space-size=8192', join(benchBuildDir, 'curvatureBench.mjs'), hasArmadillo ? armadilloPath : '', String(P.curvatureRepetitions)], { encoding: 'utf8', maxBuffer: 1 << 24 });
+results.curvature = { ...JSON.parse(curvatureOut.trim().split('\n').pop()), ...(hasArmadillo ? {} : { substitute: `no armadillo.obj in ${modelsDir} (set MODELS_DIR to the folder holding it): a generated torus instead` }) };
 
 // ---------- browser ----------
 const browser = await chromium.launch({ executablePath: chromiumPath, args: swiftShaderArgs });
@@ -400,6 +419,7 @@ results.initialJs = { files: fetchedJs, raw: initialRaw, gzip: initialGzip, main
 // ---------- targets ----------
 const fillCase = (label) => results.fill.cases.find((c) => c.label === label);
 const n = results.normals;
+const c = results.curvature;
 const fullSize = n.triangles >= 1_000_000;
 const sigma0Ratio = n.medianMs.sigma0 / n.medianMs.three;
 const idleFrames = results.idle.app[0].rafCallbacks + results.idle.rendererInfo[0].rendererFrames + results.idle.app[2].rafCallbacks + results.idle.rendererInfo[2].rendererFrames;
@@ -408,6 +428,7 @@ results.targets = [
   { name: 'smoothed normals sigma 0 at least as fast as three computeVertexNormals', measured: `${sigma0Ratio.toFixed(2)}x its time (${n.medianMs.sigma0.toFixed(0)} vs ${n.medianMs.three.toFixed(0)} ms, ${n.triangles.toLocaleString('en')} tris)`, pass: sigma0Ratio <= 1 },
   { name: 'smoothed normals sigma 2 on 1M triangles <= 1 s', measured: `${n.medianMs.sigma2.toFixed(0)} ms on ${n.triangles.toLocaleString('en')} tris${fullSize ? '' : ' (--quick: not the 1M size)'}`, pass: fullSize ? n.medianMs.sigma2 <= 1000 : null },
   { name: 'initial JS of the default scene <= 200 kB gzip', measured: `${kb(initialGzip)} gzip (main thread ${kb(results.initialJs.mainThreadGzip)} + worker ${kb(initialGzip - results.initialJs.mainThreadGzip)}); three.js alone ${kb(results.threeFloor.gzip)}`, pass: initialGzip <= 200 * KB },
+  { name: 'per-vertex curvature at load (K(n), K(n_s)) >= 20x faster than three\'s webgl_materials_curvature algorithm, armadillo', measured: `${c.peerToMeanCurvatures.toFixed(1)}x (${c.medianMs.peer.toFixed(0)} vs ${c.medianMs.meanCurvatures.toFixed(1)} ms${c.substitute ? ', on the generated torus: no armadillo.obj' : ''})`, pass: c.substitute ? null : c.peerToMeanCurvatures >= 20 },
   { name: 'no frames while idle (render on demand)', measured: `${idleFrames} frames/rAF callbacks in ${2 * P.idleSeconds} s idle x 2 pages; CPU ${results.idle.app[0].cpuPercent.toFixed(1)} % idle`, pass: idleFrames === 0 },
 ];
 results.seconds = (performance.now() - startedAt) / 1000;
@@ -458,6 +479,19 @@ normalRow('three computeVertexNormals', n.medianMs.three);
 normalRow('computeSmoothedNormals sigma 0 (one-ring)', n.medianMs.sigma0);
 normalRow('computeSmoothedNormals sigma 2 (adjacency + 8 steps)', n.medianMs.sigma2);
 normalRow('recomputeSmoothedNormals sigma 2 (adjacency cached)', n.medianMs.sigma2Cached);
+
+log(`\n## Per-vertex curvature precompute (Node ${c.node}): ${c.substitute ? `${c.model} (${c.substitute})` : c.model.split('/').pop()}, ${c.triangles.toLocaleString('en')} triangles, ${c.vertices.toLocaleString('en')} vertices; median of ${c.repetitions}, interleaved`);
+log('case                                                                  median ms   x ours at load');
+const curvatureRow = (label, ms) => log(`${label.padEnd(69)} ${fmt(ms, 1, 9)}   ${fmt(ms / c.medianMs.meanCurvatures, 2, 14)}`);
+curvatureRow('peer: three\'s webgl_materials_curvature algorithm (soup, dictionary)', c.medianMs.peer);
+curvatureRow(`ours at load: computeMeanCurvatures(mesh, [n, n_s]), n_s at sigma ${c.loadSigma}`, c.medianMs.meanCurvatures);
+curvatureRow('  the same through a MeanCurvatureOperator (built, applied twice)', c.medianMs.operatorAtLoad);
+curvatureRow('computeVertexCurvature(mesh, n): H and K, one field', c.medianMs.vertexCurvature);
+curvatureRow('  the implementation it replaced (b7dbb8d), one field', c.medianMs.vertexCurvatureBefore);
+curvatureRow('weldVertices of the soup (for scale: the app welds every model)', c.medianMs.weldSoup);
+log(`peer / ours at load: ${c.peerToMeanCurvatures.toFixed(1)}x (paired per repetition, median; target >= 20x); computeVertexCurvature before / now: ${c.beforeToVertexCurvature.toFixed(1)}x`);
+log('per sigma change (Worker): sigma  recomputeSmoothedNormals ms  + K(n_s) ms  = total ms   K(n_s) from a kept operator ms');
+for (const sigma of c.sigmas) log(`${String(sigma).padStart(32)}  ${fmt(c.medianMs[`smoothing${sigma}`], 1, 27)}  ${fmt(c.medianMs[`curvature${sigma}`], 1, 11)}  ${fmt(c.medianMs[`sigma${sigma}`], 1, 10)}   ${fmt(c.medianMs[`keptOperator${sigma}`], 1, 30)}`);
 
 log('\n## Idle cost (render on demand)');
 log('index.html: window                     seconds  rAF callbacks  draw calls  renderer main-thread task ms  CPU %');

@@ -85,6 +85,18 @@ test('npm run bench --quick runs end to end and writes sane results', async ({ b
   expect(r.idle.rendererInfo[0].rendererFrames).toBe(0);
   expect(r.idle.rendererInfo[1].rendererFrames).toBeGreaterThan(0);
 
-  expect(r.targets).toHaveLength(5);
+  // per-vertex curvature precompute: every case timed, sigma rows for 1, 2, 4 (ratios are not asserted: no timed tests)
+  const c = r.curvature;
+  expect(c.triangles).toBeGreaterThan(90_000);
+  if (c.substitute) expect(c.substitute).toMatch(/armadillo\.obj/);
+  expect(c.sigmas).toEqual([1, 2, 4]);
+  for (const key of ['peer', 'meanCurvatures', 'operatorAtLoad', 'vertexCurvature', 'vertexCurvatureBefore', 'weldSoup', 'sigma1', 'sigma2', 'sigma4', 'smoothing4', 'curvature4', 'keptOperator4']) {
+    expect(c.medianMs[key], key).toBeGreaterThan(0);
+  }
+  for (const samples of Object.values(c.samplesMs) as number[][]) expect(samples).toHaveLength(c.repetitions);
+  expect(Number.isFinite(c.peerToMeanCurvatures)).toBe(true);
+  expect(stdout).toContain('## Per-vertex curvature precompute');
+
+  expect(r.targets).toHaveLength(6);
   for (const t of r.targets) expect([true, false, null]).toContain(t.pass);
 });

@@ -1,5 +1,5 @@
 import { test, expect } from '@playwright/test';
-import { computeMeanCurvatures, computeVertexCurvature } from '../../src/geometry/vertexCurvature.ts';
+import { applyMeanCurvatureOperator, computeMeanCurvatures, computeVertexCurvature, meanCurvatureOperator } from '../../src/geometry/vertexCurvature.ts';
 import { computeShadingNormals } from '../../src/geometry/vertexNormals.ts';
 import { TEST_SURFACES, TEST_SURFACE_IDS } from '../../src/geometry/curvatureTestSurfaces.ts';
 import { prepareMesh, type PreparedMesh } from '../../src/geometry/prepareMesh.ts';
@@ -112,6 +112,7 @@ for (const { name, file } of AGREEMENT_MODELS) {
     const mesh = prepared!;
     const fields = { n: mesh.shadingNormals, n_s: mesh.smoothedNormals };
     const means = computeMeanCurvatures(mesh, [fields.n, fields.n_s]);
+    const operator = meanCurvatureOperator(mesh);
     for (const [k, [fieldName, normals]] of Object.entries(fields).entries()) {
       const reference = referenceVertexCurvature(mesh, normals);
       // the reference gives a curvature that is not flat everywhere: the comparison means something
@@ -141,6 +142,9 @@ for (const { name, file } of AGREEMENT_MODELS) {
       );
       expect(shared.worst, 'computeMeanCurvatures, float32 normals').toBeLessThanOrEqual(1);
       expect(exact.worst, 'computeMeanCurvatures, unit normals').toBeLessThanOrEqual(1);
+      // the kept operator (for later sigma changes) gives what computeMeanCurvatures gives
+      const kept = worstDeviation(applyMeanCurvatureOperator(operator, normals), means[k], 1e-9 * scale);
+      expect(kept.worst, 'applyMeanCurvatureOperator').toBeLessThanOrEqual(1);
     }
   });
 }
@@ -166,4 +170,5 @@ test('a normal field of the wrong length is refused with a message naming both l
   const short = new Float32Array(sphere.positions.length - 3);
   expect(() => computeVertexCurvature(sphere, short)).toThrow(/normal field has \d+ values, the mesh has \d+/);
   expect(() => computeMeanCurvatures(sphere, [computeShadingNormals(sphere), short])).toThrow(RangeError);
+  expect(() => applyMeanCurvatureOperator(meanCurvatureOperator(sphere), short)).toThrow(/normal field has \d+ values, the mesh has \d+/);
 });

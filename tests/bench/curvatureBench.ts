@@ -1,0 +1,112 @@
+/**
+ * Per-vertex curvature precompute for `npm run bench` (bundled by Vite, run in its own Node
+ * process by scripts/bench.mjs; issue 11, point 6). On one mesh, prepared as the app's
+ * Worker prepares it (weld, n, n_s at sigma 2), times, interleaved in a rotating order after
+ * one untimed warm-up of each:
+ *   - peer: the algorithm of three.js's webgl_materials_curvature example on the mesh's
+ *     non-indexed soup (tests/bench/peerCurvature.ts), neighbour dictionary included;
+ *   - meanCurvatures: computeMeanCurvatures(mesh, [n, n_s]), what the default pays at load;
+ *   - operatorAtLoad: the same through a MeanCurvatureOperator built at load and kept;
+ *   - vertexCurvature / vertexCurvatureBefore: computeVertexCurvature(mesh, n) now, and the
+ *     implementation it replaced (tests/unit/referenceVertexCurvature.ts), one field each;
+ *   - weldSoup: weldVertices of the soup, for scale (the app pays it for every model anyway);
+ *   - sigma1 / sigma2 / sigma4: one sigma change in the Worker, recomputeSmoothedNormals
+ *     (adjacency cached) then computeMeanCurvatures(mesh, [n_s]); the two parts are timed
+ *     separately as well, and K(n_s) also from a MeanCurvatureOperator kept since load.
+ * Prints one JSON line.
+ * argv: objPath ('' for the generated torus) repetitions
+ */
+import { readFileSync } from 'node:fs';
+import { parseObj } from '../../src/geometry/parseObj.ts';
+import { createTorus } from '../../src/geometry/analyticSurfaces.ts';
+import { prepareMesh, recomputeSmoothedNormals } from '../../src/geometry/prepareMesh.ts';
+import { weldVertices } from '../../src/geometry/weldVertices.ts';
+import { applyMeanCurvatureOperator, computeMeanCurvatures, computeVertexCurvature, meanCurvatureOperator } from '../../src/geometry/vertexCurvature.ts';
+import { referenceVertexCurvature } from '../unit/referenceVertexCurvature.ts';
+import { peerCurvature } from './peerCurvature.ts';
+
+const [objPath, repetitionsText] = process.argv.slice(2);
+const repetitions = Number(repetitionsText);
+const SIGMAS = [1, 2, 4];
+const LOAD_SIGMA = 2;
+
+const raw = objPath ? parseObj(readFileSync(objPath, 'utf8')) : createTorus(1, 0.4, 250, 200);
+const prepared = prepareMesh(raw.positions, raw.indices, LOAD_SIGMA);
+const { shadingNormals, smoothedNormals, indices } = prepared;
+
+// the prepared mesh as the soup the peer works on: every triangle its own three corners
+const soupPositions = new Float32Array(indices.length * 3);
+const soupNormals = new Float32Array(indices.length * 3);
+for (let corner = 0; corner < indices.length; corner++) {
+  const v = 3 * indices[corner];
+  for (let k = 0; k < 3; k++) {
+    soupPositions[3 * corner + k] = prepared.positions[v + k];
+    soupNormals[3 * corner + k] = shadingNormals[v + k];
+  }
+}
+
+const operator = meanCurvatureOperator(prepared);
+const parts: Record<string, number[]> = Object.fromEntries(SIGMAS.flatMap((s) => [[`smoothing${s}`, []], [`curvature${s}`, []], [`keptOperator${s}`, []]]));
+let record = false;
+
+/** A case: does its work once and returns the milliseconds it took. */
+const timed = (work: () => unknown) => () => {
+  const start = performance.now();
+  work();
+  return performance.now() - start;
+};
+/** One sigma change: smoothing + K(n_s) is the case's time; K(n_s) from the kept operator is extra. */
+const sigmaChange = (sigma: number) => () => {
+  const start = performance.now();
+  const normals = recomputeSmoothedNormals(prepared, sigma);
+  const middle = performance.now();
+  computeMeanCurvatures(prepared, [normals]);
+  const end = performance.now();
+  applyMeanCurvatureOperator(operator, normals);
+  if (record) {
+    parts[`smoothing${sigma}`].push(middle - start);
+    parts[`curvature${sigma}`].push(end - middle);
+    parts[`keptOperator${sigma}`].push(performance.now() - end);
+  }
+  return end - start;
+};
+
+const cases: Record<string, () => number> = {
+  peer: timed(() => peerCurvature(soupPositions, soupNormals)),
+  meanCurvatures: timed(() => computeMeanCurvatures(prepared, [shadingNormals, smoothedNormals])),
+  operatorAtLoad: timed(() => {
+    const kept = meanCurvatureOperator(prepared);
+    return [applyMeanCurvatureOperator(kept, shadingNormals), applyMeanCurvatureOperator(kept, smoothedNormals)];
+  }),
+  vertexCurvature: timed(() => computeVertexCurvature(prepared, shadingNormals)),
+  vertexCurvatureBefore: timed(() => referenceVertexCurvature(prepared, shadingNormals)),
+  weldSoup: timed(() => weldVertices(soupPositions, null)),
+  ...Object.fromEntries(SIGMAS.map((s) => [`sigma${s}`, sigmaChange(s)])),
+};
+const names = Object.keys(cases);
+const samples: Record<string, number[]> = Object.fromEntries(names.map((n) => [n, []]));
+for (const name of names) cases[name](); // warm-up (JIT), not counted
+record = true;
+for (let rep = 0; rep < repetitions; rep++) {
+  for (let k = 0; k < names.length; k++) {
+    const name = names[(k + rep) % names.length];
+    samples[name].push(cases[name]());
+  }
+}
+const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
+const medianMs = Object.fromEntries([...names, ...Object.keys(parts)].map((n) => [n, median(samples[n] ?? parts[n])]));
+// ratios paired within each repetition (same moment, so drift cancels), then the median
+const pairedRatio = (slow: string, fast: string) => median(samples[slow].map((t, i) => t / samples[fast][i]));
+console.log(JSON.stringify({
+  model: objPath || 'generated torus 250 x 200',
+  vertices: prepared.vertexCount,
+  triangles: prepared.triangleCount,
+  loadSigma: LOAD_SIGMA,
+  sigmas: SIGMAS,
+  repetitions,
+  medianMs,
+  peerToMeanCurvatures: pairedRatio('peer', 'meanCurvatures'),
+  beforeToVertexCurvature: pairedRatio('vertexCurvatureBefore', 'vertexCurvature'),
+  samplesMs: { ...samples, ...parts },
+  node: process.version,
+}));
