@@ -37,7 +37,7 @@ const modelsDir = resolve(root, process.env.MODELS_DIR ?? '../shared/models');
 const armadilloPath = join(modelsDir, 'armadillo.obj');
 
 const P = quick
-  ? { fill: { width: 960, height: 540 }, vertex: { width: 800, height: 600 }, repetitions: 2, frames: 3, compileRepetitions: 2, startupRuns: 1, idleSeconds: 1, torus: [500, 250], normalRepetitions: 3, curvatureRepetitions: 3 }
+  ? { fill: { width: 960, height: 540 }, vertex: { width: 800, height: 600 }, repetitions: 2, frames: 3, compileRepetitions: 2, startupRuns: 1, idleSeconds: 1, torus: [500, 250], normalRepetitions: 3, curvatureRepetitions: 5 }
   : { fill: { width: 1920, height: 1080 }, vertex: { width: 800, height: 600 }, repetitions: 5, frames: 7, compileRepetitions: 5, startupRuns: 5, idleSeconds: 2, torus: [1000, 500], normalRepetitions: 7, curvatureRepetitions: 7 };
 const FILL_SCENE = { model: 'sphere', tessellation: 10_000 };
 const KB = 1000; // kB as Vite prints them
