@@ -13,7 +13,8 @@ interface FrameCase { label: string; medianMs: number; toFloor: number; toBlinnP
 
 function checkFrames(block: { timing: string; cases: FrameCase[] }) {
   expect(['gpu-timer-query', 'readpixels-wall-clock']).toContain(block.timing);
-  expect(block.cases.map((c) => c.label)).toEqual(['flat-colour floor', ...MODES, 'enhanced-blinn-phong/hessian', 'enhanced-blinn-phong/vertex', 'enhanced-blinn-phong/seed']);
+  // the modes with the default estimator (vertex), then enhanced Blinn-Phong with each other one
+  expect(block.cases.map((c) => c.label)).toEqual(['flat-colour floor', ...MODES, 'enhanced-blinn-phong/shape-operator', 'enhanced-blinn-phong/hessian', 'enhanced-blinn-phong/vertex-exact', 'enhanced-blinn-phong/seed']);
   for (const c of block.cases) {
     for (const value of [c.medianMs, c.toFloor, c.toBlinnPhong, c.wallClockMedianMs]) {
       expect(Number.isFinite(value), c.label).toBe(true);
@@ -27,7 +28,9 @@ function checkFrames(block: { timing: string; cases: FrameCase[] }) {
   expect(byLabel['flat-colour floor'].attributes).toEqual(['position']);
   expect(byLabel['blinn-phong'].attributes).not.toContain('smoothNormal');
   expect(byLabel['enhanced-blinn-phong'].attributes).toContain('smoothNormal');
-  expect(byLabel['enhanced-blinn-phong/vertex'].attributes).toContain('vertexCurvature');
+  expect(byLabel['enhanced-blinn-phong'].attributes).toContain('vertexCurvature');
+  expect(byLabel['enhanced-blinn-phong/shape-operator'].attributes).toContain('smoothNormal');
+  expect(byLabel['enhanced-blinn-phong/shape-operator'].attributes).not.toContain('vertexCurvature');
 }
 
 test('npm run bench --quick runs end to end and writes sane results', async ({ baseURL }) => {
