@@ -6,6 +6,7 @@
 import { prepareMesh, recomputeSmoothedNormals, type PreparedMesh } from '../geometry/prepareMesh.ts';
 import { builtinModel } from '../models/builtinModels.ts';
 import { computeVertexCurvature } from '../geometry/vertexCurvature.ts';
+import { creaseMeanCurvature } from '../geometry/creaseCurvature.ts';
 import type { GeometryRequest, GeometryResponse } from './geometryProtocol.ts';
 
 declare const self: DedicatedWorkerGlobalScope;
@@ -21,6 +22,14 @@ let queue: Promise<void> = Promise.resolve();
 self.onmessage = (event: MessageEvent<GeometryRequest>) => {
   queue = queue.then(() => handle(event.data));
 };
+
+// The bend of the hard edges, which the split mesh's tensors cannot see; once per mesh.
+const creaseCurvatures = new WeakMap<PreparedMesh, Float32Array | null>();
+function creaseCurvatureOf(mesh: PreparedMesh): Float32Array | null {
+  if (mesh.creaseEdgeCount === 0) return null;
+  if (!creaseCurvatures.has(mesh)) creaseCurvatures.set(mesh, creaseMeanCurvature(mesh));
+  return creaseCurvatures.get(mesh) ?? null;
+}
 
 async function handle(request: GeometryRequest): Promise<void> {
   const { jobId } = request;
@@ -59,7 +68,8 @@ async function handle(request: GeometryRequest): Promise<void> {
       if (normals.length !== current.positions.length) throw new Error('the normals belong to another mesh');
       const start = performance.now();
       const { meanCurvature } = computeVertexCurvature(current, normals);
-      for (let i = 0; i < meanCurvature.length; i++) meanCurvature[i] *= current.radius;
+      const creases = creaseCurvatureOf(current);
+      for (let i = 0; i < meanCurvature.length; i++) meanCurvature[i] = (meanCurvature[i] + (creases ? creases[i] : 0)) * current.radius;
       reply({ type: 'vertexCurvature', jobId, curvature: meanCurvature, milliseconds: performance.now() - start }, [meanCurvature.buffer]);
     } else {
       if (!current) throw new Error('no mesh prepared yet');

@@ -1,8 +1,9 @@
 /**
  * Hard edges on fandisk ($MODELS_DIR, default ../shared/models, loaded through the file
  * input): on both faces of a crease, a few pixels from the edge, the normal view shows each
- * face's own flat normal and the enhanced Blinn-Phong luminance steps across the edge; with
- * hard edges off the normals blend across it. The crease pixels are found from the surface
+ * face's own flat normal, and enhanced Blinn-Phong draws the crease as a dark line (its bend
+ * is the curvature there, src/geometry/creaseCurvature.ts); with hard edges off the normals
+ * blend across it. The crease pixels are found from the surface
  * positions alone (measure('position')), which do not depend on the setting under test.
  * Skipped, naming the folder, where fandisk is absent.
  */
@@ -74,8 +75,13 @@ interface Reading {
   acrossNear: number;
   /** The largest change of the normal over NEAR..FAR pixels within either face. */
   withinFace: number;
-  /** |luminance right - luminance left| of enhanced Blinn-Phong, NEAR pixels from the edge. */
+  /** |luminance right - luminance left| of enhanced Blinn-Phong, FAR pixels from the edge (nearer, the crease's own mark darkens both sides). */
   luminanceStep: number;
+  /** The largest |curvature of n'| within a pixel of the edge, and FAR pixels into either face. */
+  curvatureAtEdge: number;
+  curvatureFar: number;
+  /** How much darker the edge (within a pixel) is than the brighter face FAR pixels away, in enhanced Blinn-Phong. */
+  edgeDarkening: number;
 }
 
 async function readCrossings(page: Page, crossings: CrossingPixels[]): Promise<Reading[]> {
@@ -84,14 +90,19 @@ async function readCrossings(page: Page, crossings: CrossingPixels[]): Promise<R
     const normals = await window.shading.measure('color');
     await window.shading.set({ mode: 'enhanced-blinn-phong' });
     const colours = await window.shading.measure('color');
+    const curvatures = await window.shading.measure('curvature');
     const { width } = normals;
+    const curvature = (x: number, y: number) => Math.abs(curvatures.data[(y * width + x) * 4]);
     const normal = (x: number, y: number) => { const o = (y * width + x) * 4; return [0, 1, 2].map((i) => 2 * normals.data[o + i] - 1); };
     const luminance = (x: number, y: number) => { const o = (y * width + x) * 4; return 0.2126 * colours.data[o] + 0.7152 * colours.data[o + 1] + 0.0722 * colours.data[o + 2]; };
     const angle = (a: number[], b: number[]) => (Math.acos(Math.min(1, (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / (Math.hypot(a[0], a[1], a[2]) * Math.hypot(b[0], b[1], b[2])))) * 180) / Math.PI;
     return crossings.map(({ x, y }) => ({
       acrossNear: angle(normal(x - near, y), normal(x + near, y)),
       withinFace: Math.max(angle(normal(x - near, y), normal(x - far, y)), angle(normal(x + near, y), normal(x + far, y))),
-      luminanceStep: Math.abs(luminance(x + near, y) - luminance(x - near, y)),
+      luminanceStep: Math.abs(luminance(x + far, y) - luminance(x - far, y)),
+      curvatureAtEdge: Math.max(curvature(x - 1, y), curvature(x, y), curvature(x + 1, y)),
+      curvatureFar: Math.max(curvature(x - far, y), curvature(x + far, y)),
+      edgeDarkening: Math.max(luminance(x - far, y), luminance(x + far, y)) - Math.min(luminance(x - 1, y), luminance(x, y), luminance(x + 1, y)),
     }));
   }, { crossings, near: NEAR, far: FAR });
 }
@@ -119,7 +130,7 @@ function grid(rows: PNG[][]): Buffer {
 
 const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
 
-test("fandisk: hard edges keep each face's flat normal up to the crease and a luminance step across it; off, the normals blend", async ({ page }, testInfo) => {
+test("fandisk: hard edges keep each face's flat normal up to the crease, and the enhancement marks the crease with its bend; off, the normals blend", async ({ page }, testInfo) => {
   test.skip(!existsSync(fandiskPath), `fandisk.obj not found in ${modelsDir} (set MODELS_DIR to the folder of the scanned models)`);
   const errors: string[] = [];
   page.on('pageerror', (error) => errors.push(error.message));
@@ -149,18 +160,21 @@ test("fandisk: hard edges keep each face's flat normal up to the crease and a lu
   const range = (values: number[]) => `${Math.min(...values).toFixed(2)}..${Math.max(...values).toFixed(2)}`;
   console.log(`hard: across ${range(hard.map((r) => r.acrossNear))}, within ${range(hard.map((r) => r.withinFace))}, step ${range(hard.map((r) => r.luminanceStep))}; off: across ${range(off.map((r) => r.acrossNear))}, within ${range(off.map((r) => r.withinFace))}, step ${range(off.map((r) => r.luminanceStep))}; folds ${range(crossings.map((c) => c.fold))}`);
   const hardStep = median(hard.map((r) => r.luminanceStep)), offStep = median(off.map((r) => r.luminanceStep));
-  console.log(`${crossings.length} crossings; median luminance step NEAR px from the edge: hard ${hardStep.toFixed(3)}, off ${offStep.toFixed(3)}; median normal angle across: hard ${median(hard.map((r) => r.acrossNear)).toFixed(1)}, off ${median(off.map((r) => r.acrossNear)).toFixed(1)} degrees`);
+  console.log(`${crossings.length} crossings; median luminance step FAR px from the edge: hard ${hardStep.toFixed(3)}, off ${offStep.toFixed(3)}; median normal angle across: hard ${median(hard.map((r) => r.acrossNear)).toFixed(1)}, off ${median(off.map((r) => r.acrossNear)).toFixed(1)} degrees`);
   for (let i = 0; i < crossings.length; i++) {
     const where = `crease crossing at (${crossings[i].x}, ${crossings[i].y}), fold ${crossings[i].fold.toFixed(1)} degrees`;
     // Hard: each face's own flat normal, NEAR pixels from the edge: the normals differ by the fold, and not within a face.
     expect(Math.abs(hard[i].acrossNear - crossings[i].fold), `${where}: hard, normals across`).toBeLessThan(3);
     expect(hard[i].withinFace, `${where}: hard, normal within each face`).toBeLessThan(5);
-    expect(hard[i].luminanceStep, `${where}: hard, luminance step`).toBeGreaterThan(0.1);
     // Off: the vertex normals on the edge are averaged over both faces, and the blend reaches NEAR pixels in.
     expect(off[i].acrossNear, `${where}: off, normals across`).toBeLessThan(crossings[i].fold - 5);
     expect(off[i].withinFace, `${where}: off, normal within each face`).toBeGreaterThan(10);
   }
-  expect(hardStep).toBeGreaterThan(3 * offStep);
+  // ...and the enhancement still marks the crease: its bend (creaseCurvature.ts) is the
+  // curvature there, the flat faces have none, and the edge is drawn darker than the faces.
+  console.log(`hard: curvature at the edge ${range(hard.map((r) => r.curvatureAtEdge))}, ${FAR} px in ${range(hard.map((r) => r.curvatureFar))}; edge darkening ${range(hard.map((r) => r.edgeDarkening))}`);
+  expect(median(hard.map((r) => r.curvatureAtEdge))).toBeGreaterThan(10 * Math.max(1, median(hard.map((r) => r.curvatureFar))));
+  expect(median(hard.map((r) => r.edgeDarkening))).toBeGreaterThan(0.1);
   expect(median(off.map((r) => r.acrossNear))).toBeLessThan(median(crossings.map((c) => c.fold)) - 30);
 
   // Crops for the eye: rows normal view, enhanced Blinn-Phong; columns hard, off.
