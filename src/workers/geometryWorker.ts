@@ -5,7 +5,7 @@
 /// <reference lib="webworker" />
 import { prepareMesh, recomputeSmoothedNormals, type PreparedMesh } from '../geometry/prepareMesh.ts';
 import { builtinModel } from '../models/builtinModels.ts';
-import { computeVertexCurvature } from '../geometry/vertexCurvature.ts';
+import { applyMeanCurvatureOperator, computeMeanCurvatures, meanCurvatureOperator, type MeanCurvatureOperator } from '../geometry/vertexCurvature.ts';
 import { creaseMeanCurvature } from '../geometry/creaseCurvature.ts';
 import type { GeometryRequest, GeometryResponse } from './geometryProtocol.ts';
 
@@ -22,6 +22,18 @@ let queue: Promise<void> = Promise.resolve();
 self.onmessage = (event: MessageEvent<GeometryRequest>) => {
   queue = queue.then(() => handle(event.data));
 };
+
+// The face geometry of the tensor fit, kept per mesh: a new sigma (or lambda, for
+// vertex-exact) then costs one pass over the faces. It takes 72 bytes a face, so above
+// KEPT_OPERATOR_FACES the geometry is recomputed instead of kept.
+const KEPT_OPERATOR_FACES = 500_000;
+const curvatureOperators = new WeakMap<PreparedMesh, MeanCurvatureOperator>();
+function meanCurvatureOf(mesh: PreparedMesh, normals: Float32Array): Float32Array {
+  if (mesh.triangleCount > KEPT_OPERATOR_FACES) return computeMeanCurvatures(mesh, [normals])[0];
+  let operator = curvatureOperators.get(mesh);
+  if (!operator) curvatureOperators.set(mesh, (operator = meanCurvatureOperator(mesh)));
+  return applyMeanCurvatureOperator(operator, normals);
+}
 
 // The bend of the hard edges, which the split mesh's tensors cannot see; once per mesh.
 const creaseCurvatures = new WeakMap<PreparedMesh, Float32Array | null>();
@@ -67,7 +79,7 @@ async function handle(request: GeometryRequest): Promise<void> {
       const normals = request.type === 'curvatureOfNormals' ? request.normals : current.shadingNormals;
       if (normals.length !== current.positions.length) throw new Error('the normals belong to another mesh');
       const start = performance.now();
-      const { meanCurvature } = computeVertexCurvature(current, normals);
+      const meanCurvature = meanCurvatureOf(current, normals);
       const creases = creaseCurvatureOf(current);
       for (let i = 0; i < meanCurvature.length; i++) meanCurvature[i] = (meanCurvature[i] + (creases ? creases[i] : 0)) * current.radius;
       reply({ type: 'vertexCurvature', jobId, curvature: meanCurvature, milliseconds: performance.now() - start }, [meanCurvature.buffer]);
