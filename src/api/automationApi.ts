@@ -10,6 +10,8 @@
  *   probe(x, y)     the pixel probe at a canvas point (CSS px from the top left), also shown in the page
  *   exportPng(scale)     the view as a PNG at 1x, 2x or 4x, the state in its metadata and name
  *   exportFigure(scale)  the styles x plain | enhanced grid as one PNG
+ *   frames()        frames drawn since the page opened, how many of them were still
+ *                   (supersampled, once the view rests), and whether the canvas shows one now
  */
 import type { ProbeReading, ShadingApp } from '../app/ShadingApp.ts';
 import type { Settings } from '../settings/Settings.ts';
@@ -43,6 +45,7 @@ export interface ShadingApi {
   probe(x: number, y: number): Promise<ProbeReading | null>;
   exportPng(scale?: number): Promise<ExportedPng>;
   exportFigure(scale?: number): Promise<ExportedPng>;
+  frames(): { rendered: number; still: number; showingStill: boolean };
 }
 
 declare global {
@@ -52,6 +55,11 @@ declare global {
 }
 
 export function createAutomationApi(app: ShadingApp, warn: (message: string) => void, exporter: Exporter, ui: { probe?: ShadingApi['probe'] } = {}): ShadingApi {
+  const frames = { rendered: 0, still: 0 };
+  app.on('rendered', (still) => {
+    frames.rendered++;
+    if (still) frames.still++;
+  });
   return {
     ready: () => app.ready(),
     get: () => app.get(),
@@ -69,6 +77,7 @@ export function createAutomationApi(app: ShadingApp, warn: (message: string) => 
     },
     exportPng: async (scale = 1) => exported(await exporter.png(scale)),
     exportFigure: async (scale = 1) => exported(await exporter.figure(scale)),
+    frames: () => ({ ...frames, showingStill: app.showingStillFrame() }),
   };
 }
 

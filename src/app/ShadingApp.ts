@@ -14,6 +14,8 @@ import { viewSpaceLightDirection } from '../render/lightDirection.ts';
 import { renderFloatPixel, renderToFloatImage, type FloatImage } from '../render/FloatReadback.ts';
 import { DepthGradientPass } from '../render/DepthGradientPass.ts';
 import { DifferencePass } from '../render/DifferencePass.ts';
+import { SupersamplePass } from '../render/SupersamplePass.ts';
+import { StillFrameScheduler } from './StillFrameScheduler.ts';
 import type { ShaderVariant, VariantOptions } from '../render/shaderVariant.ts';
 import { GeometryWorkerClient, SupersededError } from './GeometryWorkerClient.ts';
 import { fitCaptureSize, type CapturedImage } from '../export/captureSize.ts';
@@ -28,8 +30,8 @@ export interface AppEvents {
   progress: (label: string, fraction: number | null) => void;
   /** Something the user must be told about; the app keeps what it had. */
   error: (message: string) => void;
-  /** A frame was drawn. */
-  rendered: () => void;
+  /** A frame was drawn; `still` for the supersampled one drawn once the view rests. */
+  rendered: (still: boolean) => void;
 }
 
 /** The pixel probe's reading: view-space normals, dimensionless curvature, the style's delta. */
@@ -80,6 +82,8 @@ export class ShadingApp {
   private vertexCurvatureRequested = false;
   private depthGradientPass: DepthGradientPass | null = null;
   private differencePass: DifferencePass | null = null;
+  private supersamplePass: SupersamplePass | null = null;
+  private readonly stillFrame: StillFrameScheduler;
   private variant: ShaderVariant;
   /** The left side's variant while comparing, else null. */
   private compareVariant: ShaderVariant | null = null;
@@ -103,10 +107,14 @@ export class ShadingApp {
     this.controls.minPolarAngle = THREE.MathUtils.degToRad(1);
     this.controls.maxPolarAngle = THREE.MathUtils.degToRad(179);
     this.controls.addEventListener('change', () => this.onOrbit());
+    this.stillFrame = new StillFrameScheduler(this.controls, () => this.drawStill(), () => this.pendingWork.size > 0);
     new ResizeObserver(() => this.resize()).observe(canvas);
     // three re-creates its GL state on restore; our own GPU objects are rebuilt on demand.
     canvas.addEventListener('webglcontextlost', () => {
       this.contextLost = true;
+      this.stillFrame.changed();
+      this.supersamplePass?.dispose(); // freed while lost, so nothing touches the new context
+      this.supersamplePass = null;
       this.emit('error', 'The graphics context was lost (GPU reset or too many pages using WebGL). Waiting for it to come back…');
     });
     canvas.addEventListener('webglcontextrestored', () => {
@@ -157,7 +165,9 @@ export class ShadingApp {
   async snapshot(): Promise<string> {
     await this.ready();
     this.draw();
-    return this.canvas.toDataURL('image/png');
+    const png = this.canvas.toDataURL('image/png');
+    this.showStillAgain();
+    return png;
   }
 
   /** Float read-back of the current view, as colour or as curvature. */
@@ -247,7 +257,7 @@ export class ShadingApp {
   }
 
   /** What exists on the GPU now: renderer.info counts and the mesh's vertex attributes. */
-  resources(): { geometries: number; textures: number; programs: number; attributes: string[]; depthGradientPass: boolean; differencePass: boolean } {
+  resources(): { geometries: number; textures: number; programs: number; attributes: string[]; depthGradientPass: boolean; differencePass: boolean; supersamplePass: boolean } {
     const info = this.renderer.info;
     return {
       geometries: info.memory.geometries,
@@ -256,6 +266,7 @@ export class ShadingApp {
       attributes: Object.keys(this.mesh.geometry.attributes).sort(),
       depthGradientPass: this.depthGradientPass !== null,
       differencePass: this.differencePass !== null,
+      supersamplePass: this.supersamplePass?.allocated ?? false,
     };
   }
 
@@ -304,16 +315,30 @@ export class ShadingApp {
   }
 
   requestRender(): void {
+    this.stillFrame.changed();
     if (this.frameRequested) return;
     this.frameRequested = true;
     requestAnimationFrame(() => {
       this.frameRequested = false;
       this.draw();
+      this.stillFrame.frameDrawn();
       const waiters = this.frameWaiters;
       this.frameWaiters = [];
       for (const resolve of waiters) resolve();
-      this.emit('rendered');
+      this.emit('rendered', false);
     });
+  }
+
+  /** The canvas shows the supersampled still frame of the current state. */
+  showingStillFrame(): boolean {
+    return this.stillFrame.shown;
+  }
+
+  /** Frees the GPU objects of the still frame and stops waiting for rest. */
+  dispose(): void {
+    this.stillFrame.dispose();
+    this.supersamplePass?.dispose();
+    this.supersamplePass = null;
   }
 
   /**
@@ -354,6 +379,7 @@ export class ShadingApp {
     } finally {
       renderer.setDrawingBufferSize(css.x, css.y, ratio);
       this.draw();
+      this.showStillAgain();
     }
     return { ...fitted, base: { width: css.x, height: css.y }, canvas: copy };
   }
@@ -378,10 +404,35 @@ export class ShadingApp {
     });
   }
 
+  /**
+   * The still frame: the current state drawn by draw() into a target twice the canvas's
+   * size, box-filtered onto it. Not for the seed estimator, whose picture depends on the
+   * pixel size. False when not drawn (the 1x frame then stays).
+   */
+  private drawStill(): boolean {
+    const shown = [this.variant, this.compareVariant];
+    if (this.contextLost || shown.some((v) => v && 'CURVATURE_METHOD_SEED' in v.defines)) return false;
+    this.supersamplePass ??= new SupersamplePass(this.renderer);
+    if (!this.supersamplePass.render(() => this.draw())) return false;
+    this.emit('rendered', true);
+    return true;
+  }
+
+  /** After a 1x draw of an unchanged state (snapshot, export), the canvas shows the still frame again. */
+  private showStillAgain(): void {
+    if (this.stillFrame.shown && !this.supersamplePass?.present()) this.stillFrame.changed();
+  }
+
+  /** Pixels of what draw() fills: the canvas, or the still frame's larger target. */
+  private drawingSize(): THREE.Vector2 {
+    const target = this.renderer.getRenderTarget();
+    return target ? new THREE.Vector2(target.width, target.height) : this.renderer.getDrawingBufferSize(new THREE.Vector2());
+  }
+
   private draw(): void {
     if (this.contextLost) return;
     this.updateLight();
-    const size = this.renderer.getDrawingBufferSize(new THREE.Vector2());
+    const size = this.drawingSize();
     this.updateDifferencePass();
     if (!this.compareVariant) {
       this.renderDepthGradientPass(this.variant, size.x, size.y);
@@ -426,7 +477,11 @@ export class ShadingApp {
   private drawComparison(left: ShaderVariant, right: ShaderVariant): void {
     const renderer = this.renderer;
     const css = renderer.getSize(new THREE.Vector2());
-    const ratio = renderer.getPixelRatio();
+    const target = renderer.getRenderTarget();
+    // pixels per CSS pixel of what is drawn into: the canvas, or the still frame's target
+    const ratio = target ? target.width / css.x : renderer.getPixelRatio();
+    // three scales viewport and scissor by the pixel ratio on the canvas only; in a target they are its pixels
+    const unit = target ? ratio : 1;
     const variants = { left, right };
     renderer.setScissorTest(true);
     try {
@@ -435,8 +490,8 @@ export class ShadingApp {
         this.materials.update(sideSettings(this.settings, view.side));
         this.useSideCamera(view);
         const [x, y, width, height] = view.viewport;
-        renderer.setViewport(x, y, width, height);
-        renderer.setScissor(view.x0, 0, view.x1 - view.x0, css.y);
+        renderer.setViewport(x * unit, y * unit, width * unit, height * unit);
+        renderer.setScissor(view.x0 * unit, 0, (view.x1 - view.x0) * unit, css.y * unit);
         const devicePixels = view.viewport.map((v) => Math.round(v * ratio)) as [number, number, number, number];
         this.renderDepthGradientPass(variant, Math.round(css.x * ratio), Math.round(css.y * ratio), devicePixels);
         this.mesh.material = this.materials.material(variant);

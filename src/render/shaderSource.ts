@@ -6,6 +6,7 @@ import vertexShader from '../../shaders/shading.vert.glsl?raw';
 import fragmentShader from '../../shaders/shading.frag.glsl?raw';
 import fullscreenVertexShader from '../../shaders/fullscreen.vert.glsl?raw';
 import differenceFragmentShader from '../../shaders/difference.frag.glsl?raw';
+import downsampleFragmentShader from '../../shaders/downsample.frag.glsl?raw';
 
 const chunkFiles = import.meta.glob('../../shaders/chunks/*.glsl', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
 
@@ -28,3 +29,4 @@ export const SHADING_VERTEX_SHADER = resolveIncludes(vertexShader);
 export const SHADING_FRAGMENT_SHADER = resolveIncludes(fragmentShader);
 export const FULLSCREEN_VERTEX_SHADER = resolveIncludes(fullscreenVertexShader);
 export const DIFFERENCE_FRAGMENT_SHADER = resolveIncludes(differenceFragmentShader);
+export const DOWNSAMPLE_FRAGMENT_SHADER = resolveIncludes(downsampleFragmentShader);

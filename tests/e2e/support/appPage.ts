@@ -86,3 +86,16 @@ export function expectCleanConsole(log: ConsoleLog): void {
   const shaderWarnings = log.warnings.filter((w) => /shader|program|webgl/i.test(w));
   expect(shaderWarnings, 'shader warnings').toEqual([]);
 }
+
+/** The canvas as the screen shows it (the still frame included), the overlays (panel, labels, messages) hidden. */
+export async function canvasScreenshot(page: Page): Promise<Pixels> {
+  const style = await page.addStyleTag({ content: 'body > :not(#app), #app > :not(#viewport) { visibility: hidden !important; }' });
+  const png = PNG.sync.read(await page.locator('#viewport').screenshot());
+  await style.evaluate((element) => (element as HTMLElement).remove());
+  return { width: png.width, height: png.height, data: new Uint8Array(png.data) };
+}
+
+/** Resolves once the canvas shows the supersampled still frame of the current state. */
+export async function waitForStillFrame(page: Page): Promise<void> {
+  await page.waitForFunction(() => window.shading.frames().showingStill);
+}
