@@ -234,3 +234,62 @@ test('comparison layouts: the still frame is the same split, side-by-side and di
   console.log(results.join('\n'));
   expectCleanConsole(log);
 });
+
+test('no still frame while the context is lost; after it comes back, the still frame does too', async ({ page }) => {
+  const log = await openApp(page, 'model=sphere&tessellation=10000&mode=toon');
+  await waitForStillFrame(page);
+  const lose = (restore: boolean) =>
+    page.evaluate(async (restore) => {
+      const canvas = document.getElementById('viewport') as HTMLCanvasElement;
+      // a lost context hands out no extensions: keep the one that lost it
+      const held = window as unknown as { loseContext?: WEBGL_lose_context };
+      const extension = (held.loseContext ??= canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!);
+      const event = restore ? 'webglcontextrestored' : 'webglcontextlost';
+      const happened = new Promise((resolve) => canvas.addEventListener(event, resolve, { once: true }));
+      if (restore) extension.restoreContext();
+      else extension.loseContext();
+      await happened;
+    }, restore);
+  await lose(false);
+  const lost = await frames(page);
+  expect(lost.showingStill).toBe(false);
+  expect(await page.evaluate(() => window.shading.resources().supersamplePass)).toBe(false);
+  await page.evaluate(() => window.shading.set({ mode: 'enhanced-toon' })); // a change while lost: nothing can be drawn
+  await page.waitForTimeout(1000);
+  expect((await frames(page)).still).toBe(lost.still);
+  await lose(true);
+  await waitForStillFrame(page);
+  expect((await frames(page)).still).toBe(lost.still + 1);
+  expect(log.errors.filter((e) => !/context/i.test(e))).toEqual([]);
+  expect(log.warnings.filter((w) => /webgl/i.test(w) && !/context/i.test(w))).toEqual([]);
+});
+
+test.describe('at device pixel ratio 2', () => {
+  test.use({ deviceScaleFactor: 2 });
+
+  test('an 800 x 600 canvas (1600 x 1200 pixels) gets a 3200 x 2400 still frame: the same split composition, supersampled', async ({ page }) => {
+    const log = await openApp(page, 'model=sphere&tessellation=10000&mode=enhanced-toon&compare=split&splitPosition=0.4');
+    await waitForStillFrame(page);
+    const { moving, still } = await movingAndStill(page);
+    expect([still.width, still.height]).toEqual([1600, 1200]);
+    saveCrops('pixel-ratio-2-split-1x-vs-still', moving, still, 560, 80, 200, 200);
+    const flat = agreementAwayFromEdges(moving, still, 2);
+    let edgesDiffer = 0;
+    for (let i = 0; i < moving.data.length; i += 4) if (distance([moving.data[i], moving.data[i + 1], moving.data[i + 2]], [still.data[i], still.data[i + 1], still.data[i + 2]]) > 10) edgesDiffer++;
+    console.log(`pixel ratio 2, split: ${flat.compared} px away from edges, ${(100 * flat.differing).toFixed(3)} % differ by > 2; ${edgesDiffer} px differ by > 10`);
+    expect(flat.compared).toBeGreaterThan(400_000);
+    expect(flat.differing).toBeLessThan(0.001);
+    expect(edgesDiffer).toBeGreaterThan(50);
+    expectCleanConsole(log);
+  });
+
+  test('a 1280 x 800 canvas would need 5120 x 3200: over the budget, it stays 1x and draws nothing more', async ({ page }) => {
+    await page.setViewportSize({ width: 1280, height: 800 });
+    const log = await openApp(page, 'model=sphere&tessellation=10000&mode=toon');
+    const drawn = await frames(page);
+    await page.waitForTimeout(1000);
+    expect(await frames(page)).toEqual({ ...drawn, still: 0, showingStill: false });
+    expect(await page.evaluate(() => window.shading.resources().supersamplePass)).toBe(false);
+    expectCleanConsole(log);
+  });
+});
