@@ -6,7 +6,7 @@
 import { test, expect, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { readFile } from 'node:fs/promises';
-import { openApp, snapshotPixels, compareImages, expectCleanConsole, type Pixels } from './support/appPage.ts';
+import { openApp, snapshotPixels, compareImages, expectCleanConsole, canvasScreenshot, waitForStillFrame, agreementAwayFromEdges, type Pixels } from './support/appPage.ts';
 import { chooseFile } from './support/badInputCorpus.ts';
 import { readTextChunks } from '../../src/export/pngText.ts';
 import { figureLayout } from '../../src/export/figureLayout.ts';
@@ -42,14 +42,6 @@ async function saveThroughPanel(page: Page, button: 'save PNG' | 'save figure', 
   const png = PNG.sync.read(bytes);
   const text = Object.fromEntries(readTextChunks(new Uint8Array(bytes)).map((entry) => [entry.keyword, entry.text]));
   return { fileName: download.suggestedFilename(), notices, pixels: { width: png.width, height: png.height, data: new Uint8Array(png.data) }, text };
-}
-
-/** The canvas as the screen shows it, the overlays (panel, labels, messages) hidden. */
-async function canvasScreenshot(page: Page): Promise<Pixels> {
-  const style = await page.addStyleTag({ content: 'body > :not(#app), #app > :not(#viewport) { visibility: hidden !important; }' });
-  const png = PNG.sync.read(await page.locator('#viewport').screenshot());
-  await style.evaluate((element) => (element as HTMLElement).remove());
-  return { width: png.width, height: png.height, data: new Uint8Array(png.data) };
 }
 
 /** Each 2 x 2 block averaged (sRGB values as stored, like a plain image resize). */
@@ -100,7 +92,7 @@ function inkColumns(image: Pixels, x0: number, y0: number, width: number, height
   return count > 0 ? { first, last, count } : null;
 }
 
-test('PNG at 1x, 2x and 4x: exactly scale x the canvas, rendered at that size; 1x equals the screen, 2x halved equals 1x', async ({ page }) => {
+test('PNG at 1x, 2x and 4x: exactly scale x the canvas, rendered at that size; 1x equals the screen (its still frame away from edges), 2x halved equals 1x', async ({ page }) => {
   const log = await openApp(page, 'model=bumpy&mode=enhanced-gooch');
   const canvas = await page.evaluate(() => ({ width: document.getElementById('viewport')!.clientWidth, height: document.getElementById('viewport')!.clientHeight }));
   expect(canvas).toEqual({ width: 800, height: 600 });
@@ -116,11 +108,17 @@ test('PNG at 1x, 2x and 4x: exactly scale x the canvas, rendered at that size; 1
   ]);
   expect(four.notices).toContain('Saved gbs_enhanced-gooch_bumpy_s2-ls2-lc0p08-a2_4x.png (3200 × 2400 px).');
 
-  // 1x: the pixels the screen shows (the canvas itself, overlays hidden)
-  const screen = await canvasScreenshot(page);
-  const againstScreen = compareImages(one.pixels, screen, 2);
-  console.log(`1x export vs screenshot: max difference ${againstScreen.maxDifference}, ${(100 * againstScreen.differingFraction).toFixed(3)} % of pixels differ by > 2`);
-  expect(againstScreen.differingFraction).toBeLessThan(0.001);
+  // 1x: the frame the screen shows while the view moves (the same draw, onto the canvas)...
+  const drawn = compareImages(one.pixels, await snapshotPixels(page), 2);
+  // ...and, once it rests, its supersampled still frame (the canvas itself, overlays
+  // hidden): the same away from edges, smoother at them
+  await waitForStillFrame(page);
+  const screen = agreementAwayFromEdges(one.pixels, await canvasScreenshot(page), 2);
+  console.log(`1x export vs the 1x frame: max difference ${drawn.maxDifference}, ${(100 * drawn.differingFraction).toFixed(3)} % of pixels differ by > 2; ` +
+    `vs the still frame on screen: ${(100 * screen.differing).toFixed(3)} % of ${screen.compared} pixels away from edges differ by > 2`);
+  expect(drawn.differingFraction).toBeLessThan(0.001);
+  expect(screen.compared).toBeGreaterThan(50_000);
+  expect(screen.differing).toBeLessThan(0.001);
 
   // 2x and 4x are renders at that size, not enlarged copies: halved they match 1x up to
   // antialiasing, and they hold detail 1x cannot (an enlarged copy would halve back exactly
@@ -150,24 +148,29 @@ test('PNG at 1x, 2x and 4x: exactly scale x the canvas, rendered at that size; 1
   expectCleanConsole(log);
 });
 
-test('comparison layouts export as shown: split, side by side and difference at 1x equal the screen, 2x has twice the size', async ({ page }) => {
+test('comparison layouts export as shown: split, side by side and difference at 1x equal the screen (its still frame away from edges), 2x has twice the size', async ({ page }) => {
   await openApp(page, 'model=torus&mode=enhanced-toon&compare=split&splitPosition=0.4&left.lambdaCurv=0');
   const cases: [string, string][] = [
     ['split', 'gbs_toon-vs-enhanced-toon-split_torus_s2-ls2-lc0p08-a2_1x.png'],
     ['side-by-side', 'gbs_toon-vs-enhanced-toon-sbs_torus_s2-ls2-lc0p08-a2_1x.png'],
     ['difference', 'gbs_toon-vs-enhanced-toon-diff_torus_s2-ls2-lc0p08-a2_1x.png'],
   ];
-  const results: { layout: string; fileName: string; differing: number; twoSize: number[]; title: string }[] = [];
+  const results: { layout: string; fileName: string; differing: number; differingAtRest: number; twoSize: number[]; title: string }[] = [];
   for (const [layout, fileName] of cases) {
     await page.evaluate((compare) => window.shading.set({ compare: compare as Settings['compare'] }), layout);
     const one = await saveThroughPanel(page, 'save PNG', '1x');
-    const screen = await canvasScreenshot(page);
+    const drawn = await snapshotPixels(page); // the 1x frame, as the screen shows it while the view moves
+    await waitForStillFrame(page);
+    const atRest = agreementAwayFromEdges(one.pixels, await canvasScreenshot(page), 2);
     const two = await saveThroughPanel(page, 'save PNG', '2x');
-    results.push({ layout, fileName: one.fileName === fileName ? 'as expected' : one.fileName, differing: compareImages(one.pixels, screen, 2).differingFraction, twoSize: [two.pixels.width, two.pixels.height], title: one.text.Title });
+    results.push({ layout, fileName: one.fileName === fileName ? 'as expected' : one.fileName, differing: compareImages(one.pixels, drawn, 2).differingFraction, differingAtRest: atRest.compared > 100_000 ? atRest.differing : NaN, twoSize: [two.pixels.width, two.pixels.height], title: one.text.Title });
   }
-  console.log(results.map((r) => `${r.layout}: ${(100 * r.differing).toFixed(3)} % differ from the screen`).join('; '));
+  console.log(results.map((r) => `${r.layout}: ${(100 * r.differing).toFixed(3)} % differ from the 1x frame, ${(100 * r.differingAtRest).toFixed(3)} % of those away from edges from the still frame`).join('; '));
   expect(results.map((r) => r.fileName)).toEqual(['as expected', 'as expected', 'as expected']);
   expect(results.every((r) => r.differing < 0.001)).toBe(true);
+  // (the difference view's thin lines: 2x2 samples find some a 1x pixel's one sample misses,
+  // measured 0.1 % of these pixels on the torus; NaN, too few pixels compared, fails too)
+  expect(results.every((r) => r.differingAtRest < 0.003)).toBe(true);
   expect(results.map((r) => r.twoSize)).toEqual([[1600, 1200], [1600, 1200], [1600, 1200]]);
   expect(results.map((r) => r.title)).toEqual([
     'Toon | Enhanced toon (split view) on torus',

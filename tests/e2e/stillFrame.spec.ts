@@ -6,7 +6,7 @@
 import { test, expect, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { writeFileSync } from 'node:fs';
-import { openApp, canvasScreenshot, waitForStillFrame, expectCleanConsole, type Pixels } from './support/appPage.ts';
+import { openApp, canvasScreenshot, waitForStillFrame, expectCleanConsole, agreementAwayFromEdges, rgb, colorDistance as distance, type Pixels } from './support/appPage.ts';
 import type { Settings } from '../../src/settings/Settings.ts';
 
 const frames = (page: Page) => page.evaluate(() => window.shading.frames());
@@ -46,41 +46,6 @@ function saveCrops(name: string, a: Pixels, b: Pixels, x0: number, y0: number, w
     }
   });
   writeFileSync(test.info().outputPath(`${name}.png`), PNG.sync.write(out));
-}
-
-function rgb(image: Pixels, x: number, y: number): [number, number, number] {
-  const i = 4 * (y * image.width + x);
-  return [image.data[i], image.data[i + 1], image.data[i + 2]];
-}
-
-const distance = (a: number[], b: number[]) => Math.max(Math.abs(a[0] - b[0]), Math.abs(a[1] - b[1]), Math.abs(a[2] - b[2]));
-
-/** Pixels whose (2r+1)^2 neighbourhood in `image` has one colour (within 1): away from every edge. */
-function uniformNeighbourhood(image: Pixels, radius: number): boolean[] {
-  const flat: boolean[] = new Array(image.width * image.height).fill(false);
-  for (let y = radius; y < image.height - radius; y++) {
-    for (let x = radius; x < image.width - radius; x++) {
-      const centre = rgb(image, x, y);
-      let same = true;
-      for (let dy = -radius; dy <= radius && same; dy++) for (let dx = -radius; dx <= radius && same; dx++) same = distance(rgb(image, x + dx, y + dy), centre) <= 1;
-      flat[y * image.width + x] = same;
-    }
-  }
-  return flat;
-}
-
-/** Where both are away from edges in `reference`: the share of pixels differing by more than `tolerance`, and how many were compared. */
-function agreementAwayFromEdges(reference: Pixels, other: Pixels, tolerance: number): { compared: number; differing: number } {
-  const flat = uniformNeighbourhood(reference, 2);
-  let compared = 0, differing = 0;
-  for (let y = 0; y < reference.height; y++) {
-    for (let x = 0; x < reference.width; x++) {
-      if (!flat[y * reference.width + x]) continue;
-      compared++;
-      if (distance(rgb(reference, x, y), rgb(other, x, y)) > tolerance) differing++;
-    }
-  }
-  return { compared, differing: differing / Math.max(1, compared) };
 }
 
 test('after an orbit stops, one still frame is drawn, then nothing while idle; none while the mouse holds the orbit', async ({ page }) => {
@@ -224,7 +189,8 @@ test('comparison layouts: the still frame is the same split, side-by-side and di
     for (let i = 0; i < moving.data.length; i += 4) if (distance([moving.data[i], moving.data[i + 1], moving.data[i + 2]], [still.data[i], still.data[i + 1], still.data[i + 2]]) > 10) edgesDiffer++;
     results.push(`${layout}: ${flat.compared} px away from edges, ${(100 * flat.differing).toFixed(3)} % differ by > 2; ${edgesDiffer} px differ by > 10`);
     expect(flat.compared, layout).toBeGreaterThan(100_000);
-    expect(flat.differing, layout).toBeLessThan(0.001);
+    // the difference view's thin lines: 2x2 samples find some that a 1x pixel's one sample misses
+    expect(flat.differing, layout).toBeLessThan(layout === 'difference' ? 0.003 : 0.001);
     expect(edgesDiffer, layout).toBeGreaterThan(50);
     if (layout === 'side-by-side') {
       // each half still shows a whole sphere: its centre is on the model

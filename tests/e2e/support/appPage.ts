@@ -99,3 +99,40 @@ export async function canvasScreenshot(page: Page): Promise<Pixels> {
 export async function waitForStillFrame(page: Page): Promise<void> {
   await page.waitForFunction(() => window.shading.frames().showingStill);
 }
+
+/** The colour at (x, y), row 0 at the top. */
+export function rgb(image: Pixels, x: number, y: number): [number, number, number] {
+  const i = 4 * (y * image.width + x);
+  return [image.data[i], image.data[i + 1], image.data[i + 2]];
+}
+
+/** Largest per-channel difference of two colours. */
+export const colorDistance = (a: number[], b: number[]): number => Math.max(Math.abs(a[0] - b[0]), Math.abs(a[1] - b[1]), Math.abs(a[2] - b[2]));
+
+/** Pixels whose (2r+1)^2 neighbourhood in `image` has one colour (within 1): away from every edge. */
+function uniformNeighbourhood(image: Pixels, radius: number): boolean[] {
+  const flat: boolean[] = new Array(image.width * image.height).fill(false);
+  for (let y = radius; y < image.height - radius; y++) {
+    for (let x = radius; x < image.width - radius; x++) {
+      const centre = rgb(image, x, y);
+      let same = true;
+      for (let dy = -radius; dy <= radius && same; dy++) for (let dx = -radius; dx <= radius && same; dx++) same = colorDistance(rgb(image, x + dx, y + dy), centre) <= 1;
+      flat[y * image.width + x] = same;
+    }
+  }
+  return flat;
+}
+
+/** Over the pixels away from edges in `reference`: the share of pixels differing by more than `tolerance`, and how many were compared. */
+export function agreementAwayFromEdges(reference: Pixels, other: Pixels, tolerance: number): { compared: number; differing: number } {
+  const flat = uniformNeighbourhood(reference, 2);
+  let compared = 0, differing = 0;
+  for (let y = 0; y < reference.height; y++) {
+    for (let x = 0; x < reference.width; x++) {
+      if (!flat[y * reference.width + x]) continue;
+      compared++;
+      if (colorDistance(rgb(reference, x, y), rgb(other, x, y)) > tolerance) differing++;
+    }
+  }
+  return { compared, differing: differing / Math.max(1, compared) };
+}
