@@ -336,6 +336,9 @@ try {
   await idlePage.goto(baseUrl);
   await timeToReady(idlePage);
   await idlePage.waitForTimeout(500);
+  // once the view rests the app draws one supersampled still frame; idle is what follows it
+  const stillFrameShown = (page) => page.waitForFunction(() => window.shading.frames().showingStill);
+  await stillFrameShown(idlePage);
   const cdp = await idleContext.newCDPSession(idlePage);
   await cdp.send('Performance.enable');
   const metrics = async () => Object.fromEntries((await cdp.send('Performance.getMetrics')).metrics.map((m) => [m.name, m.value]));
@@ -362,7 +365,7 @@ try {
   const idle = [];
   idle.push(await window_('idle', () => idlePage.waitForTimeout(P.idleSeconds * 1000)));
   idle.push(await window_('orbiting (mouse drag, 40 moves)', () => drag(idlePage)));
-  await idlePage.waitForTimeout(300);
+  await stillFrameShown(idlePage);
   idle.push(await window_('idle after orbiting', () => idlePage.waitForTimeout(P.idleSeconds * 1000)));
   await idleContext.close();
 
@@ -370,6 +373,8 @@ try {
   const probe = await benchPage(rendererContext, 1280, 720);
   await probe.evaluate(() => window.bench.setup(1280, 720, {}));
   await probe.waitForTimeout(500);
+  const benchStillFrame = () => probe.waitForFunction(() => window.bench.counters().showingStill);
+  await benchStillFrame();
   const frameCount = async (label, action) => {
     const c0 = await probe.evaluate(() => window.bench.counters());
     await action();
@@ -380,7 +385,7 @@ try {
     await frameCount('idle', () => probe.waitForTimeout(P.idleSeconds * 1000)),
     await frameCount('orbiting (mouse drag, 40 moves)', () => drag(probe)),
   ];
-  await probe.waitForTimeout(300);
+  await benchStillFrame();
   rendererFrames.push(await frameCount('idle after orbiting', () => probe.waitForTimeout(P.idleSeconds * 1000)));
   await rendererContext.close();
   results.idle = { app: idle, rendererInfo: rendererFrames };

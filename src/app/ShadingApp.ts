@@ -278,6 +278,7 @@ export class ShadingApp {
   /** Draws the current state at once (for frame timing); returns after issuing the GL calls. */
   drawNow(): void {
     this.draw();
+    this.stillFrame.frameDrawn(); // no still frame between timed frames
   }
 
   /**

@@ -48,8 +48,9 @@ export class StillFrameScheduler {
     this.cancel();
   }
 
-  /** A 1x frame was drawn: rest counts from it. */
+  /** A 1x frame was drawn (over any still frame): rest counts from it. */
   frameDrawn(): void {
+    this.showing = false;
     this.cancel();
     this.arm();
   }

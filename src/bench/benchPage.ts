@@ -52,7 +52,8 @@ export interface BenchApi {
   timeCases(cases: FrameCase[], repetitions: number, frames: number): Promise<{ method: TimingMethod; results: CaseResult[] }>;
   variantSources(): VariantSource[];
   compileTimes(repetitions: number): Promise<{ name: string; medianMs: number; samplesMs: number[] }[]>;
-  counters(): { renderedEvents: number; rendererFrames: number; rafCallbacks: number };
+  /** showingStill: the canvas shows the still frame, drawn once the view rests (counted in renderedEvents). */
+  counters(): { renderedEvents: number; rendererFrames: number; rafCallbacks: number; showingStill: boolean };
   error: string | null;
 }
 
@@ -242,7 +243,7 @@ const api: BenchApi = {
     return sources.map((s, i) => ({ name: s.name, medianMs: median(samples[i]), samplesMs: samples[i] }));
   },
   counters() {
-    return { renderedEvents, rendererFrames: need().renderer.info.render.frame, rafCallbacks };
+    return { renderedEvents, rendererFrames: need().renderer.info.render.frame, rafCallbacks, showingStill: need().showingStillFrame() };
   },
 };
 window.bench = api;
