@@ -160,8 +160,9 @@ function quadBlockiness(image: Pixels, background: number[]): number {
   return across / acrossCount / (within / withinCount);
 }
 
-test('on bumpy, the still frame has no 2x2 blocks in the enhanced shading where the 1x frame has them, and equals 1x away from edges', async ({ page }) => {
-  await openApp(page, 'model=bumpy&mode=enhanced-blinn-phong');
+test('on bumpy with the shape-operator estimator, the still frame has no 2x2 blocks in the enhanced shading where the 1x frame has them, and equals 1x away from edges', async ({ page }) => {
+  // the dFdx shape-operator estimator: its curvature is constant over each 2x2 quad of pixels
+  await openApp(page, 'model=bumpy&mode=enhanced-blinn-phong&curvatureMethod=shape-operator');
   await waitForStillFrame(page);
   const { moving, still } = await movingAndStill(page);
   saveCrops('bumpy-feature-lines-1x-vs-still', moving, still, 300, 200, 130, 130);
