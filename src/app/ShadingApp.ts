@@ -429,8 +429,7 @@ export class ShadingApp {
    * pixel size. False when not drawn (the 1x frame then stays).
    */
   private drawStill(): boolean {
-    const shown = [this.variant, this.compareVariant];
-    if (this.contextLost || shown.some((v) => v && 'CURVATURE_METHOD_SEED' in v.defines)) return false;
+    if (this.contextLost || this.shownVariants().some((v) => 'CURVATURE_METHOD_SEED' in v.defines)) return false;
     this.supersamplePass ??= new SupersamplePass(this.renderer);
     if (!this.supersamplePass.render(() => this.draw())) return false;
     this.emit('rendered', true);

@@ -260,3 +260,13 @@ test.describe('at device pixel ratio 2', () => {
     expectCleanConsole(log);
   });
 });
+
+test('no still frame with the seed estimator, whose curvature depends on the pixel size', async ({ page }) => {
+  const log = await openApp(page, 'model=bumpy&mode=enhanced-blinn-phong&curvatureMethod=seed');
+  const drawn = await frames(page);
+  await page.waitForTimeout(1000);
+  expect(await frames(page)).toEqual({ ...drawn, still: 0, showingStill: false });
+  await page.evaluate(() => window.shading.set({ curvatureMethod: 'shape-operator' }));
+  await waitForStillFrame(page);
+  expectCleanConsole(log);
+});
