@@ -170,9 +170,7 @@ export class ShadingApp {
   async snapshot(): Promise<string> {
     await this.ready();
     this.draw();
-    const png = this.canvas.toDataURL('image/png');
-    this.showStillAgain();
-    return png;
+    return this.canvas.toDataURL('image/png');
   }
 
   /** Float read-back of the current view, as colour or as curvature. */
@@ -400,7 +398,6 @@ export class ShadingApp {
     } finally {
       renderer.setDrawingBufferSize(css.x, css.y, ratio);
       this.draw();
-      this.showStillAgain();
     }
     return { ...fitted, base: { width: css.x, height: css.y }, canvas: copy };
   }
@@ -436,11 +433,6 @@ export class ShadingApp {
     if (!this.supersamplePass.render(() => this.draw())) return false;
     this.emit('rendered', true);
     return true;
-  }
-
-  /** After a 1x draw of an unchanged state (snapshot, export), the canvas shows the still frame again. */
-  private showStillAgain(): void {
-    if (this.stillFrame.shown && !this.supersamplePass?.present()) this.stillFrame.changed();
   }
 
   /** Pixels of what draw() fills: the canvas, or the still frame's larger target. */

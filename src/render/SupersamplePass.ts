@@ -12,7 +12,7 @@
 import * as THREE from 'three';
 import type { GpuLimits } from '../export/captureSize.ts';
 import { DOWNSAMPLE_FRAGMENT_SHADER, FULLSCREEN_VERTEX_SHADER } from './shaderSource.ts';
-import { SUPERSAMPLING, supersampleSize } from './supersampleSize.ts';
+import { supersampleSize } from './supersampleSize.ts';
 
 export class SupersamplePass {
   private target: THREE.WebGLRenderTarget | null = null;
@@ -84,23 +84,13 @@ export class SupersamplePass {
       renderer.setRenderTarget(null);
       renderer.setClearColor(clear, clearAlpha);
     }
-    return this.present();
-  }
-
-  /**
-   * Box-filters the last supersampled frame onto the canvas again (after a 1x draw over
-   * an unchanged view). False, drawing nothing, when there is none of the canvas's size.
-   */
-  present(): boolean {
-    const renderer = this.renderer;
-    const buffer = renderer.getDrawingBufferSize(new THREE.Vector2());
-    if (!this.target || this.target.width !== SUPERSAMPLING * buffer.x || this.target.height !== SUPERSAMPLING * buffer.y) return false;
+    // the box filter onto the canvas: a viewport over all of it, so gl_FragCoord is the canvas pixel
     const viewport = renderer.getViewport(new THREE.Vector4());
-    const css = renderer.getSize(new THREE.Vector2());
     const scissorTest = renderer.getScissorTest();
+    const css = renderer.getSize(new THREE.Vector2());
     try {
       renderer.setScissorTest(false);
-      renderer.setViewport(0, 0, css.x, css.y); // gl_FragCoord must be the canvas pixel
+      renderer.setViewport(0, 0, css.x, css.y);
       renderer.render(this.quadScene, this.quadCamera);
     } finally {
       renderer.setViewport(viewport);
