@@ -129,12 +129,12 @@ test('difference view: grey where the sides agree, and right minus left luminanc
 test('the curvature legend names each side that shows curvature, with its own estimator and range', async ({ page }) => {
   await openApp(page, 'model=sphere&tessellation=10000&mode=enhanced-blinn-phong&compare=split&compareLeftMode=curvature');
   const caption = page.locator('.curvature-legend figcaption');
-  await expect(caption).toHaveText('left: mean curvature × model radius of n — shape operator (dFdx/dFdy)');
+  await expect(caption).toHaveText('left: mean curvature × model radius of n — vertex tensors of n and n_s (Rusinkiewicz)');
   await page.evaluate(() => window.shading.set({ mode: 'enhanced-curvature', left: { curvatureMethod: 'hessian', curvatureRange: 5 } }));
-  await expect(caption).toHaveText("left: mean curvature × model radius of n — Hessian of depth (Sobel, 2 passes); right: mean curvature × model radius of n' — shape operator (dFdx/dFdy)");
+  await expect(caption).toHaveText("left: mean curvature × model radius of n — Hessian of depth (Sobel, 2 passes); right: mean curvature × model radius of n' — vertex tensors of n and n_s (Rusinkiewicz)");
   await expect(page.locator('.curvature-legend')).toContainText('−5 / 10 concave');
   await page.evaluate(() => window.shading.set({ compareLeftMode: 'toon' }));
-  await expect(caption).toHaveText("right: mean curvature × model radius of n' — shape operator (dFdx/dFdy)");
+  await expect(caption).toHaveText("right: mean curvature × model radius of n' — vertex tensors of n and n_s (Rusinkiewicz)");
   await page.evaluate(() => window.shading.set({ mode: 'enhanced-gooch' }));
   await expect(page.locator('.curvature-legend')).toBeHidden();
 });
