@@ -17,6 +17,7 @@ import { createAutomationApi } from './api/automationApi.ts';
 import { ModelLoader } from './loaders/ModelLoader.ts';
 import { ModelInput } from './ui/ModelInput.ts';
 import { checkWebGL2 } from './app/checkWebGL2.ts';
+import { releaseContextOutOfView } from './app/embedVisibility.ts';
 import { embedAccessFromQuery, installEmbedMessaging } from './api/embedMessaging.ts';
 import { Exporter } from './export/Exporter.ts';
 import { downloadBlob } from './export/download.ts';
@@ -103,6 +104,7 @@ function start(): void {
   };
   if (embedded) {
     root.classList.add('embedded');
+    releaseContextOutOfView(app, canvas);
     const toggle = document.createElement('button');
     toggle.type = 'button';
     toggle.className = 'panel-toggle';

@@ -88,6 +88,11 @@ export class ShadingApp {
   private frameWaiters: (() => void)[] = [];
   private applyingCamera = false;
   private contextLost = false;
+  /** Off screen (an embed scrolled away): the context is given back until it shows again. */
+  private onScreen = true;
+  private askedBackSinceShown = false;
+  /** Resolves when a context asked back is restored (null when none is on its way). */
+  private contextReturning: { promise: Promise<void>; resolve: () => void; requested: number } | null = null;
 
   constructor(private readonly canvas: HTMLCanvasElement, initial: Settings) {
     this.settings = { ...initial };
@@ -107,14 +112,38 @@ export class ShadingApp {
     // three re-creates its GL state on restore; our own GPU objects are rebuilt on demand.
     canvas.addEventListener('webglcontextlost', () => {
       this.contextLost = true;
-      this.emit('error', 'The graphics context was lost (GPU reset or too many pages using WebGL). Waiting for it to come back…');
+      // given back on purpose, or taken while nobody sees it: it comes back when shown
+      if (this.onScreen && !this.contextReturning) {
+        this.emit('error', 'The graphics context was lost (GPU reset or too many pages using WebGL). Waiting for it to come back…');
+        // the browser does not give back a context it took for another one's sake; once per
+        // showing, so that more embeds in view than the browser allows do not take turns forever
+        if (!this.askedBackSinceShown) {
+          this.askedBackSinceShown = true;
+          this.requestContext();
+        }
+      }
+      // a restore is allowed only after this event: ask (again) in the next task
+      if (this.contextReturning) window.setTimeout(() => this.renderer.forceContextRestore(), 0);
     });
     canvas.addEventListener('webglcontextrestored', () => {
       this.contextLost = false;
       this.depthGradientPass = null; // its target died with the context
       this.differencePass = null;
+      // the browser may hand a context back to a page out of view: give it away again
+      if (!this.onScreen && !this.contextReturning) {
+        this.renderer.forceContextLoss();
+        return;
+      }
       this.emit('progress', '', null);
       this.applyAll();
+      const returning = this.contextReturning;
+      if (returning) {
+        this.contextReturning = null;
+        void this.nextFrame().then(() => {
+          performance.measure('shading: context restored', { start: returning.requested, end: performance.now() });
+          returning.resolve();
+        });
+      }
     });
     this.resize();
     this.applyAll();
@@ -150,19 +179,54 @@ export class ShadingApp {
   /** Resolves when no geometry work is pending and the current state has been drawn. */
   async ready(): Promise<void> {
     while (this.pendingWork.size > 0) await Promise.allSettled([...this.pendingWork]);
+    while (this.contextReturning) await this.contextReturning.promise;
     await this.nextFrame();
+  }
+
+  /** Before reading pixels: a context given back (or taken) is asked for, and its first frame awaited. */
+  private async drawable(): Promise<void> {
+    if (this.renderer.getContext().isContextLost()) this.requestContext();
+    while (this.contextReturning) await this.contextReturning.promise;
+  }
+
+  /**
+   * Many embeds on one page: the browser keeps only a few WebGL contexts alive and drops
+   * the oldest for good. An embed out of view gives its context back (WEBGL_lose_context);
+   * shown again, it asks for one (also after the browser took it away), and three.js and
+   * applyAll rebuild the GPU state from the settings, so the picture is the same.
+   */
+  setOnScreen(visible: boolean): void {
+    if (visible === this.onScreen) return;
+    this.onScreen = visible;
+    if (visible) this.askedBackSinceShown = false;
+    // isContextLost() is true at once; the lost event (this.contextLost) comes a task later
+    const lost = this.renderer.getContext().isContextLost();
+    if (!visible && !lost) this.renderer.forceContextLoss();
+    else if (visible && lost) this.requestContext();
+  }
+
+  private requestContext(): void {
+    if (this.contextReturning) return;
+    let resolve = () => undefined as void;
+    const promise = new Promise<void>((done) => (resolve = done));
+    this.contextReturning = { promise, resolve, requested: performance.now() };
+    if (this.contextLost) this.renderer.forceContextRestore(); // else the lost event, still to come, asks
   }
 
   /** A PNG of exactly what the current state draws. */
   async snapshot(): Promise<string> {
     await this.ready();
+    await this.drawable();
     this.draw();
-    return this.canvas.toDataURL('image/png');
+    const picture = this.canvas.toDataURL('image/png');
+    if (!this.onScreen) this.renderer.forceContextLoss(); // asked for while out of view
+    return picture;
   }
 
   /** Float read-back of the current view, as colour or as curvature. */
   async measure(kind: Measurement, width?: number, height?: number): Promise<FloatImage> {
     await this.ready();
+    await this.drawable();
     const size = this.renderer.getDrawingBufferSize(new THREE.Vector2());
     const [targetWidth, targetHeight] = [width ?? size.x, height ?? size.y];
     const previous = this.mesh.material;
@@ -325,6 +389,7 @@ export class ShadingApp {
    */
   async captureImage(scale: number): Promise<CapturedImage> {
     await this.ready();
+    await this.drawable();
     if (this.contextLost) throw new Error('the graphics context is lost; export again once the picture is back');
     const renderer = this.renderer;
     const gl = renderer.getContext();

@@ -9,12 +9,9 @@ test('the app survives WebGL context loss and comes back with the same state and
     const canvas = document.getElementById('viewport') as HTMLCanvasElement;
     const gl = canvas.getContext('webgl2')!;
     const lose = gl.getExtension('WEBGL_lose_context')!;
-    const lost = new Promise((resolve) => canvas.addEventListener('webglcontextlost', resolve, { once: true }));
-    lose.loseContext();
-    await lost;
-    await new Promise((resolve) => setTimeout(resolve, 200)); // restoring within the loss event's task is ignored
+    // the app asks for the context back itself (the browser would not give it back unasked)
     const restored = new Promise((resolve) => canvas.addEventListener('webglcontextrestored', resolve, { once: true }));
-    lose.restoreContext();
+    lose.loseContext();
     await restored;
   });
   await expect(page.locator('.status-message')).toContainText('context was lost');
