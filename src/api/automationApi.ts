@@ -13,7 +13,7 @@
  */
 import type { ProbeReading, ShadingApp } from '../app/ShadingApp.ts';
 import type { Settings } from '../settings/Settings.ts';
-import { validatePatch } from '../settings/validateSettings.ts';
+import { describeValue, validatePatch } from '../settings/validateSettings.ts';
 import type { Measurement } from '../render/shaderVariant.ts';
 import type { FloatImage } from '../render/FloatReadback.ts';
 import type { Exporter, ExportResult } from '../export/Exporter.ts';
@@ -58,7 +58,7 @@ export function createAutomationApi(app: ShadingApp, warn: (message: string) => 
     set: (patch) => app.set(validatePatch(patch, warn)),
     snapshot: () => app.snapshot(),
     measure: (kind, width, height) => {
-      if (kind !== 'color' && kind !== 'curvature' && kind !== 'position') return Promise.reject(new Error(`measure: unknown kind "${String(kind)}"`));
+      if (kind !== 'color' && kind !== 'curvature' && kind !== 'position') return Promise.reject(new Error(`measure: unknown kind ${describeValue(kind)}`));
       return app.measure(kind, width, height);
     },
     modelInfo: () => app.modelInfo(),

@@ -6,7 +6,7 @@
  */
 import { SETTING_KEYS, SIDE_PARAMETER_KEYS, type Settings } from './Settings.ts';
 import { PRESETS, type PresetId } from './presets.ts';
-import { applyPatch, validatePatch, type Warn } from './validateSettings.ts';
+import { applyPatch, describeValue, validatePatch, type Warn } from './validateSettings.ts';
 
 /** Keys that are not settings but are understood in the query. */
 const NON_SETTING_KEYS = new Set(['v', 'preset', 'embed', 'origins']);
@@ -24,11 +24,12 @@ export function settingsFromQuery(search: string, defaults: Settings, warn: Warn
   let settings = { ...defaults };
   const preset = params.get('preset');
   if (preset !== null) {
-    if (preset in PRESETS) settings = applyPatch(settings, PRESETS[preset as PresetId]);
-    else warn(`unknown preset "${preset}" ignored (known: ${Object.keys(PRESETS).join(', ')})`);
+    if (Object.hasOwn(PRESETS, preset)) settings = applyPatch(settings, PRESETS[preset as PresetId]);
+    else warn(`unknown preset ${describeValue(preset)} ignored (known: ${Object.keys(PRESETS).join(', ')})`);
   }
-  const raw: Record<string, unknown> = {};
-  const left: Record<string, string> = {};
+  // no prototype: a key named __proto__ is kept as a key (and then refused by name)
+  const raw: Record<string, unknown> = Object.create(null);
+  const left: Record<string, string> = Object.create(null);
   for (const [key, value] of params) {
     if (key.startsWith(LEFT_PREFIX)) left[key.slice(LEFT_PREFIX.length)] = value;
     else if (!NON_SETTING_KEYS.has(key) && !(key === 'model' && looksLikeUrl(value))) raw[key] = value;

@@ -8,18 +8,52 @@ export type Warn = (message: string) => void;
 
 const HEX_COLOR = /^#[0-9a-f]{6}$/i;
 
+/** Warnings per patch (or URL); the rest are counted in one last warning. */
+export const MAX_WARNINGS_PER_PATCH = 10;
+/** How much of an untrusted value a message echoes. */
+const MAX_ECHO = 80;
+
+/** An untrusted value as a message quotes it: its real value (NaN, Infinity), shortened. */
+export function describeValue(raw: unknown): string {
+  let text: string;
+  if (typeof raw === 'string') text = JSON.stringify(raw.length > MAX_ECHO ? `${raw.slice(0, MAX_ECHO)}…` : raw);
+  else if (typeof raw === 'number' || typeof raw === 'boolean' || typeof raw === 'bigint' || raw === undefined || raw === null) text = String(raw);
+  else if (Array.isArray(raw)) text = `an array of ${raw.length}`;
+  else text = `an ${typeof raw}`;
+  return text.length > MAX_ECHO + 4 ? `${text.slice(0, MAX_ECHO)}…` : text;
+}
+
+/** A setting key as found in the schema: own properties only, never Object.prototype's members. */
+export function schemaEntry(key: string): ParamSpec | undefined {
+  return Object.hasOwn(SETTINGS_SCHEMA, key) ? (SETTINGS_SCHEMA as Record<string, ParamSpec>)[key] : undefined;
+}
+
+/** Passes on the first `limit` warnings; `finish()` adds one that counts the others. */
+export function cappedWarn(warn: Warn, limit = MAX_WARNINGS_PER_PATCH): { warn: Warn; finish: () => void } {
+  let count = 0;
+  return {
+    warn: (message) => {
+      if (++count <= limit) warn(message);
+    },
+    finish: () => {
+      if (count > limit) warn(`${count - limit} more warnings like these not shown`);
+      count = 0;
+    },
+  };
+}
+
 /** Parses one value for one key, or returns undefined (after a warning) when unusable. */
 export function parseSettingValue(key: string, raw: unknown, warn: Warn): Settings[ParameterKey] | undefined {
-  const spec: ParamSpec | undefined = (SETTINGS_SCHEMA as Record<string, ParamSpec>)[key];
+  const spec = schemaEntry(key);
   if (!spec) {
-    warn(`unknown setting "${key}" ignored`);
+    warn(`unknown setting ${describeValue(key)} ignored`);
     return undefined;
   }
   switch (spec.kind) {
     case 'number': {
       const value = typeof raw === 'number' ? raw : typeof raw === 'string' && raw.trim() !== '' ? Number(raw) : NaN;
       if (!Number.isFinite(value)) {
-        warn(`setting "${key}": ${JSON.stringify(raw)} is not a finite number; ignored`);
+        warn(`setting "${key}": ${describeValue(raw)} is not a finite number; ignored`);
         return undefined;
       }
       const clamped = Math.min(spec.max, Math.max(spec.min, value));
@@ -28,31 +62,32 @@ export function parseSettingValue(key: string, raw: unknown, warn: Warn): Settin
     }
     case 'enum': {
       if (typeof raw === 'string' && spec.options.includes(raw)) return raw as Settings[ParameterKey];
-      warn(`setting "${key}": ${JSON.stringify(raw)} is not one of ${spec.options.join(', ')}; ignored`);
+      warn(`setting "${key}": ${describeValue(raw)} is not one of ${spec.options.join(', ')}; ignored`);
       return undefined;
     }
     case 'boolean': {
       if (typeof raw === 'boolean') return raw;
       if (raw === 'true' || raw === '1') return true;
       if (raw === 'false' || raw === '0') return false;
-      warn(`setting "${key}": ${JSON.stringify(raw)} is not true or false; ignored`);
+      warn(`setting "${key}": ${describeValue(raw)} is not true or false; ignored`);
       return undefined;
     }
     case 'color': {
       if (typeof raw === 'string' && HEX_COLOR.test(raw)) return raw.toLowerCase();
       if (typeof raw === 'string' && /^[0-9a-f]{6}$/i.test(raw)) return `#${raw.toLowerCase()}`;
-      warn(`setting "${key}": ${JSON.stringify(raw)} is not a #rrggbb colour; ignored`);
+      warn(`setting "${key}": ${describeValue(raw)} is not a #rrggbb colour; ignored`);
       return undefined;
     }
   }
 }
 
 /** The valid part of an untrusted patch. */
-export function validatePatch(patch: unknown, warn: Warn): Partial<Settings> {
+export function validatePatch(patch: unknown, warnEach: Warn): Partial<Settings> {
   if (typeof patch !== 'object' || patch === null || Array.isArray(patch)) {
-    warn('settings patch must be an object; ignored');
+    warnEach('settings patch must be an object; ignored');
     return {};
   }
+  const { warn, finish } = cappedWarn(warnEach);
   const valid: Record<string, unknown> = {};
   for (const [key, raw] of Object.entries(patch)) {
     if (key === 'left') {
@@ -61,8 +96,10 @@ export function validatePatch(patch: unknown, warn: Warn): Partial<Settings> {
       continue;
     }
     const value = parseSettingValue(key, raw, warn);
+    // parseSettingValue knows only the schema's own keys, so `key` is never __proto__ here
     if (value !== undefined) valid[key] = value;
   }
+  finish();
   return valid as Partial<Settings>;
 }
 
@@ -77,7 +114,7 @@ export function validateSideOverrides(raw: unknown, warn: Warn): SideOverrides |
   const valid: Record<string, unknown> = {};
   for (const [key, value] of Object.entries(raw)) {
     if (!SIDE_KEYS.has(key)) {
-      warn(`setting "left.${key}": not a per-side parameter (the model, camera and light are shared); ignored`);
+      warn(`setting ${describeValue(`left.${key}`)}: not a per-side parameter (the model, camera and light are shared); ignored`);
       continue;
     }
     // the messages name the key as the URL spells it

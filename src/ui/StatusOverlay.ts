@@ -1,6 +1,13 @@
 /** Progress bar and messages in the page (never alert()). Text only: no markup from input. */
 import { closeButton } from './closeButton.ts';
 
+/** Longest run without spaces a message shows whole (a pasted 100 KB URL is cut in its middle). */
+const MAX_WORD = 160;
+
+export function shortenLongWords(text: string): string {
+  return text.replace(new RegExp(`\\S{${MAX_WORD + 1},}`, 'g'), (word) => `${word.slice(0, MAX_WORD / 2)}…(${word.length - MAX_WORD} characters)…${word.slice(-MAX_WORD / 2)}`);
+}
+
 export class StatusOverlay {
   private readonly progress = document.createElement('div');
   private readonly progressBar = document.createElement('progress');
@@ -28,7 +35,7 @@ export class StatusOverlay {
   showNotice(text: string): void {
     const notice = document.createElement('div');
     notice.className = 'status-notice';
-    notice.textContent = text;
+    notice.textContent = shortenLongWords(text);
     this.messages.append(notice);
     window.setTimeout(() => notice.remove(), 4000);
   }
@@ -36,7 +43,7 @@ export class StatusOverlay {
   showError(text: string): void {
     const message = document.createElement('div');
     message.className = 'status-message';
-    message.textContent = text;
+    message.textContent = shortenLongWords(text);
     message.append(closeButton('dismiss', () => message.remove()));
     this.messages.append(message);
     while (this.messages.childElementCount > 4) this.messages.firstElementChild?.remove();
