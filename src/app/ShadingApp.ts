@@ -91,6 +91,8 @@ export class ShadingApp {
   /** Off screen (an embed scrolled away): the context is given back until it shows again. */
   private onScreen = true;
   private askedBackSinceShown = false;
+  /** Taken while the context lives: getExtension returns null once it is lost. */
+  private readonly contextControl: WEBGL_lose_context | null;
   /** Resolves when a context asked back is restored (null when none is on its way). */
   private contextReturning: { promise: Promise<void>; resolve: () => void; requested: number } | null = null;
 
@@ -99,6 +101,7 @@ export class ShadingApp {
     this.variant = shaderVariant(this.settings);
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, powerPreference: 'high-performance' });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    this.contextControl = this.renderer.getContext().getExtension('WEBGL_lose_context');
     this.mesh.visible = false;
     this.mesh.frustumCulled = false;
     this.scene.add(this.mesh);
@@ -119,11 +122,11 @@ export class ShadingApp {
         // showing, so that more embeds in view than the browser allows do not take turns forever
         if (!this.askedBackSinceShown) {
           this.askedBackSinceShown = true;
-          this.requestContext();
+          this.requestContext(false);
         }
       }
       // a restore is allowed only after this event: ask (again) in the next task
-      if (this.contextReturning) window.setTimeout(() => this.renderer.forceContextRestore(), 0);
+      if (this.contextReturning) window.setTimeout(() => this.contextControl?.restoreContext(), 0);
     });
     canvas.addEventListener('webglcontextrestored', () => {
       this.contextLost = false;
@@ -131,7 +134,7 @@ export class ShadingApp {
       this.differencePass = null;
       // the browser may hand a context back to a page out of view: give it away again
       if (!this.onScreen && !this.contextReturning) {
-        this.renderer.forceContextLoss();
+        this.contextControl?.loseContext();
         return;
       }
       this.emit('progress', '', null);
@@ -201,16 +204,17 @@ export class ShadingApp {
     if (visible) this.askedBackSinceShown = false;
     // isContextLost() is true at once; the lost event (this.contextLost) comes a task later
     const lost = this.renderer.getContext().isContextLost();
-    if (!visible && !lost) this.renderer.forceContextLoss();
+    if (!visible && !lost) this.contextControl?.loseContext();
     else if (visible && lost) this.requestContext();
   }
 
-  private requestContext(): void {
+  /** `now`: false inside the lost event, where a restore is refused (the next task asks). */
+  private requestContext(now = true): void {
     if (this.contextReturning) return;
     let resolve = () => undefined as void;
     const promise = new Promise<void>((done) => (resolve = done));
     this.contextReturning = { promise, resolve, requested: performance.now() };
-    if (this.contextLost) this.renderer.forceContextRestore(); // else the lost event, still to come, asks
+    if (this.contextLost && now) this.contextControl?.restoreContext(); // else the lost event asks
   }
 
   /** A PNG of exactly what the current state draws. */
@@ -219,7 +223,7 @@ export class ShadingApp {
     await this.drawable();
     this.draw();
     const picture = this.canvas.toDataURL('image/png');
-    if (!this.onScreen) this.renderer.forceContextLoss(); // asked for while out of view
+    if (!this.onScreen) this.contextControl?.loseContext(); // asked for while out of view
     return picture;
   }
 
