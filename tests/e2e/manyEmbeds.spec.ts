@@ -32,8 +32,8 @@ const EMBEDS = Array.from({ length: 24 }, (_, i) => ({
 const BACKGROUND: [number, number, number] = [0x42, 0x75, 0xfa];
 
 /** The host page, served on the second origin: its script answers window.many.ask(i, message). */
-function hostPage(appBase: string): string {
-  const frames = EMBEDS.map((e, i) => {
+function hostPage(appBase: string, embeds = EMBEDS): string {
+  const frames = embeds.map((e, i) => {
     const query = new URLSearchParams({ embed: '1', origins: HOST, model: e.model, tessellation: '2000', mode: e.mode, cameraAzimuth: String(e.cameraAzimuth), cameraElevation: String(e.cameraElevation) });
     return `<section style="height: 640px"><h2>Figure ${i + 1}</h2><iframe id="f${i}" width="200" height="150" src="${appBase}index.html?${query}"></iframe></section>`;
   }).join('\n');
@@ -179,5 +179,38 @@ test('24 embeds on one page, scrolled through: each shows its model and keeps it
   console.log(`[many embeds] ${restores.length} context restores: median ${median?.toFixed(0)} ms, max ${restores.at(-1)?.toFixed(0)} ms (shared 2-core machine, SwiftShader; not asserted)`);
   console.log(`[many embeds] most live contexts seen at once: ${maxLive}; console lines about lost contexts: ${consoleLost.length}; test took ${((Date.now() - started) / 1000).toFixed(0)} s`);
   expect(maxLive).toBeLessThanOrEqual(16);
+  expect(uncaught).toEqual([]);
+});
+
+test('an embed whose context was taken away for good comes back with its picture once it is scrolled out and in again', async ({ page, baseURL }) => {
+  const uncaught: string[] = [];
+  page.on('pageerror', (e) => uncaught.push(e.message));
+  hostHtml = hostPage(new URL('./', baseURL!).href, EMBEDS.slice(0, 2));
+  await page.goto(`${HOST}/`);
+  await page.waitForFunction(() => (window as unknown as { many: { ready: Set<number> } }).many.ready.has(0), null, { timeout: 60_000 });
+  const frame = (await (await page.locator('#f0').elementHandle())!.contentFrame())!;
+  const ask = (message: object) => page.evaluate((m) => (window as unknown as { many: { ask(i: number, m: object): Promise<{ type: string; value?: any }> } }).many.ask(0, m), message);
+  const before = decode((await ask({ type: 'snapshot' })).value);
+  expect(modelFraction(before)).toBeGreaterThan(0.05);
+  // the test plays the browser: it takes the context twice; the app asks it back once per showing
+  const takeContext = () => frame.evaluate(async () => {
+    const canvas = document.getElementById('viewport') as HTMLCanvasElement;
+    const lost = new Promise((resolve) => canvas.addEventListener('webglcontextlost', resolve, { once: true }));
+    canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!.loseContext();
+    await lost;
+  });
+  const restored = frame.evaluate(() => new Promise((resolve) => document.getElementById('viewport')!.addEventListener('webglcontextrestored', resolve, { once: true })));
+  await takeContext();
+  await restored;
+  await takeContext();
+  await expect(frame.locator('.status-message').last()).toContainText('context was lost');
+  const contextLost = () => frame.evaluate(() => (document.getElementById('viewport') as HTMLCanvasElement).getContext('webgl2')!.isContextLost());
+  expect(await contextLost()).toBe(true);
+  // scrolled away and back: asked for again, and the picture is the one it had
+  await page.locator('#f1').scrollIntoViewIfNeeded();
+  await page.locator('#f0').scrollIntoViewIfNeeded();
+  await expect.poll(contextLost, { timeout: 30_000 }).toBe(false);
+  const after = decode((await ask({ type: 'snapshot' })).value);
+  expect(compareImages(before, after, 2).differingFraction).toBeLessThan(0.001);
   expect(uncaught).toEqual([]);
 });
