@@ -5,11 +5,12 @@
  */
 import { MODE_IDS, type ModeId } from './modes.ts';
 import { TEST_SURFACE_IDS } from '../geometry/curvatureTestSurfaces.ts';
+import { CREASE_MODES, type CreaseMode } from '../geometry/creaseChoice.ts';
 
 export const MODEL_IDS = ['bumpy', 'bunny', ...TEST_SURFACE_IDS] as const;
 export type ModelId = (typeof MODEL_IDS)[number];
 
-export const CURVATURE_METHODS = ['shape-operator', 'hessian', 'vertex', 'seed'] as const;
+export const CURVATURE_METHODS = ['vertex', 'shape-operator', 'hessian', 'vertex-exact', 'seed'] as const;
 export type CurvatureMethod = (typeof CURVATURE_METHODS)[number];
 
 export const REFLECTANCE_SCALING_SCOPES = ['all-styles', 'blinn-phong-only'] as const;
@@ -28,6 +29,8 @@ export interface Settings {
   model: ModelId;
   tessellation: number;
   modelScale: number;
+  creases: CreaseMode;
+  creaseAngle: number;
 
   compare: CompareLayout;
   compareLeftMode: CompareLeftMode;
@@ -131,6 +134,8 @@ export const SETTINGS_SCHEMA: { readonly [K in ParameterKey]: ParamSpec } = {
   mode: { kind: 'enum', folder: 'Model', label: 'mode', options: MODE_IDS, help: 'Shading style or diagnostic view (keys 0-9 and L).' },
   model: { kind: 'enum', folder: 'Model', label: 'model', options: MODEL_IDS, help: 'Built-in model. "bumpy" has fine bumps, concavities and convexities at several scales; the others after "bunny" are analytic test shapes with closed-form curvature.' },
   tessellation: num('Model', 'tessellation (triangles)', 200, 1_000_000, 100, 'Target triangle count of the analytic shapes (sphere, capsule, torus, ellipsoid, saddle, wave).'),
+  creases: { kind: 'enum', folder: 'Model', label: 'hard edges', options: CREASE_MODES, help: 'Keeps the sharp edges of machined parts hard: where two faces meet at more than the crease angle, the normals (and their smoothed version) are not averaged across the edge, so the shading steps there and the enhancement does not blur it. auto: only on parts whose sharp edges stand apart from the rest of the surface (a CAD part such as fandisk), never on scans, whose sharp edges are noise; on: at every edge sharper than the crease angle; off: every edge is smoothed over. Changing it prepares the model again.' },
+  creaseAngle: num('Model', 'crease angle (degrees)', 1, 179, 1, 'How sharp an edge must be to stay hard: the angle between the two faces\' normals, 0 where the surface is flat, 90 at the edge of a cube. Used when hard edges is auto or on.'),
   modelScale: num('Model', 'model scale', 1e-6, 1e6, 0.001, 'Multiplies the model size. Every parameter is in model-relative units, so the picture must not change.'),
 
   compare: { kind: 'enum', folder: 'Compare', label: 'compare', options: COMPARE_LAYOUTS, help: 'Before and after: a split view with a draggable divider, two views side by side, or their difference. Both sides share the model, camera and light; each has its own mode and parameters (edit the left side with "edit side").' },
@@ -143,7 +148,7 @@ export const SETTINGS_SCHEMA: { readonly [K in ParameterKey]: ParamSpec } = {
   lambdaCurv: num('Enhancement', 'lambda curvature', 0, 4, 0.005, 'Curvature mapping scale (Eq. 8): P = (lambda |k|)^alpha, k the dimensionless mean curvature.'),
   linkLambdas: { kind: 'boolean', folder: 'Enhancement', label: 'one lambda for both', help: 'Use lambda sharpen for the curvature mapping too, as the seed did.' },
   alpha: num('Enhancement', 'alpha', 0.1, 6, 0.05, 'Curvature mapping exponent (Eq. 8): P = (lambda |k|)^alpha.'),
-  curvatureMethod: { kind: 'enum', folder: 'Enhancement', label: 'curvature method', options: CURVATURE_METHODS, help: 'shape-operator: H = trace(G^-1 B)/2 from dFdx/dFdy of view position and normal, one pass. hessian: the paper\'s image-space method, Sobel derivatives of a depth-gradient pass. vertex: per-vertex curvature tensor (Rusinkiewicz 2004) computed on the CPU. seed: the student\'s screen-space heuristic (depends on resolution, field of view and distance; clamped to [-1, 1]). All but seed give mean curvature x model radius.' },
+  curvatureMethod: { kind: 'enum', folder: 'Enhancement', label: 'curvature method', options: CURVATURE_METHODS, help: 'vertex (default): per-vertex curvature tensors (Rusinkiewicz 2004) of n and of n_s, computed in the Worker and interpolated; the curvature of n\' is (1 + lambda) K(n) - lambda K(n_s), so it is smooth across pixels and triangles and lambda costs nothing to drag. shape-operator: H = trace(G^-1 B)/2 from dFdx/dFdy of view position and normal, one pass (constant over each 2x2 pixel quad and each triangle). hessian: the paper\'s image-space method, Sobel derivatives of a depth-gradient pass. vertex-exact: the vertex tensor of the sharpened vertex normals normalize(n + lambda (n - n_s)), recomputed in the Worker for each lambda and sigma (the reference the vertex default approximates). seed: the student\'s screen-space heuristic (depends on resolution, field of view and distance; clamped to [-1, 1]). All but seed give mean curvature x model radius.' },
   hessianForeshortening: num('Enhancement', 'hessian foreshortening f', 0, 1, 0.05, 'Pass 1 of the hessian method stores g = -n.xy / n.z^f: f = 1 is the depth gradient (the paper), f = 0 the projected normal (exact under orthographic projection), MeshLab uses 0.4.'),
   curvatureRange: num('Enhancement', 'curvature view range', 0.1, 200, 0.1, 'Curvature value shown at the ends of the colour map (dimensionless: mean curvature x model radius).'),
   reflectanceScaling: { kind: 'enum', folder: 'Enhancement', label: 'G applies to', options: REFLECTANCE_SCALING_SCOPES, help: 'Which enhanced styles apply the reflectance scaling G. The seed applied it in Blinn-Phong only.' },

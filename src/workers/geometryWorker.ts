@@ -6,6 +6,7 @@
 import { prepareMesh, recomputeSmoothedNormals, type PreparedMesh } from '../geometry/prepareMesh.ts';
 import { builtinModel } from '../models/builtinModels.ts';
 import { computeVertexCurvature } from '../geometry/vertexCurvature.ts';
+import { creaseMeanCurvature } from '../geometry/creaseCurvature.ts';
 import type { GeometryRequest, GeometryResponse } from './geometryProtocol.ts';
 
 declare const self: DedicatedWorkerGlobalScope;
@@ -22,6 +23,14 @@ self.onmessage = (event: MessageEvent<GeometryRequest>) => {
   queue = queue.then(() => handle(event.data));
 };
 
+// The bend of the hard edges, which the split mesh's tensors cannot see; once per mesh.
+const creaseCurvatures = new WeakMap<PreparedMesh, Float32Array | null>();
+function creaseCurvatureOf(mesh: PreparedMesh): Float32Array | null {
+  if (mesh.creaseEdgeCount === 0) return null;
+  if (!creaseCurvatures.has(mesh)) creaseCurvatures.set(mesh, creaseMeanCurvature(mesh));
+  return creaseCurvatures.get(mesh) ?? null;
+}
+
 async function handle(request: GeometryRequest): Promise<void> {
   const { jobId } = request;
   if (request.type === 'adopt') {
@@ -31,9 +40,11 @@ async function handle(request: GeometryRequest): Promise<void> {
   try {
     if (request.type === 'prepare') {
       const start = performance.now();
-      const raw = request.source.kind === 'builtin' ? await builtinModel(request.source.id, request.source.tessellation) : request.source;
+      const { source } = request;
+      if (source.kind === 'shown' && !current) throw new Error('no mesh prepared yet');
+      const raw = source.kind === 'builtin' ? await builtinModel(source.id, source.tessellation) : source.kind === 'shown' ? current! : source;
       const prepared = prepareMesh(raw.positions, raw.indices, request.sigma, (fraction, stage) =>
-        reply({ type: 'progress', jobId, stage, fraction }),
+        reply({ type: 'progress', jobId, stage, fraction }), request.creases,
       );
       current = prepared;
       // Copies go to the app; the Worker keeps its own for later re-smoothing.
@@ -51,11 +62,14 @@ async function handle(request: GeometryRequest): Promise<void> {
         geometry.shadingNormals.buffer,
         geometry.smoothedNormals.buffer,
       ]);
-    } else if (request.type === 'vertexCurvature') {
+    } else if (request.type === 'vertexCurvature' || request.type === 'curvatureOfNormals') {
       if (!current) throw new Error('no mesh prepared yet');
+      const normals = request.type === 'curvatureOfNormals' ? request.normals : current.shadingNormals;
+      if (normals.length !== current.positions.length) throw new Error('the normals belong to another mesh');
       const start = performance.now();
-      const { meanCurvature } = computeVertexCurvature(current, current.shadingNormals);
-      for (let i = 0; i < meanCurvature.length; i++) meanCurvature[i] *= current.radius;
+      const { meanCurvature } = computeVertexCurvature(current, normals);
+      const creases = creaseCurvatureOf(current);
+      for (let i = 0; i < meanCurvature.length; i++) meanCurvature[i] = (meanCurvature[i] + (creases ? creases[i] : 0)) * current.radius;
       reply({ type: 'vertexCurvature', jobId, curvature: meanCurvature, milliseconds: performance.now() - start }, [meanCurvature.buffer]);
     } else {
       if (!current) throw new Error('no mesh prepared yet');
