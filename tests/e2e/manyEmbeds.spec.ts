@@ -59,13 +59,26 @@ function decode(dataUrl: string): Pixels {
   return { width: png.width, height: png.height, data: new Uint8Array(png.data) };
 }
 
-function modelFraction(pixels: Pixels): number {
-  let covered = 0;
+/**
+ * Shares of the picture that are the model (opaque, not the background colour) and the
+ * background. A lost context's snapshot is transparent black: neither.
+ */
+function pictureShares(pixels: Pixels): { model: number; background: number } {
+  let model = 0, background = 0;
   for (let i = 0; i < pixels.data.length; i += 4) {
+    if (pixels.data[i + 3] !== 255) continue;
     const d = Math.max(...[0, 1, 2].map((c) => Math.abs(pixels.data[i + c] - BACKGROUND[c])));
-    if (d > 24) covered++;
+    if (d > 24) model++;
+    else background++;
   }
-  return covered / (pixels.data.length / 4);
+  const count = pixels.data.length / 4;
+  return { model: model / count, background: background / count };
+}
+
+/** The model's share of a picture that shows the model on its background, else 0. */
+function modelFraction(pixels: Pixels): number {
+  const shares = pictureShares(pixels);
+  return shares.background > 0.1 ? shares.model : 0;
 }
 
 /** Resident memory of this test's Chromium, in MB: the GPU process (SwiftShader's contexts) and all of it. */
