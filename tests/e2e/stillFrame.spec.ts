@@ -202,7 +202,7 @@ test('comparison layouts: the still frame is the same split, side-by-side and di
   expectCleanConsole(log);
 });
 
-test('no still frame while the context is lost; after it comes back, the still frame does too', async ({ page }) => {
+test('no still frame while the context is lost; after it comes back (by itself or restored), the still frame does too', async ({ page }) => {
   const log = await openApp(page, 'model=sphere&tessellation=10000&mode=toon');
   await waitForStillFrame(page);
   const lose = (restore: boolean) =>
@@ -217,6 +217,12 @@ test('no still frame while the context is lost; after it comes back, the still f
       else extension.loseContext();
       await happened;
     }, restore);
+  // The app asks for a lost context back by itself, once per showing (embedVisibility): the
+  // first loss comes back with its still frame, a second one stays lost until restored.
+  const restoredByApp = page.evaluate(() => new Promise((resolve) => document.getElementById('viewport')!.addEventListener('webglcontextrestored', resolve, { once: true })));
+  await lose(false);
+  await restoredByApp;
+  await waitForStillFrame(page);
   await lose(false);
   const lost = await frames(page);
   expect(lost.showingStill).toBe(false);
