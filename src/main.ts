@@ -44,9 +44,13 @@ function start(): void {
   const sheets = new OneSheetAtATime();
   const legend = new CurvatureLegend(layout.bottom);
   const copyLink = () => {
+    const startedAt = performance.now();
     navigator.clipboard.writeText(window.location.href).then(
-      () => status.showNotice('Link copied: it reproduces this view.'),
-      () => status.showError(`Could not copy to the clipboard; the link is the page address: ${window.location.href}`),
+      () => {
+        status.resolved('clipboard', startedAt);
+        status.showNotice('Link copied: it reproduces this view.');
+      },
+      () => status.showError(`Could not copy to the clipboard; the link is the page address: ${window.location.href}`, 'clipboard'),
     );
   };
   // Exports carry the same query as the address bar (a downloaded model's URL included).
@@ -61,12 +65,14 @@ function start(): void {
     restored: () => onSettingsChanged(app.get(), false),
   });
   const saveExport = async (kind: 'image' | 'figure', scale: number) => {
+    const startedAt = performance.now();
     try {
       const result = kind === 'image' ? await exporter.png(scale) : await exporter.figure(scale);
       downloadBlob(result.blob, result.fileName);
+      status.resolved('export', startedAt);
       status.showNotice(`Saved ${result.fileName} (${result.width} × ${result.height} px).`);
     } catch (error) {
-      status.showError(`Could not export the ${kind}: ${error instanceof Error ? error.message : String(error)}`);
+      status.showError(`Could not export the ${kind}: ${error instanceof Error ? error.message : String(error)}`, 'export');
     }
   };
   // The panel (and lil-gui with it) is a chunk of its own: an embed without it never loads it.
@@ -162,7 +168,7 @@ function start(): void {
   };
   const loader = new ModelLoader(app, {
     progress: (label, fraction) => status.setProgress(label, fraction),
-    error: (message) => status.showError(message),
+    error: (message) => status.showError(message, 'model'),
     loaded: (model) => {
       modelUrl = model.url;
       loadedModelName = model.name;
@@ -176,7 +182,7 @@ function start(): void {
   modelInput = new ModelInput(root, null, {
     loadFile: (file, siblings) => void loader.loadFile(file, siblings),
     loadUrl: (url) => void loader.loadUrl(url),
-    problem: (message) => status.showError(message),
+    problem: (message) => status.showError(message, 'model'),
   });
   layout.bottom.append(modelInput.statusLine);
   const queryModelUrl = modelUrlFromQuery(window.location.search);
@@ -201,7 +207,8 @@ function start(): void {
   };
   app.on('settingsChanged', onSettingsChanged);
   app.on('progress', (label, fraction) => status.setProgress(label, fraction));
-  app.on('error', (message) => status.showError(message));
+  app.on('error', (message, topic) => status.showError(message, topic));
+  app.on('resolved', (topic, startedAt) => status.resolved(topic, startedAt));
 
   installKeyboardShortcuts(window, () => app.get().mode, (mode) => void app.set({ mode }), { toggleEquations: () => equations.toggle() });
   new ShortcutHelp(root);

@@ -18,6 +18,7 @@ import type { ShaderVariant, VariantOptions } from '../render/shaderVariant.ts';
 import { GeometryWorkerClient, SupersededError } from './GeometryWorkerClient.ts';
 import { fitCaptureSize, type CapturedImage } from '../export/captureSize.ts';
 import type { PreparedGeometry } from '../workers/geometryProtocol.ts';
+import type { MessageTopic } from './messageTopic.ts';
 
 const FIELD_OF_VIEW_DEGREES = 35;
 
@@ -27,7 +28,9 @@ export interface AppEvents {
   /** Long work started, progressed or ended (fraction null = done). */
   progress: (label: string, fraction: number | null) => void;
   /** Something the user must be told about; the app keeps what it had. */
-  error: (message: string) => void;
+  error: (message: string, topic?: MessageTopic) => void;
+  /** Work of the topic started at `startedAt` (performance.now()) succeeded: older problems about it are past. */
+  resolved: (topic: MessageTopic, startedAt: number) => void;
   /** A frame was drawn. */
   rendered: () => void;
 }
@@ -61,7 +64,7 @@ export class ShadingApp {
   private readonly materials = new ShadingMaterials();
   private readonly worker = new GeometryWorkerClient();
   private readonly mesh = new THREE.Mesh(new THREE.BufferGeometry(), undefined);
-  private readonly listeners: Listeners = { settingsChanged: new Set(), progress: new Set(), error: new Set(), rendered: new Set() };
+  private readonly listeners: Listeners = { settingsChanged: new Set(), progress: new Set(), error: new Set(), resolved: new Set(), rendered: new Set() };
 
   private settings: Settings;
   private geometryInfo: PreparedGeometry | null = null;
@@ -275,16 +278,18 @@ export class ShadingApp {
    */
   async loadTriangles(label: string, positions: Float32Array, indices: Uint32Array | null): Promise<void> {
     const sigma = this.settings.sigma;
+    const startedAt = performance.now();
     const work = (async () => {
       this.emit('progress', `Preparing ${label}`, 0);
       this.preparingModels++;
       try {
         const geometry = await this.worker.prepareTriangles(positions, indices, sigma, (stage, fraction) => this.emit('progress', `${label}: ${stage}`, fraction));
         this.useGeometry(geometry, sigma);
+        this.emit('resolved', 'model', startedAt);
       } catch (error) {
         if (error instanceof SupersededError) return;
         const message = `Could not prepare ${label}: ${messageOf(error)}`;
-        this.emit('error', message);
+        this.emit('error', message, 'model');
         throw new Error(message);
       } finally {
         this.emit('progress', '', null);
@@ -515,6 +520,7 @@ export class ShadingApp {
   private requestVertexCurvature(): void {
     if (this.vertexCurvatureRequested || !this.geometryInfo) return;
     this.vertexCurvatureRequested = true;
+    const startedAt = performance.now();
     this.track(
       (async () => {
         try {
@@ -522,9 +528,10 @@ export class ShadingApp {
           this.vertexCurvature = curvature;
           this.vertexCurvatureMilliseconds = milliseconds;
           this.applyAll();
+          this.emit('resolved', 'vertex-curvature', startedAt);
         } catch (error) {
           this.vertexCurvatureRequested = false;
-          if (!(error instanceof SupersededError)) this.emit('error', `Could not compute the vertex curvature: ${messageOf(error)}`);
+          if (!(error instanceof SupersededError)) this.emit('error', `Could not compute the vertex curvature: ${messageOf(error)}`, 'vertex-curvature');
         }
       })(),
     );
@@ -569,13 +576,15 @@ export class ShadingApp {
 
   private async loadModel(): Promise<void> {
     const { model, sigma, tessellation } = this.settings;
+    const startedAt = performance.now();
     this.emit('progress', `Preparing ${model}`, 0);
     this.preparingModels++;
     try {
       const geometry = await this.worker.prepareBuiltin(model, tessellation, sigma, (stage, fraction) => this.emit('progress', `${model}: ${stage}`, fraction));
       this.useGeometry(geometry, sigma);
+      this.emit('resolved', 'model', startedAt);
     } catch (error) {
-      if (!(error instanceof SupersededError)) this.emit('error', `Could not prepare model "${model}": ${messageOf(error)}`);
+      if (!(error instanceof SupersededError)) this.emit('error', `Could not prepare model "${model}": ${messageOf(error)}`, 'model');
     } finally {
       this.emit('progress', '', null);
       this.modelPrepared();
@@ -589,13 +598,15 @@ export class ShadingApp {
 
   private async resmooth(side: CompareSide, sigma: number): Promise<void> {
     this.smoothingFor[side] = sigma;
+    const startedAt = performance.now();
     this.emit('progress', side === 'left' ? 'Smoothing normals (left side)' : 'Smoothing normals', 0);
     try {
       const normals = await this.worker.smooth(sigma, side);
       this.smoothed[side] = { sigma, normals };
       this.applyAll();
+      this.emit('resolved', 'smoothing', startedAt);
     } catch (error) {
-      if (!(error instanceof SupersededError)) this.emit('error', `Could not smooth the normals: ${messageOf(error)}`);
+      if (!(error instanceof SupersededError)) this.emit('error', `Could not smooth the normals: ${messageOf(error)}`, 'smoothing');
     } finally {
       if (this.smoothingFor[side] === sigma) this.smoothingFor[side] = NaN;
       // both sides may smooth at once: the bar goes when the last one is done

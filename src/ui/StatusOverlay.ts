@@ -1,11 +1,14 @@
 /** Progress bar and messages in the page (never alert()). Text only: no markup from input. */
 import { closeButton } from './closeButton.ts';
+import type { MessageTopic } from '../app/messageTopic.ts';
 
 export class StatusOverlay {
   private readonly progress = document.createElement('div');
   private readonly progressBar = document.createElement('progress');
   private readonly progressLabel = document.createElement('span');
   private readonly messages = document.createElement('div');
+  /** When each message about a topic was shown (performance.now()). */
+  private readonly shownAt = new WeakMap<Element, number>();
 
   constructor(parent: HTMLElement) {
     this.progress.className = 'status-progress';
@@ -33,12 +36,24 @@ export class StatusOverlay {
     window.setTimeout(() => notice.remove(), 4000);
   }
 
-  showError(text: string): void {
+  /** A problem; with a topic, a later success of that topic clears it (see resolved). */
+  showError(text: string, topic?: MessageTopic): void {
     const message = document.createElement('div');
     message.className = 'status-message';
     message.textContent = text;
+    if (topic) {
+      message.dataset.topic = topic;
+      this.shownAt.set(message, performance.now());
+    }
     message.append(closeButton('dismiss', () => message.remove()));
     this.messages.append(message);
     while (this.messages.childElementCount > 4) this.messages.firstElementChild?.remove();
+  }
+
+  /** Work of the topic that started at `startedAt` (performance.now()) succeeded: older messages about it are no longer true. */
+  resolved(topic: MessageTopic, startedAt: number): void {
+    for (const message of [...this.messages.querySelectorAll<HTMLElement>('.status-message')]) {
+      if (message.dataset.topic === topic && (this.shownAt.get(message) ?? Infinity) < startedAt) message.remove();
+    }
   }
 }
