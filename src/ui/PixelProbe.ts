@@ -1,7 +1,7 @@
 /**
  * The pixel probe: a click on the canvas (without dragging, which orbits) shows n, n_s,
  * n', curvature, delta, P and G at that pixel, with a marker. Escape or × closes it.
- * Text only, never markup.
+ * Text only, never markup. While a reading is on its way the panel has data-reading="pending".
  */
 import type { ProbeReading } from '../app/ShadingApp.ts';
 import type { Settings } from '../settings/Settings.ts';
@@ -63,7 +63,13 @@ export class PixelProbe implements Sheet {
   /** Probes the canvas point (CSS px from its top left) and shows the reading. */
   async probeAt(x: number, y: number): Promise<ProbeReading | null> {
     const request = ++this.request;
-    const reading = await this.read(x, y);
+    this.element.dataset.reading = 'pending';
+    let reading: ProbeReading | null;
+    try {
+      reading = await this.read(x, y);
+    } finally {
+      if (request === this.request) delete this.element.dataset.reading;
+    }
     if (request !== this.request) return reading; // a newer click won
     if (!reading) {
       this.hide();
@@ -78,6 +84,8 @@ export class PixelProbe implements Sheet {
     clearTimeout(this.refreshTimer);
     const point = this.probed;
     if (this.element.hidden || !point) return;
+    // marked at once, so that a test (or a user script) can wait until the refresh is done
+    this.element.dataset.reading = 'pending';
     this.refreshTimer = setTimeout(() => void this.probeAt(point.x, point.y), REFRESH_DELAY_MS);
   }
 
@@ -93,6 +101,7 @@ export class PixelProbe implements Sheet {
     this.request++;
     this.probed = null;
     clearTimeout(this.refreshTimer);
+    delete this.element.dataset.reading;
     this.element.hidden = true;
     this.marker.hidden = true;
   }

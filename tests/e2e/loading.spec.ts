@@ -114,6 +114,32 @@ test.describe('bad input', () => {
     expect(errors, 'uncaught exceptions').toEqual([]);
   });
 
+  test('a refused file\'s message goes when a good file is shown; a message about something else stays', async ({ page }) => {
+    const errors = collectPageErrors(page);
+    await openApp(page);
+    // a problem of another kind: the browser refuses the clipboard, so "copy link" fails
+    await page.evaluate(() => {
+      navigator.clipboard.writeText = () => Promise.reject(new DOMException('Write permission denied.', 'NotAllowedError'));
+    });
+    await page.getByRole('button', { name: 'copy link' }).click();
+    await expect(page.locator('.status-message')).toContainText('Could not copy to the clipboard');
+    const refused = badInputCorpus()[0];
+    await dropFile(page, refused);
+    expect((await shownMessages(page)).filter((m) => m.includes(`"${refused.name}"`))).toHaveLength(1);
+    await dropFile(page, { name: 'good.obj', bytes: encode(writeObj(sphere, 1)) });
+    await expect(page.locator('.model-status')).toContainText('Showing good.obj');
+    const messages = await shownMessages(page);
+    expect(messages.filter((m) => m.includes(refused.name)), 'the refused file\'s message').toEqual([]);
+    expect(messages.filter((m) => m.includes('Could not copy to the clipboard')), 'still true: nothing was copied').toHaveLength(1);
+    expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({ vertexCount: SPHERE_VERTICES, triangleCount: SPHERE_TRIANGLES });
+    expect(await modelCoverage(page)).toBeGreaterThan(0.05);
+    // a later refusal is shown again, above the good model, which stays
+    await dropFile(page, refused);
+    expect((await shownMessages(page)).filter((m) => m.includes(`"${refused.name}"`))).toHaveLength(1);
+    expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({ triangleCount: SPHERE_TRIANGLES });
+    expect(errors).toEqual([]);
+  });
+
   test('dropping something that is not a file says so', async ({ page }) => {
     await openApp(page);
     await page.evaluate(() => {
@@ -205,6 +231,8 @@ test.describe('progress and cancellation', () => {
   let server: Server;
   let origin = '';
   const slowBody = Buffer.from(writePlyBinary(createSphere(1, 5)));
+  /** Paths whose download the client broke off before the last chunk. */
+  const abortedDownloads: string[] = [];
 
   test.beforeAll(async () => {
     // A throttled server on the loopback: 12 chunks, 250 ms apart, with Content-Length.
@@ -226,6 +254,10 @@ test.describe('progress and cancellation', () => {
         }
       }, 250);
       request.on('close', () => clearInterval(timer));
+      response.on('close', () => {
+        clearInterval(timer);
+        if (!response.writableFinished) abortedDownloads.push(request.url ?? '');
+      });
     });
     await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
     origin = `http://127.0.0.1:${(server.address() as AddressInfo).port}`;
@@ -273,7 +305,9 @@ test.describe('progress and cancellation', () => {
 
   test('a new model cancels the one still loading', async ({ page }) => {
     const errors = collectPageErrors(page);
+    await holdBigPreparedAnswer(page);
     await openApp(page);
+    await recordProgressLabels(page);
     // A slow download is aborted by a dropped file.
     const loads = await finishedLoads(page);
     await page.locator('.lil-gui input[type=text]').last().fill(`${origin}/slow/cancelled.ply`);
@@ -281,30 +315,95 @@ test.describe('progress and cancellation', () => {
     await expect(page.locator('.status-progress')).toContainText('Downloading cancelled.ply');
     await dropFile(page, { name: 'small.obj', bytes: encode(writeObj(createSphere(1, 2))) }, false);
     await waitForNextLoad(page, loads);
-    await page.waitForTimeout(3500); // longer than the slow download would take
+    // the server saw the download's connection closed before its last chunk: it can never finish
+    await expect.poll(() => abortedDownloads).toContain('/slow/cancelled.ply');
+    await page.evaluate(() => window.shading.ready());
     expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({ triangleCount: 320 });
     await expect(page.locator('.model-status')).toContainText('Showing small.obj');
 
     // A big mesh still being prepared in the geometry Worker is cancelled by a small one.
+    // The Worker's answer for the big mesh is held back (holdBigPreparedAnswer), so the app
+    // is still waiting for it when the small one comes, however fast this machine is.
     const big = { name: 'big.stl', bytes: writeStlBinary(createSphere(1, 7)) }; // 327,680 triangles
     const before = await finishedLoads(page);
-    const start = Date.now();
     await chooseFile(page, big, false);
-    await expect(page.locator('.status-progress')).toContainText(/big\.stl.*(welding|normals|adjacency)|Preparing "big\.stl"/, { timeout: 60_000 });
+    await page.waitForFunction(() => (window as unknown as HoldWindow).heldPrepared !== null, undefined, { timeout: 110_000 });
     await chooseFile(page, { name: 'tetra.ply', bytes: writePlyAscii(createSphere(1, 1)) }, false);
     await page.waitForFunction((n) => Number((document.querySelector('.model-status') as HTMLElement).dataset.loads) >= n + 1, before);
     await page.evaluate(() => window.shading.ready());
-    const cancelMs = Date.now() - start;
     expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({ triangleCount: 80 });
     await expect(page.locator('.model-status')).toContainText('Showing tetra.ply');
+    // the stages the app reported for big.stl, in order: parsed, then prepared up to the held answer
+    const labels = await page.evaluate(() => (window as unknown as HoldWindow).progressLabels);
+    const bigStages = labels.filter((label) => label.includes('big.stl')).map((label) => label.split(': ').pop()).filter((stage, i, all) => stage !== all[i - 1]);
+    expect(bigStages).toEqual([
+      'Reading big.stl', 'reading binary STL', 'checking triangles', 'Preparing "big.stl" (binary STL, 327,680 triangles)',
+      'welding', 'shading normals', 'adjacency', 'smoothed normals', 'metrics', 'done',
+    ]);
+    // the cancelled job's late answer is dropped: the small model stays
+    await page.evaluate(() => (window as unknown as HoldWindow).releasePrepared());
+    await page.evaluate(() => window.shading.ready());
+    expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({ triangleCount: 80 });
     // The restarted Worker took over the shown mesh: re-smoothing still works.
     await page.evaluate(() => window.shading.set({ sigma: 5 }));
     expect(await modelCoverage(page)).toBeGreaterThan(0.05);
+    expect(labels.some((label) => label.includes('tetra.ply'))).toBe(true);
+    expect(await page.locator('.model-status').textContent()).not.toContain('big.stl');
     expect(await shownMessages(page)).toEqual([]);
     expect(errors).toEqual([]);
-    console.log(`cancelling a 327,680-triangle preparation and showing an 80-triangle model took ${cancelMs} ms`);
   });
 });
+
+interface HoldWindow {
+  heldPrepared: (() => void) | null;
+  releasePrepared: () => void;
+  progressLabels: string[];
+}
+
+/**
+ * Test hook: the geometry Worker's "prepared" answer for a mesh over 100k triangles is kept
+ * from the app until releasePrepared(), as if the Worker were still busy with it.
+ */
+async function holdBigPreparedAnswer(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const hold = window as unknown as HoldWindow;
+    hold.heldPrepared = null;
+    hold.releasePrepared = () => {
+      const deliver = hold.heldPrepared;
+      hold.heldPrepared = null;
+      deliver?.();
+    };
+    const NativeWorker = window.Worker;
+    const setOnMessage = Object.getOwnPropertyDescriptor(Worker.prototype, 'onmessage')!.set!;
+    window.Worker = class extends NativeWorker {
+      constructor(url: string | URL, options?: WorkerOptions) {
+        super(url, options);
+        if (!String(url).includes('geometryWorker')) return;
+        Object.defineProperty(this, 'onmessage', {
+          set: (handler: (event: MessageEvent) => void) => {
+            setOnMessage.call(this, (event: MessageEvent) => {
+              const data = event.data as { type?: string; geometry?: { triangleCount: number } };
+              if (data.type === 'prepared' && (data.geometry?.triangleCount ?? 0) > 100_000) hold.heldPrepared = () => handler.call(this, event);
+              else handler.call(this, event);
+            });
+          },
+        });
+      }
+    };
+  });
+}
+
+/** Every label the progress bar shows, in order (a MutationObserver misses none, unlike polling). */
+async function recordProgressLabels(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    const labels: string[] = [];
+    (window as unknown as HoldWindow).progressLabels = labels;
+    const label = document.querySelector('.status-progress span')!;
+    new MutationObserver((records) => {
+      for (const record of records) for (const node of record.addedNodes) labels.push(node.textContent ?? '');
+    }).observe(label, { childList: true });
+  });
+}
 
 test('the model control names a loaded file, and choosing the built-in model it replaced shows that again', async ({ page }) => {
   const errors = collectPageErrors(page);

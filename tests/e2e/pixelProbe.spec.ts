@@ -96,7 +96,8 @@ test('an open probe follows changes: a new mode or parameter is read again at th
   await expect(panel).toContainText('n′ = normalize(n + 4 (n − n_s))');
   await page.keyboard.press('Escape');
   await page.evaluate(() => window.shading.set({ mode: 'gooch' }));
-  await page.waitForTimeout(400);
+  // a refresh would be marked pending within set(); none is, or it has finished
+  await expect(panel).not.toHaveAttribute('data-reading', 'pending');
   await expect(panel).toBeHidden();
 });
 
