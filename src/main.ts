@@ -1,6 +1,6 @@
 /** Start-up: read the URL into Settings, build the viewer, attach the UI and the API. */
 import { ShadingApp } from './app/ShadingApp.ts';
-import { DEFAULT_SETTINGS } from './settings/presets.ts';
+import { DEFAULT_SETTINGS, FRAME_VIEW } from './settings/presets.ts';
 import { settingsFromQuery, queryFromSettings, modelUrlFromQuery, queryWithModelUrl } from './settings/urlState.ts';
 import { validatePatch } from './settings/validateSettings.ts';
 import type { ControlPanel } from './ui/ControlPanel.ts';
@@ -40,6 +40,7 @@ function start(): void {
 
   const initial = settingsFromQuery(window.location.search, { ...DEFAULT_SETTINGS }, warn);
   const app = new ShadingApp(canvas, initial);
+  const frame = () => void app.set(FRAME_VIEW);
   const layout = new OverlayLayout(root);
   const sheets = new OneSheetAtATime();
   const legend = new CurvatureLegend(layout.bottom);
@@ -93,6 +94,7 @@ function start(): void {
       saveFigure: (scale) => saveExport('figure', scale),
       toggleEquations: () => equations.toggle(),
       editSide: (side) => equations.showSide(side),
+      frame,
     });
     panel = created;
     // on a phone the panel starts folded to its title bar, and gives way to the equations and the probe
@@ -210,7 +212,7 @@ function start(): void {
   app.on('error', (message, topic) => status.showError(message, topic));
   app.on('resolved', (topic, startedAt) => status.resolved(topic, startedAt));
 
-  installKeyboardShortcuts(window, () => app.get().mode, (mode) => void app.set({ mode }), { toggleEquations: () => equations.toggle() });
+  installKeyboardShortcuts(window, () => app.get().mode, (mode) => void app.set({ mode }), { toggleEquations: () => equations.toggle(), frame });
   new ShortcutHelp(root);
   const pixelProbe = new PixelProbe(root, canvas, (x, y) => app.probe(x, y), () => app.get(), layout.stack);
   sheets.add(pixelProbe);

@@ -3,6 +3,7 @@
  *   ready()         resolves once the current state has been drawn
  *   get()           the current Settings
  *   set(patch)      validates and applies a patch; resolves after the next frame
+ *   frame()         views the model from a 3/4 angle (the panel's "frame", key F); resolves when drawn
  *   snapshot()      PNG data URL of the canvas
  *   measure(kind)   float read-back of colour or curvature (see FloatReadback)
  *   modelInfo()     vertex and triangle counts, radius, mean edge length
@@ -14,6 +15,7 @@
 import type { ProbeReading, ShadingApp } from '../app/ShadingApp.ts';
 import type { Settings } from '../settings/Settings.ts';
 import { validatePatch } from '../settings/validateSettings.ts';
+import { FRAME_VIEW } from '../settings/presets.ts';
 import type { Measurement } from '../render/shaderVariant.ts';
 import type { FloatImage } from '../render/FloatReadback.ts';
 import type { Exporter, ExportResult } from '../export/Exporter.ts';
@@ -36,6 +38,7 @@ export interface ShadingApi {
   ready(): Promise<void>;
   get(): Settings;
   set(patch: Partial<Settings>): Promise<void>;
+  frame(): Promise<void>;
   snapshot(): Promise<string>;
   measure(kind: Measurement, width?: number, height?: number): Promise<FloatImage>;
   modelInfo(): ReturnType<ShadingApp['modelInfo']>;
@@ -56,6 +59,7 @@ export function createAutomationApi(app: ShadingApp, warn: (message: string) => 
     ready: () => app.ready(),
     get: () => app.get(),
     set: (patch) => app.set(validatePatch(patch, warn)),
+    frame: () => app.set(FRAME_VIEW),
     snapshot: () => app.snapshot(),
     measure: (kind, width, height) => {
       if (kind !== 'color' && kind !== 'curvature' && kind !== 'position') return Promise.reject(new Error(`measure: unknown kind "${String(kind)}"`));

@@ -19,6 +19,7 @@ import { GeometryWorkerClient, SupersededError } from './GeometryWorkerClient.ts
 import { fitCaptureSize, type CapturedImage } from '../export/captureSize.ts';
 import type { PreparedGeometry } from '../workers/geometryProtocol.ts';
 import type { MessageTopic } from './messageTopic.ts';
+import { upAxisRotation } from '../render/upAxis.ts';
 
 const FIELD_OF_VIEW_DEGREES = 35;
 
@@ -664,8 +665,10 @@ export class ShadingApp {
     this.renderer.setClearColor(new THREE.Color().setRGB(...hexToVector(s.background).toArray(), THREE.SRGBColorSpace), 1);
     if (this.geometryInfo) {
       const [cx, cy, cz] = this.geometryInfo.center;
+      // world = R (scale (p - centre)): the centre stays at the orbit's target whatever the up axis
+      upAxisRotation(s.upAxis, this.mesh.quaternion);
       this.mesh.scale.setScalar(s.modelScale);
-      this.mesh.position.set(-cx, -cy, -cz).multiplyScalar(s.modelScale);
+      this.mesh.position.set(-cx, -cy, -cz).multiplyScalar(s.modelScale).applyQuaternion(this.mesh.quaternion);
       this.materials.uniforms.modelRadius.value = this.geometryInfo.radius * s.modelScale;
     }
     this.applyCamera();

@@ -20,6 +20,10 @@ export type CompareLeftMode = (typeof COMPARE_LEFT_MODES)[number];
 
 export type ReflectanceScalingScope = (typeof REFLECTANCE_SCALING_SCOPES)[number];
 
+/** The model's axis that points up on screen; "y" is +Y (glTF's convention), "-z" is -Z. */
+export const UP_AXES = ['y', '-y', 'z', '-z', 'x', '-x'] as const;
+export type UpAxis = (typeof UP_AXES)[number];
+
 /** A colour as '#rrggbb', used as display values (no colour management, like the seed). */
 export type HexColor = string;
 
@@ -28,6 +32,7 @@ export interface Settings {
   model: ModelId;
   tessellation: number;
   modelScale: number;
+  upAxis: UpAxis;
 
   compare: CompareLayout;
   compareLeftMode: CompareLeftMode;
@@ -132,6 +137,7 @@ export const SETTINGS_SCHEMA: { readonly [K in ParameterKey]: ParamSpec } = {
   model: { kind: 'enum', folder: 'Model', label: 'model', options: MODEL_IDS, help: 'Built-in model. "bumpy" has fine bumps, concavities and convexities at several scales; the others after "bunny" are analytic test shapes with closed-form curvature.' },
   tessellation: num('Model', 'tessellation (triangles)', 200, 1_000_000, 100, 'Target triangle count of the analytic shapes (sphere, capsule, torus, ellipsoid, saddle, wave).'),
   modelScale: num('Model', 'model scale', 1e-6, 1e6, 0.001, 'Multiplies the model size. Every parameter is in model-relative units, so the picture must not change.'),
+  upAxis: { kind: 'enum', folder: 'Model', label: 'up axis', options: UP_AXES, help: 'Which axis of the model points up: y (+Y, glTF\'s and most formats\' convention), z for scans and CAD parts stored Z-up, a minus sign for the opposite direction. The model is rotated; its mesh data stay as loaded.' },
 
   compare: { kind: 'enum', folder: 'Compare', label: 'compare', options: COMPARE_LAYOUTS, help: 'Before and after: a split view with a draggable divider, two views side by side, or their difference. Both sides share the model, camera and light; each has its own mode and parameters (edit the left side with "edit side").' },
   compareLeftMode: { kind: 'enum', folder: 'Compare', label: 'left side', options: COMPARE_LEFT_MODES, help: 'The mode on the left; "auto" is the plain style of the mode on the right (enhanced Gooch -> Gooch).' },

@@ -33,6 +33,7 @@ export const DEFAULT_SETTINGS: Readonly<Settings> = Object.freeze({
   model: 'bumpy',
   tessellation: 40_000,
   modelScale: 1,
+  upAxis: 'y',
   compare: 'off',
   compareLeftMode: 'auto',
   left: Object.freeze({}),
@@ -77,3 +78,13 @@ export const SEED_PRESET: Partial<Settings> = {
 
 export const PRESETS = { default: DEFAULT_SETTINGS as Partial<Settings>, seed: SEED_PRESET } as const;
 export type PresetId = keyof typeof PRESETS;
+
+/**
+ * The "frame" action: the model seen from a 3/4 angle (front-right, from above) at the
+ * default distance, which fits it in the view whatever its size.
+ */
+export const FRAME_VIEW = {
+  cameraAzimuth: 35,
+  cameraElevation: 25,
+  cameraDistance: DEFAULT_SETTINGS.cameraDistance,
+} as const satisfies Partial<Settings>;

@@ -20,6 +20,8 @@ export interface PanelActions {
   toggleEquations?: () => void;
   /** "edit side" changed: the equations show that side's values. */
   editSide?: (side: CompareSide) => void;
+  /** Views the model from a 3/4 angle (FRAME_VIEW). */
+  frame?: () => void;
 }
 
 /** The model control's value while a loaded file is shown: it is not a setting, so it never leaves the panel. */
@@ -60,6 +62,10 @@ export class ControlPanel {
       controller.domElement.title = spec.help;
       controller.onChange((value: unknown) => this.onChange(this.patchFor(key, value)));
       this.controllers.set(key, controller);
+    }
+    if (actions.frame) {
+      const frame = { 'frame (F)': actions.frame };
+      this.gui.add(frame, 'frame (F)').domElement.title = 'Views the model from a 3/4 angle: front right, from above, at a distance that fits it.';
     }
     const compare = folders.get('Compare');
     if (compare) {
@@ -156,7 +162,10 @@ export class ControlPanel {
         // A slider over many decades is useless; such ranges get a plain field (still clamped).
         return spec.min > 0 && spec.max / spec.min > 1e4 ? folder.add(this.values, key) : folder.add(this.values, key, spec.min, spec.max, spec.step);
       case 'enum': {
-        const labels = key === 'mode' ? Object.fromEntries(MODES.map((m) => [`${m.key}  ${m.label}`, m.id])) : spec.options;
+        const labels =
+          key === 'mode' ? Object.fromEntries(MODES.map((m) => [`${m.key}  ${m.label}`, m.id]))
+          : key === 'upAxis' ? Object.fromEntries(spec.options.map((axis) => [axis.startsWith('-') ? `−${axis.slice(1).toUpperCase()}` : `+${axis.toUpperCase()}`, axis]))
+          : spec.options;
         return folder.add(this.values, key, labels);
       }
       case 'boolean':

@@ -15,6 +15,7 @@ export class ShortcutHelp {
       ...MODES.map((m): [string, string] => [m.key.toUpperCase(), m.label]),
       ['[ / ]', 'previous / next mode'],
       ['E', 'show or hide the equations'],
+      ['F', 'frame: view the model from a 3/4 angle'],
       ['drag, scroll', 'orbit, zoom (touch: one finger, pinch)'],
       ['?', 'show or hide this list'],
     ];

@@ -1,11 +1,11 @@
-/** Keys: 0-9 and L choose modes as in the seed; [ and ] step through all eleven; E shows the equations. */
+/** Keys: 0-9 and L choose modes as in the seed; [ and ] step through all eleven; E shows the equations; F frames the model. */
 import { MODES, type ModeId } from '../settings/modes.ts';
 
 export function installKeyboardShortcuts(
   target: Window,
   currentMode: () => ModeId,
   selectMode: (mode: ModeId) => void,
-  actions: { toggleEquations?: () => void } = {},
+  actions: { toggleEquations?: () => void; frame?: () => void } = {},
 ): void {
   target.addEventListener('keydown', (event) => {
     if (event.ctrlKey || event.metaKey || event.altKey) return;
@@ -14,6 +14,10 @@ export function installKeyboardShortcuts(
     const key = event.key.toLowerCase();
     if (key === 'e' && actions.toggleEquations) {
       actions.toggleEquations();
+      return;
+    }
+    if (key === 'f' && actions.frame) {
+      actions.frame();
       return;
     }
     const direct = MODES.find((m) => m.key === key);
