@@ -10,6 +10,7 @@ import { sideSettings, type CompareSide } from '../settings/compareSides.ts';
 import { MODES } from '../settings/modes.ts';
 import { PRESETS } from '../settings/presets.ts';
 import { EXPORT_SCALES, type ExportScale } from '../export/captureSize.ts';
+import { applicability } from '../settings/applicability.ts';
 
 export interface PanelActions {
   copyLink?: () => void;
@@ -38,6 +39,8 @@ export class ControlPanel {
   private readonly editing: { side: CompareSide } = { side: 'right' };
   private latest: Settings;
   private loadedModelName: string | null = null;
+  /** The comparison's own controls (edit side, left = right): shown only while comparing. */
+  private readonly comparingControls: Controller[] = [];
 
   constructor(
     initial: Settings,
@@ -69,16 +72,19 @@ export class ControlPanel {
     }
     const compare = folders.get('Compare');
     if (compare) {
-      compare
+      const editSide = compare
         .add(this.editing, 'side', ['right', 'left'])
         .name('edit side')
         .onChange(() => {
           this.update(this.latest);
           actions.editSide?.(this.editing.side);
-        }).domElement.title =
+        });
+      editSide.domElement.title =
         'Which side of the comparison the Enhancement, Blinn-Phong, Toon and Gooch controls edit. The left side keeps its own values; the model, camera and light are shared.';
       const reset = { 'left = right': () => this.onChange({ left: {} }) };
-      compare.add(reset, 'left = right').domElement.title = 'Drops the left side\'s own parameters: it follows the right side again (its mode stays).';
+      const resetControl = compare.add(reset, 'left = right');
+      resetControl.domElement.title = 'Drops the left side\'s own parameters: it follows the right side again (its mode stays).';
+      this.comparingControls.push(editSide, resetControl);
     }
     const presets = this.gui.addFolder('Presets');
     const presetActions = {
@@ -96,6 +102,7 @@ export class ControlPanel {
       this.gui.add(equations, 'equations (E)').domElement.title = 'Shows or hides the current mode\'s equations (sharpening n\', curvature mapping P, reflectance scale G, the style\'s shading formula) with the live parameter values, of the side being edited.';
     }
     this.addExportFolder(actions);
+    this.showWhatApplies();
   }
 
   /** Export scale is a choice of the moment, not a setting: it is not in the URL. */
@@ -145,6 +152,25 @@ export class ControlPanel {
     if (this.loadedModelName !== null) (this.values as unknown as Record<string, unknown>).model = LOADED_FILE;
     for (const name of SIDE_FOLDERS) this.folders.get(name)?.title(left ? `${name} — left side` : name);
     for (const controller of this.controllers.values()) controller.updateDisplay();
+    this.showWhatApplies();
+  }
+
+  /**
+   * Only the controls that act on the current model, mode and estimator are shown (a
+   * parameter overridden by another is disabled); a folder with none left is hidden.
+   */
+  private showWhatApplies(): void {
+    const settings = this.latest;
+    const context = { editedSide: this.editing.side, loadedFile: this.loadedModelName !== null };
+    for (const [key, controller] of this.controllers) {
+      const state = applicability(key, settings, context);
+      controller.show(state !== 'hidden');
+      controller.enable(state === 'shown');
+    }
+    for (const controller of this.comparingControls) controller.show(settings.compare !== 'off');
+    for (const folder of this.folders.values()) {
+      if (folder !== this.gui) folder.show(folder.controllers.some((controller) => !controller._hidden));
+    }
   }
 
   /** A change of one control: to the left side's own values while that side is edited. */
