@@ -45,7 +45,8 @@ test('the left side\'s parameters round-trip through the URL and are validated t
 });
 
 test('"edit side: left" points the shading controls at the left side only', async ({ page }) => {
-  await openApp(page, 'model=sphere&tessellation=10000&compare=split');
+  // an enhanced left side: the panel shows the sharpening controls only where they act
+  await openApp(page, 'model=sphere&tessellation=10000&compare=split&compareLeftMode=enhanced-gooch');
   await page.locator('.lil-title', { hasText: 'Compare' }).click();
   await page.locator('.lil-controller', { hasText: 'edit side' }).locator('select').selectOption('left');
   await expect(page.locator('.lil-title', { hasText: 'Enhancement — left side' })).toBeVisible();
