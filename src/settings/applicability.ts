@@ -73,6 +73,8 @@ export function applicability(key: ParameterKey, settings: Settings, context: Pa
   switch (key) {
     case 'tessellation':
       return !context.loadedFile && GENERATED_MODELS.has(settings.model) ? 'shown' : 'hidden';
+    case 'creaseAngle':
+      return settings.creases === 'off' ? 'hidden' : 'shown';
     case 'compareLeftMode':
       return comparing ? 'shown' : 'hidden';
     case 'splitPosition':

@@ -34,6 +34,9 @@ export const DEFAULT_SETTINGS: Readonly<Settings> = Object.freeze({
   tessellation: 40_000,
   modelScale: 1,
   upAxis: 'y',
+  // Measured (docs/creases.md): at 60 degrees 'auto' splits fandisk and no scan or built-in model.
+  creases: 'auto',
+  creaseAngle: 60,
   compare: 'off',
   compareLeftMode: 'auto',
   left: Object.freeze({}),
@@ -44,7 +47,7 @@ export const DEFAULT_SETTINGS: Readonly<Settings> = Object.freeze({
   lambdaCurv: 0.08,
   linkLambdas: false,
   alpha: 2,
-  curvatureMethod: 'shape-operator',
+  curvatureMethod: 'vertex',
   hessianForeshortening: 0,
   curvatureRange: 10,
   reflectanceScaling: 'all-styles',

@@ -31,9 +31,11 @@ async function handle(request: GeometryRequest): Promise<void> {
   try {
     if (request.type === 'prepare') {
       const start = performance.now();
-      const raw = request.source.kind === 'builtin' ? await builtinModel(request.source.id, request.source.tessellation) : request.source;
+      const { source } = request;
+      if (source.kind === 'shown' && !current) throw new Error('no mesh prepared yet');
+      const raw = source.kind === 'builtin' ? await builtinModel(source.id, source.tessellation) : source.kind === 'shown' ? current! : source;
       const prepared = prepareMesh(raw.positions, raw.indices, request.sigma, (fraction, stage) =>
-        reply({ type: 'progress', jobId, stage, fraction }),
+        reply({ type: 'progress', jobId, stage, fraction }), request.creases,
       );
       current = prepared;
       // Copies go to the app; the Worker keeps its own for later re-smoothing.
@@ -51,10 +53,12 @@ async function handle(request: GeometryRequest): Promise<void> {
         geometry.shadingNormals.buffer,
         geometry.smoothedNormals.buffer,
       ]);
-    } else if (request.type === 'vertexCurvature') {
+    } else if (request.type === 'vertexCurvature' || request.type === 'curvatureOfNormals') {
       if (!current) throw new Error('no mesh prepared yet');
+      const normals = request.type === 'curvatureOfNormals' ? request.normals : current.shadingNormals;
+      if (normals.length !== current.positions.length) throw new Error('the normals belong to another mesh');
       const start = performance.now();
-      const { meanCurvature } = computeVertexCurvature(current, current.shadingNormals);
+      const { meanCurvature } = computeVertexCurvature(current, normals);
       for (let i = 0; i < meanCurvature.length; i++) meanCurvature[i] *= current.radius;
       reply({ type: 'vertexCurvature', jobId, curvature: meanCurvature, milliseconds: performance.now() - start }, [meanCurvature.buffer]);
     } else {

@@ -22,6 +22,12 @@ test('tessellation only for a generated shape, not for bumpy, the bunny or a loa
   expect(applicability('tessellation', at({ model: 'torus' }), { ...right, loadedFile: true })).toBe('hidden');
 });
 
+test('the crease angle only while hard edges are kept (auto or on)', () => {
+  expect(applicability('creaseAngle', at({ creases: 'off' }), right)).toBe('hidden');
+  expect(applicability('creaseAngle', at({ creases: 'auto' }), right)).toBe('shown');
+  expect(applicability('creaseAngle', at({ creases: 'on' }), right)).toBe('shown');
+});
+
 test('hessian foreshortening only with the hessian estimator, where curvature is used', () => {
   expect(applicability('hessianForeshortening', at({ curvatureMethod: 'hessian' }), right)).toBe('shown');
   for (const method of ['shape-operator', 'vertex', 'seed'] as const) {
