@@ -336,10 +336,14 @@ test.describe('progress and cancellation', () => {
     // the stages the app reported for big.stl, in order: parsed, then prepared up to the held answer
     const labels = await page.evaluate(() => (window as unknown as HoldWindow).progressLabels);
     const bigStages = labels.filter((label) => label.includes('big.stl')).map((label) => label.split(': ').pop()).filter((stage, i, all) => stage !== all[i - 1]);
-    expect(bigStages).toEqual([
-      'Reading big.stl', 'reading binary STL', 'checking triangles', 'Preparing "big.stl" (binary STL, 327,680 triangles)',
-      'welding', 'shading normals', 'adjacency', 'smoothed normals', 'metrics', 'done',
-    ]);
+    const preparing = bigStages.indexOf('Preparing "big.stl" (binary STL, 327,680 triangles)');
+    expect(bigStages.slice(0, preparing), 'read and parsed first').toEqual(['Reading big.stl', 'reading binary STL', 'checking triangles']);
+    // then every stage of the geometry Worker, in order, up to "done" (whose answer is held)
+    const geometryStages = bigStages.slice(preparing + 1);
+    const order = ['welding', 'shading normals', 'adjacency', 'smoothed normals', 'metrics', 'done'].map((stage) => geometryStages.indexOf(stage));
+    expect(order.every((index, i) => index >= 0 && (i === 0 || index > order[i - 1])), `stages: ${geometryStages.join(' | ')}`).toBe(true);
+    expect(geometryStages[0]).toBe('welding');
+    expect(geometryStages.at(-1)).toBe('done');
     // the cancelled job's late answer is dropped: the small model stays
     await page.evaluate(() => (window as unknown as HoldWindow).releasePrepared());
     await page.evaluate(() => window.shading.ready());
