@@ -1,6 +1,6 @@
 /** Start-up: read the URL into Settings, build the viewer, attach the UI and the API. */
 import { ShadingApp } from './app/ShadingApp.ts';
-import { DEFAULT_SETTINGS } from './settings/presets.ts';
+import { DEFAULT_SETTINGS, FRAME_VIEW } from './settings/presets.ts';
 import { settingsFromQuery, queryFromSettings, modelUrlFromQuery, queryWithModelUrl } from './settings/urlState.ts';
 import { validatePatch } from './settings/validateSettings.ts';
 import type { ControlPanel } from './ui/ControlPanel.ts';
@@ -41,13 +41,18 @@ function start(): void {
 
   const initial = settingsFromQuery(window.location.search, { ...DEFAULT_SETTINGS }, warn);
   const app = new ShadingApp(canvas, initial);
+  const frame = () => void app.set(FRAME_VIEW);
   const layout = new OverlayLayout(root);
   const sheets = new OneSheetAtATime();
   const legend = new CurvatureLegend(layout.bottom);
   const copyLink = () => {
+    const startedAt = performance.now();
     navigator.clipboard.writeText(window.location.href).then(
-      () => status.showNotice('Link copied: it reproduces this view.'),
-      () => status.showError(`Could not copy to the clipboard; the link is the page address: ${window.location.href}`),
+      () => {
+        status.resolved('clipboard', startedAt);
+        status.showNotice('Link copied: it reproduces this view.');
+      },
+      () => status.showError(`Could not copy to the clipboard; the link is the page address: ${window.location.href}`, 'clipboard'),
     );
   };
   // Exports carry the same query as the address bar (a downloaded model's URL included).
@@ -62,12 +67,14 @@ function start(): void {
     restored: () => onSettingsChanged(app.get(), false),
   });
   const saveExport = async (kind: 'image' | 'figure', scale: number) => {
+    const startedAt = performance.now();
     try {
       const result = kind === 'image' ? await exporter.png(scale) : await exporter.figure(scale);
       downloadBlob(result.blob, result.fileName);
+      status.resolved('export', startedAt);
       status.showNotice(`Saved ${result.fileName} (${result.width} × ${result.height} px).`);
     } catch (error) {
-      status.showError(`Could not export the ${kind}: ${error instanceof Error ? error.message : String(error)}`);
+      status.showError(`Could not export the ${kind}: ${error instanceof Error ? error.message : String(error)}`, 'export');
     }
   };
   // The panel (and lil-gui with it) is a chunk of its own: an embed without it never loads it.
@@ -88,6 +95,7 @@ function start(): void {
       saveFigure: (scale) => saveExport('figure', scale),
       toggleEquations: () => equations.toggle(),
       editSide: (side) => equations.showSide(side),
+      frame,
     });
     panel = created;
     // on a phone the panel starts folded to its title bar, and gives way to the equations and the probe
@@ -164,7 +172,7 @@ function start(): void {
   };
   const loader = new ModelLoader(app, {
     progress: (label, fraction) => status.setProgress(label, fraction),
-    error: (message) => status.showError(message),
+    error: (message) => status.showError(message, 'model'),
     loaded: (model) => {
       modelUrl = model.url;
       loadedModelName = model.name;
@@ -178,7 +186,7 @@ function start(): void {
   modelInput = new ModelInput(root, null, {
     loadFile: (file, siblings) => void loader.loadFile(file, siblings),
     loadUrl: (url) => void loader.loadUrl(url),
-    problem: (message) => status.showError(message),
+    problem: (message) => status.showError(message, 'model'),
   });
   layout.bottom.append(modelInput.statusLine);
   const queryModelUrl = modelUrlFromQuery(window.location.search);
@@ -203,9 +211,10 @@ function start(): void {
   };
   app.on('settingsChanged', onSettingsChanged);
   app.on('progress', (label, fraction) => status.setProgress(label, fraction));
-  app.on('error', (message) => status.showError(message));
+  app.on('error', (message, topic) => status.showError(message, topic));
+  app.on('resolved', (topic, startedAt) => status.resolved(topic, startedAt));
 
-  installKeyboardShortcuts(window, () => app.get().mode, (mode) => void app.set({ mode }), { toggleEquations: () => equations.toggle() });
+  installKeyboardShortcuts(window, () => app.get().mode, (mode) => void app.set({ mode }), { toggleEquations: () => equations.toggle(), frame });
   new ShortcutHelp(root);
   const pixelProbe = new PixelProbe(root, canvas, (x, y) => app.probe(x, y), () => app.get(), layout.stack);
   sheets.add(pixelProbe);

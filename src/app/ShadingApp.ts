@@ -21,6 +21,8 @@ import { GeometryWorkerClient, SupersededError } from './GeometryWorkerClient.ts
 import { VertexCurvatureCache } from './VertexCurvatureCache.ts';
 import { fitCaptureSize, type CapturedImage } from '../export/captureSize.ts';
 import type { PreparedGeometry } from '../workers/geometryProtocol.ts';
+import type { MessageTopic } from './messageTopic.ts';
+import { upAxisRotation } from '../render/upAxis.ts';
 import type { CreaseSetting } from '../geometry/creaseChoice.ts';
 
 const FIELD_OF_VIEW_DEGREES = 35;
@@ -31,7 +33,9 @@ export interface AppEvents {
   /** Long work started, progressed or ended (fraction null = done). */
   progress: (label: string, fraction: number | null) => void;
   /** Something the user must be told about; the app keeps what it had. */
-  error: (message: string) => void;
+  error: (message: string, topic?: MessageTopic) => void;
+  /** Work of the topic started at `startedAt` (performance.now()) succeeded: older problems about it are past. */
+  resolved: (topic: MessageTopic, startedAt: number) => void;
   /** A frame was drawn; `still` for the supersampled one drawn once the view rests. */
   rendered: (still: boolean) => void;
 }
@@ -65,7 +69,7 @@ export class ShadingApp {
   private readonly materials = new ShadingMaterials();
   private readonly worker = new GeometryWorkerClient();
   private readonly mesh = new THREE.Mesh(new THREE.BufferGeometry(), undefined);
-  private readonly listeners: Listeners = { settingsChanged: new Set(), progress: new Set(), error: new Set(), rendered: new Set() };
+  private readonly listeners: Listeners = { settingsChanged: new Set(), progress: new Set(), error: new Set(), resolved: new Set(), rendered: new Set() };
 
   private settings: Settings;
   private geometryInfo: PreparedGeometry | null = null;
@@ -80,8 +84,11 @@ export class ShadingApp {
   private preparingModels = 0;
   /** Per-vertex curvatures of the current mesh (vertex estimators), computed in the Worker on first need. */
   private readonly vertexCurvatures = new VertexCurvatureCache(this.worker, {
-    arrived: () => this.applyAll(),
-    failed: (message) => this.emit('error', message),
+    arrived: () => {
+      this.applyAll();
+      this.emit('resolved', 'vertex-curvature', performance.now());
+    },
+    failed: (message) => this.emit('error', message, 'vertex-curvature'),
     track: (work) => this.track(work),
   });
   private depthGradientPass: DepthGradientPass | null = null;
@@ -373,16 +380,18 @@ export class ShadingApp {
    */
   async loadTriangles(label: string, positions: Float32Array, indices: Uint32Array | null): Promise<void> {
     const sigma = this.settings.sigma;
+    const startedAt = performance.now();
     const work = (async () => {
       this.emit('progress', `Preparing ${label}`, 0);
       this.preparingModels++;
       try {
         const geometry = await this.worker.prepareTriangles(positions, indices, sigma, this.creaseSetting(), (stage, fraction) => this.emit('progress', `${label}: ${stage}`, fraction));
         this.useGeometry(geometry, sigma);
+        this.emit('resolved', 'model', startedAt);
       } catch (error) {
         if (error instanceof SupersededError) return;
         const message = `Could not prepare ${label}: ${messageOf(error)}`;
-        this.emit('error', message);
+        this.emit('error', message, 'model');
         throw new Error(message);
       } finally {
         this.emit('progress', '', null);
@@ -725,13 +734,15 @@ export class ShadingApp {
 
   private async loadModel(): Promise<void> {
     const { model, sigma, tessellation } = this.settings;
+    const startedAt = performance.now();
     this.emit('progress', `Preparing ${model}`, 0);
     this.preparingModels++;
     try {
       const geometry = await this.worker.prepareBuiltin(model, tessellation, sigma, this.creaseSetting(), (stage, fraction) => this.emit('progress', `${model}: ${stage}`, fraction));
       this.useGeometry(geometry, sigma);
+      this.emit('resolved', 'model', startedAt);
     } catch (error) {
-      if (!(error instanceof SupersededError)) this.emit('error', `Could not prepare model "${model}": ${messageOf(error)}`);
+      if (!(error instanceof SupersededError)) this.emit('error', `Could not prepare model "${model}": ${messageOf(error)}`, 'model');
     } finally {
       this.emit('progress', '', null);
       this.modelPrepared();
@@ -746,13 +757,15 @@ export class ShadingApp {
   private async reprepareShown(): Promise<void> {
     if (!this.geometryInfo && this.preparingModels === 0) return; // the next model gets the setting
     const sigma = this.settings.sigma;
+    const startedAt = performance.now();
     this.emit('progress', 'Preparing the hard edges', 0);
     this.preparingModels++;
     try {
       const geometry = await this.worker.prepareShown(sigma, this.creaseSetting(), (stage, fraction) => this.emit('progress', `hard edges: ${stage}`, fraction));
       this.useGeometry(geometry, sigma);
+      this.emit('resolved', 'hard-edges', startedAt);
     } catch (error) {
-      if (!(error instanceof SupersededError)) this.emit('error', `Could not prepare the hard edges: ${messageOf(error)}`);
+      if (!(error instanceof SupersededError)) this.emit('error', `Could not prepare the hard edges: ${messageOf(error)}`, 'hard-edges');
     } finally {
       this.emit('progress', '', null);
       this.modelPrepared();
@@ -766,13 +779,15 @@ export class ShadingApp {
 
   private async resmooth(side: CompareSide, sigma: number): Promise<void> {
     this.smoothingFor[side] = sigma;
+    const startedAt = performance.now();
     this.emit('progress', side === 'left' ? 'Smoothing normals (left side)' : 'Smoothing normals', 0);
     try {
       const normals = await this.worker.smooth(sigma, side);
       this.smoothed[side] = { sigma, normals };
       this.applyAll();
+      this.emit('resolved', 'smoothing', startedAt);
     } catch (error) {
-      if (!(error instanceof SupersededError)) this.emit('error', `Could not smooth the normals: ${messageOf(error)}`);
+      if (!(error instanceof SupersededError)) this.emit('error', `Could not smooth the normals: ${messageOf(error)}`, 'smoothing');
     } finally {
       if (this.smoothingFor[side] === sigma) this.smoothingFor[side] = NaN;
       // both sides may smooth at once: the bar goes when the last one is done
@@ -828,8 +843,10 @@ export class ShadingApp {
     this.renderer.setClearColor(new THREE.Color().setRGB(...hexToVector(s.background).toArray(), THREE.SRGBColorSpace), 1);
     if (this.geometryInfo) {
       const [cx, cy, cz] = this.geometryInfo.center;
+      // world = R (scale (p - centre)): the centre stays at the orbit's target whatever the up axis
+      upAxisRotation(s.upAxis, this.mesh.quaternion);
       this.mesh.scale.setScalar(s.modelScale);
-      this.mesh.position.set(-cx, -cy, -cz).multiplyScalar(s.modelScale);
+      this.mesh.position.set(-cx, -cy, -cz).multiplyScalar(s.modelScale).applyQuaternion(this.mesh.quaternion);
       this.materials.uniforms.modelRadius.value = this.geometryInfo.radius * s.modelScale;
     }
     this.applyCamera();

@@ -21,6 +21,10 @@ export type CompareLeftMode = (typeof COMPARE_LEFT_MODES)[number];
 
 export type ReflectanceScalingScope = (typeof REFLECTANCE_SCALING_SCOPES)[number];
 
+/** The model's axis that points up on screen; "y" is +Y (glTF's convention), "-z" is -Z. */
+export const UP_AXES = ['y', '-y', 'z', '-z', 'x', '-x'] as const;
+export type UpAxis = (typeof UP_AXES)[number];
+
 /** A colour as '#rrggbb', used as display values (no colour management, like the seed). */
 export type HexColor = string;
 
@@ -29,6 +33,7 @@ export interface Settings {
   model: ModelId;
   tessellation: number;
   modelScale: number;
+  upAxis: UpAxis;
   creases: CreaseMode;
   creaseAngle: number;
 
@@ -137,6 +142,7 @@ export const SETTINGS_SCHEMA: { readonly [K in ParameterKey]: ParamSpec } = {
   creases: { kind: 'enum', folder: 'Model', label: 'hard edges', options: CREASE_MODES, help: 'Keeps the sharp edges of machined parts hard: where two faces meet at more than the crease angle, the normals (and their smoothed version) are not averaged across the edge, so the shading steps there and the enhancement does not blur it. auto: only on parts whose sharp edges stand apart from the rest of the surface (a CAD part such as fandisk), never on scans, whose sharp edges are noise; on: at every edge sharper than the crease angle; off: every edge is smoothed over. Changing it prepares the model again.' },
   creaseAngle: num('Model', 'crease angle (degrees)', 1, 179, 1, 'How sharp an edge must be to stay hard: the angle between the two faces\' normals, 0 where the surface is flat, 90 at the edge of a cube. Used when hard edges is auto or on.'),
   modelScale: num('Model', 'model scale', 1e-6, 1e6, 0.001, 'Multiplies the model size. Every parameter is in model-relative units, so the picture must not change.'),
+  upAxis: { kind: 'enum', folder: 'Model', label: 'up axis', options: UP_AXES, help: 'Which axis of the model points up: y (+Y, glTF\'s and most formats\' convention), z for scans and CAD parts stored Z-up, a minus sign for the opposite direction. The model is rotated; its mesh data stay as loaded.' },
 
   compare: { kind: 'enum', folder: 'Compare', label: 'compare', options: COMPARE_LAYOUTS, help: 'Before and after: a split view with a draggable divider, two views side by side, or their difference. Both sides share the model, camera and light; each has its own mode and parameters (edit the left side with "edit side").' },
   compareLeftMode: { kind: 'enum', folder: 'Compare', label: 'left side', options: COMPARE_LEFT_MODES, help: 'The mode on the left; "auto" is the plain style of the mode on the right (enhanced Gooch -> Gooch).' },
