@@ -4,7 +4,8 @@
 //   USE_SHARPENING            smoothed-normal varying and unsharp masking (Eq. 6)
 //   SMOOTH_NORMAL_LEFT        (vertex stage) the smoothed normal comes from smoothNormalLeft
 //   USE_CURVATURE             screen-space mean curvature
-//   CURVATURE_METHOD_*        HESSIAN, VERTEX or SEED instead of the shape operator
+//   CURVATURE_METHOD_*        HESSIAN, VERTEX or SEED instead of the shape operator; ANALYTIC
+//                             (report only) with one ANALYTIC_<surface>: the closed form
 //   PASS_DEPTH_GRADIENT       pass 1 of the Hessian method: (g.xy, depth / L, 1)
 //   USE_REFLECTANCE_SCALING   G(delta, P) on each term (Eq. 8)
 //   MEASURE_COLOR             unclamped colour, alpha 1, for float read-back (tests, reports)
@@ -19,7 +20,7 @@ in vec3 vNormal;
 #ifdef USE_SHARPENING
 in vec3 vSmoothNormal;
 #endif
-#ifdef MEASURE_POSITION
+#if defined(MEASURE_POSITION) || defined(CURVATURE_METHOD_ANALYTIC)
 in vec3 vObjectPosition;
 #endif
 

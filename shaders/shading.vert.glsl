@@ -7,7 +7,7 @@ uniform float modelRadius; // characteristic length L, in view-space units
 out vec3 vViewPosition; // view space / L
 out vec3 vNormal;       // view space
 
-#ifdef MEASURE_POSITION
+#if defined(MEASURE_POSITION) || defined(CURVATURE_METHOD_ANALYTIC)
 out vec3 vObjectPosition;
 #endif
 
@@ -35,7 +35,7 @@ void main() {
 #ifdef USE_SHARPENING
   vSmoothNormal = normalMatrix * SMOOTHED_NORMAL;
 #endif
-#ifdef MEASURE_POSITION
+#if defined(MEASURE_POSITION) || defined(CURVATURE_METHOD_ANALYTIC)
   vObjectPosition = position;
 #endif
 #ifdef CURVATURE_METHOD_VERTEX

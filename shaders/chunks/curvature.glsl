@@ -4,6 +4,7 @@
 //   CURVATURE_METHOD_HESSIAN  the paper's image-space method, from a depth-gradient pass
 //   CURVATURE_METHOD_VERTEX   the per-vertex tensor computed on the CPU, interpolated
 //   CURVATURE_METHOD_SEED     the seed's heuristic
+//   CURVATURE_METHOD_ANALYTIC the test surface's closed form (report only, chunks/analyticCurvature.glsl)
 // curvatureValid is set to 0 where the estimator has nothing to measure (edge-on
 // footprints, pixels across silhouettes); the curvature is then 0.
 
@@ -64,6 +65,9 @@ float hessianCurvature() {
 #elif defined(CURVATURE_METHOD_VERTEX)
 in float vVertexCurvature;
 
+#elif defined(CURVATURE_METHOD_ANALYTIC)
+#include "chunks/analyticCurvature.glsl"
+
 #else
 // Over a pixel step the surface moves by dp and its normal by dn = S dp. With
 // G_ij = dp_i . dp_j and B_ij = dp_i . dn_j, H = trace(G^-1 B) / 2. The positions arrive
@@ -96,6 +100,9 @@ float meanCurvature(vec3 positionOverRadius, vec3 normal, float radius) {
 #elif defined(CURVATURE_METHOD_VERTEX)
   curvatureValid = 1.0;
   return vVertexCurvature;
+#elif defined(CURVATURE_METHOD_ANALYTIC)
+  curvatureValid = 1.0;
+  return analyticMeanCurvature(vObjectPosition) * objectRadius;
 #else
   return shapeOperatorCurvature(positionOverRadius, normal);
 #endif

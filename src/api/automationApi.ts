@@ -4,7 +4,8 @@
  *   get()           the current Settings
  *   set(patch)      validates and applies a patch; resolves after the next frame
  *   snapshot()      PNG data URL of the canvas
- *   measure(kind)   float read-back of colour or curvature (see FloatReadback)
+ *   measure(kind)   float read-back: 'color', 'curvature', 'position' or 'triangle' (id, view depth / L);
+ *                   { analyticCurvature: true } shades a test surface with its closed-form curvature
  *   modelInfo()     vertex and triangle counts, radius, mean edge length
  *   resources()     GPU objects alive now (renderer.info) and the mesh's attributes
  *   probe(x, y)     the pixel probe at a canvas point (CSS px from the top left), also shown in the page
@@ -37,7 +38,7 @@ export interface ShadingApi {
   get(): Settings;
   set(patch: Partial<Settings>): Promise<void>;
   snapshot(): Promise<string>;
-  measure(kind: Measurement, width?: number, height?: number): Promise<FloatImage>;
+  measure(kind: Measurement, width?: number, height?: number, options?: { analyticCurvature?: boolean }): Promise<FloatImage>;
   modelInfo(): ReturnType<ShadingApp['modelInfo']>;
   resources(): ReturnType<ShadingApp['resources']>;
   probe(x: number, y: number): Promise<ProbeReading | null>;
@@ -57,9 +58,9 @@ export function createAutomationApi(app: ShadingApp, warn: (message: string) => 
     get: () => app.get(),
     set: (patch) => app.set(validatePatch(patch, warn)),
     snapshot: () => app.snapshot(),
-    measure: (kind, width, height) => {
-      if (kind !== 'color' && kind !== 'curvature' && kind !== 'position') return Promise.reject(new Error(`measure: unknown kind "${String(kind)}"`));
-      return app.measure(kind, width, height);
+    measure: (kind, width, height, options = {}) => {
+      if (kind !== 'color' && kind !== 'curvature' && kind !== 'position' && kind !== 'triangle') return Promise.reject(new Error(`measure: unknown kind "${String(kind)}"`));
+      return app.measure(kind, width, height, { analyticCurvature: options?.analyticCurvature === true });
     },
     modelInfo: () => app.modelInfo(),
     resources: () => app.resources(),

@@ -18,6 +18,8 @@ import type { ShaderVariant, VariantOptions } from '../render/shaderVariant.ts';
 import { GeometryWorkerClient, SupersededError } from './GeometryWorkerClient.ts';
 import { fitCaptureSize, type CapturedImage } from '../export/captureSize.ts';
 import type { PreparedGeometry } from '../workers/geometryProtocol.ts';
+import { renderTriangleIdImage } from '../render/triangleIdImage.ts';
+import { TEST_SURFACE_IDS, type TestSurfaceId } from '../geometry/curvatureTestSurfaces.ts';
 
 const FIELD_OF_VIEW_DEGREES = 35;
 
@@ -65,6 +67,8 @@ export class ShadingApp {
 
   private settings: Settings;
   private geometryInfo: PreparedGeometry | null = null;
+  /** The built-in model shown, or null while a loaded file is shown. */
+  private shownModel: Settings['model'] | null = null;
   /**
    * Smoothed normals shown, per side. The right side's always exist; the left side has
    * its own only while it is compared with a sigma of its own.
@@ -160,13 +164,21 @@ export class ShadingApp {
     return this.canvas.toDataURL('image/png');
   }
 
-  /** Float read-back of the current view, as colour or as curvature. */
-  async measure(kind: Measurement, width?: number, height?: number): Promise<FloatImage> {
+  /**
+   * Float read-back of the current view: colour, curvature, object position, or the
+   * triangle each pixel shows. `analyticCurvature` (test surfaces only) shades with the
+   * closed-form curvature in place of the selected estimator: the reference picture.
+   */
+  async measure(kind: Measurement, width?: number, height?: number, options: { analyticCurvature?: boolean } = {}): Promise<FloatImage> {
     await this.ready();
     const size = this.renderer.getDrawingBufferSize(new THREE.Vector2());
     const [targetWidth, targetHeight] = [width ?? size.x, height ?? size.y];
+    if (kind === 'triangle') {
+      const source = this.geometryInfo ?? { positions: new Float32Array(0), indices: new Uint32Array(0) };
+      return renderTriangleIdImage(this.renderer, this.scene, this.camera, this.mesh, source, this.materials.uniforms.modelRadius.value, targetWidth, targetHeight);
+    }
     const previous = this.mesh.material;
-    const variant = this.effectiveVariant(this.settings, kind);
+    const variant = options.analyticCurvature ? shaderVariant(this.settings, kind, { analyticSurface: this.shownTestSurface() }) : this.effectiveVariant(this.settings, kind);
     try {
       this.updateLight();
       this.renderDepthGradientPass(variant, targetWidth, targetHeight);
@@ -259,6 +271,14 @@ export class ShadingApp {
     };
   }
 
+  private shownTestSurface(): TestSurfaceId {
+    const shown = this.shownModel;
+    if (shown === null || !(TEST_SURFACE_IDS as readonly string[]).includes(shown)) {
+      throw new Error(`the analytic estimator exists only for the test surfaces (${TEST_SURFACE_IDS.join(', ')}); the model shown is ${shown === null ? 'a loaded file' : `"${shown}"`}, which has no closed form`);
+    }
+    return shown as TestSurfaceId;
+  }
+
   /** CPU cost of the last per-vertex curvature computation (vertex estimator), or NaN. */
   vertexCurvatureCost(): number {
     return this.vertexCurvatureMilliseconds;
@@ -281,6 +301,7 @@ export class ShadingApp {
       try {
         const geometry = await this.worker.prepareTriangles(positions, indices, sigma, (stage, fraction) => this.emit('progress', `${label}: ${stage}`, fraction));
         this.useGeometry(geometry, sigma);
+        this.shownModel = null;
       } catch (error) {
         if (error instanceof SupersededError) return;
         const message = `Could not prepare ${label}: ${messageOf(error)}`;
@@ -574,6 +595,7 @@ export class ShadingApp {
     try {
       const geometry = await this.worker.prepareBuiltin(model, tessellation, sigma, (stage, fraction) => this.emit('progress', `${model}: ${stage}`, fraction));
       this.useGeometry(geometry, sigma);
+      this.shownModel = model;
     } catch (error) {
       if (!(error instanceof SupersededError)) this.emit('error', `Could not prepare model "${model}": ${messageOf(error)}`);
     } finally {
@@ -656,6 +678,7 @@ export class ShadingApp {
       this.mesh.scale.setScalar(s.modelScale);
       this.mesh.position.set(-cx, -cy, -cz).multiplyScalar(s.modelScale);
       this.materials.uniforms.modelRadius.value = this.geometryInfo.radius * s.modelScale;
+      this.materials.uniforms.objectRadius.value = this.geometryInfo.radius;
     }
     this.applyCamera();
     this.requestRender();

@@ -19,6 +19,8 @@ type UniformMap = Record<string, THREE.IUniform>;
 export class ShadingMaterials {
   readonly uniforms: UniformMap = {
     modelRadius: { value: 1 },
+    /** The model radius in object-space units (the analytic estimator's closed forms are in them). */
+    objectRadius: { value: 1 },
     lightDirection: { value: new THREE.Vector3(0, 0, 1) },
     lambdaSharp: { value: 0 },
     lambdaCurv: { value: 0 },

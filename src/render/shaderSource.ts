@@ -6,6 +6,8 @@ import vertexShader from '../../shaders/shading.vert.glsl?raw';
 import fragmentShader from '../../shaders/shading.frag.glsl?raw';
 import fullscreenVertexShader from '../../shaders/fullscreen.vert.glsl?raw';
 import differenceFragmentShader from '../../shaders/difference.frag.glsl?raw';
+import triangleIdVertexShader from '../../shaders/triangleId.vert.glsl?raw';
+import triangleIdFragmentShader from '../../shaders/triangleId.frag.glsl?raw';
 
 const chunkFiles = import.meta.glob('../../shaders/chunks/*.glsl', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
 
@@ -28,3 +30,5 @@ export const SHADING_VERTEX_SHADER = resolveIncludes(vertexShader);
 export const SHADING_FRAGMENT_SHADER = resolveIncludes(fragmentShader);
 export const FULLSCREEN_VERTEX_SHADER = resolveIncludes(fullscreenVertexShader);
 export const DIFFERENCE_FRAGMENT_SHADER = resolveIncludes(differenceFragmentShader);
+export const TRIANGLE_ID_VERTEX_SHADER = resolveIncludes(triangleIdVertexShader);
+export const TRIANGLE_ID_FRAGMENT_SHADER = resolveIncludes(triangleIdFragmentShader);

@@ -5,6 +5,7 @@
  */
 import { modeInfo, modeNeeds, scalesReflectance, type ShadingStyle } from '../settings/modes.ts';
 import type { CurvatureMethod, Settings } from '../settings/Settings.ts';
+import type { TestSurfaceId } from '../geometry/curvatureTestSurfaces.ts';
 
 export interface ShaderVariant {
   /** Stable id for caching: the sorted define names. */
@@ -38,7 +39,7 @@ const METHOD_DEFINES: Record<CurvatureMethod, string | null> = {
 export type VariantSettings = Pick<Settings, 'mode' | 'curvatureMethod' | 'reflectanceScaling'>;
 
 /** What a float read-back measures instead of the displayed colour. */
-export type Measurement = 'color' | 'curvature' | 'position' | 'probe';
+export type Measurement = 'color' | 'curvature' | 'position' | 'probe' | 'triangle';
 
 function variantOf(names: string[], extra: Omit<ShaderVariant, 'key' | 'defines'>): ShaderVariant {
   names.sort();
@@ -48,6 +49,11 @@ function variantOf(names: string[], extra: Omit<ShaderVariant, 'key' | 'defines'
 export interface VariantOptions {
   /** The left side of a comparison has a sigma of its own, in a second attribute. */
   leftSmoothedNormal?: boolean;
+  /**
+   * The `analytic` estimator, report only: the closed-form curvature of this test surface
+   * replaces the selected method (it is no setting, so no other model can ask for it).
+   */
+  analyticSurface?: TestSurfaceId;
 }
 
 export function shaderVariant(settings: VariantSettings, measurement?: Measurement, options: VariantOptions = {}): ShaderVariant {
@@ -57,8 +63,10 @@ export function shaderVariant(settings: VariantSettings, measurement?: Measureme
   const needs = probe ? { smoothedNormal: true, curvature: true, reflectanceScaling: true } : modeNeeds(settings.mode);
   const scalingHere = probe || scalesReflectance(settings.mode, settings.reflectanceScaling);
   const curvature = style === 'curvature-view' || scalingHere || measurement === 'curvature';
-  const methodDefine = curvature ? METHOD_DEFINES[settings.curvatureMethod] : null;
+  const analytic = curvature && options.analyticSurface !== undefined;
+  const methodDefine = !curvature ? null : analytic ? 'CURVATURE_METHOD_ANALYTIC' : METHOD_DEFINES[settings.curvatureMethod];
   const names = [STYLE_DEFINES[style]];
+  if (analytic) names.push(`ANALYTIC_${options.analyticSurface!.toUpperCase()}`);
   const leftSmoothed = needs.smoothedNormal && options.leftSmoothedNormal === true;
   if (needs.smoothedNormal) names.push('USE_SHARPENING');
   if (leftSmoothed) names.push('SMOOTH_NORMAL_LEFT');
