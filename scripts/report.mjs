@@ -1,10 +1,15 @@
-// npm run report [-- --sweep tiny|full] [--base-url URL] [--out DIR]
-// Runs the curvature sweep (report.html?autorun=<sweep>) in software-rendered Chromium and
-// writes DIR/results.json, results.csv, index.html and summary.md (DIR defaults to report/).
-// Without --base-url it builds the app and serves it with vite preview on a free port.
+// npm run report [-- --sweep tiny|full] [--base-url URL] [--out DIR] [--picture-only]
+// Runs the curvature and picture-quality sweeps (report.html?autorun=<sweep>) in
+// software-rendered Chromium and writes DIR/results.json, results.csv, picture-quality.csv,
+// index.html and summary.md (DIR defaults to report/). The full sweep also rewrites the
+// table in docs/picture-quality.md. The shared scans are read from $MODELS_DIR (default
+// /work/shared/models) and served to the page at shared-models/<file>; absent ones are
+// skipped with a message naming the folder. --picture-only leaves the analytic surfaces
+// out of the curvature sweep (a quicker picture-quality run; the docs table is still
+// rewritten). Without --base-url it builds the app and serves it with vite preview.
 import { chromium } from '@playwright/test';
 import { spawn, execFileSync } from 'node:child_process';
-import { mkdirSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { createServer } from 'node:net';
 import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -19,6 +24,9 @@ const sweep = option('sweep', 'full');
 const outDir = resolve(root, option('out', 'report'));
 let baseUrl = option('base-url', null);
 if (!['tiny', 'full'].includes(sweep)) throw new Error(`--sweep must be tiny or full, not ${sweep}`);
+const pictureOnly = process.argv.includes('--picture-only');
+const modelsDir = resolve(process.env.MODELS_DIR ?? '/work/shared/models');
+const started = Date.now();
 
 const freePort = () =>
   new Promise((resolvePort) => {
@@ -45,10 +53,21 @@ if (!baseUrl) {
 
 const browser = await chromium.launch({ executablePath: chromiumPath, args: swiftShaderArgs });
 try {
-  const page = await browser.newPage({ viewport: { width: 1000, height: 900 } });
+  const context = await browser.newContext({ viewport: { width: 1000, height: 900 } });
+  // the shared scans, from the models folder (never copied into the repository)
+  await context.route('**/shared-models/*', async (route) => {
+    const file = decodeURIComponent(new URL(route.request().url()).pathname.split('/').pop());
+    const path = resolve(modelsDir, file);
+    if (!/^[\w.-]+\.obj$/.test(file) || !existsSync(path)) {
+      console.log(`skipped ${file}: not found in ${modelsDir} (set MODELS_DIR to the folder of the scanned models)`);
+      return route.fulfill({ status: 404, body: `${file} not found in ${modelsDir}` });
+    }
+    return route.fulfill({ status: 200, contentType: 'text/plain', body: readFileSync(path) });
+  });
+  const page = await context.newPage();
   page.on('pageerror', (error) => console.error(`[page error] ${error.message}`));
   let lastStatus = '';
-  const url = new URL(`report.html?autorun=${sweep}`, baseUrl).href;
+  const url = new URL(`report.html?autorun=${sweep}&modelsDir=${encodeURIComponent(modelsDir)}${pictureOnly ? '&pictureOnly=1' : ''}`, baseUrl).href;
   console.log(`running the ${sweep} sweep at ${url}`);
   await page.goto(url);
   await page.waitForFunction(() => window.curvatureReport !== undefined);
@@ -67,8 +86,22 @@ try {
   writeFileSync(resolve(outDir, 'results.csv'), files.csv);
   writeFileSync(resolve(outDir, 'index.html'), files.html);
   writeFileSync(resolve(outDir, 'summary.md'), files.markdown);
+  writeFileSync(resolve(outDir, 'picture-quality.csv'), files.pictureCsv);
   console.log(files.markdown);
-  console.log(`wrote ${['results.json', 'results.csv', 'index.html', 'summary.md'].map((f) => resolve(outDir, f)).join(', ')}`);
+  console.log(`wrote ${['results.json', 'results.csv', 'picture-quality.csv', 'index.html', 'summary.md'].map((f) => resolve(outDir, f)).join(', ')}`);
+  if (sweep === 'full') {
+    // docs/picture-quality.md carries the table between its markers
+    const docs = resolve(root, 'docs/picture-quality.md');
+    const [begin, end] = ['<!-- picture-quality-table:begin (npm run report rewrites this) -->', '<!-- picture-quality-table:end -->'];
+    const text = readFileSync(docs, 'utf8');
+    const [from, to] = [text.indexOf(begin), text.indexOf(end)];
+    if (from < 0 || to < from) throw new Error(`${docs} lacks the markers ${begin} ... ${end}`);
+    const command = `npm run report${pictureOnly ? ' -- --picture-only' : ''}`;
+    const table = `\n\nMeasured by \`${command}\` on \`${JSON.parse(files.json).renderer}\`, ${new Date().toISOString().slice(0, 10)} (${((Date.now() - started) / 1000).toFixed(0)} s for the whole run).\n\n${files.pictureMarkdown}\n`;
+    writeFileSync(docs, text.slice(0, from + begin.length) + table + text.slice(to));
+    console.log(`rewrote the table in ${docs}`);
+  }
+  console.log(`report run took ${((Date.now() - started) / 1000).toFixed(0)} s`);
 } finally {
   await browser.close();
   preview?.kill();

@@ -108,33 +108,59 @@ export interface TriangleImage {
   covered: Uint8Array;
 }
 
+export const FACET_TILE_PIXELS = 8;
+
 /**
  * Facet contrast: a curvature that is piecewise constant (or linear) per triangle jumps
  * where the triangle changes. Neighbours whose depths differ by more than
  * `maxDepthStepPerDepth` x their depth are across a silhouette or an occlusion, not across
  * a mesh edge, and are left out of both means.
+ *
+ * The two means are compared tile by tile (tiles of `tilePixels`, pooled with the tile's
+ * pair count as weight): where triangles are small on screen (grazing views, dense parts)
+ * the per-pixel |dK| is larger and nearly every pair crosses an edge, so pooled over the
+ * whole image the ratio would measure where the small triangles are, not facets.
  */
-export function facetContrast(curvature: ScalarImage, triangles: TriangleImage, maxDepthStepPerDepth: number): number {
+export function facetContrast(curvature: ScalarImage, triangles: TriangleImage, maxDepthStepPerDepth: number, tilePixels = FACET_TILE_PIXELS): number {
   const { width, height, values } = curvature;
   if (triangles.width !== width || triangles.height !== height) throw new Error('facetContrast: the curvature and triangle images differ in size');
   const covered = (i: number) => curvature.covered[i] && triangles.covered[i];
-  const across = new MeanAbsolute();
-  const inside = new MeanAbsolute();
-  const pair = (i: number, j: number) => {
+  const tilesX = Math.ceil(width / tilePixels);
+  const tileCount = tilesX * Math.ceil(height / tilePixels);
+  const acrossSum = new Float64Array(tileCount), acrossCount = new Float64Array(tileCount);
+  const insideSum = new Float64Array(tileCount), insideCount = new Float64Array(tileCount);
+  const pair = (i: number, j: number, tile: number) => {
     if (!covered(i) || !covered(j)) return;
     const za = triangles.depth[i];
     const zb = triangles.depth[j];
     if (!(Math.abs(za - zb) <= maxDepthStepPerDepth * Math.min(za, zb))) return;
-    (triangles.triangle[i] === triangles.triangle[j] ? inside : across).add(values[j] - values[i]);
+    const step = Math.abs(values[j] - values[i]);
+    if (!Number.isFinite(step)) return;
+    if (triangles.triangle[i] === triangles.triangle[j]) {
+      insideSum[tile] += step;
+      insideCount[tile]++;
+    } else {
+      acrossSum[tile] += step;
+      acrossCount[tile]++;
+    }
   };
   for (let y = 0; y < height; y++) {
     for (let x = 0; x < width; x++) {
       const i = y * width + x;
-      if (x + 1 < width) pair(i, i + 1);
-      if (y + 1 < height) pair(i, i + width);
+      const tile = Math.floor(y / tilePixels) * tilesX + Math.floor(x / tilePixels);
+      if (x + 1 < width) pair(i, i + 1, tile);
+      if (y + 1 < height) pair(i, i + width, tile);
     }
   }
-  return across.mean / inside.mean;
+  let across = 0;
+  let inside = 0;
+  for (let t = 0; t < tileCount; t++) {
+    if (!acrossCount[t] || !insideCount[t]) continue; // a tile needs both kinds to compare them
+    const weight = acrossCount[t] + insideCount[t];
+    across += (weight * acrossSum[t]) / acrossCount[t];
+    inside += (weight * insideSum[t]) / insideCount[t];
+  }
+  return across / inside;
 }
 
 export interface PictureError {

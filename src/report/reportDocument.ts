@@ -5,6 +5,7 @@
  */
 import type { SweepResult, SweepRow } from './sweep.ts';
 import type { CurvatureMethod } from '../settings/Settings.ts';
+import { pictureQualityHtml, pictureQualityMarkdown } from './pictureQualityDocument.ts';
 
 const ESTIMATOR_COLORS: Record<CurvatureMethod, string> = {
   'shape-operator': '#1f77b4',
@@ -110,6 +111,7 @@ export function reportHtml(result: SweepResult): string {
 <h2>Targets</h2>${table(['target', 'measured', 'limit', ''], result.targets.map((t) => [t.name, percent(t.measured), percent(t.limit), t.pass ? 'pass' : 'FAIL']))}
 <h2>Invariance (shape-operator, sphere)</h2>${table(['case', 'median estimate', 'median error', 'change'], result.invariance.map((r) => [r.label, r.medianEstimate.toPrecision(6), percent(r.medianError), percent(r.change)]))}
 ${sections.join('\n')}
+${result.pictureQuality ? pictureQualityHtml(result.pictureQuality) : ''}
 </body></html>`;
 }
 
@@ -137,5 +139,6 @@ export function reportMarkdownSummary(result: SweepResult): string {
     '|---|---|---|---|',
     ...result.targets.map((t) => `| ${t.name} | ${percent(t.measured)} | ${percent(t.limit)} | ${t.pass ? 'pass' : 'FAIL'} |`),
   ];
+  if (result.pictureQuality) lines.push('', '## Picture quality', '', pictureQualityMarkdown(result.pictureQuality));
   return lines.join('\n') + '\n';
 }

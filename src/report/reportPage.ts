@@ -1,18 +1,25 @@
 /**
- * report.html: runs the curvature sweep in this browser and shows the report. Also the
- * entry point of `npm run report` (scripts/report.mjs opens it with ?autorun=<sweep>).
+ * report.html: runs the curvature sweep, then the picture-quality sweep, in this browser
+ * and shows the report. Also the entry point of `npm run report` (scripts/report.mjs opens
+ * it with ?autorun=<sweep>). The shared scans are fetched from shared-models/<file>
+ * (the script serves its models folder there; ?modelsDir= only names it in messages).
+ * ?pictureOnly=1 leaves the analytic surfaces out of the curvature sweep (its invariance
+ * runs and targets still run), for quicker picture-quality runs.
  */
 import { ShadingApp } from '../app/ShadingApp.ts';
 import { DEFAULT_SETTINGS } from '../settings/presets.ts';
 import { checkWebGL2 } from '../app/checkWebGL2.ts';
 import { runSweep, SWEEPS, type SweepResult } from './sweep.ts';
 import { reportCsv, reportHtml, reportMarkdownSummary } from './reportDocument.ts';
+import { PICTURE_QUALITY_SWEEPS, runPictureQuality, type PictureQualityHost } from './pictureQualitySweep.ts';
+import { pictureQualityCsv, pictureQualityMarkdown } from './pictureQualityDocument.ts';
+import { parseObj } from '../geometry/parseObj.ts';
 import './reportPage.css';
 
 export interface CurvatureReportApi {
   run(sweep: keyof typeof SWEEPS): Promise<SweepResult>;
   result: SweepResult | null;
-  files(): { json: string; csv: string; html: string; markdown: string } | null;
+  files(): { json: string; csv: string; html: string; markdown: string; pictureCsv: string; pictureMarkdown: string } | null;
   done: boolean;
   error: string | null;
 }
@@ -48,7 +55,15 @@ function start(): void {
     result: null,
     done: false,
     error: problem,
-    files: () => (api.result ? { json: JSON.stringify(api.result, null, 1), csv: reportCsv(api.result), html: reportHtml(api.result), markdown: reportMarkdownSummary(api.result) } : null),
+    files: () => {
+      const result = api.result;
+      if (!result) return null;
+      const picture = result.pictureQuality;
+      return {
+        json: JSON.stringify(result, null, 1), csv: reportCsv(result), html: reportHtml(result), markdown: reportMarkdownSummary(result),
+        pictureCsv: picture ? pictureQualityCsv(picture) : '', pictureMarkdown: picture ? pictureQualityMarkdown(picture) : '',
+      };
+    },
     run: async () => {
       throw new Error(problem ?? 'not ready');
     },
@@ -77,11 +92,31 @@ function start(): void {
       status.textContent = `${done} / ${total}: ${label}`;
     },
   };
+  const query = new URLSearchParams(location.search);
+  const modelsDir = query.get('modelsDir') ?? 'the models folder';
+  const pictureHost: PictureQualityHost = {
+    ...host,
+    onProgress: (label) => (status.textContent = `picture quality: ${label}`),
+    async loadScan(file) {
+      let response: Response;
+      try {
+        response = await fetch(`shared-models/${encodeURIComponent(file)}`);
+      } catch (error) {
+        return `could not fetch shared-models/${file}: ${error instanceof Error ? error.message : String(error)}`;
+      }
+      if (!response.ok) return `not found in ${modelsDir} (shared-models/${file} answered ${response.status}; set MODELS_DIR to the folder of the scanned models)`;
+      const mesh = parseObj(await response.text());
+      await app.loadTriangles(file, mesh.positions, mesh.indices);
+      return null;
+    },
+  };
   api.run = async (name) => {
     runButton.disabled = true;
     api.done = false;
     try {
-      const result = await runSweep(host, SWEEPS[name]);
+      const config = query.get('pictureOnly') === '1' ? { ...SWEEPS[name], surfaces: [] } : SWEEPS[name];
+      const result = await runSweep(host, config);
+      result.pictureQuality = await runPictureQuality(pictureHost, PICTURE_QUALITY_SWEEPS[name]);
       api.result = result;
       const files = api.files()!;
       frame.srcdoc = files.html;
@@ -91,6 +126,8 @@ function start(): void {
         download('results.csv', files.csv, 'text/csv', 'results.csv'),
         document.createTextNode(' '),
         download('report.html', files.html, 'text/html', 'report.html'),
+        document.createTextNode(' '),
+        download('picture-quality.csv', files.pictureCsv, 'text/csv', 'picture-quality.csv'),
       );
       status.textContent = `done in ${result.seconds.toFixed(0)} s on ${result.renderer}`;
       return result;

@@ -8,6 +8,7 @@ import type { CurvatureMethod } from '../settings/Settings.ts';
 import { TEST_SURFACES, type TestSurfaceId } from '../geometry/curvatureTestSurfaces.ts';
 import { curvatureError, DEFAULT_SILHOUETTE_BAND_PIXELS, type CurvatureErrorResult } from './curvatureError.ts';
 import { timeFrames, type TimingMethod } from './frameTiming.ts';
+import type { PictureQualityResult } from './pictureQualitySweep.ts';
 
 export interface SweepConfig {
   name: string;
@@ -80,6 +81,8 @@ export interface SweepResult {
   invariance: InvarianceRun[];
   targets: TargetCheck[];
   seconds: number;
+  /** The picture-quality sweep (reportPage runs it after this one). */
+  pictureQuality?: PictureQualityResult;
 }
 
 /** The camera every run uses: oblique, so no surface is seen only face-on. */

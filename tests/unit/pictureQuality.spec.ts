@@ -58,6 +58,16 @@ test('facet contrast: 1 when the triangles do not show, the step ratio when they
   expect(facetContrast(image((x, y) => x + y + 5 * Math.floor(x / 4)), stripes, 0.1)).toBeCloseTo(6, 5);
 });
 
+test('facet contrast compares edges with insides tile by tile: small triangles where |dK| is large do not count as facets', () => {
+  // left: 16-px triangles and unit steps; right, another part further back: 1-px triangles
+  // (every pair crosses an edge) and steps of 4
+  const curvature = image((x, y) => (x < 32 ? x + y : 4 * x + 4 * y));
+  const mixed = triangles((x, y) => (x < 32 ? Math.floor(x / 16) : 1000 + y * W + x), (x) => (x < 32 ? 5 : 9));
+  expect(facetContrast(curvature, mixed, 0.1)).toBeCloseTo(1, 5);
+  // pooled over the whole image (one tile) the same picture would read as faceted
+  expect(facetContrast(curvature, mixed, 0.1, 1024)).toBeGreaterThan(2);
+});
+
 test('facet contrast leaves out pairs across an occlusion (a depth jump)', () => {
   // the right half is another part of the model, much further away, with other curvature
   const far = (x: number) => x >= 32;
