@@ -88,7 +88,7 @@ function start(): void {
     },
     onProgress(done: number, total: number, label: string) {
       progress.hidden = false;
-      progress.value = done / total;
+      progress.value = total > 0 ? done / total : 1; // total 0: ?pictureOnly=1
       status.textContent = `${done} / ${total}: ${label}`;
     },
   };

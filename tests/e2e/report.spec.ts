@@ -4,6 +4,7 @@ import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { promisify } from 'node:util';
+import { CURVATURE_METHODS } from '../../src/settings/Settings.ts';
 
 test.setTimeout(600_000);
 
@@ -35,7 +36,51 @@ test('npm run report runs the tiny sweep end to end and writes sane results', as
   const csv = readFileSync(join(out, 'results.csv'), 'utf8').trim().split('\n');
   expect(csv).toHaveLength(1 + result.rows.length);
   const html = readFileSync(join(out, 'index.html'), 'utf8');
-  expect((html.match(/<svg/g) ?? []).length).toBe(2);
+  // two curvature plots (sphere, saddle) and the sphere's picture-error plot
+  expect((html.match(/<svg/g) ?? []).length).toBe(3);
   expect(html).toContain('Pareto front');
-  expect(readFileSync(join(out, 'summary.md'), 'utf8')).toContain('| surface | estimator |');
+  expect(html).toContain('Picture quality');
+  const summary = readFileSync(join(out, 'summary.md'), 'utf8');
+  expect(summary).toContain('| surface | estimator |');
+  expect(summary).toContain('| model | triangles | estimator | quad blockiness |');
+
+  // the tiny picture-quality sweep: the sphere at 2.5k and bumpy, every estimator, 200x150
+  const picture = result.pictureQuality;
+  const estimators = [...CURVATURE_METHODS];
+  expect(picture.rows.map((r: { model: string; estimator: string }) => `${r.model}/${r.estimator}`)).toEqual([
+    ...estimators.map((e) => `sphere 2.5k/${e}`), 'sphere 2.5k/analytic', ...estimators.map((e) => `bumpy/${e}`),
+  ]);
+  type Row = { model: string; estimator: string; blockiness: number; facetContrast: number; roughness: number; frameMilliseconds: number; pictureError: { mean: number; pixels: number } | null };
+  const row = (model: string, estimator: string): Row => picture.rows.find((r: Row) => r.model === model && r.estimator === estimator);
+  for (const r of picture.rows as Row[]) {
+    expect(Number.isFinite(r.roughness), `${r.model} ${r.estimator} roughness`).toBe(true);
+    if (r.estimator === 'analytic') continue;
+    expect(r.frameMilliseconds).toBeGreaterThan(0);
+    for (const value of [r.blockiness, r.facetContrast]) expect(Number.isFinite(value), `${r.model} ${r.estimator}`).toBe(true);
+    if (r.model.startsWith('sphere')) {
+      expect(r.pictureError!.pixels).toBeGreaterThan(5_000);
+      expect(Number.isFinite(r.pictureError!.mean)).toBe(true);
+    } else {
+      expect(r.pictureError).toBeNull();
+    }
+  }
+  // what the metrics are for: dFdx quads show, interpolated per-vertex curvature has none
+  expect(row('bumpy', 'shape-operator').blockiness).toBeGreaterThan(1.05);
+  expect(Math.abs(row('bumpy', 'vertex').blockiness - 1)).toBeLessThan(0.05);
+  expect(row('sphere 2.5k', 'shape-operator').facetContrast).toBeGreaterThan(2);
+  // the closed form has no facets to show: its roughness on the sphere (H = 1 everywhere) is 0
+  expect(row('sphere 2.5k', 'analytic').roughness).toBe(0);
+  expect(picture.crawl.map((c: { mode: string }) => c.mode)).toEqual(['blinn-phong', 'enhanced-blinn-phong']);
+  for (const c of picture.crawl) {
+    expect(c.crawl.temporal).toBeGreaterThan(0);
+    expect(c.crawl.spatial).toBeGreaterThan(0);
+  }
+  // blockiness and facet contrast on both models, the crawl ratio on bumpy (pass or not: the
+  // default's own test is tests/e2e/pictureQuality.spec.ts), roughness once the reference exists
+  const names = picture.targets.map((t: { name: string }) => t.name);
+  expect(names.filter((n: string) => /quad blockiness|facet contrast/.test(n))).toHaveLength(4);
+  expect(names.filter((n: string) => /crawl index/.test(n))).toHaveLength(1);
+  expect(names.filter((n: string) => /roughness/.test(n)).length + picture.unchecked.length).toBeGreaterThan(0);
+  const pictureCsv = readFileSync(join(out, 'picture-quality.csv'), 'utf8').trim().split('\n');
+  expect(pictureCsv).toHaveLength(1 + picture.rows.length);
 });
