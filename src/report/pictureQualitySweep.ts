@@ -40,7 +40,7 @@ export const PICTURE_QUALITY_SWEEPS: Record<'tiny' | 'full', PictureQualityConfi
   },
   full: {
     name: 'full', width: 800, height: 600, surfaces: ['sphere', 'capsule', 'torus', 'ellipsoid', 'saddle', 'wave'], tessellations: [2_500, 10_000],
-    builtins: ['bumpy', 'bunny'], scans: SHARED_SCANS, estimators: [...CURVATURE_METHODS], timingFrames: 20, crawlModels: ['bumpy', 'bunny'], crawlFrames: 30, crawlStepDegrees: 0.5,
+    builtins: ['bumpy', 'bunny'], scans: SHARED_SCANS, estimators: [...CURVATURE_METHODS], timingFrames: 10, crawlModels: ['bumpy', 'bunny'], crawlFrames: 30, crawlStepDegrees: 0.5,
   },
 };
 
