@@ -60,24 +60,28 @@ const isModel = (png, x, y) => {
   return Math.abs(png.data[j] - BACKGROUND[0]) + Math.abs(png.data[j + 1] - BACKGROUND[1]) + Math.abs(png.data[j + 2] - BACKGROUND[2]) > 6;
 };
 
+/** Summed-area table of a per-pixel value: any window's sum in O(1). */
+function integral(width, height, value) {
+  const table = new Float64Array((width + 1) * (height + 1));
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) table[(y + 1) * (width + 1) + x + 1] = value(x, y) + table[y * (width + 1) + x + 1] + table[(y + 1) * (width + 1) + x] - table[y * (width + 1) + x];
+  }
+  return (x0, y0, w, h) => table[(y0 + h) * (width + 1) + x0 + w] - table[y0 * (width + 1) + x0 + w] - table[(y0 + h) * (width + 1) + x0] + table[y0 * (width + 1) + x0];
+}
+
 /** The crop window (8-px grid) inside the model in both pictures where they differ most. */
 function mostDifferentWindow(a, b) {
+  const outside = integral(a.width, a.height, (x, y) => (isModel(a, x, y) && isModel(b, x, y) ? 0 : 1));
+  const difference = integral(a.width, a.height, (x, y) => {
+    const j = 4 * (y * a.width + x);
+    return Math.abs(a.data[j] - b.data[j]) + Math.abs(a.data[j + 1] - b.data[j + 1]) + Math.abs(a.data[j + 2] - b.data[j + 2]);
+  });
   let best = { x: 0, y: 0, score: -1 };
   for (let y0 = 0; y0 + CROP_H <= a.height; y0 += 8) {
     for (let x0 = 0; x0 + CROP_W <= a.width; x0 += 8) {
-      let sum = 0;
-      let inside = true;
-      for (let y = y0; y < y0 + CROP_H && inside; y += 2) {
-        for (let x = x0; x < x0 + CROP_W; x += 2) {
-          if (!isModel(a, x, y) || !isModel(b, x, y)) {
-            inside = false;
-            break;
-          }
-          const j = 4 * (y * a.width + x);
-          sum += Math.abs(a.data[j] - b.data[j]) + Math.abs(a.data[j + 1] - b.data[j + 1]) + Math.abs(a.data[j + 2] - b.data[j + 2]);
-        }
-      }
-      if (inside && sum > best.score) best = { x: x0, y: y0, score: sum };
+      if (outside(x0, y0, CROP_W, CROP_H) > 0) continue;
+      const score = difference(x0, y0, CROP_W, CROP_H);
+      if (score > best.score) best = { x: x0, y: y0, score };
     }
   }
   if (best.score < 0) throw new Error(`no ${CROP_W}x${CROP_H} window lies inside the model in both pictures`);
