@@ -5,6 +5,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { promisify } from 'node:util';
 import { CURVATURE_METHODS } from '../../src/settings/Settings.ts';
+import { ESTIMATORS } from '../../src/report/sweep.ts';
 
 test.setTimeout(600_000);
 
@@ -15,7 +16,7 @@ test('npm run report runs the tiny sweep end to end and writes sane results', as
 
   const result = JSON.parse(readFileSync(join(out, 'results.json'), 'utf8'));
   expect(result.renderer).toMatch(/\S/);
-  expect(result.rows).toHaveLength(2 * 4); // sphere and saddle x four estimators
+  expect(result.rows).toHaveLength(2 * ESTIMATORS.length); // sphere and saddle x every estimator
   for (const row of result.rows) {
     expect(['gpu-timer-query', 'readpixels-wall-clock']).toContain(row.timing);
     expect(row.frameMilliseconds).toBeGreaterThan(0);
