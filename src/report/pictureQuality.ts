@@ -108,59 +108,60 @@ export interface TriangleImage {
   covered: Uint8Array;
 }
 
-export const FACET_TILE_PIXELS = 8;
-
 /**
- * Facet contrast: a curvature that is piecewise constant (or linear) per triangle jumps
- * where the triangle changes. Neighbours whose depths differ by more than
- * `maxDepthStepPerDepth` x their depth are across a silhouette or an occlusion, not across
- * a mesh edge, and are left out of both means.
+ * Facet contrast: a curvature that is piecewise constant per triangle jumps where the
+ * triangle changes. Neighbours whose depths differ by more than `maxDepthStepPerDepth` x
+ * their depth are across a silhouette or an occlusion, not across a mesh edge, and are
+ * left out.
  *
- * The two means are compared tile by tile (tiles of `tilePixels`, pooled with the tile's
- * pair count as weight): where triangles are small on screen (grazing views, dense parts)
- * the per-pixel |dK| is larger and nearly every pair crosses an edge, so pooled over the
- * whole image the ratio would measure where the small triangles are, not facets.
+ * Each pair across an edge (pixels in triangles A and B) is compared with the pairs inside
+ * those same two triangles: the ratio is sum |dK| across / sum of (mean inside |dK| of A
+ * + of B) / 2, over the across pairs whose two triangles both have inside pairs. Compared
+ * image-wide, a field that is smooth but varies at the scale of the vertices would read as
+ * faceted wherever triangles are small on screen: there the per-pixel |dK| is larger and
+ * nearly every pair crosses an edge. Compared edge by edge, a continuous interpolated
+ * field reads about 1 (at most 1 for a linear one) and a piecewise-constant one far above.
  */
-export function facetContrast(curvature: ScalarImage, triangles: TriangleImage, maxDepthStepPerDepth: number, tilePixels = FACET_TILE_PIXELS): number {
+export function facetContrast(curvature: ScalarImage, triangles: TriangleImage, maxDepthStepPerDepth: number): number {
   const { width, height, values } = curvature;
   if (triangles.width !== width || triangles.height !== height) throw new Error('facetContrast: the curvature and triangle images differ in size');
   const covered = (i: number) => curvature.covered[i] && triangles.covered[i];
-  const tilesX = Math.ceil(width / tilePixels);
-  const tileCount = tilesX * Math.ceil(height / tilePixels);
-  const acrossSum = new Float64Array(tileCount), acrossCount = new Float64Array(tileCount);
-  const insideSum = new Float64Array(tileCount), insideCount = new Float64Array(tileCount);
-  const pair = (i: number, j: number, tile: number) => {
-    if (!covered(i) || !covered(j)) return;
+  const continuous = (i: number, j: number) => {
+    if (!covered(i) || !covered(j)) return false;
     const za = triangles.depth[i];
     const zb = triangles.depth[j];
-    if (!(Math.abs(za - zb) <= maxDepthStepPerDepth * Math.min(za, zb))) return;
-    const step = Math.abs(values[j] - values[i]);
-    if (!Number.isFinite(step)) return;
-    if (triangles.triangle[i] === triangles.triangle[j]) {
-      insideSum[tile] += step;
-      insideCount[tile]++;
-    } else {
-      acrossSum[tile] += step;
-      acrossCount[tile]++;
+    return Math.abs(za - zb) <= maxDepthStepPerDepth * Math.min(za, zb) && Number.isFinite(values[i]) && Number.isFinite(values[j]);
+  };
+  const neighbours = (visit: (i: number, j: number) => void) => {
+    for (let y = 0; y < height; y++) {
+      for (let x = 0; x < width; x++) {
+        const i = y * width + x;
+        if (x + 1 < width && continuous(i, i + 1)) visit(i, i + 1);
+        if (y + 1 < height && continuous(i, i + width)) visit(i, i + width);
+      }
     }
   };
-  for (let y = 0; y < height; y++) {
-    for (let x = 0; x < width; x++) {
-      const i = y * width + x;
-      const tile = Math.floor(y / tilePixels) * tilesX + Math.floor(x / tilePixels);
-      if (x + 1 < width) pair(i, i + 1, tile);
-      if (y + 1 < height) pair(i, i + width, tile);
-    }
-  }
+  // pass 1: mean |dK| inside each triangle
+  const inside = new Map<number, { sum: number; count: number }>();
+  neighbours((i, j) => {
+    const id = triangles.triangle[i];
+    if (id !== triangles.triangle[j]) return;
+    const entry = inside.get(id) ?? { sum: 0, count: 0 };
+    entry.sum += Math.abs(values[j] - values[i]);
+    entry.count++;
+    inside.set(id, entry);
+  });
+  // pass 2: each edge-crossing pair against the insides of its two triangles
   let across = 0;
-  let inside = 0;
-  for (let t = 0; t < tileCount; t++) {
-    if (!acrossCount[t] || !insideCount[t]) continue; // a tile needs both kinds to compare them
-    const weight = acrossCount[t] + insideCount[t];
-    across += (weight * acrossSum[t]) / acrossCount[t];
-    inside += (weight * insideSum[t]) / insideCount[t];
-  }
-  return across / inside;
+  let expected = 0;
+  neighbours((i, j) => {
+    const a = inside.get(triangles.triangle[i]);
+    const b = inside.get(triangles.triangle[j]);
+    if (triangles.triangle[i] === triangles.triangle[j] || !a || !b) return;
+    across += Math.abs(values[j] - values[i]);
+    expected += (a.sum / a.count + b.sum / b.count) / 2;
+  });
+  return across / expected;
 }
 
 export interface PictureError {

@@ -58,14 +58,44 @@ test('facet contrast: 1 when the triangles do not show, the step ratio when they
   expect(facetContrast(image((x, y) => x + y + 5 * Math.floor(x / 4)), stripes, 0.1)).toBeCloseTo(6, 5);
 });
 
-test('facet contrast compares edges with insides tile by tile: small triangles where |dK| is large do not count as facets', () => {
-  // left: 16-px triangles and unit steps; right, another part further back: 1-px triangles
-  // (every pair crosses an edge) and steps of 4
+test('facet contrast compares each edge with its own two triangles: small triangles where |dK| is large are no facets', () => {
+  // left: 16-px triangles, unit steps; right: 2x2-px triangles and steps of 4, no jumps at their edges
   const curvature = image((x, y) => (x < 32 ? x + y : 4 * x + 4 * y));
-  const mixed = triangles((x, y) => (x < 32 ? Math.floor(x / 16) : 1000 + y * W + x), (x) => (x < 32 ? 5 : 9));
+  const mixed = triangles((x, y) => (x < 32 ? Math.floor(x / 16) : 1000 + Math.floor(y / 2) * W + Math.floor(x / 2)), (x) => (x < 32 ? 5 : 9));
   expect(facetContrast(curvature, mixed, 0.1)).toBeCloseTo(1, 5);
-  // pooled over the whole image (one tile) the same picture would read as faceted
-  expect(facetContrast(curvature, mixed, 0.1, 1024)).toBeGreaterThan(2);
+  // the same two regions with a step of 2 at every edge of the small triangles: across 6 against inside 4
+  const stepped = image((x, y) => (x < 32 ? x + y : 4 * x + 4 * y + 2 * Math.floor(x / 2) + 2 * Math.floor(y / 2)));
+  // (the left half's edges, at ratio 1, pull the pooled value a little below)
+  const steppedContrast = facetContrast(stepped, mixed, 0.1);
+  expect(steppedContrast).toBeGreaterThan(1.45);
+  expect(steppedContrast).toBeLessThanOrEqual(1.5);
+});
+
+test('facet contrast of a linearly interpolated random field on a triangulation is at most about 1', () => {
+  // 8-px grid cells split along the diagonal, random vertex values, linear interpolation
+  const cell = 8;
+  let seed = 7;
+  const random = () => ((seed = (seed * 16807) % 2147483647) / 2147483647);
+  const vertex = Array.from({ length: (W / cell + 2) * (H / cell + 2) }, random);
+  const at = (i: number, j: number) => vertex[j * (W / cell + 2) + i];
+  const field = (x: number, y: number) => {
+    const [u, v] = [(x + 0.5) / cell, (y + 0.5) / cell];
+    const [i, j] = [Math.floor(u), Math.floor(v)];
+    const [s, t] = [u - i, v - j];
+    return s >= t
+      ? at(i, j) + s * (at(i + 1, j) - at(i, j)) + t * (at(i + 1, j + 1) - at(i + 1, j))
+      : at(i, j) + t * (at(i, j + 1) - at(i, j)) + s * (at(i + 1, j + 1) - at(i, j + 1));
+  };
+  const ids = triangles((x, y) => {
+    const [u, v] = [(x + 0.5) / cell, (y + 0.5) / cell];
+    return 2 * (Math.floor(v) * 100 + Math.floor(u)) + (u - Math.floor(u) >= v - Math.floor(v) ? 0 : 1);
+  });
+  const contrast = facetContrast(image(field), ids, 0.1);
+  expect(contrast).toBeGreaterThan(0.5);
+  expect(contrast).toBeLessThan(1.05);
+  // the same values held constant over each triangle (a faceted picture) read far above
+  const faceted = image((x, y) => ids.triangle[y * W + x] % 7);
+  expect(facetContrast(faceted, ids, 0.1)).toBe(Infinity);
 });
 
 test('facet contrast leaves out pairs across an occlusion (a depth jump)', () => {
