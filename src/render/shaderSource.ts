@@ -8,6 +8,7 @@ import fullscreenVertexShader from '../../shaders/fullscreen.vert.glsl?raw';
 import differenceFragmentShader from '../../shaders/difference.frag.glsl?raw';
 import triangleIdVertexShader from '../../shaders/triangleId.vert.glsl?raw';
 import triangleIdFragmentShader from '../../shaders/triangleId.frag.glsl?raw';
+import downsampleFragmentShader from '../../shaders/downsample.frag.glsl?raw';
 
 const chunkFiles = import.meta.glob('../../shaders/chunks/*.glsl', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
 
@@ -32,3 +33,4 @@ export const FULLSCREEN_VERTEX_SHADER = resolveIncludes(fullscreenVertexShader);
 export const DIFFERENCE_FRAGMENT_SHADER = resolveIncludes(differenceFragmentShader);
 export const TRIANGLE_ID_VERTEX_SHADER = resolveIncludes(triangleIdVertexShader);
 export const TRIANGLE_ID_FRAGMENT_SHADER = resolveIncludes(triangleIdFragmentShader);
+export const DOWNSAMPLE_FRAGMENT_SHADER = resolveIncludes(downsampleFragmentShader);
