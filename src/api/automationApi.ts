@@ -5,7 +5,8 @@
  *   set(patch)      validates and applies a patch; resolves after the next frame
  *   frame()         views the model from a 3/4 angle (the panel's "frame", key F); resolves when drawn
  *   snapshot()      PNG data URL of the canvas
- *   measure(kind)   float read-back of colour or curvature (see FloatReadback)
+ *   measure(kind)   float read-back: 'color', 'curvature', 'position' or 'triangle' (id, view depth / L);
+ *                   { analyticCurvature: true } shades a test surface with its closed-form curvature
  *   modelInfo()     vertex and triangle counts, radius, mean edge length
  *   resources()     GPU objects alive now (renderer.info) and the mesh's attributes
  *   probe(x, y)     the pixel probe at a canvas point (CSS px from the top left), also shown in the page
@@ -42,7 +43,7 @@ export interface ShadingApi {
   set(patch: Partial<Settings>): Promise<void>;
   frame(): Promise<void>;
   snapshot(): Promise<string>;
-  measure(kind: Measurement, width?: number, height?: number): Promise<FloatImage>;
+  measure(kind: Measurement, width?: number, height?: number, options?: { analyticCurvature?: boolean }): Promise<FloatImage>;
   modelInfo(): ReturnType<ShadingApp['modelInfo']>;
   resources(): ReturnType<ShadingApp['resources']>;
   probe(x: number, y: number): Promise<ProbeReading | null>;
@@ -69,9 +70,9 @@ export function createAutomationApi(app: ShadingApp, warn: (message: string) => 
     set: (patch) => app.set(validatePatch(patch, warn)),
     frame: () => app.set(FRAME_VIEW),
     snapshot: () => app.snapshot(),
-    measure: (kind, width, height) => {
-      if (kind !== 'color' && kind !== 'curvature' && kind !== 'position') return Promise.reject(new Error(`measure: unknown kind ${describeValue(kind)}`));
-      return app.measure(kind, width, height);
+    measure: (kind, width, height, options = {}) => {
+      if (kind !== 'color' && kind !== 'curvature' && kind !== 'position' && kind !== 'triangle') return Promise.reject(new Error(`measure: unknown kind ${describeValue(kind)}`));
+      return app.measure(kind, width, height, { analyticCurvature: options?.analyticCurvature === true });
     },
     modelInfo: () => app.modelInfo(),
     resources: () => app.resources(),

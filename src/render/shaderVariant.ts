@@ -5,6 +5,7 @@
  */
 import { modeInfo, modeNeeds, scalesReflectance, type ShadingStyle } from '../settings/modes.ts';
 import type { CurvatureMethod, Settings } from '../settings/Settings.ts';
+import type { TestSurfaceId } from '../geometry/curvatureTestSurfaces.ts';
 
 export interface ShaderVariant {
   /** Stable id for caching: the sorted define names. */
@@ -46,7 +47,7 @@ const METHOD_DEFINES: Record<CurvatureMethod, string[]> = {
 export type VariantSettings = Pick<Settings, 'mode' | 'curvatureMethod' | 'reflectanceScaling'>;
 
 /** What a float read-back measures instead of the displayed colour. */
-export type Measurement = 'color' | 'curvature' | 'position' | 'probe';
+export type Measurement = 'color' | 'curvature' | 'position' | 'probe' | 'triangle';
 
 function variantOf(names: string[], extra: Omit<ShaderVariant, 'key' | 'defines'>): ShaderVariant {
   names.sort();
@@ -58,6 +59,11 @@ export interface VariantOptions {
   leftSmoothedNormal?: boolean;
   /** The variant draws the left side of a comparison (its vertex curvature of n' is its own). */
   leftSide?: boolean;
+  /**
+   * The `analytic` estimator, report only: the closed-form curvature of this test surface
+   * replaces the selected method (it is no setting, so no other model can ask for it).
+   */
+  analyticSurface?: TestSurfaceId;
 }
 
 export function shaderVariant(settings: VariantSettings, measurement?: Measurement, options: VariantOptions = {}): ShaderVariant {
@@ -67,8 +73,10 @@ export function shaderVariant(settings: VariantSettings, measurement?: Measureme
   const needs = probe ? { smoothedNormal: true, curvature: true, reflectanceScaling: true } : modeNeeds(settings.mode);
   const scalingHere = probe || scalesReflectance(settings.mode, settings.reflectanceScaling);
   const curvature = style === 'curvature-view' || scalingHere || measurement === 'curvature';
-  const methodDefines = curvature ? METHOD_DEFINES[settings.curvatureMethod] : [];
+  const analytic = curvature && options.analyticSurface !== undefined;
+  const methodDefines = !curvature ? [] : analytic ? ['CURVATURE_METHOD_ANALYTIC'] : METHOD_DEFINES[settings.curvatureMethod];
   const names = [STYLE_DEFINES[style]];
+  if (analytic) names.push(`ANALYTIC_${options.analyticSurface!.toUpperCase()}`);
   const leftSmoothed = needs.smoothedNormal && options.leftSmoothedNormal === true;
   if (needs.smoothedNormal) names.push('USE_SHARPENING');
   if (leftSmoothed) names.push('SMOOTH_NORMAL_LEFT');
