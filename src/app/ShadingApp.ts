@@ -21,6 +21,10 @@ import { GeometryWorkerClient, SupersededError } from './GeometryWorkerClient.ts
 import { VertexCurvatureCache } from './VertexCurvatureCache.ts';
 import { fitCaptureSize, type CapturedImage } from '../export/captureSize.ts';
 import type { PreparedGeometry, UnsmoothedGeometry } from '../workers/geometryProtocol.ts';
+import type { MessageTopic } from './messageTopic.ts';
+import { upAxisRotation } from '../render/upAxis.ts';
+import { renderTriangleIdImage } from '../render/triangleIdImage.ts';
+import { TEST_SURFACE_IDS, type TestSurfaceId } from '../geometry/curvatureTestSurfaces.ts';
 import type { CreaseSetting } from '../geometry/creaseChoice.ts';
 import { takeEarlyPreparation, takeEarlyWorker } from './earlyStart.ts';
 import { plainCounterpart } from '../settings/modes.ts';
@@ -34,7 +38,9 @@ export interface AppEvents {
   /** Long work started, progressed or ended (fraction null = done). */
   progress: (label: string, fraction: number | null) => void;
   /** Something the user must be told about; the app keeps what it had. */
-  error: (message: string) => void;
+  error: (message: string, topic?: MessageTopic) => void;
+  /** Work of the topic started at `startedAt` (performance.now()) succeeded: older problems about it are past. */
+  resolved: (topic: MessageTopic, startedAt: number) => void;
   /** A frame was drawn; `still` for the supersampled one drawn once the view rests. */
   rendered: (still: boolean) => void;
 }
@@ -68,11 +74,13 @@ export class ShadingApp {
   private readonly materials = new ShadingMaterials();
   private readonly worker = takeEarlyWorker() ?? new GeometryWorkerClient();
   private readonly mesh = new THREE.Mesh(new THREE.BufferGeometry(), undefined);
-  private readonly listeners: Listeners = { settingsChanged: new Set(), progress: new Set(), error: new Set(), rendered: new Set() };
+  private readonly listeners: Listeners = { settingsChanged: new Set(), progress: new Set(), error: new Set(), resolved: new Set(), rendered: new Set() };
 
   private settings: Settings;
   /** The mesh shown; prepareMilliseconds is NaN while its smoothed normals are still coming. */
   private geometryInfo: (UnsmoothedGeometry & { prepareMilliseconds: number }) | null = null;
+  /** The built-in model shown, or null while a loaded file is shown. */
+  private shownModel: Settings['model'] | null = null;
   /**
    * Smoothed normals shown, per side. The right side's always exist; the left side has
    * its own only while it is compared with a sigma of its own.
@@ -84,8 +92,11 @@ export class ShadingApp {
   private preparingModels = 0;
   /** Per-vertex curvatures of the current mesh (vertex estimators), computed in the Worker on first need. */
   private readonly vertexCurvatures = new VertexCurvatureCache(this.worker, {
-    arrived: () => this.applyAll(),
-    failed: (message) => this.emit('error', message),
+    arrived: () => {
+      this.applyAll();
+      this.emit('resolved', 'vertex-curvature', performance.now());
+    },
+    failed: (message) => this.emit('error', message, 'vertex-curvature'),
     track: (work) => this.track(work),
   });
   private depthGradientPass: DepthGradientPass | null = null;
@@ -267,14 +278,22 @@ export class ShadingApp {
     return picture;
   }
 
-  /** Float read-back of the current view, as colour or as curvature. */
-  async measure(kind: Measurement, width?: number, height?: number): Promise<FloatImage> {
+  /**
+   * Float read-back of the current view: colour, curvature, object position, or the
+   * triangle each pixel shows. `analyticCurvature` (test surfaces only) shades with the
+   * closed-form curvature in place of the selected estimator: the reference picture.
+   */
+  async measure(kind: Measurement, width?: number, height?: number, options: { analyticCurvature?: boolean } = {}): Promise<FloatImage> {
     await this.ready();
     await this.drawable();
     const size = this.renderer.getDrawingBufferSize(new THREE.Vector2());
     const [targetWidth, targetHeight] = [width ?? size.x, height ?? size.y];
+    if (kind === 'triangle') {
+      const source = this.geometryInfo ?? { positions: new Float32Array(0), indices: new Uint32Array(0) };
+      return renderTriangleIdImage(this.renderer, this.scene, this.camera, this.mesh, source, this.materials.uniforms.modelRadius.value, targetWidth, targetHeight);
+    }
     const previous = this.mesh.material;
-    const variant = await this.variantWhenReady(this.settings, kind);
+    const variant = options.analyticCurvature ? shaderVariant(this.settings, kind, { analyticSurface: this.shownTestSurface() }) : await this.variantWhenReady(this.settings, kind);
     try {
       this.syncAttributes([...this.shownVariants(), variant]);
       this.updateLight();
@@ -378,6 +397,14 @@ export class ShadingApp {
     };
   }
 
+  private shownTestSurface(): TestSurfaceId {
+    const shown = this.shownModel;
+    if (shown === null || !(TEST_SURFACE_IDS as readonly string[]).includes(shown)) {
+      throw new Error(`the analytic estimator exists only for the test surfaces (${TEST_SURFACE_IDS.join(', ')}); the model shown is ${shown === null ? 'a loaded file' : `"${shown}"`}, which has no closed form`);
+    }
+    return shown as TestSurfaceId;
+  }
+
   /** Worker cost of the last per-vertex K(n) (vertex estimators), or NaN. */
   vertexCurvatureCost(): number {
     return this.vertexCurvatures.shadingMilliseconds;
@@ -400,16 +427,19 @@ export class ShadingApp {
    */
   async loadTriangles(label: string, positions: Float32Array, indices: Uint32Array | null): Promise<void> {
     const sigma = this.settings.sigma;
+    const startedAt = performance.now();
     const work = (async () => {
       this.emit('progress', `Preparing ${label}`, 0);
       this.preparingModels++;
       try {
         const geometry = await this.worker.prepareTriangles(positions, indices, sigma, this.creaseSetting(), (stage, fraction) => this.emit('progress', `${label}: ${stage}`, fraction), (unsmoothed) => this.useGeometry(unsmoothed, null));
         this.useGeometry(geometry, sigma);
+        this.emit('resolved', 'model', startedAt);
+        this.shownModel = null;
       } catch (error) {
         if (error instanceof SupersededError) return;
         const message = `Could not prepare ${label}: ${messageOf(error)}`;
-        this.emit('error', message);
+        this.emit('error', message, 'model');
         throw new Error(message);
       } finally {
         this.emit('progress', '', null);
@@ -765,6 +795,7 @@ export class ShadingApp {
 
   private async loadModel(): Promise<void> {
     const { model, sigma, tessellation } = this.settings;
+    const startedAt = performance.now();
     this.emit('progress', `Preparing ${model}`, 0);
     this.preparingModels++;
     try {
@@ -774,8 +805,10 @@ export class ShadingApp {
       // the entry module may have started this very preparation before the viewer existed
       const geometry = await (takeEarlyPreparation(model, tessellation, sigma, creases, { progress, unsmoothed }) ?? this.worker.prepareBuiltin(model, tessellation, sigma, creases, progress, unsmoothed));
       this.useGeometry(geometry, sigma);
+      this.emit('resolved', 'model', startedAt);
+      this.shownModel = model;
     } catch (error) {
-      if (!(error instanceof SupersededError)) this.emit('error', `Could not prepare model "${model}": ${messageOf(error)}`);
+      if (!(error instanceof SupersededError)) this.emit('error', `Could not prepare model "${model}": ${messageOf(error)}`, 'model');
     } finally {
       this.emit('progress', '', null);
       this.modelPrepared();
@@ -790,13 +823,15 @@ export class ShadingApp {
   private async reprepareShown(): Promise<void> {
     if (!this.geometryInfo && this.preparingModels === 0) return; // the next model gets the setting
     const sigma = this.settings.sigma;
+    const startedAt = performance.now();
     this.emit('progress', 'Preparing the hard edges', 0);
     this.preparingModels++;
     try {
       const geometry = await this.worker.prepareShown(sigma, this.creaseSetting(), (stage, fraction) => this.emit('progress', `hard edges: ${stage}`, fraction));
       this.useGeometry(geometry, sigma);
+      this.emit('resolved', 'hard-edges', startedAt);
     } catch (error) {
-      if (!(error instanceof SupersededError)) this.emit('error', `Could not prepare the hard edges: ${messageOf(error)}`);
+      if (!(error instanceof SupersededError)) this.emit('error', `Could not prepare the hard edges: ${messageOf(error)}`, 'hard-edges');
     } finally {
       this.emit('progress', '', null);
       this.modelPrepared();
@@ -810,13 +845,15 @@ export class ShadingApp {
 
   private async resmooth(side: CompareSide, sigma: number): Promise<void> {
     this.smoothingFor[side] = sigma;
+    const startedAt = performance.now();
     this.emit('progress', side === 'left' ? 'Smoothing normals (left side)' : 'Smoothing normals', 0);
     try {
       const normals = await this.worker.smooth(sigma, side);
       this.smoothed[side] = { sigma, normals };
       this.applyAll();
+      this.emit('resolved', 'smoothing', startedAt);
     } catch (error) {
-      if (!(error instanceof SupersededError)) this.emit('error', `Could not smooth the normals: ${messageOf(error)}`);
+      if (!(error instanceof SupersededError)) this.emit('error', `Could not smooth the normals: ${messageOf(error)}`, 'smoothing');
     } finally {
       if (this.smoothingFor[side] === sigma) this.smoothingFor[side] = NaN;
       // both sides may smooth at once: the bar goes when the last one is done
@@ -878,9 +915,12 @@ export class ShadingApp {
     this.renderer.setClearColor(new THREE.Color().setRGB(...hexToVector(s.background).toArray(), THREE.SRGBColorSpace), 1);
     if (this.geometryInfo) {
       const [cx, cy, cz] = this.geometryInfo.center;
+      // world = R (scale (p - centre)): the centre stays at the orbit's target whatever the up axis
+      upAxisRotation(s.upAxis, this.mesh.quaternion);
       this.mesh.scale.setScalar(s.modelScale);
-      this.mesh.position.set(-cx, -cy, -cz).multiplyScalar(s.modelScale);
+      this.mesh.position.set(-cx, -cy, -cz).multiplyScalar(s.modelScale).applyQuaternion(this.mesh.quaternion);
       this.materials.uniforms.modelRadius.value = this.geometryInfo.radius * s.modelScale;
+      this.materials.uniforms.objectRadius.value = this.geometryInfo.radius;
     }
     this.applyCamera();
     this.requestRender();

@@ -10,6 +10,7 @@ import { sideSettings, type CompareSide } from '../settings/compareSides.ts';
 import { MODES } from '../settings/modes.ts';
 import { PRESETS } from '../settings/presets.ts';
 import { EXPORT_SCALES, type ExportScale } from '../export/captureSize.ts';
+import { applicability } from '../settings/applicability.ts';
 
 export interface PanelActions {
   copyLink?: () => void;
@@ -20,6 +21,8 @@ export interface PanelActions {
   toggleEquations?: () => void;
   /** "edit side" changed: the equations show that side's values. */
   editSide?: (side: CompareSide) => void;
+  /** Views the model from a 3/4 angle (FRAME_VIEW). */
+  frame?: () => void;
 }
 
 /** The model control's value while a loaded file is shown: it is not a setting, so it never leaves the panel. */
@@ -36,6 +39,8 @@ export class ControlPanel {
   private readonly editing: { side: CompareSide } = { side: 'right' };
   private latest: Settings;
   private loadedModelName: string | null = null;
+  /** The comparison's own controls (edit side, left = right): shown only while comparing. */
+  private readonly comparingControls: Controller[] = [];
 
   constructor(
     initial: Settings,
@@ -61,18 +66,25 @@ export class ControlPanel {
       controller.onChange((value: unknown) => this.onChange(this.patchFor(key, value)));
       this.controllers.set(key, controller);
     }
+    if (actions.frame) {
+      const frame = { 'frame (F)': actions.frame };
+      this.gui.add(frame, 'frame (F)').domElement.title = 'Views the model from a 3/4 angle: front right, from above, at a distance that fits it.';
+    }
     const compare = folders.get('Compare');
     if (compare) {
-      compare
+      const editSide = compare
         .add(this.editing, 'side', ['right', 'left'])
         .name('edit side')
         .onChange(() => {
           this.update(this.latest);
           actions.editSide?.(this.editing.side);
-        }).domElement.title =
+        });
+      editSide.domElement.title =
         'Which side of the comparison the Enhancement, Blinn-Phong, Toon and Gooch controls edit. The left side keeps its own values; the model, camera and light are shared.';
       const reset = { 'left = right': () => this.onChange({ left: {} }) };
-      compare.add(reset, 'left = right').domElement.title = 'Drops the left side\'s own parameters: it follows the right side again (its mode stays).';
+      const resetControl = compare.add(reset, 'left = right');
+      resetControl.domElement.title = 'Drops the left side\'s own parameters: it follows the right side again (its mode stays).';
+      this.comparingControls.push(editSide, resetControl);
     }
     const presets = this.gui.addFolder('Presets');
     const presetActions = {
@@ -90,6 +102,7 @@ export class ControlPanel {
       this.gui.add(equations, 'equations (E)').domElement.title = 'Shows or hides the current mode\'s equations (sharpening n\', curvature mapping P, reflectance scale G, the style\'s shading formula) with the live parameter values, of the side being edited.';
     }
     this.addExportFolder(actions);
+    this.showWhatApplies();
   }
 
   /** Export scale is a choice of the moment, not a setting: it is not in the URL. */
@@ -139,6 +152,25 @@ export class ControlPanel {
     if (this.loadedModelName !== null) (this.values as unknown as Record<string, unknown>).model = LOADED_FILE;
     for (const name of SIDE_FOLDERS) this.folders.get(name)?.title(left ? `${name} — left side` : name);
     for (const controller of this.controllers.values()) controller.updateDisplay();
+    this.showWhatApplies();
+  }
+
+  /**
+   * Only the controls that act on the current model, mode and estimator are shown (a
+   * parameter overridden by another is disabled); a folder with none left is hidden.
+   */
+  private showWhatApplies(): void {
+    const settings = this.latest;
+    const context = { editedSide: this.editing.side, loadedFile: this.loadedModelName !== null };
+    for (const [key, controller] of this.controllers) {
+      const state = applicability(key, settings, context);
+      controller.show(state !== 'hidden');
+      controller.enable(state === 'shown');
+    }
+    for (const controller of this.comparingControls) controller.show(settings.compare !== 'off');
+    for (const folder of this.folders.values()) {
+      if (folder !== this.gui) folder.show(folder.controllers.some((controller) => !controller._hidden));
+    }
   }
 
   /** A change of one control: to the left side's own values while that side is edited. */
@@ -156,7 +188,10 @@ export class ControlPanel {
         // A slider over many decades is useless; such ranges get a plain field (still clamped).
         return spec.min > 0 && spec.max / spec.min > 1e4 ? folder.add(this.values, key) : folder.add(this.values, key, spec.min, spec.max, spec.step);
       case 'enum': {
-        const labels = key === 'mode' ? Object.fromEntries(MODES.map((m) => [`${m.key}  ${m.label}`, m.id])) : spec.options;
+        const labels =
+          key === 'mode' ? Object.fromEntries(MODES.map((m) => [`${m.key}  ${m.label}`, m.id]))
+          : key === 'upAxis' ? Object.fromEntries(spec.options.map((axis) => [axis.startsWith('-') ? `−${axis.slice(1).toUpperCase()}` : `+${axis.toUpperCase()}`, axis]))
+          : spec.options;
         return folder.add(this.values, key, labels);
       }
       case 'boolean':
