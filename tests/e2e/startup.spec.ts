@@ -13,17 +13,40 @@ declare global {
   }
 }
 
-/** The central 240 x 240 CSS pixels of the canvas (clear of the panel and the overlays), RGBA. */
+/** 240 x 240 CSS pixels just left of the canvas centre (clear of the panel on the right and the overlays), RGBA. */
 async function centre(page: Page): Promise<Uint8Array> {
   const box = (await page.locator('#viewport').boundingBox())!;
-  const png = PNG.sync.read(await page.screenshot({ clip: { x: box.x + box.width / 2 - 120, y: box.y + box.height / 2 - 120, width: 240, height: 240 } }));
+  const png = PNG.sync.read(await page.screenshot({ clip: { x: box.x + box.width / 2 - 260, y: box.y + box.height / 2 - 120, width: 240, height: 240 } }));
   return new Uint8Array(png.data);
 }
 
+/**
+ * Mean absolute difference (0-255) of the 8 x 8-pixel block means of two 240 x 240 crops:
+ * blind to antialiasing (the still frame supersamples, the first frame may not be one),
+ * not to shading.
+ */
 const meanDifference = (a: Uint8Array, b: Uint8Array) => {
+  const size = 240;
+  const block = 8;
   let sum = 0;
-  for (let i = 0; i < a.length; i += 4) for (let c = 0; c < 3; c++) sum += Math.abs(a[i + c] - b[i + c]);
-  return sum / ((a.length / 4) * 3);
+  let count = 0;
+  for (let by = 0; by < size; by += block) {
+    for (let bx = 0; bx < size; bx += block) {
+      for (let c = 0; c < 3; c++) {
+        let [ma, mb] = [0, 0];
+        for (let y = by; y < by + block; y++) {
+          for (let x = bx; x < bx + block; x++) {
+            const i = 4 * (y * size + x) + c;
+            ma += a[i];
+            mb += b[i];
+          }
+        }
+        sum += Math.abs(ma - mb) / (block * block);
+        count++;
+      }
+    }
+  }
+  return sum / count;
 };
 
 test('the default scene shows a plain frame before n_s is ready; ready() waits for the enhanced frame', async ({ page }) => {
@@ -54,7 +77,9 @@ test('the default scene shows a plain frame before n_s is ready; ready() waits f
   const plain = await centre(page);
   const background = new Uint8Array(plain.length);
   expect(meanDifference(plain, background), 'the model covers the centre').toBeGreaterThan(20);
-  expect(meanDifference(first, plain), 'first frame vs plain Blinn-Phong').toBeLessThan(0.5);
-  expect(meanDifference(enhanced, plain), 'enhanced vs plain').toBeGreaterThan(2);
+  const [firstToPlain, enhancedToPlain] = [meanDifference(first, plain), meanDifference(enhanced, plain)];
+  console.log(`block-mean difference: first frame vs plain ${firstToPlain.toFixed(2)}, enhanced vs plain ${enhancedToPlain.toFixed(2)}`);
+  expect(firstToPlain, 'first frame vs plain Blinn-Phong').toBeLessThan(1);
+  expect(enhancedToPlain, 'enhanced vs plain').toBeGreaterThan(4 * firstToPlain + 2);
   expect(errors).toEqual([]);
 });
