@@ -65,16 +65,17 @@ class MeanAbsolute {
 
 /**
  * Quad blockiness: dFdx/dFdy are taken once per 2x2 quad, so a dFdx estimate is constant
- * over each quad and jumps between quads. 1 means no quad structure.
+ * over each quad and jumps between quads. 1 means no quad structure. Pairs across a hard
+ * edge (`hardEdges`) are left out.
  */
-export function quadBlockiness(image: ScalarImage): number {
+export function quadBlockiness(image: ScalarImage, hardEdges?: HardEdges): number {
   const { width, height, values, covered } = image;
   const across = new MeanAbsolute();
   const inside = new MeanAbsolute();
   for (let y = 0; y < height; y++) {
     for (let x = 0; x + 1 < width; x++) {
       const i = y * width + x;
-      if (!covered[i] || !covered[i + 1]) continue;
+      if (!covered[i] || !covered[i + 1] || acrossHardEdge(hardEdges, i, i + 1)) continue;
       (x % 2 === 0 ? inside : across).add(values[i + 1] - values[i]);
     }
   }
@@ -108,59 +109,58 @@ export interface TriangleImage {
   covered: Uint8Array;
 }
 
+/** Pixels whose shading normals turn by more than a crease angle lie across a hard edge. */
+export interface HardEdges {
+  /** View-space shading normal n per pixel, 3 floats each (measure('color') in the normal view, decoded). */
+  normals: Float32Array;
+  /** Pairs whose normals' dot product is below this are across a hard edge and left out. */
+  minCosine: number;
+}
+
+function acrossHardEdge(hardEdges: HardEdges | undefined, i: number, j: number): boolean {
+  if (!hardEdges) return false;
+  const n = hardEdges.normals;
+  return n[3 * i] * n[3 * j] + n[3 * i + 1] * n[3 * j + 1] + n[3 * i + 2] * n[3 * j + 2] < hardEdges.minCosine;
+}
+
 /**
  * Facet contrast: a curvature that is piecewise constant per triangle jumps where the
- * triangle changes. Neighbours whose depths differ by more than `maxDepthStepPerDepth` x
- * their depth are across a silhouette or an occlusion, not across a mesh edge, and are
- * left out.
- *
- * Each pair across an edge (pixels in triangles A and B) is compared with the pairs inside
- * those same two triangles: the ratio is sum |dK| across / sum of (mean inside |dK| of A
- * + of B) / 2, over the across pairs whose two triangles both have inside pairs. Compared
- * image-wide, a field that is smooth but varies at the scale of the vertices would read as
- * faceted wherever triangles are small on screen: there the per-pixel |dK| is larger and
- * nearly every pair crosses an edge. Compared edge by edge, a continuous interpolated
- * field reads about 1 (at most 1 for a linear one) and a piecewise-constant one far above.
+ * triangle changes. Each pair of neighbours across a triangle edge (pixels p in A, p + 1 in
+ * B, along a row or a column) is compared with the two pairs beside it on the same line,
+ * inside A (p - 1, p) and inside B (p + 1, p + 2): the ratio is sum |dK| across / sum of the
+ * mean of those two. The comparison is local and in the same direction, so neither where
+ * triangles are small on screen (where |dK| per pixel is large and most pairs cross an edge)
+ * nor which way the field varies can bias it: a smooth field reads 1 (exactly 1 for a linear
+ * one), a continuous interpolated one about 1 or less, a piecewise-constant one Infinity.
+ * Neighbours whose depths differ by more than `maxDepthStepPerDepth` x their depth are
+ * across a silhouette or an occlusion, and pairs across a hard edge (`hardEdges`, where the
+ * mesh was split on purpose) are left out.
  */
-export function facetContrast(curvature: ScalarImage, triangles: TriangleImage, maxDepthStepPerDepth: number): number {
+export function facetContrast(curvature: ScalarImage, triangles: TriangleImage, maxDepthStepPerDepth: number, hardEdges?: HardEdges): number {
   const { width, height, values } = curvature;
   if (triangles.width !== width || triangles.height !== height) throw new Error('facetContrast: the curvature and triangle images differ in size');
-  const covered = (i: number) => curvature.covered[i] && triangles.covered[i];
+  const covered = (i: number) => curvature.covered[i] && triangles.covered[i] && Number.isFinite(values[i]);
   const continuous = (i: number, j: number) => {
     if (!covered(i) || !covered(j)) return false;
     const za = triangles.depth[i];
     const zb = triangles.depth[j];
-    return Math.abs(za - zb) <= maxDepthStepPerDepth * Math.min(za, zb) && Number.isFinite(values[i]) && Number.isFinite(values[j]);
+    return Math.abs(za - zb) <= maxDepthStepPerDepth * Math.min(za, zb) && !acrossHardEdge(hardEdges, i, j);
   };
-  const neighbours = (visit: (i: number, j: number) => void) => {
-    for (let y = 0; y < height; y++) {
-      for (let x = 0; x < width; x++) {
-        const i = y * width + x;
-        if (x + 1 < width && continuous(i, i + 1)) visit(i, i + 1);
-        if (y + 1 < height && continuous(i, i + width)) visit(i, i + width);
-      }
-    }
-  };
-  // pass 1: mean |dK| inside each triangle
-  const inside = new Map<number, { sum: number; count: number }>();
-  neighbours((i, j) => {
-    const id = triangles.triangle[i];
-    if (id !== triangles.triangle[j]) return;
-    const entry = inside.get(id) ?? { sum: 0, count: 0 };
-    entry.sum += Math.abs(values[j] - values[i]);
-    entry.count++;
-    inside.set(id, entry);
-  });
-  // pass 2: each edge-crossing pair against the insides of its two triangles
+  const id = triangles.triangle;
   let across = 0;
   let expected = 0;
-  neighbours((i, j) => {
-    const a = inside.get(triangles.triangle[i]);
-    const b = inside.get(triangles.triangle[j]);
-    if (triangles.triangle[i] === triangles.triangle[j] || !a || !b) return;
-    across += Math.abs(values[j] - values[i]);
-    expected += (a.sum / a.count + b.sum / b.count) / 2;
-  });
+  // a line of pixels: start index, step between neighbours, number of pixels
+  const scan = (start: number, step: number, count: number) => {
+    for (let k = 1; k + 2 < count; k++) {
+      const before = start + (k - 1) * step, p = before + step, q = p + step, after = q + step;
+      if (id[p] === id[q] || id[before] !== id[p] || id[after] !== id[q]) continue;
+      if (!continuous(before, p) || !continuous(p, q) || !continuous(q, after)) continue;
+      across += Math.abs(values[q] - values[p]);
+      expected += (Math.abs(values[p] - values[before]) + Math.abs(values[after] - values[q])) / 2;
+    }
+  };
+  for (let y = 0; y < height; y++) scan(y * width, 1, width);
+  for (let x = 0; x < width; x++) scan(x, width, height);
   return across / expected;
 }
 

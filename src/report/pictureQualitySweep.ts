@@ -12,7 +12,7 @@ import type { TestSurfaceId } from '../geometry/curvatureTestSurfaces.ts';
 import { timeFrames, type TimingMethod } from './frameTiming.ts';
 import {
   channelOf, crawlIndex, facetContrast, luminanceOf, pictureError, quadBlockiness, roughness,
-  type CrawlIndex, type PictureError, type ScalarImage, type TriangleImage,
+  type CrawlIndex, type HardEdges, type PictureError, type ScalarImage, type TriangleImage,
 } from './pictureQuality.ts';
 
 export interface PictureQualityConfig {
@@ -112,15 +112,37 @@ function triangleImage(image: { width: number; height: number; data: Float32Arra
 }
 
 /** Curvature image of what the app shows now (or the closed form), with the three metrics. */
-async function curvatureMetrics(app: ShadingApp, triangles: TriangleImage, maxDepthStepPerDepth: number, analytic: boolean) {
+async function curvatureMetrics(app: ShadingApp, triangles: TriangleImage, maxDepthStepPerDepth: number, analytic: boolean, hardEdges?: HardEdges) {
   const curvature: ScalarImage = channelOf(await app.measure('curvature', undefined, undefined, { analyticCurvature: analytic }), 0);
-  return { blockiness: quadBlockiness(curvature), facetContrast: facetContrast(curvature, triangles, maxDepthStepPerDepth), roughness: roughness(curvature) };
+  return { blockiness: quadBlockiness(curvature, hardEdges), facetContrast: facetContrast(curvature, triangles, maxDepthStepPerDepth, hardEdges), roughness: roughness(curvature) };
+}
+
+/**
+ * Where the mesh was split at hard edges (creases), the curvature jumps there on purpose:
+ * pixels whose shading normals n turn by more than the crease angle are left out of the
+ * blockiness and facet contrast. Null for meshes without creases.
+ */
+async function hardEdgesOf(app: ShadingApp): Promise<HardEdges | undefined> {
+  const info = app.modelInfo();
+  if (!info || info.creaseEdgeCount === 0) return undefined;
+  const mode = app.get().mode;
+  await app.set({ mode: 'normal' });
+  const { data } = await app.measure('color');
+  await app.set({ mode });
+  const normals = new Float32Array((data.length / 4) * 3);
+  for (let i = 0, j = 0; i < data.length; i += 4, j += 3) {
+    normals[j] = 2 * data[i] - 1;
+    normals[j + 1] = 2 * data[i + 1] - 1;
+    normals[j + 2] = 2 * data[i + 2] - 1;
+  }
+  return { normals, minCosine: Math.cos((info.creaseAngle * Math.PI) / 360) }; // half the crease angle
 }
 
 async function measureModel(host: PictureQualityHost, config: PictureQualityConfig, model: string, source: PictureQualityRow['source']): Promise<PictureQualityRow[]> {
   const { app } = host;
   const gl = app.renderer.getContext() as WebGL2RenderingContext;
   const triangles = triangleImage(await app.measure('triangle'));
+  const hardEdges = await hardEdgesOf(app);
   const footprintPerDepth = (2 * Math.tan((app.camera.fov * Math.PI) / 360)) / config.height;
   const maxStep = OCCLUSION_JUMP_PIXELS * footprintPerDepth;
   const triangleCount = app.modelInfo()?.triangleCount ?? 0;
@@ -137,7 +159,7 @@ async function measureModel(host: PictureQualityHost, config: PictureQualityConf
     host.onProgress?.(`${model}: ${estimator}`);
     await app.set({ curvatureMethod: estimator });
     const timing = await timeFrames(gl, () => app.drawNow(), config.timingFrames);
-    const metrics = await curvatureMetrics(app, triangles, maxStep, false);
+    const metrics = await curvatureMetrics(app, triangles, maxStep, false, hardEdges);
     let error: PictureError | null = null;
     if (reference) {
       await app.set({ lambdaSharp: 0 });
@@ -148,7 +170,7 @@ async function measureModel(host: PictureQualityHost, config: PictureQualityConf
   }
   if (analytic) {
     await app.set({ curvatureMethod: DEFAULT_SETTINGS.curvatureMethod });
-    const metrics = await curvatureMetrics(app, triangles, maxStep, true);
+    const metrics = await curvatureMetrics(app, triangles, maxStep, true, hardEdges);
     rows.push({ model, source, triangles: triangleCount, estimator: 'analytic', ...metrics, pictureError: null, frameMilliseconds: NaN, timing: null });
   }
   return rows;

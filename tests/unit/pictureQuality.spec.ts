@@ -98,6 +98,23 @@ test('facet contrast of a linearly interpolated random field on a triangulation 
   expect(facetContrast(faceted, ids, 0.1)).toBe(Infinity);
 });
 
+test('facet contrast is local and in one direction: a smooth field on long thin triangles reads 1', () => {
+  // K varies along x only, faster and faster; the triangles are 3-px-wide columns, so pairs
+  // inside a triangle are mostly vertical (dK = 0). Compared with whole-triangle means this read 2.
+  const columns = triangles((x) => Math.floor(x / 3));
+  expect(facetContrast(image((x) => 0.01 * x * x), columns, 0.1)).toBeCloseTo(1, 5);
+});
+
+test('facet contrast leaves out pairs across a hard edge when the normals are given', () => {
+  const stripes = triangles((x) => Math.floor(x / 4));
+  // a jump of 10 at x = 32, where the shading normal turns by 90 degrees (a crease), on a ramp
+  const curvature = image((x, y) => x + y + (x >= 32 ? 10 : 0));
+  const normals = new Float32Array(3 * W * H);
+  for (let i = 0; i < W * H; i++) normals.set(i % W >= 32 ? [1, 0, 0] : [0, 0, 1], 3 * i);
+  expect(facetContrast(curvature, stripes, 0.1)).toBeGreaterThan(1.1);
+  expect(facetContrast(curvature, stripes, 0.1, { normals, minCosine: Math.cos(Math.PI / 6) })).toBeCloseTo(1, 5);
+});
+
 test('facet contrast leaves out pairs across an occlusion (a depth jump)', () => {
   // the right half is another part of the model, much further away, with other curvature
   const far = (x: number) => x >= 32;
