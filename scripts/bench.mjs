@@ -101,7 +101,10 @@ function referencedJs(dir) {
     const text = readFileSync(queue.pop(), 'utf8');
     for (const m of text.matchAll(/[\w.-]+\.js\b/g)) {
       const file = byName.get(m[0]);
-      if (file && !reached.has(file)) reached.add(file), queue.push(file);
+      if (file && !reached.has(file)) {
+        reached.add(file);
+        queue.push(file);
+      }
     }
   }
   return reached;

@@ -440,7 +440,7 @@ export class ShadingApp {
         if (error instanceof SupersededError) return;
         const message = `Could not prepare ${label}: ${messageOf(error)}`;
         this.emit('error', message, 'model');
-        throw new Error(message);
+        throw new Error(message, { cause: error });
       } finally {
         this.emit('progress', '', null);
         this.modelPrepared();

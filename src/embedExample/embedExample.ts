@@ -47,10 +47,11 @@ function send(message: Record<string, unknown>): Promise<Reply> {
 for (const button of document.querySelectorAll<HTMLButtonElement>('button[data-mode]')) {
   button.addEventListener('click', () => void send({ type: 'set', patch: { mode: button.dataset.mode } }));
 }
-document.getElementById('snapshot')!.addEventListener('click', async () => {
+document.getElementById('snapshot')!.addEventListener('click', () => void showSnapshot());
+async function showSnapshot(): Promise<void> {
   const reply = await send({ type: 'snapshot' });
   if (typeof reply.value === 'string' && reply.value.startsWith('data:image/png')) picture.src = reply.value;
-});
+}
 
 /** For tests: send raw messages and see the events. */
 (window as unknown as { embedHost: object }).embedHost = {

@@ -79,6 +79,7 @@ function checkKeyword(keyword: string): void {
 export function encodeTextChunk({ keyword, text }: PngText): Uint8Array {
   checkKeyword(keyword);
   const key = latin1Bytes(keyword);
+  // eslint-disable-next-line no-control-regex -- Latin-1 without NUL is what tEXt allows
   if (/^[\x01-\xff]*$/.test(text)) {
     const data = new Uint8Array(key.length + 1 + text.length);
     data.set(key, 0);

@@ -8,7 +8,7 @@ import { existsSync, readFileSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { openApp } from './support/appPage.ts';
-import { chooseFile, modelCoverage, shownMessages } from './support/badInputCorpus.ts';
+import { chooseFile, shownMessages } from './support/badInputCorpus.ts';
 import { MODE_IDS } from '../../src/settings/modes.ts';
 
 const repositoryRoot = resolve(dirname(fileURLToPath(import.meta.url)), '../..');

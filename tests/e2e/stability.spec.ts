@@ -134,7 +134,7 @@ test.describe('G(delta, P) and P(k) on the GPU', () => {
     }
     for (let k = 0; k < Ps.length; k++) expect(out(b, i++)[0]).toBe(1);
     const steep80 = out(b, i++)[0];
-    const steep16 = out(b, i++)[0];
+    const steep16 = out(b, i)[0];
     console.log(`steep limit: G(1 - 2^-24, 16.6) = ${steep16.toPrecision(3)}, G(1 - 2^-24, 80) = ${steep80.toExponential(2)} (G(1, P) = 1): for P > ~16.6 the rise to 1 is narrower than one float step of delta`);
 
     // delta -> 0+: G / delta -> e^-P.
@@ -168,7 +168,7 @@ test.describe('G(delta, P) and P(k) on the GPU', () => {
       });
       let previous = -1;
       ks.forEach((k, i) => {
-        const [P, G1, G2] = out(result, i);
+        const [P, G1] = out(result, i);
         const expected = Math.fround(k) ** alpha;
         expect(Number.isFinite(P), `P(${k}) alpha ${alpha}`).toBe(true);
         expect(P, `P monotone in |k| (alpha ${alpha}, k ${k})`).toBeGreaterThanOrEqual(previous);

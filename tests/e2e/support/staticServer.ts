@@ -31,7 +31,7 @@ export interface StaticServer {
 /** Port 0 picks a free one. */
 export async function serveBuiltApp(port = 0, { under = '/', headers }: ServeOptions = {}): Promise<StaticServer> {
   const requests: StaticServer['requests'] = [];
-  const server: Server = createServer(async (request, response) => {
+  const server: Server = createServer((request, response) => void (async () => {
     const pathname = decodeURIComponent(new URL(request.url ?? '/', 'http://x').pathname);
     const answer = (status: number, type: string, body: Buffer | string, extra: Record<string, string> = {}) => {
       requests.push({ path: pathname, status, type });
@@ -47,7 +47,7 @@ export async function serveBuiltApp(port = 0, { under = '/', headers }: ServeOpt
     } catch {
       answer(404, 'text/plain', 'not found');
     }
-  });
+  })());
   await new Promise<void>((done) => server.listen(port, '127.0.0.1', done));
   const { port: actual } = server.address() as { port: number };
   return { origin: `http://127.0.0.1:${actual}`, requests, close: () => new Promise((done) => server.close(() => done())) };
