@@ -24,9 +24,26 @@ export default tseslint.config(
     languageOptions: {
       // Node scripts, and the page functions they hand to Playwright
       globals: Object.fromEntries(
-        ['process', 'console', 'URL', 'fetch', 'setTimeout', 'clearTimeout', 'performance', 'Buffer', 'structuredClone', 'window', 'document', 'self', 'WebGL2RenderingContext'].map((name) => [name, 'readonly']),
+        [
+          'process',
+          'console',
+          'URL',
+          'fetch',
+          'setTimeout',
+          'clearTimeout',
+          'performance',
+          'Buffer',
+          'structuredClone',
+          'window',
+          'document',
+          'self',
+          'WebGL2RenderingContext',
+        ].map((name) => [name, 'readonly']),
       ),
     },
-    rules: { 'no-empty': ['error', { allowEmptyCatch: true }], '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_', ignoreRestSiblings: true }] },
+    rules: {
+      'no-empty': ['error', { allowEmptyCatch: true }],
+      '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_', ignoreRestSiblings: true }],
+    },
   },
 );

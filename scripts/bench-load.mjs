@@ -15,19 +15,34 @@ await build({
   root,
   configFile: false,
   logLevel: 'warn',
-  build: { ssr: resolve(root, 'tests/bench/loadBench.ts'), outDir, emptyOutDir: true, target: 'node20', rollupOptions: { output: { entryFileNames: 'loadBench.mjs' } } },
+  build: {
+    ssr: resolve(root, 'tests/bench/loadBench.ts'),
+    outDir,
+    emptyOutDir: true,
+    target: 'node20',
+    rollupOptions: { output: { entryFileNames: 'loadBench.mjs' } },
+  },
   ssr: { noExternal: true },
 });
 const bundle = resolve(outDir, 'loadBench.mjs');
 
 const modelsDir = resolve(root, process.env.MODELS_DIR ?? '../shared/models');
-const models = existsSync(modelsDir) ? readdirSync(modelsDir).filter((f) => /\.(obj|ply|stl|gltf|glb)$/i.test(f)).map((f) => resolve(modelsDir, f)) : [];
+const models = existsSync(modelsDir)
+  ? readdirSync(modelsDir)
+      .filter((f) => /\.(obj|ply|stl|gltf|glb)$/i.test(f))
+      .map((f) => resolve(modelsDir, f))
+  : [];
 if (models.length === 0) console.log(`no scanned models in ${modelsDir} (set MODELS_DIR); only the generated mesh is measured`);
 const cases = [...models, 'generated'];
 
 function run(kind, spec) {
   try {
-    return JSON.parse(execFileSync(process.execPath, ['--max-old-space-size=8192', bundle, kind, spec], { encoding: 'utf8', maxBuffer: 1 << 20 }).trim().split('\n').pop());
+    return JSON.parse(
+      execFileSync(process.execPath, ['--max-old-space-size=8192', bundle, kind, spec], { encoding: 'utf8', maxBuffer: 1 << 20 })
+        .trim()
+        .split('\n')
+        .pop(),
+    );
   } catch (error) {
     return { case: kind, name: spec, error: String(error.stdout || error.message).trim() };
   }
@@ -38,13 +53,25 @@ console.log('\nparse + prepare (weld, normals, smoothed normals sigma 2), one fr
 console.log('model                      file MB  in tris    verts     tris  parse ms prepare ms  peak RSS MB  above start MB');
 for (const spec of cases) {
   const r = run('load', spec);
-  if (r.error) { console.log(`${r.name}: ${r.error}`); continue; }
-  console.log(`${r.name.padEnd(24)} ${f(r.megabytes, 1)} ${String(r.inputTriangles).padStart(8)} ${String(r.vertices).padStart(8)} ${String(r.triangles).padStart(8)} ${f(r.parseMs)} ${f(r.prepareMs, 0).padStart(10)} ${f(r.peakRssMB).padStart(12)} ${f(r.peakAboveBaselineMB).padStart(15)}`);
+  if (r.error) {
+    console.log(`${r.name}: ${r.error}`);
+    continue;
+  }
+  console.log(
+    `${r.name.padEnd(24)} ${f(r.megabytes, 1)} ${String(r.inputTriangles).padStart(8)} ${String(r.vertices).padStart(8)} ${String(r.triangles).padStart(8)} ${f(r.parseMs)} ${f(r.prepareMs, 0).padStart(10)} ${f(r.peakRssMB).padStart(12)} ${f(r.peakAboveBaselineMB).padStart(15)}`,
+  );
 }
-console.log('\nweld + vertex normals from a triangle soup: ours (weldVertices + angle-weighted normals) vs three (mergeVertices + computeVertexNormals), median of 3, alternating');
+console.log(
+  '\nweld + vertex normals from a triangle soup: ours (weldVertices + angle-weighted normals) vs three (mergeVertices + computeVertexNormals), median of 3, alternating',
+);
 console.log('model                    soup tris   ours ms  three ms  ours/three  verts ours  verts three');
 for (const spec of cases) {
   const r = run('ratio', spec);
-  if (r.error) { console.log(`${r.name}: ${r.error}`); continue; }
-  console.log(`${r.name.padEnd(24)} ${String(r.soupTriangles).padStart(9)} ${f(r.oursMs)}  ${f(r.threeMs)}  ${f(r.ratio, 2).padStart(10)}  ${String(r.oursVertices).padStart(10)}  ${String(r.threeVertices).padStart(11)}`);
+  if (r.error) {
+    console.log(`${r.name}: ${r.error}`);
+    continue;
+  }
+  console.log(
+    `${r.name.padEnd(24)} ${String(r.soupTriangles).padStart(9)} ${f(r.oursMs)}  ${f(r.threeMs)}  ${f(r.ratio, 2).padStart(10)}  ${String(r.oursVertices).padStart(10)}  ${String(r.threeVertices).padStart(11)}`,
+  );
 }

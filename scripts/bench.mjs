@@ -39,11 +39,45 @@ const modelsDir = resolve(root, process.env.MODELS_DIR ?? '../shared/models');
 const armadilloPath = join(modelsDir, 'armadillo.obj');
 
 const P = quick
-  ? { fill: { width: 960, height: 540 }, vertex: { width: 800, height: 600 }, repetitions: 2, frames: 3, compileRepetitions: 2, startupRuns: 1, idleSeconds: 1, torus: [500, 250], normalRepetitions: 3, curvatureRepetitions: 5 }
-  : { fill: { width: 1920, height: 1080 }, vertex: { width: 800, height: 600 }, repetitions: 5, frames: 7, compileRepetitions: 5, startupRuns: 7, idleSeconds: 2, torus: [1000, 500], normalRepetitions: 7, curvatureRepetitions: 7 };
+  ? {
+      fill: { width: 960, height: 540 },
+      vertex: { width: 800, height: 600 },
+      repetitions: 2,
+      frames: 3,
+      compileRepetitions: 2,
+      startupRuns: 1,
+      idleSeconds: 1,
+      torus: [500, 250],
+      normalRepetitions: 3,
+      curvatureRepetitions: 5,
+    }
+  : {
+      fill: { width: 1920, height: 1080 },
+      vertex: { width: 800, height: 600 },
+      repetitions: 5,
+      frames: 7,
+      compileRepetitions: 5,
+      startupRuns: 7,
+      idleSeconds: 2,
+      torus: [1000, 500],
+      normalRepetitions: 7,
+      curvatureRepetitions: 7,
+    };
 const FILL_SCENE = { model: 'sphere', tessellation: 10_000 };
 const KB = 1000; // kB as Vite prints them
-const MODES = ['lambert', 'blinn-phong', 'enhanced-blinn-phong', 'toon', 'enhanced-toon', 'gooch', 'enhanced-gooch', 'normal', 'enhanced-normal', 'curvature', 'enhanced-curvature'];
+const MODES = [
+  'lambert',
+  'blinn-phong',
+  'enhanced-blinn-phong',
+  'toon',
+  'enhanced-toon',
+  'gooch',
+  'enhanced-gooch',
+  'normal',
+  'enhanced-normal',
+  'curvature',
+  'enhanced-curvature',
+];
 // the first is the default (src/settings/presets.ts): the modes are timed with it
 const ESTIMATORS = ['vertex', 'shape-operator', 'hessian', 'vertex-exact', 'seed'];
 
@@ -52,7 +86,12 @@ const log = (...args) => console.log(...args);
 const note = (text) => process.stderr.write(`[bench] ${text}\n`);
 const fmt = (n, digits = 2, width = 8) => (n === null || n === undefined || Number.isNaN(n) ? 'n/a' : n.toFixed(digits)).padStart(width);
 const kb = (bytes) => `${(bytes / KB).toFixed(1)} kB`;
-const results = { date: new Date().toISOString(), quick, parameters: { ...P, fillScene: FILL_SCENE }, machine: { cpus: cpus().length, cpu: cpus()[0]?.model, node: process.version } };
+const results = {
+  date: new Date().toISOString(),
+  quick,
+  parameters: { ...P, fillScene: FILL_SCENE },
+  machine: { cpus: cpus().length, cpu: cpus()[0]?.model, node: process.version },
+};
 const startedAt = performance.now();
 
 const freePort = () =>
@@ -68,12 +107,18 @@ const vite = resolve(root, 'node_modules/.bin/vite');
 if (!distDir) {
   distDir = resolve(root, 'node_modules/.cache/bench-dist');
   note(`building the app into ${relative(root, distDir)}`);
-  execFileSync(vite, ['build', '--outDir', distDir, '--emptyOutDir', '--logLevel', 'warn', '--bypass-lock'], { cwd: root, stdio: ['ignore', 'ignore', 'inherit'] });
+  execFileSync(vite, ['build', '--outDir', distDir, '--emptyOutDir', '--logLevel', 'warn', '--bypass-lock'], {
+    cwd: root,
+    stdio: ['ignore', 'ignore', 'inherit'],
+  });
 }
 let preview = null;
 if (!baseUrl) {
   const port = await freePort();
-  preview = spawn(vite, ['preview', '--outDir', distDir, '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'], { cwd: root, stdio: 'ignore' });
+  preview = spawn(vite, ['preview', '--outDir', distDir, '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'], {
+    cwd: root,
+    stdio: 'ignore',
+  });
   baseUrl = `http://127.0.0.1:${port}/`;
   for (let i = 0; i < 150; i++) {
     try {
@@ -96,7 +141,9 @@ function referencedJs(dir) {
   const files = walk(dir).filter((f) => f.endsWith('.js'));
   const byName = new Map(files.map((f) => [f.split('/').pop(), f]));
   const reached = new Set();
-  const queue = readdirSync(dir).filter((f) => f.endsWith('.html')).map((f) => join(dir, f));
+  const queue = readdirSync(dir)
+    .filter((f) => f.endsWith('.html'))
+    .map((f) => join(dir, f));
   while (queue.length) {
     const text = readFileSync(queue.pop(), 'utf8');
     for (const m of text.matchAll(/[\w.-]+\.js\b/g)) {
@@ -133,7 +180,8 @@ function staticInitialJs(dir) {
     if (seen.has(file) || !existsSync(file)) continue;
     seen.add(file);
     const code = readFileSync(file, 'utf8');
-    for (const m of code.matchAll(/\b(?:import|export)\s*(?:[\w$*{}\s,]*?\s*from\s*)?["'](\.{1,2}\/[^"']+\.js)["']/g)) queue.push(resolve(dirname(file), m[1]));
+    for (const m of code.matchAll(/\b(?:import|export)\s*(?:[\w$*{}\s,]*?\s*from\s*)?["'](\.{1,2}\/[^"']+\.js)["']/g))
+      queue.push(resolve(dirname(file), m[1]));
   }
   return [...seen].map((f) => relative(dir, f));
 }
@@ -165,10 +213,14 @@ function startupThreeImports() {
         const star = clause.match(/\*\s+as\s+(\w+)/);
         if (star) for (const use of code.matchAll(new RegExp(`\\b${star[1]}\\.([A-Za-z_$][\\w$]*)`, 'g'))) add(source, use[1]);
         const named = clause.match(/\{([^}]*)\}/);
-        if (named) for (const part of named[1].split(',')) {
-          const name = part.trim().replace(/^type\s+/, '').split(/\s+as\s+/)[0];
-          if (name && !part.trim().startsWith('type ')) add(source, name);
-        }
+        if (named)
+          for (const part of named[1].split(',')) {
+            const name = part
+              .trim()
+              .replace(/^type\s+/, '')
+              .split(/\s+as\s+/)[0];
+            if (name && !part.trim().startsWith('type ')) add(source, name);
+          }
       }
     }
   }
@@ -187,12 +239,20 @@ async function buildSize(name, source) {
   const entry = join(floorDir, `${name}.js`);
   writeFileSync(entry, source);
   const out = join(floorDir, `dist-${name}`);
-  await build({ root: floorDir, configFile: false, logLevel: 'warn', build: { outDir: out, emptyOutDir: true, target: 'es2022', chunkSizeWarningLimit: 10_000, rollupOptions: { input: entry } } });
+  await build({
+    root: floorDir,
+    configFile: false,
+    logLevel: 'warn',
+    build: { outDir: out, emptyOutDir: true, target: 'es2022', chunkSizeWarningLimit: 10_000, rollupOptions: { input: entry } },
+  });
   const built = chunkSizes(out, true);
   return { raw: built.reduce((s, c) => s + c.raw, 0), gzip: built.reduce((s, c) => s + c.gzip, 0) };
 }
 const usedSource = Object.entries(threeUse.names)
-  .map(([module, list], i) => `import { ${list.map((n, j) => `${n} as m${i}_${j}`).join(', ')} } from '${module}';\nconsole.log(${list.map((n, j) => `m${i}_${j}`).join(', ')});`)
+  .map(
+    ([module, list], i) =>
+      `import { ${list.map((n, j) => `${n} as m${i}_${j}`).join(', ')} } from '${module}';\nconsole.log(${list.map((n, j) => `m${i}_${j}`).join(', ')});`,
+  )
   .join('\n');
 results.threeFloor = {
   names: threeUse.names,
@@ -220,7 +280,11 @@ await build({
   },
   ssr: { noExternal: true },
 });
-const normalsOut = execFileSync(process.execPath, ['--max-old-space-size=8192', join(benchBuildDir, 'normalsBench.mjs'), ...P.torus.map(String), String(P.normalRepetitions)], { encoding: 'utf8', maxBuffer: 1 << 24 });
+const normalsOut = execFileSync(
+  process.execPath,
+  ['--max-old-space-size=8192', join(benchBuildDir, 'normalsBench.mjs'), ...P.torus.map(String), String(P.normalRepetitions)],
+  { encoding: 'utf8', maxBuffer: 1 << 24 },
+);
 results.normals = JSON.parse(normalsOut.trim().split('\n').pop());
 
 // ---------- per-vertex curvature precompute (Node) ----------
@@ -228,8 +292,22 @@ results.normals = JSON.parse(normalsOut.trim().split('\n').pop());
 // (the target is then not evaluated).
 note('per-vertex curvature precompute (Node)');
 const hasArmadillo = existsSync(armadilloPath);
-const curvatureOut = execFileSync(process.execPath, ['--max-old-space-size=8192', join(benchBuildDir, 'curvatureBench.mjs'), hasArmadillo ? armadilloPath : '', String(P.curvatureRepetitions)], { encoding: 'utf8', maxBuffer: 1 << 24 });
-results.curvature = { ...JSON.parse(curvatureOut.trim().split('\n').pop()), ...(hasArmadillo ? {} : { substitute: `no armadillo.obj in ${modelsDir} (set MODELS_DIR to the folder holding it): a generated torus instead` }) };
+const curvatureOut = execFileSync(
+  process.execPath,
+  [
+    '--max-old-space-size=8192',
+    join(benchBuildDir, 'curvatureBench.mjs'),
+    hasArmadillo ? armadilloPath : '',
+    String(P.curvatureRepetitions),
+  ],
+  { encoding: 'utf8', maxBuffer: 1 << 24 },
+);
+results.curvature = {
+  ...JSON.parse(curvatureOut.trim().split('\n').pop()),
+  ...(hasArmadillo
+    ? {}
+    : { substitute: `no armadillo.obj in ${modelsDir} (set MODELS_DIR to the folder holding it): a generated torus instead` }),
+};
 
 // ---------- browser ----------
 const browser = await chromium.launch({ executablePath: chromiumPath, args: swiftShaderArgs });
@@ -246,7 +324,8 @@ async function benchPage(context, width, height) {
 function frameCases() {
   const cases = [{ label: 'flat-colour floor', floor: true }];
   for (const mode of MODES) cases.push({ label: mode, patch: { mode, curvatureMethod: ESTIMATORS[0] } });
-  for (const method of ESTIMATORS.slice(1)) cases.push({ label: `enhanced-blinn-phong/${method}`, patch: { mode: 'enhanced-blinn-phong', curvatureMethod: method } });
+  for (const method of ESTIMATORS.slice(1))
+    cases.push({ label: `enhanced-blinn-phong/${method}`, patch: { mode: 'enhanced-blinn-phong', curvatureMethod: method } });
   return cases;
 }
 function summarise(run) {
@@ -268,7 +347,9 @@ function summarise(run) {
 }
 try {
   const context = await browser.newContext();
-  await context.route('**/bench-models/armadillo.obj', (route) => route.fulfill({ body: readFileSync(armadilloPath), contentType: 'text/plain' }));
+  await context.route('**/bench-models/armadillo.obj', (route) =>
+    route.fulfill({ body: readFileSync(armadilloPath), contentType: 'text/plain' }),
+  );
 
   // fill-bound
   note(`frames, fill-bound: ${FILL_SCENE.model} ${FILL_SCENE.tessellation} at ${P.fill.width}x${P.fill.height}`);
@@ -277,7 +358,14 @@ try {
   results.renderer = setup.renderer;
   const fillInfo = await page.evaluate(() => window.bench.modelInfo());
   const fillRun = await page.evaluate(([c, r, f]) => window.bench.timeCases(c, r, f), [frameCases(), P.repetitions, P.frames]);
-  results.fill = { ...P.fill, drawingBuffer: setup.drawingBuffer, scene: FILL_SCENE, model: fillInfo, timing: fillRun.method, cases: summarise(fillRun) };
+  results.fill = {
+    ...P.fill,
+    drawingBuffer: setup.drawingBuffer,
+    scene: FILL_SCENE,
+    model: fillInfo,
+    timing: fillRun.method,
+    cases: summarise(fillRun),
+  };
 
   // shader variants: every program the runs above compiled, source length and compile time
   note('shader variants: source length and compile time');
@@ -306,14 +394,19 @@ try {
   results.startup = await measureStartup(browser, baseUrl, { runs: P.startupRuns, onPageError: (message) => pageErrors.push(message) });
   // buffer uploads of a probe in a plain mode (scripts/benchUploads.mjs)
   note('buffer uploads');
-  results.uploads = await measureUploads(browser, baseUrl, { tessellation: quick ? 100_000 : 1_000_000, onPageError: (message) => pageErrors.push(message) });
+  results.uploads = await measureUploads(browser, baseUrl, {
+    tessellation: quick ? 100_000 : 1_000_000,
+    onPageError: (message) => pageErrors.push(message),
+  });
   const timeToReady = (page) =>
-    page.waitForFunction(() => window.shading !== undefined, null, { polling: 5, timeout: 120_000 }).then(() =>
-      page.evaluate(async () => {
-        await window.shading.ready();
-        return performance.now();
-      }),
-    );
+    page
+      .waitForFunction(() => window.shading !== undefined, null, { polling: 5, timeout: 120_000 })
+      .then(() =>
+        page.evaluate(async () => {
+          await window.shading.ready();
+          return performance.now();
+        }),
+      );
 
   // idle cost, on the real app (index.html): rAF callbacks and WebGL draw calls counted by
   // an init script, main-thread task time from CDP Performance.getMetrics; then while
@@ -324,10 +417,11 @@ try {
     const counts = { raf: 0, draws: 0 };
     window.__benchCounts = counts;
     const raf = window.requestAnimationFrame.bind(window);
-    window.requestAnimationFrame = (cb) => raf((t) => {
-      counts.raf++;
-      cb(t);
-    });
+    window.requestAnimationFrame = (cb) =>
+      raf((t) => {
+        counts.raf++;
+        cb(t);
+      });
     for (const name of ['drawElements', 'drawArrays', 'drawElementsInstanced', 'drawArraysInstanced']) {
       const original = WebGL2RenderingContext.prototype[name];
       WebGL2RenderingContext.prototype[name] = function (...args) {
@@ -353,7 +447,15 @@ try {
     await action();
     const seconds = (performance.now() - t0) / 1000;
     const [m1, c1] = [await metrics(), await counts()];
-    return { label, seconds, rafCallbacks: c1.raf - c0.raf, drawCalls: c1.draws - c0.draws, taskMs: (m1.TaskDuration - m0.TaskDuration) * 1000, scriptMs: (m1.ScriptDuration - m0.ScriptDuration) * 1000, cpuPercent: ((m1.TaskDuration - m0.TaskDuration) / seconds) * 100 };
+    return {
+      label,
+      seconds,
+      rafCallbacks: c1.raf - c0.raf,
+      drawCalls: c1.draws - c0.draws,
+      taskMs: (m1.TaskDuration - m0.TaskDuration) * 1000,
+      scriptMs: (m1.ScriptDuration - m0.ScriptDuration) * 1000,
+      cpuPercent: ((m1.TaskDuration - m0.TaskDuration) / seconds) * 100,
+    };
   }
   const drag = async (page) => {
     const box = await page.locator('canvas').first().boundingBox();
@@ -383,7 +485,12 @@ try {
     const c0 = await probe.evaluate(() => window.bench.counters());
     await action();
     const c1 = await probe.evaluate(() => window.bench.counters());
-    return { label, rendererFrames: c1.rendererFrames - c0.rendererFrames, renderedEvents: c1.renderedEvents - c0.renderedEvents, rafCallbacks: c1.rafCallbacks - c0.rafCallbacks };
+    return {
+      label,
+      rendererFrames: c1.rendererFrames - c0.rendererFrames,
+      renderedEvents: c1.renderedEvents - c0.renderedEvents,
+      rafCallbacks: c1.rafCallbacks - c0.rafCallbacks,
+    };
   };
   const rendererFrames = [
     await frameCount('idle', () => probe.waitForTimeout(P.idleSeconds * 1000)),
@@ -404,7 +511,13 @@ const fetchedJs = results.startup.fetchedJs;
 const initialGzip = fetchedJs.reduce((s, f) => s + f.gzip, 0);
 const initialRaw = fetchedJs.reduce((s, f) => s + f.raw, 0);
 const workerJs = fetchedJs.filter((f) => /worker/i.test(f.url));
-results.initialJs = { files: fetchedJs, raw: initialRaw, gzip: initialGzip, mainThreadGzip: initialGzip - workerJs.reduce((s, f) => s + f.gzip, 0), budgetGzip: 200 * KB };
+results.initialJs = {
+  files: fetchedJs,
+  raw: initialRaw,
+  gzip: initialGzip,
+  mainThreadGzip: initialGzip - workerJs.reduce((s, f) => s + f.gzip, 0),
+  budgetGzip: 200 * KB,
+};
 
 // ---------- targets ----------
 const fillCase = (label) => results.fill.cases.find((c) => c.label === label);
@@ -412,14 +525,42 @@ const n = results.normals;
 const c = results.curvature;
 const fullSize = n.triangles >= 1_000_000;
 const sigma0Ratio = n.medianMs.sigma0 / n.medianMs.three;
-const idleFrames = results.idle.app[0].rafCallbacks + results.idle.rendererInfo[0].rendererFrames + results.idle.app[2].rafCallbacks + results.idle.rendererInfo[2].rendererFrames;
+const idleFrames =
+  results.idle.app[0].rafCallbacks +
+  results.idle.rendererInfo[0].rendererFrames +
+  results.idle.app[2].rafCallbacks +
+  results.idle.rendererInfo[2].rendererFrames;
 results.targets = [
-  { name: 'enhanced Blinn-Phong <= 1.5x plain Blinn-Phong, fill-bound', measured: `${fillCase('enhanced-blinn-phong').toBlinnPhong.toFixed(2)}x at ${P.fill.width}x${P.fill.height} (${results.fill.timing}; wall clock ${fillCase('enhanced-blinn-phong').wallClockToBlinnPhong.toFixed(2)}x)`, pass: fillCase('enhanced-blinn-phong').toBlinnPhong <= 1.5 },
-  { name: 'smoothed normals sigma 0 at least as fast as three computeVertexNormals', measured: `${sigma0Ratio.toFixed(2)}x its time (${n.medianMs.sigma0.toFixed(0)} vs ${n.medianMs.three.toFixed(0)} ms, ${n.triangles.toLocaleString('en')} tris)`, pass: sigma0Ratio <= 1 },
-  { name: 'smoothed normals sigma 2 on 1M triangles <= 1 s', measured: `${n.medianMs.sigma2.toFixed(0)} ms on ${n.triangles.toLocaleString('en')} tris${fullSize ? '' : ' (--quick: not the 1M size)'}`, pass: fullSize ? n.medianMs.sigma2 <= 1000 : null },
-  { name: 'initial JS of the default scene <= 200 kB gzip', measured: `${kb(initialGzip)} gzip (main thread ${kb(results.initialJs.mainThreadGzip)} + worker ${kb(initialGzip - results.initialJs.mainThreadGzip)}); three.js alone ${kb(results.threeFloor.gzip)}`, pass: initialGzip <= 200 * KB },
-  { name: 'per-vertex curvature at load (K(n), K(n_s)) >= 20x faster than three\'s webgl_materials_curvature algorithm, armadillo', measured: `${c.peerToMeanCurvatures.toFixed(1)}x (${c.medianMs.peer.toFixed(0)} vs ${c.medianMs.meanCurvatures.toFixed(1)} ms${c.substitute ? ', on the generated torus: no armadillo.obj' : ''})`, pass: c.substitute ? null : c.peerToMeanCurvatures >= 20 },
-  { name: 'no frames while idle (render on demand)', measured: `${idleFrames} frames/rAF callbacks in ${2 * P.idleSeconds} s idle x 2 pages; CPU ${results.idle.app[0].cpuPercent.toFixed(1)} % idle`, pass: idleFrames === 0 },
+  {
+    name: 'enhanced Blinn-Phong <= 1.5x plain Blinn-Phong, fill-bound',
+    measured: `${fillCase('enhanced-blinn-phong').toBlinnPhong.toFixed(2)}x at ${P.fill.width}x${P.fill.height} (${results.fill.timing}; wall clock ${fillCase('enhanced-blinn-phong').wallClockToBlinnPhong.toFixed(2)}x)`,
+    pass: fillCase('enhanced-blinn-phong').toBlinnPhong <= 1.5,
+  },
+  {
+    name: 'smoothed normals sigma 0 at least as fast as three computeVertexNormals',
+    measured: `${sigma0Ratio.toFixed(2)}x its time (${n.medianMs.sigma0.toFixed(0)} vs ${n.medianMs.three.toFixed(0)} ms, ${n.triangles.toLocaleString('en')} tris)`,
+    pass: sigma0Ratio <= 1,
+  },
+  {
+    name: 'smoothed normals sigma 2 on 1M triangles <= 1 s',
+    measured: `${n.medianMs.sigma2.toFixed(0)} ms on ${n.triangles.toLocaleString('en')} tris${fullSize ? '' : ' (--quick: not the 1M size)'}`,
+    pass: fullSize ? n.medianMs.sigma2 <= 1000 : null,
+  },
+  {
+    name: 'initial JS of the default scene <= 200 kB gzip',
+    measured: `${kb(initialGzip)} gzip (main thread ${kb(results.initialJs.mainThreadGzip)} + worker ${kb(initialGzip - results.initialJs.mainThreadGzip)}); three.js alone ${kb(results.threeFloor.gzip)}`,
+    pass: initialGzip <= 200 * KB,
+  },
+  {
+    name: "per-vertex curvature at load (K(n), K(n_s)) >= 20x faster than three's webgl_materials_curvature algorithm, armadillo",
+    measured: `${c.peerToMeanCurvatures.toFixed(1)}x (${c.medianMs.peer.toFixed(0)} vs ${c.medianMs.meanCurvatures.toFixed(1)} ms${c.substitute ? ', on the generated torus: no armadillo.obj' : ''})`,
+    pass: c.substitute ? null : c.peerToMeanCurvatures >= 20,
+  },
+  {
+    name: 'no frames while idle (render on demand)',
+    measured: `${idleFrames} frames/rAF callbacks in ${2 * P.idleSeconds} s idle x 2 pages; CPU ${results.idle.app[0].cpuPercent.toFixed(1)} % idle`,
+    pass: idleFrames === 0,
+  },
 ];
 results.targets.push(...startupTargets(results.startup), ...uploadTargets(results.uploads));
 results.seconds = (performance.now() - startedAt) / 1000;
@@ -430,20 +571,35 @@ log(`renderer: ${results.renderer}`);
 log(`machine: ${results.machine.cpus} x ${results.machine.cpu}, Node ${results.machine.node}; ${results.date}`);
 function printFrames(title, block) {
   log(`\n## Frame time per mode, ${title}`);
-  log(`${block.timing}: median of ${P.repetitions} interleaved repetitions x median of ${P.frames} frames; ratios paired per repetition, then their median`);
+  log(
+    `${block.timing}: median of ${P.repetitions} interleaved repetitions x median of ${P.frames} frames; ratios paired per repetition, then their median`,
+  );
   log(`wall clock (cross-check): ${P.frames} back-to-back draws + one 1-pixel readPixels, / ${P.frames}, same repetitions`);
   log('                                          ---- GPU timer query ----    ------- wall clock -------');
   log('case                                  median ms  x floor  x b-phong   median ms  x floor  x b-phong  attributes');
-  for (const c of block.cases) log(`${c.label.padEnd(37)} ${fmt(c.medianMs, 1, 9)}  ${fmt(c.toFloor, 2, 7)}  ${fmt(c.toBlinnPhong, 2, 8)}   ${fmt(c.wallClockMedianMs, 1, 9)}  ${fmt(c.wallClockToFloor, 2, 7)}  ${fmt(c.wallClockToBlinnPhong, 2, 8)}  ${c.attributes.join(',')}`);
+  for (const c of block.cases)
+    log(
+      `${c.label.padEnd(37)} ${fmt(c.medianMs, 1, 9)}  ${fmt(c.toFloor, 2, 7)}  ${fmt(c.toBlinnPhong, 2, 8)}   ${fmt(c.wallClockMedianMs, 1, 9)}  ${fmt(c.wallClockToFloor, 2, 7)}  ${fmt(c.wallClockToBlinnPhong, 2, 8)}  ${c.attributes.join(',')}`,
+    );
 }
-printFrames(`fill-bound: ${FILL_SCENE.model}, tessellation ${FILL_SCENE.tessellation} (${results.fill.model.triangleCount} triangles), ${results.fill.drawingBuffer.join('x')}, ${(results.fill.model.coverage * 100).toFixed(0)} % of pixels on the model`, results.fill);
+printFrames(
+  `fill-bound: ${FILL_SCENE.model}, tessellation ${FILL_SCENE.tessellation} (${results.fill.model.triangleCount} triangles), ${results.fill.drawingBuffer.join('x')}, ${(results.fill.model.coverage * 100).toFixed(0)} % of pixels on the model`,
+  results.fill,
+);
 if (results.vertex.skipped) log(`\n## Frame time per mode, vertex-bound: SKIPPED, ${results.vertex.skipped}`);
-else printFrames(`vertex-bound: armadillo.obj (${results.vertex.model.triangleCount} triangles), ${P.vertex.width}x${P.vertex.height}, ${(results.vertex.model.coverage * 100).toFixed(0)} % of pixels on the model`, results.vertex);
+else
+  printFrames(
+    `vertex-bound: armadillo.obj (${results.vertex.model.triangleCount} triangles), ${P.vertex.width}x${P.vertex.height}, ${(results.vertex.model.coverage * 100).toFixed(0)} % of pixels on the model`,
+    results.vertex,
+  );
 
-log('\n## Shader variants (source as compiled, after three\'s prefix and the #defines)');
-log(`compile: vertex + fragment + link in a fresh WebGL2 context, a unique comment per compile (no program cache), median of ${P.compileRepetitions}`);
+log("\n## Shader variants (source as compiled, after three's prefix and the #defines)");
+log(
+  `compile: vertex + fragment + link in a fresh WebGL2 context, a unique comment per compile (no program cache), median of ${P.compileRepetitions}`,
+);
 log('vert chars  frag chars  compile ms  variant');
-for (const v of [...results.variants].sort((a, b) => a.name.localeCompare(b.name))) log(`${String(v.vertexChars).padStart(10)}  ${String(v.fragmentChars).padStart(10)}  ${fmt(v.compileMedianMs, 1, 10)}  ${v.name}`);
+for (const v of [...results.variants].sort((a, b) => a.name.localeCompare(b.name)))
+  log(`${String(v.vertexChars).padStart(10)}  ${String(v.fragmentChars).padStart(10)}  ${fmt(v.compileMedianMs, 1, 10)}  ${v.name}`);
 
 printStartup(results.startup, log);
 printUploads(results.uploads, log);
@@ -451,43 +607,69 @@ printUploads(results.uploads, log);
 log(`\n## Bundle (${results.bundle.dist}), gzip -9`);
 log('chunk                                              raw kB   gzip kB');
 for (const c of chunks) log(`${c.file.padEnd(48)} ${fmt(c.raw / KB, 1, 8)}  ${fmt(c.gzip / KB, 1, 8)}`);
-log(`\ninitial JS of the default scene (fetched before ready(), cold run): ${kb(initialRaw)} raw, ${kb(initialGzip)} gzip; budget 200 kB gzip`);
+log(
+  `\ninitial JS of the default scene (fetched before ready(), cold run): ${kb(initialRaw)} raw, ${kb(initialGzip)} gzip; budget 200 kB gzip`,
+);
 for (const f of fetchedJs) log(`  ${f.url.padEnd(46)} ${fmt(f.raw / KB, 1, 8)}  ${fmt(f.gzip / KB, 1, 8)}`);
 const staticSet = new Set(staticInitial.map((f) => `/${f}`));
 const fetchedMain = fetchedJs.filter((f) => !/worker/i.test(f.url)).map((f) => f.url.replace(/^.*?\/assets\//, '/assets/'));
 const onlyFetched = fetchedMain.filter((u) => !staticSet.has(u));
 const onlyStatic = [...staticSet].filter((u) => !fetchedMain.includes(u));
-log(`  static analysis of index.html (module scripts, modulepreloads, their static imports): ${staticInitial.length} file(s), ${kb(chunks.filter((c) => staticSet.has(`/${c.file}`)).reduce((s, c) => s + c.gzip, 0))} gzip`);
-log(`  fetched before ready() but not static (dynamic imports, workers): ${[...onlyFetched, ...workerJs.map((f) => f.url)].join(', ') || 'none'}; static but not fetched: ${onlyStatic.join(', ') || 'none'}`);
-log(`three.js alone (the ${Object.values(results.threeFloor.names).flat().length} names the start-up code imports from three and its addons, built by Vite): ${kb(results.threeFloor.raw)} raw, ${kb(results.threeFloor.gzip)} gzip`);
-log(`three.js whole (import * as THREE, built by Vite): ${kb(results.threeFloor.wholeModuleBuild.raw)} raw, ${kb(results.threeFloor.wholeModuleBuild.gzip)} gzip`);
+log(
+  `  static analysis of index.html (module scripts, modulepreloads, their static imports): ${staticInitial.length} file(s), ${kb(chunks.filter((c) => staticSet.has(`/${c.file}`)).reduce((s, c) => s + c.gzip, 0))} gzip`,
+);
+log(
+  `  fetched before ready() but not static (dynamic imports, workers): ${[...onlyFetched, ...workerJs.map((f) => f.url)].join(', ') || 'none'}; static but not fetched: ${onlyStatic.join(', ') || 'none'}`,
+);
+log(
+  `three.js alone (the ${Object.values(results.threeFloor.names).flat().length} names the start-up code imports from three and its addons, built by Vite): ${kb(results.threeFloor.raw)} raw, ${kb(results.threeFloor.gzip)} gzip`,
+);
+log(
+  `three.js whole (import * as THREE, built by Vite): ${kb(results.threeFloor.wholeModuleBuild.raw)} raw, ${kb(results.threeFloor.wholeModuleBuild.gzip)} gzip`,
+);
 
-log(`\n## Smoothed normals (Node ${n.node}): torus, ${n.triangles.toLocaleString('en')} triangles, ${n.vertices.toLocaleString('en')} vertices, welded; median of ${n.repetitions}, alternating`);
+log(
+  `\n## Smoothed normals (Node ${n.node}): torus, ${n.triangles.toLocaleString('en')} triangles, ${n.vertices.toLocaleString('en')} vertices, welded; median of ${n.repetitions}, alternating`,
+);
 log('case                                                     median ms   M triangles/s   x three');
-const normalRow = (label, ms) => log(`${label.padEnd(56)} ${fmt(ms, 0, 9)}   ${fmt(n.triangles / ms / 1000, 2, 13)}   ${fmt(ms / n.medianMs.three, 2, 7)}`);
+const normalRow = (label, ms) =>
+  log(`${label.padEnd(56)} ${fmt(ms, 0, 9)}   ${fmt(n.triangles / ms / 1000, 2, 13)}   ${fmt(ms / n.medianMs.three, 2, 7)}`);
 normalRow('three computeVertexNormals', n.medianMs.three);
 normalRow('computeSmoothedNormals sigma 0 (one-ring)', n.medianMs.sigma0);
 normalRow('computeSmoothedNormals sigma 2 (adjacency + 8 steps)', n.medianMs.sigma2);
 normalRow('recomputeSmoothedNormals sigma 2 (adjacency cached)', n.medianMs.sigma2Cached);
 
-log(`\n## Per-vertex curvature precompute (Node ${c.node}): ${c.substitute ? `${c.model} (${c.substitute})` : c.model.split('/').pop()}, ${c.triangles.toLocaleString('en')} triangles, ${c.vertices.toLocaleString('en')} vertices; median of ${c.repetitions}, interleaved`);
+log(
+  `\n## Per-vertex curvature precompute (Node ${c.node}): ${c.substitute ? `${c.model} (${c.substitute})` : c.model.split('/').pop()}, ${c.triangles.toLocaleString('en')} triangles, ${c.vertices.toLocaleString('en')} vertices; median of ${c.repetitions}, interleaved`,
+);
 log('case                                                                  median ms   x ours at load');
 const curvatureRow = (label, ms) => log(`${label.padEnd(69)} ${fmt(ms, 1, 9)}   ${fmt(ms / c.medianMs.meanCurvatures, 2, 14)}`);
-curvatureRow('peer: three\'s webgl_materials_curvature algorithm (soup, dictionary)', c.medianMs.peer);
+curvatureRow("peer: three's webgl_materials_curvature algorithm (soup, dictionary)", c.medianMs.peer);
 curvatureRow(`ours at load: computeMeanCurvatures(mesh, [n, n_s]), n_s at sigma ${c.loadSigma}`, c.medianMs.meanCurvatures);
 curvatureRow('  the same through a MeanCurvatureOperator (built, applied twice)', c.medianMs.operatorAtLoad);
 curvatureRow('computeVertexCurvature(mesh, n): H and K, one field', c.medianMs.vertexCurvature);
 curvatureRow('  the implementation it replaced (b7dbb8d), one field', c.medianMs.vertexCurvatureBefore);
 curvatureRow('weldVertices of the soup (for scale: the app welds every model)', c.medianMs.weldSoup);
-log(`peer / ours at load: ${c.peerToMeanCurvatures.toFixed(1)}x (paired per repetition, median; target >= 20x); computeVertexCurvature before / now: ${c.beforeToVertexCurvature.toFixed(1)}x`);
+log(
+  `peer / ours at load: ${c.peerToMeanCurvatures.toFixed(1)}x (paired per repetition, median; target >= 20x); computeVertexCurvature before / now: ${c.beforeToVertexCurvature.toFixed(1)}x`,
+);
 log('per sigma change (Worker): sigma  recomputeSmoothedNormals ms  + K(n_s) ms  = total ms   K(n_s) from a kept operator ms');
-for (const sigma of c.sigmas) log(`${String(sigma).padStart(32)}  ${fmt(c.medianMs[`smoothing${sigma}`], 1, 27)}  ${fmt(c.medianMs[`curvature${sigma}`], 1, 11)}  ${fmt(c.medianMs[`sigma${sigma}`], 1, 10)}   ${fmt(c.medianMs[`keptOperator${sigma}`], 1, 30)}`);
+for (const sigma of c.sigmas)
+  log(
+    `${String(sigma).padStart(32)}  ${fmt(c.medianMs[`smoothing${sigma}`], 1, 27)}  ${fmt(c.medianMs[`curvature${sigma}`], 1, 11)}  ${fmt(c.medianMs[`sigma${sigma}`], 1, 10)}   ${fmt(c.medianMs[`keptOperator${sigma}`], 1, 30)}`,
+  );
 
 log('\n## Idle cost (render on demand)');
 log('index.html: window                     seconds  rAF callbacks  draw calls  renderer main-thread task ms  CPU %');
-for (const w of results.idle.app) log(`${w.label.padEnd(38)} ${fmt(w.seconds, 2, 7)}  ${String(w.rafCallbacks).padStart(13)}  ${String(w.drawCalls).padStart(10)}  ${fmt(w.taskMs, 1, 28)}  ${fmt(w.cpuPercent, 1, 5)}`);
+for (const w of results.idle.app)
+  log(
+    `${w.label.padEnd(38)} ${fmt(w.seconds, 2, 7)}  ${String(w.rafCallbacks).padStart(13)}  ${String(w.drawCalls).padStart(10)}  ${fmt(w.taskMs, 1, 28)}  ${fmt(w.cpuPercent, 1, 5)}`,
+  );
 log('bench.html (ShadingApp): window        renderer.info.render.frame  rendered events  rAF callbacks');
-for (const w of results.idle.rendererInfo) log(`${w.label.padEnd(38)} ${String(w.rendererFrames).padStart(26)}  ${String(w.renderedEvents).padStart(15)}  ${String(w.rafCallbacks).padStart(13)}`);
+for (const w of results.idle.rendererInfo)
+  log(
+    `${w.label.padEnd(38)} ${String(w.rendererFrames).padStart(26)}  ${String(w.renderedEvents).padStart(15)}  ${String(w.rafCallbacks).padStart(13)}`,
+  );
 
 log('\n## Targets');
 log('| target | measured | result |');

@@ -59,7 +59,12 @@ export async function measureStartup(browser, baseUrl, { runs = 7, onPageError =
         context.on('response', (response) => {
           const path = new URL(response.url()).pathname;
           if (done || !/\.m?js$/.test(path)) return;
-          fetched.push(response.body().then((b) => ({ url: path, raw: b.length, gzip: gzipBytes(b) }), () => null));
+          fetched.push(
+            response.body().then(
+              (b) => ({ url: path, raw: b.length, gzip: gzipBytes(b) }),
+              () => null,
+            ),
+          );
         });
       }
       await page.goto(urls[which], { waitUntil: 'commit' });
@@ -109,16 +114,24 @@ export async function measureStartup(browser, baseUrl, { runs = 7, onPageError =
 
 export function printStartup(result, log = console.log) {
   const r = (x) => (x === null || x === undefined || Number.isNaN(x) ? 'n/a' : x.toFixed(0));
-  log(`\n## Start-up against the floor (floor.html: bare three.js, 80k-triangle Phong sphere drawn once), ${result.viewport.width}x${result.viewport.height}`);
-  log(`navigation start to: the first picture of the model ('first-model-frame' mark) and the final frame (app: window.shading.ready(); floor: its one draw)`);
+  log(
+    `\n## Start-up against the floor (floor.html: bare three.js, 80k-triangle Phong sphere drawn once), ${result.viewport.width}x${result.viewport.height}`,
+  );
+  log(
+    `navigation start to: the first picture of the model ('first-model-frame' mark) and the final frame (app: window.shading.ready(); floor: its one draw)`,
+  );
   log(`median of ${result.runs} interleaved loads each; cold: a fresh browser context (empty cache) per load; warm: reload`);
   log('              floor ms   app first picture ms  x floor   app ready() ms  x floor  (paired x floor)');
   for (const t of ['cold', 'warm']) {
     const s = result.summary[t];
-    log(`${t.padEnd(12)} ${r(s.floorMs).padStart(9)}   ${r(s.appFirstPictureMs).padStart(20)}  ${s.firstPictureToFloor.toFixed(2).padStart(7)}   ${r(s.appReadyMs).padStart(14)}  ${s.readyToFloor.toFixed(2).padStart(7)}  (${s.pairedReadyToFloor.toFixed(2)})`);
+    log(
+      `${t.padEnd(12)} ${r(s.floorMs).padStart(9)}   ${r(s.appFirstPictureMs).padStart(20)}  ${s.firstPictureToFloor.toFixed(2).padStart(7)}   ${r(s.appReadyMs).padStart(14)}  ${s.readyToFloor.toFixed(2).padStart(7)}  (${s.pairedReadyToFloor.toFixed(2)})`,
+    );
   }
   for (const t of ['cold', 'warm']) {
-    log(`  ${t} samples: floor [${result.samples.floor[t].map((s) => r(s.finalMs)).join(', ')}]; app first picture [${result.samples.app[t].map((s) => r(s.firstPictureMs)).join(', ')}]; app ready [${result.samples.app[t].map((s) => r(s.finalMs)).join(', ')}]`);
+    log(
+      `  ${t} samples: floor [${result.samples.floor[t].map((s) => r(s.finalMs)).join(', ')}]; app first picture [${result.samples.app[t].map((s) => r(s.firstPictureMs)).join(', ')}]; app ready [${result.samples.app[t].map((s) => r(s.finalMs)).join(', ')}]`,
+    );
   }
 }
 
@@ -127,8 +140,16 @@ export function startupTargets(result) {
   const targets = [];
   for (const t of ['cold', 'warm']) {
     const s = result.summary[t];
-    targets.push({ name: `start-up ${t}: first picture <= 1.0x the bare three.js floor`, measured: `${s.firstPictureToFloor.toFixed(2)}x (${s.appFirstPictureMs.toFixed(0)} vs ${s.floorMs.toFixed(0)} ms, median of ${result.runs})`, pass: s.firstPictureToFloor <= 1.0 });
-    targets.push({ name: `start-up ${t}: ready() <= 1.1x the floor`, measured: `${s.readyToFloor.toFixed(2)}x (${s.appReadyMs.toFixed(0)} vs ${s.floorMs.toFixed(0)} ms)`, pass: s.readyToFloor <= 1.1 });
+    targets.push({
+      name: `start-up ${t}: first picture <= 1.0x the bare three.js floor`,
+      measured: `${s.firstPictureToFloor.toFixed(2)}x (${s.appFirstPictureMs.toFixed(0)} vs ${s.floorMs.toFixed(0)} ms, median of ${result.runs})`,
+      pass: s.firstPictureToFloor <= 1.0,
+    });
+    targets.push({
+      name: `start-up ${t}: ready() <= 1.1x the floor`,
+      measured: `${s.readyToFloor.toFixed(2)}x (${s.appReadyMs.toFixed(0)} vs ${s.floorMs.toFixed(0)} ms)`,
+      pass: s.readyToFloor <= 1.1,
+    });
   }
   return targets;
 }
@@ -149,12 +170,26 @@ if (import.meta.url === pathToFileURL(process.argv[1]).href) {
   if (!baseUrl) {
     const vite = resolve(root, 'node_modules/.bin/vite');
     const distDir = resolve(root, 'node_modules/.cache/bench-startup-dist');
-    execFileSync(vite, ['build', '--outDir', distDir, '--emptyOutDir', '--logLevel', 'warn', '--bypass-lock'], { cwd: root, stdio: ['ignore', 'ignore', 'inherit'] });
-    const port = await new Promise((r) => { const s = createServer().listen(0, '127.0.0.1', () => { const { port } = s.address(); s.close(() => r(port)); }); });
-    preview = spawn(vite, ['preview', '--outDir', distDir, '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'], { cwd: root, stdio: 'ignore' });
+    execFileSync(vite, ['build', '--outDir', distDir, '--emptyOutDir', '--logLevel', 'warn', '--bypass-lock'], {
+      cwd: root,
+      stdio: ['ignore', 'ignore', 'inherit'],
+    });
+    const port = await new Promise((r) => {
+      const s = createServer().listen(0, '127.0.0.1', () => {
+        const { port } = s.address();
+        s.close(() => r(port));
+      });
+    });
+    preview = spawn(
+      vite,
+      ['preview', '--outDir', distDir, '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'],
+      { cwd: root, stdio: 'ignore' },
+    );
     baseUrl = `http://127.0.0.1:${port}/`;
     for (let i = 0; i < 150; i++) {
-      try { if ((await fetch(baseUrl)).ok) break; } catch {}
+      try {
+        if ((await fetch(baseUrl)).ok) break;
+      } catch {}
       await new Promise((r) => setTimeout(r, 100));
     }
   }
@@ -164,7 +199,9 @@ if (import.meta.url === pathToFileURL(process.argv[1]).href) {
     const result = await measureStartup(browser, baseUrl, { runs: Number(option('runs', 7)), onPageError: (m) => errors.push(m) });
     printStartup(result);
     const gzip = result.fetchedJs.reduce((s, f) => s + f.gzip, 0);
-    console.log(`initial JS (fetched before ready(), first cold app load): ${(gzip / 1000).toFixed(1)} kB gzip in ${result.fetchedJs.length} files`);
+    console.log(
+      `initial JS (fetched before ready(), first cold app load): ${(gzip / 1000).toFixed(1)} kB gzip in ${result.fetchedJs.length} files`,
+    );
     for (const f of result.fetchedJs) console.log(`  ${f.url.padEnd(46)} ${(f.gzip / 1000).toFixed(1).padStart(7)} kB gz`);
     for (const t of startupTargets(result)) console.log(`| ${t.name} | ${t.measured} | ${t.pass ? 'pass' : 'FAIL'} |`);
     if (errors.length) console.log(`page errors: ${errors.join(' | ')}`);

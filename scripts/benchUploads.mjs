@@ -26,8 +26,18 @@ export async function measureUploads(browser, baseUrl, { tessellation = 1_000_00
     const neededBytes = (3 + 1 + 1) * 4 * info.vertexCount; // n_s, K(n), K(n_s)
     return {
       model: { name: 'sphere', tessellation, vertexCount: info.vertexCount, triangleCount: info.triangleCount },
-      load: { indexBytes: sum(loaded.calls, ELEMENT_ARRAY_BUFFER), vertexBytes: sum(loaded.calls, ARRAY_BUFFER), meshBytes: info.triangleCount * 12 + info.vertexCount * 24 },
-      probe: { covered: reading?.covered ?? false, indexBytes: sum(probeCalls, ELEMENT_ARRAY_BUFFER), vertexBytes: sum(probeCalls, ARRAY_BUFFER), neededBytes, buffersLeftAlive: after.created - after.deleted - (before.created - before.deleted) },
+      load: {
+        indexBytes: sum(loaded.calls, ELEMENT_ARRAY_BUFFER),
+        vertexBytes: sum(loaded.calls, ARRAY_BUFFER),
+        meshBytes: info.triangleCount * 12 + info.vertexCount * 24,
+      },
+      probe: {
+        covered: reading?.covered ?? false,
+        indexBytes: sum(probeCalls, ELEMENT_ARRAY_BUFFER),
+        vertexBytes: sum(probeCalls, ARRAY_BUFFER),
+        neededBytes,
+        buffersLeftAlive: after.created - after.deleted - (before.created - before.deleted),
+      },
     };
   } finally {
     await context.close();
@@ -36,13 +46,25 @@ export async function measureUploads(browser, baseUrl, { tessellation = 1_000_00
 
 export function printUploads(result, log = console.log) {
   const { model, load, probe } = result;
-  log(`\n## Buffer uploads (bytes passed to gl.bufferData/bufferSubData): ${model.name}, ${model.triangleCount.toLocaleString('en')} triangles, ${model.vertexCount.toLocaleString('en')} vertices, blinn-phong`);
-  log(`load:  index ${(load.indexBytes / MB).toFixed(2)} MB, vertex buffers ${(load.vertexBytes / MB).toFixed(2)} MB (index + position + normal are ${(load.meshBytes / MB).toFixed(2)} MB)`);
-  log(`probe: index ${(probe.indexBytes / MB).toFixed(2)} MB, vertex buffers ${(probe.vertexBytes / MB).toFixed(2)} MB (n_s + K(n) + K(n_s) are ${(probe.neededBytes / MB).toFixed(2)} MB); buffers left alive after it: ${probe.buffersLeftAlive}`);
+  log(
+    `\n## Buffer uploads (bytes passed to gl.bufferData/bufferSubData): ${model.name}, ${model.triangleCount.toLocaleString('en')} triangles, ${model.vertexCount.toLocaleString('en')} vertices, blinn-phong`,
+  );
+  log(
+    `load:  index ${(load.indexBytes / MB).toFixed(2)} MB, vertex buffers ${(load.vertexBytes / MB).toFixed(2)} MB (index + position + normal are ${(load.meshBytes / MB).toFixed(2)} MB)`,
+  );
+  log(
+    `probe: index ${(probe.indexBytes / MB).toFixed(2)} MB, vertex buffers ${(probe.vertexBytes / MB).toFixed(2)} MB (n_s + K(n) + K(n_s) are ${(probe.neededBytes / MB).toFixed(2)} MB); buffers left alive after it: ${probe.buffersLeftAlive}`,
+  );
 }
 
 export function uploadTargets(result) {
   const { probe, model } = result;
   const pass = probe.covered && probe.indexBytes === 0 && probe.vertexBytes <= probe.neededBytes && probe.buffersLeftAlive === 0;
-  return [{ name: 'a probe in a plain mode uploads at most the attributes it needs, and frees them', measured: `${(probe.vertexBytes / MB).toFixed(2)} MB of ${(probe.neededBytes / MB).toFixed(2)} MB needed, index ${(probe.indexBytes / MB).toFixed(2)} MB, ${probe.buffersLeftAlive} buffers left, on ${model.triangleCount.toLocaleString('en')} triangles (the issue's 2M needs a PLY: not measured)`, pass }];
+  return [
+    {
+      name: 'a probe in a plain mode uploads at most the attributes it needs, and frees them',
+      measured: `${(probe.vertexBytes / MB).toFixed(2)} MB of ${(probe.neededBytes / MB).toFixed(2)} MB needed, index ${(probe.indexBytes / MB).toFixed(2)} MB, ${probe.buffersLeftAlive} buffers left, on ${model.triangleCount.toLocaleString('en')} triangles (the issue's 2M needs a PLY: not measured)`,
+      pass,
+    },
+  ];
 }

@@ -24,14 +24,21 @@ const BACKGROUND = [0x42, 0x75, 0xfa]; // the default background
 let preview = null;
 if (!baseUrl) {
   const buildDir = resolve(root, 'node_modules/.cache/crops-dist');
-  execFileSync(resolve(root, 'node_modules/.bin/vite'), ['build', '--outDir', buildDir, '--emptyOutDir', '--logLevel', 'warn'], { cwd: root, stdio: 'inherit' });
+  execFileSync(resolve(root, 'node_modules/.bin/vite'), ['build', '--outDir', buildDir, '--emptyOutDir', '--logLevel', 'warn'], {
+    cwd: root,
+    stdio: 'inherit',
+  });
   const port = await new Promise((done) => {
     const server = createServer().listen(0, '127.0.0.1', () => {
       const { port: free } = server.address();
       server.close(() => done(free));
     });
   });
-  preview = spawn(resolve(root, 'node_modules/.bin/vite'), ['preview', '--outDir', buildDir, '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'], { cwd: root, stdio: 'ignore' });
+  preview = spawn(
+    resolve(root, 'node_modules/.bin/vite'),
+    ['preview', '--outDir', buildDir, '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'],
+    { cwd: root, stdio: 'ignore' },
+  );
   baseUrl = `http://127.0.0.1:${port}/`;
   for (let k = 0; k < 100; k++) {
     try {
@@ -64,9 +71,15 @@ const isModel = (png, x, y) => {
 function integral(width, height, value) {
   const table = new Float64Array((width + 1) * (height + 1));
   for (let y = 0; y < height; y++) {
-    for (let x = 0; x < width; x++) table[(y + 1) * (width + 1) + x + 1] = value(x, y) + table[y * (width + 1) + x + 1] + table[(y + 1) * (width + 1) + x] - table[y * (width + 1) + x];
+    for (let x = 0; x < width; x++)
+      table[(y + 1) * (width + 1) + x + 1] =
+        value(x, y) + table[y * (width + 1) + x + 1] + table[(y + 1) * (width + 1) + x] - table[y * (width + 1) + x];
   }
-  return (x0, y0, w, h) => table[(y0 + h) * (width + 1) + x0 + w] - table[y0 * (width + 1) + x0 + w] - table[(y0 + h) * (width + 1) + x0] + table[y0 * (width + 1) + x0];
+  return (x0, y0, w, h) =>
+    table[(y0 + h) * (width + 1) + x0 + w] -
+    table[y0 * (width + 1) + x0 + w] -
+    table[(y0 + h) * (width + 1) + x0] +
+    table[y0 * (width + 1) + x0];
 }
 
 /** The crop window (8-px grid) inside the model in both pictures where they differ most. */
@@ -91,7 +104,10 @@ function mostDifferentWindow(a, b) {
 function sideBySide(left, right, window) {
   const out = new PNG({ width: 2 * CROP_W * ZOOM + GAP, height: CROP_H * ZOOM });
   out.data.fill(255);
-  for (const [png, offset] of [[left, 0], [right, CROP_W * ZOOM + GAP]]) {
+  for (const [png, offset] of [
+    [left, 0],
+    [right, CROP_W * ZOOM + GAP],
+  ]) {
     for (let y = 0; y < CROP_H * ZOOM; y++) {
       for (let x = 0; x < CROP_W * ZOOM; x++) {
         const from = 4 * ((window.y + Math.floor(y / ZOOM)) * png.width + window.x + Math.floor(x / ZOOM));
@@ -116,7 +132,9 @@ try {
     const window = mostDifferentWindow(before.png, after.png);
     const file = resolve(root, `docs/crops/${model}.png`);
     writeFileSync(file, sideBySide(before.png, after.png, window));
-    console.log(`${file}: ${model}, enhanced Blinn-Phong, left ${OLD_DEFAULT}, right ${newMethod}; canvas pixels x ${window.x}-${window.x + CROP_W}, y ${window.y}-${window.y + CROP_H} (from the top), ${ZOOM}x`);
+    console.log(
+      `${file}: ${model}, enhanced Blinn-Phong, left ${OLD_DEFAULT}, right ${newMethod}; canvas pixels x ${window.x}-${window.x + CROP_W}, y ${window.y}-${window.y + CROP_H} (from the top), ${ZOOM}x`,
+    );
   }
 } finally {
   await browser.close();

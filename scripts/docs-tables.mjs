@@ -12,7 +12,11 @@ const project = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const rootIndex = process.argv.indexOf('--root');
 const root = rootIndex > 0 ? resolve(process.argv[rootIndex + 1]) : project;
 const check = process.argv.includes('--check');
-const { module } = await runnerImport(resolve(project, 'scripts/docs/updateDocs.ts'), { root: project, configFile: false, logLevel: 'error' });
+const { module } = await runnerImport(resolve(project, 'scripts/docs/updateDocs.ts'), {
+  root: project,
+  configFile: false,
+  logLevel: 'error',
+});
 const result = module.updateDocs(root, check ? 'check' : 'write');
 
 for (const problem of result.problems) console.error(`docs: ${problem}`);

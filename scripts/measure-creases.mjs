@@ -13,7 +13,13 @@ await build({
   root,
   configFile: false,
   logLevel: 'warn',
-  build: { ssr: resolve(root, 'tests/bench/creaseAngles.ts'), outDir, emptyOutDir: true, target: 'node20', rollupOptions: { output: { entryFileNames: 'creaseAngles.mjs' } } },
+  build: {
+    ssr: resolve(root, 'tests/bench/creaseAngles.ts'),
+    outDir,
+    emptyOutDir: true,
+    target: 'node20',
+    rollupOptions: { output: { entryFileNames: 'creaseAngles.mjs' } },
+  },
   ssr: { noExternal: true },
 });
 const modelsDir = resolve(root, process.env.MODELS_DIR ?? '../shared/models');

@@ -8,10 +8,24 @@ import { join } from 'node:path';
 import { tmpdir } from 'node:os';
 
 const [base, query, out] = process.argv.slice(2);
-const modes = ['lambert', 'blinn-phong', 'enhanced-blinn-phong', 'toon', 'enhanced-toon', 'gooch', 'enhanced-gooch', 'normal', 'enhanced-normal', 'curvature', 'enhanced-curvature'];
+const modes = [
+  'lambert',
+  'blinn-phong',
+  'enhanced-blinn-phong',
+  'toon',
+  'enhanced-toon',
+  'gooch',
+  'enhanced-gooch',
+  'normal',
+  'enhanced-normal',
+  'curvature',
+  'enhanced-curvature',
+];
 const browser = await chromium.launch({ executablePath: chromiumPath, args: swiftShaderArgs });
 const page = await browser.newPage({ viewport: { width: 480, height: 400 } });
-page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') console.log(`[${m.type()}] ${m.text()}`); });
+page.on('console', (m) => {
+  if (m.type() === 'error' || m.type() === 'warning') console.log(`[${m.type()}] ${m.text()}`);
+});
 await page.goto(`${base}?${query}`);
 await page.waitForFunction(() => window.shading !== undefined);
 const dir = mkdtempSync(join(tmpdir(), 'gallery-'));

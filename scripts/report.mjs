@@ -39,9 +39,16 @@ const freePort = () =>
 let preview = null;
 if (!baseUrl) {
   const buildDir = resolve(root, 'node_modules/.cache/report-dist');
-  execFileSync(resolve(root, 'node_modules/.bin/vite'), ['build', '--outDir', buildDir, '--emptyOutDir', '--logLevel', 'warn'], { cwd: root, stdio: 'inherit' });
+  execFileSync(resolve(root, 'node_modules/.bin/vite'), ['build', '--outDir', buildDir, '--emptyOutDir', '--logLevel', 'warn'], {
+    cwd: root,
+    stdio: 'inherit',
+  });
   const port = await freePort();
-  preview = spawn(resolve(root, 'node_modules/.bin/vite'), ['preview', '--outDir', buildDir, '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'], { cwd: root, stdio: 'ignore' });
+  preview = spawn(
+    resolve(root, 'node_modules/.bin/vite'),
+    ['preview', '--outDir', buildDir, '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'],
+    { cwd: root, stdio: 'ignore' },
+  );
   baseUrl = `http://127.0.0.1:${port}/`;
   for (let i = 0; i < 100; i++) {
     try {
@@ -67,12 +74,19 @@ try {
   const page = await context.newPage();
   page.on('pageerror', (error) => console.error(`[page error] ${error.message}`));
   let lastStatus = '';
-  const url = new URL(`report.html?autorun=${sweep}&modelsDir=${encodeURIComponent(modelsDir)}${pictureOnly ? '&pictureOnly=1' : ''}`, baseUrl).href;
+  const url = new URL(
+    `report.html?autorun=${sweep}&modelsDir=${encodeURIComponent(modelsDir)}${pictureOnly ? '&pictureOnly=1' : ''}`,
+    baseUrl,
+  ).href;
   console.log(`running the ${sweep} sweep at ${url}`);
   await page.goto(url);
   await page.waitForFunction(() => window.curvatureReport !== undefined);
   for (;;) {
-    const state = await page.evaluate(() => ({ done: window.curvatureReport.done, error: window.curvatureReport.error, status: document.getElementById('status').textContent }));
+    const state = await page.evaluate(() => ({
+      done: window.curvatureReport.done,
+      error: window.curvatureReport.error,
+      status: document.getElementById('status').textContent,
+    }));
     if (state.status !== lastStatus && process.stdout.isTTY) process.stdout.write(`\r${state.status.slice(0, 110).padEnd(110)}`);
     lastStatus = state.status;
     if (state.error) throw new Error(`sweep failed: ${state.error}`);
@@ -88,7 +102,9 @@ try {
   writeFileSync(resolve(outDir, 'summary.md'), files.markdown);
   writeFileSync(resolve(outDir, 'picture-quality.csv'), files.pictureCsv);
   console.log(files.markdown);
-  console.log(`wrote ${['results.json', 'results.csv', 'picture-quality.csv', 'index.html', 'summary.md'].map((f) => resolve(outDir, f)).join(', ')}`);
+  console.log(
+    `wrote ${['results.json', 'results.csv', 'picture-quality.csv', 'index.html', 'summary.md'].map((f) => resolve(outDir, f)).join(', ')}`,
+  );
   if (sweep === 'full') {
     // docs/picture-quality.md carries the table between its markers
     const docs = resolve(root, 'docs/picture-quality.md');

@@ -14,11 +14,20 @@ export function countUploads() {
   };
   proto.bufferData = function (target, data, usage, srcOffset, length) {
     // a size alone allocates without uploading (three's read-back pixel buffers)
-    if (typeof data !== 'number' && data) uploads.calls.push({ kind: 'bufferData', target, bytes: ArrayBuffer.isView(data) ? viewBytes(data, srcOffset, length) : data.byteLength });
+    if (typeof data !== 'number' && data)
+      uploads.calls.push({
+        kind: 'bufferData',
+        target,
+        bytes: ArrayBuffer.isView(data) ? viewBytes(data, srcOffset, length) : data.byteLength,
+      });
     return bufferData.apply(this, arguments);
   };
   proto.bufferSubData = function (target, dstOffset, data, srcOffset, length) {
-    uploads.calls.push({ kind: 'bufferSubData', target, bytes: ArrayBuffer.isView(data) ? viewBytes(data, srcOffset, length) : data.byteLength });
+    uploads.calls.push({
+      kind: 'bufferSubData',
+      target,
+      bytes: ArrayBuffer.isView(data) ? viewBytes(data, srcOffset, length) : data.byteLength,
+    });
     return bufferSubData.apply(this, arguments);
   };
   proto.createBuffer = function () {

@@ -85,25 +85,30 @@ export function start(): void {
     if (panel) return panel;
     const { ControlPanel } = await import('./ui/ControlPanel.ts');
     if (panel) return panel;
-    const created = new ControlPanel(app.get(), (patch) => {
-      // the built-in model the settings still name, chosen while a file is shown: show it again
-      if (patch.model !== undefined && loadedModelName !== null && patch.model === app.get().model) showBuiltinModelAgain();
-      else void app.set(validatePatch(patch, warn));
-    }, {
-      copyLink,
-      savePng: (scale) => saveExport('image', scale),
-      saveFigure: (scale) => saveExport('figure', scale),
-      toggleEquations: () => equations.toggle(),
-      editSide: (side) => equations.showSide(side),
-      frame,
-    });
+    const created = new ControlPanel(
+      app.get(),
+      (patch) => {
+        // the built-in model the settings still name, chosen while a file is shown: show it again
+        if (patch.model !== undefined && loadedModelName !== null && patch.model === app.get().model) showBuiltinModelAgain();
+        else void app.set(validatePatch(patch, warn));
+      },
+      {
+        copyLink,
+        savePng: (scale) => saveExport('image', scale),
+        saveFigure: (scale) => saveExport('figure', scale),
+        toggleEquations: () => equations.toggle(),
+        editSide: (side) => equations.showSide(side),
+        frame,
+      },
+    );
     panel = created;
     // on a phone the panel starts folded to its title bar, and gives way to the equations and the probe
     if (sheets.isNarrow) created.gui.close();
     sheets.add({
-      onOpen: (listener) => created.gui.onOpenClose((changed) => {
-        if (changed === created.gui && !changed._closed && !changed._hidden) listener();
-      }),
+      onOpen: (listener) =>
+        created.gui.onOpenClose((changed) => {
+          if (changed === created.gui && !changed._closed && !changed._hidden) listener();
+        }),
       close: () => created.gui.close(),
     });
     modelInput?.addToPanel(created.gui);
@@ -137,7 +142,10 @@ export function start(): void {
   legend.update(initial);
   const equations = new EquationsPanel(layout.stack, initial, { hidden: embedded });
   sheets.add(equations);
-  const compare = new CompareOverlay(root, (splitPosition) => void app.set(validatePatch({ splitPosition: Math.min(0.95, Math.max(0.05, splitPosition)) }, warn)));
+  const compare = new CompareOverlay(
+    root,
+    (splitPosition) => void app.set(validatePatch({ splitPosition: Math.min(0.95, Math.max(0.05, splitPosition)) }, warn)),
+  );
   compare.update(initial);
   layout.watchLabels([...root.querySelectorAll<HTMLElement>('.compare-label')]);
 
@@ -219,9 +227,20 @@ export function start(): void {
   app.on('error', (message, topic) => status.showError(message, topic));
   app.on('resolved', (topic, startedAt) => status.resolved(topic, startedAt));
 
-  installKeyboardShortcuts(window, () => app.get().mode, (mode) => void app.set({ mode }), { toggleEquations: () => equations.toggle(), frame });
+  installKeyboardShortcuts(
+    window,
+    () => app.get().mode,
+    (mode) => void app.set({ mode }),
+    { toggleEquations: () => equations.toggle(), frame },
+  );
   new ShortcutHelp(root);
-  const pixelProbe = new PixelProbe(root, canvas, (x, y) => app.probe(x, y), () => app.get(), layout.stack);
+  const pixelProbe = new PixelProbe(
+    root,
+    canvas,
+    (x, y) => app.probe(x, y),
+    () => app.get(),
+    layout.stack,
+  );
   sheets.add(pixelProbe);
   app.on('settingsChanged', () => {
     if (!exporter.switchingModes) pixelProbe.refresh(); // the figure's own mode switches are not the user's

@@ -58,7 +58,12 @@ declare global {
   }
 }
 
-export function createAutomationApi(app: ShadingApp, warn: (message: string) => void, exporter: Exporter, ui: { probe?: ShadingApi['probe'] } = {}): ShadingApi {
+export function createAutomationApi(
+  app: ShadingApp,
+  warn: (message: string) => void,
+  exporter: Exporter,
+  ui: { probe?: ShadingApi['probe'] } = {},
+): ShadingApi {
   const frames = { rendered: 0, still: 0 };
   app.on('rendered', (still) => {
     frames.rendered++;
@@ -71,13 +76,15 @@ export function createAutomationApi(app: ShadingApp, warn: (message: string) => 
     frame: () => app.set(FRAME_VIEW),
     snapshot: () => app.snapshot(),
     measure: (kind, width, height, options = {}) => {
-      if (kind !== 'color' && kind !== 'curvature' && kind !== 'position' && kind !== 'triangle') return Promise.reject(new Error(`measure: unknown kind ${describeValue(kind)}`));
+      if (kind !== 'color' && kind !== 'curvature' && kind !== 'position' && kind !== 'triangle')
+        return Promise.reject(new Error(`measure: unknown kind ${describeValue(kind)}`));
       return app.measure(kind, width, height, { analyticCurvature: options?.analyticCurvature === true });
     },
     modelInfo: () => app.modelInfo(),
     resources: () => app.resources(),
     probe: (x, y) => {
-      if (!Number.isFinite(x) || !Number.isFinite(y)) return Promise.reject(new Error('probe: x and y must be finite numbers (CSS pixels)'));
+      if (!Number.isFinite(x) || !Number.isFinite(y))
+        return Promise.reject(new Error('probe: x and y must be finite numbers (CSS pixels)'));
       return ui.probe ? ui.probe(x, y) : app.probe(x, y);
     },
     exportPng: async (scale = 1) => exported(await exporter.png(scale)),

@@ -52,7 +52,9 @@ function isOrigin(entry: string): boolean {
   }
 }
 
-type Parsed = { ok: true; type: MessageType; id: string | number | undefined; patch: unknown } | { ok: false; id: string | number | undefined; message: string };
+type Parsed =
+  | { ok: true; type: MessageType; id: string | number | undefined; patch: unknown }
+  | { ok: false; id: string | number | undefined; message: string };
 
 /** Schema check of an untrusted message; never throws. */
 export function parseEmbedMessage(data: unknown): Parsed {
@@ -64,7 +66,8 @@ export function parseEmbedMessage(data: unknown): Parsed {
   if (!budget.ok) return { ok: false, id, message: budget.message };
   if (!isRecord) return { ok: false, id: undefined, message: 'message must be an object' };
   const record = data as Record<string, unknown>;
-  if (rawId !== undefined && id === undefined) return { ok: false, id: undefined, message: 'id must be a string of at most 64 characters or a finite number' };
+  if (rawId !== undefined && id === undefined)
+    return { ok: false, id: undefined, message: 'id must be a string of at most 64 characters or a finite number' };
   if (!Object.hasOwn(record, 'type') || typeof record.type !== 'string' || !(MESSAGE_TYPES as readonly string[]).includes(record.type)) {
     return { ok: false, id, message: `type must be one of ${MESSAGE_TYPES.join(', ')}` };
   }
@@ -76,7 +79,11 @@ export function parseEmbedMessage(data: unknown): Parsed {
   return { ok: true, type, id, patch };
 }
 
-export function installEmbedMessaging(api: ShadingApi, access: EmbedAccess, events: { onError: (listener: (message: string) => void) => void }): void {
+export function installEmbedMessaging(
+  api: ShadingApi,
+  access: EmbedAccess,
+  events: { onError: (listener: (message: string) => void) => void },
+): void {
   if (window.parent === window) return; // not embedded
   // 'null' (an opaque origin) is never listed: new URL('null') is not an origin
   const mayWrite = (origin: string) => access.writers.has('*') || (origin !== 'null' && access.writers.has(origin));

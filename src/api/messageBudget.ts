@@ -17,9 +17,11 @@ export function checkMessageBudget(data: unknown, maxBytes: number): BudgetVerdi
   // returns null while within budget
   const walk = (value: unknown, depth: number): BudgetVerdict | null => {
     if (typeof value === 'string') spent += value.length + 2;
-    else if (value === null || typeof value !== 'object') spent += 8; // numbers, booleans, undefined, bigint
+    else if (value === null || typeof value !== 'object')
+      spent += 8; // numbers, booleans, undefined, bigint
     else {
-      if (isBinary(value)) return { ok: false, reason: 'binary', message: 'binary payloads (ArrayBuffer, typed arrays, Blob) are not accepted' };
+      if (isBinary(value))
+        return { ok: false, reason: 'binary', message: 'binary payloads (ArrayBuffer, typed arrays, Blob) are not accepted' };
       const prototype = Object.getPrototypeOf(value);
       if (!Array.isArray(value) && prototype !== Object.prototype && prototype !== null) {
         return { ok: false, reason: 'not-plain', message: 'message must be made of plain objects, arrays, strings, numbers and booleans' };
@@ -53,7 +55,12 @@ export function checkMessageBudget(data: unknown, maxBytes: number): BudgetVerdi
 }
 
 function isBinary(value: object): boolean {
-  return ArrayBuffer.isView(value) || value instanceof ArrayBuffer || (typeof SharedArrayBuffer !== 'undefined' && value instanceof SharedArrayBuffer)
-    || (typeof Blob !== 'undefined' && value instanceof Blob) || (typeof ImageBitmap !== 'undefined' && value instanceof ImageBitmap)
-    || (typeof MessagePort !== 'undefined' && value instanceof MessagePort);
+  return (
+    ArrayBuffer.isView(value) ||
+    value instanceof ArrayBuffer ||
+    (typeof SharedArrayBuffer !== 'undefined' && value instanceof SharedArrayBuffer) ||
+    (typeof Blob !== 'undefined' && value instanceof Blob) ||
+    (typeof ImageBitmap !== 'undefined' && value instanceof ImageBitmap) ||
+    (typeof MessagePort !== 'undefined' && value instanceof MessagePort)
+  );
 }

@@ -71,15 +71,30 @@ export class GeometryWorkerClient {
     this.pending.clear();
     this.preparing = this.preparingModel = 0;
     this.worker = this.spawn();
-    if (this.lastPrepared) this.worker.postMessage({ type: 'adopt', jobId: this.nextJobId++, geometry: this.lastPrepared } satisfies GeometryRequest);
+    if (this.lastPrepared)
+      this.worker.postMessage({ type: 'adopt', jobId: this.nextJobId++, geometry: this.lastPrepared } satisfies GeometryRequest);
   }
 
   /** `onUnsmoothed` gets the mesh before its smoothed normals (for a plain first frame); the promise the whole. */
-  prepareBuiltin(id: ModelId, tessellation: number, sigma: number, creases: CreaseSetting, onProgress?: Pending['onProgress'], onUnsmoothed?: Pending['onUnsmoothed']): Promise<PreparedGeometry> {
+  prepareBuiltin(
+    id: ModelId,
+    tessellation: number,
+    sigma: number,
+    creases: CreaseSetting,
+    onProgress?: Pending['onProgress'],
+    onUnsmoothed?: Pending['onUnsmoothed'],
+  ): Promise<PreparedGeometry> {
     return this.prepare({ kind: 'builtin', id, tessellation }, sigma, creases, onProgress, onUnsmoothed);
   }
 
-  prepareTriangles(positions: Float32Array, indices: Uint32Array | null, sigma: number, creases: CreaseSetting, onProgress?: Pending['onProgress'], onUnsmoothed?: Pending['onUnsmoothed']): Promise<PreparedGeometry> {
+  prepareTriangles(
+    positions: Float32Array,
+    indices: Uint32Array | null,
+    sigma: number,
+    creases: CreaseSetting,
+    onProgress?: Pending['onProgress'],
+    onUnsmoothed?: Pending['onUnsmoothed'],
+  ): Promise<PreparedGeometry> {
     return this.prepare({ kind: 'triangles', positions, indices }, sigma, creases, onProgress, onUnsmoothed);
   }
 
@@ -99,7 +114,10 @@ export class GeometryWorkerClient {
     const key = `curvature:${channel}`;
     this.latestSmooth.set(key, jobId);
     const copy = normals?.slice();
-    const response = await this.request(copy ? { type: 'curvatureOfNormals', jobId, normals: copy } : { type: 'vertexCurvature', jobId }, copy ? [copy.buffer] : []);
+    const response = await this.request(
+      copy ? { type: 'curvatureOfNormals', jobId, normals: copy } : { type: 'vertexCurvature', jobId },
+      copy ? [copy.buffer] : [],
+    );
     if (jobId !== this.latestSmooth.get(key) || preparedWith !== this.latestPrepare) throw new SupersededError();
     if (response.type !== 'vertexCurvature') throw new Error('unexpected worker reply');
     return { curvature: response.curvature, milliseconds: response.milliseconds };
@@ -121,7 +139,13 @@ export class GeometryWorkerClient {
     this.worker.terminate();
   }
 
-  private async prepare(source: Extract<GeometryRequest, { type: 'prepare' }>['source'], sigma: number, creases: CreaseSetting, onProgress?: Pending['onProgress'], onUnsmoothed?: Pending['onUnsmoothed']): Promise<PreparedGeometry> {
+  private async prepare(
+    source: Extract<GeometryRequest, { type: 'prepare' }>['source'],
+    sigma: number,
+    creases: CreaseSetting,
+    onProgress?: Pending['onProgress'],
+    onUnsmoothed?: Pending['onUnsmoothed'],
+  ): Promise<PreparedGeometry> {
     // Cancelling a new model's preparation would lose it: the shown mesh's re-preparation waits behind it.
     if (this.preparing !== 0 && !(source.kind === 'shown' && this.preparingModel !== 0)) this.restart();
     const jobId = this.nextJobId++;
@@ -149,12 +173,21 @@ export class GeometryWorkerClient {
     }
     if (jobId !== this.latestPrepare) throw new SupersededError();
     if (response.type !== 'prepared' || !unsmoothed) throw new Error('unexpected worker reply');
-    const geometry: PreparedGeometry = { ...(unsmoothed as UnsmoothedGeometry), smoothedNormals: response.smoothedNormals, prepareMilliseconds: response.prepareMilliseconds };
+    const geometry: PreparedGeometry = {
+      ...(unsmoothed as UnsmoothedGeometry),
+      smoothedNormals: response.smoothedNormals,
+      prepareMilliseconds: response.prepareMilliseconds,
+    };
     this.lastPrepared = geometry;
     return geometry;
   }
 
-  private request(message: GeometryRequest, transfer: Transferable[] = [], onProgress?: Pending['onProgress'], onUnsmoothed?: Pending['onUnsmoothed']): Promise<GeometryResponse> {
+  private request(
+    message: GeometryRequest,
+    transfer: Transferable[] = [],
+    onProgress?: Pending['onProgress'],
+    onUnsmoothed?: Pending['onUnsmoothed'],
+  ): Promise<GeometryResponse> {
     return new Promise((resolve, reject) => {
       this.pending.set(message.jobId, { resolve, reject, onProgress, onUnsmoothed });
       this.worker.postMessage(message, transfer);

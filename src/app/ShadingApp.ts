@@ -74,7 +74,13 @@ export class ShadingApp {
   private readonly materials = new ShadingMaterials();
   private readonly worker = takeEarlyWorker() ?? new GeometryWorkerClient();
   private readonly mesh = new THREE.Mesh(new THREE.BufferGeometry(), undefined);
-  private readonly listeners: Listeners = { settingsChanged: new Set(), progress: new Set(), error: new Set(), resolved: new Set(), rendered: new Set() };
+  private readonly listeners: Listeners = {
+    settingsChanged: new Set(),
+    progress: new Set(),
+    error: new Set(),
+    resolved: new Set(),
+    rendered: new Set(),
+  };
 
   private settings: Settings;
   /** The mesh shown; prepareMilliseconds is NaN while its smoothed normals are still coming. */
@@ -120,7 +126,10 @@ export class ShadingApp {
   /** Resolves when a context asked back is restored (null when none is on its way). */
   private contextReturning: { promise: Promise<void>; resolve: () => void; requested: number } | null = null;
 
-  constructor(private readonly canvas: HTMLCanvasElement, initial: Settings) {
+  constructor(
+    private readonly canvas: HTMLCanvasElement,
+    initial: Settings,
+  ) {
     this.settings = { ...initial };
     this.variant = shaderVariant(this.settings);
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, powerPreference: 'high-performance' });
@@ -135,7 +144,11 @@ export class ShadingApp {
     this.controls.minPolarAngle = THREE.MathUtils.degToRad(1);
     this.controls.maxPolarAngle = THREE.MathUtils.degToRad(179);
     this.controls.addEventListener('change', () => this.onOrbit());
-    this.stillFrame = new StillFrameScheduler(this.controls, () => this.drawStill(), () => this.pendingWork.size > 0);
+    this.stillFrame = new StillFrameScheduler(
+      this.controls,
+      () => this.drawStill(),
+      () => this.pendingWork.size > 0,
+    );
     new ResizeObserver(() => this.resize()).observe(canvas);
     // three re-creates its GL state on restore; our own GPU objects are rebuilt on demand.
     canvas.addEventListener('webglcontextlost', () => {
@@ -190,13 +203,18 @@ export class ShadingApp {
    */
   private compileEarly(): void {
     const s = this.settings;
-    const variants = [shaderVariant({ ...s, mode: plainCounterpart(s.mode) }), shaderVariant({ ...s, curvatureMethod: 'shape-operator' }), shaderVariant(s)];
+    const variants = [
+      shaderVariant({ ...s, mode: plainCounterpart(s.mode) }),
+      shaderVariant({ ...s, curvatureMethod: 'shape-operator' }),
+      shaderVariant(s),
+    ];
     const scene = new THREE.Scene();
     // never drawn; three's program key reads which of position and normal a geometry has
     const geometry = new THREE.BufferGeometry();
     geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3), 3));
     geometry.setAttribute('normal', new THREE.BufferAttribute(new Float32Array(3), 3));
-    for (const variant of new Map(variants.map((v) => [v.key, v])).values()) scene.add(new THREE.Mesh(geometry, this.materials.material(variant)));
+    for (const variant of new Map(variants.map((v) => [v.key, v])).values())
+      scene.add(new THREE.Mesh(geometry, this.materials.material(variant)));
     // Without the extension (SwiftShader) compileAsync only warns and links anyway: link in
     // the next task instead, still while the Worker works. A failure shows at the first draw.
     if (this.renderer.extensions.has('KHR_parallel_shader_compile')) this.renderer.compileAsync(scene, this.camera).catch(() => undefined);
@@ -290,10 +308,21 @@ export class ShadingApp {
     const [targetWidth, targetHeight] = [width ?? size.x, height ?? size.y];
     if (kind === 'triangle') {
       const source = this.geometryInfo ?? { positions: new Float32Array(0), indices: new Uint32Array(0) };
-      return renderTriangleIdImage(this.renderer, this.scene, this.camera, this.mesh, source, this.materials.uniforms.modelRadius.value, targetWidth, targetHeight);
+      return renderTriangleIdImage(
+        this.renderer,
+        this.scene,
+        this.camera,
+        this.mesh,
+        source,
+        this.materials.uniforms.modelRadius.value,
+        targetWidth,
+        targetHeight,
+      );
     }
     const previous = this.mesh.material;
-    const variant = options.analyticCurvature ? shaderVariant(this.settings, kind, { analyticSurface: this.shownTestSurface() }) : await this.variantWhenReady(this.settings, kind);
+    const variant = options.analyticCurvature
+      ? shaderVariant(this.settings, kind, { analyticSurface: this.shownTestSurface() })
+      : await this.variantWhenReady(this.settings, kind);
     try {
       this.syncAttributes([...this.shownVariants(), variant]);
       this.updateLight();
@@ -384,7 +413,15 @@ export class ShadingApp {
   }
 
   /** What exists on the GPU now: renderer.info counts and the mesh's vertex attributes. */
-  resources(): { geometries: number; textures: number; programs: number; attributes: string[]; depthGradientPass: boolean; differencePass: boolean; supersamplePass: boolean } {
+  resources(): {
+    geometries: number;
+    textures: number;
+    programs: number;
+    attributes: string[];
+    depthGradientPass: boolean;
+    differencePass: boolean;
+    supersamplePass: boolean;
+  } {
     const info = this.renderer.info;
     return {
       geometries: info.memory.geometries,
@@ -400,7 +437,9 @@ export class ShadingApp {
   private shownTestSurface(): TestSurfaceId {
     const shown = this.shownModel;
     if (shown === null || !(TEST_SURFACE_IDS as readonly string[]).includes(shown)) {
-      throw new Error(`the analytic estimator exists only for the test surfaces (${TEST_SURFACE_IDS.join(', ')}); the model shown is ${shown === null ? 'a loaded file' : `"${shown}"`}, which has no closed form`);
+      throw new Error(
+        `the analytic estimator exists only for the test surfaces (${TEST_SURFACE_IDS.join(', ')}); the model shown is ${shown === null ? 'a loaded file' : `"${shown}"`}, which has no closed form`,
+      );
     }
     return shown as TestSurfaceId;
   }
@@ -432,7 +471,14 @@ export class ShadingApp {
       this.emit('progress', `Preparing ${label}`, 0);
       this.preparingModels++;
       try {
-        const geometry = await this.worker.prepareTriangles(positions, indices, sigma, this.creaseSetting(), (stage, fraction) => this.emit('progress', `${label}: ${stage}`, fraction), (unsmoothed) => this.useGeometry(unsmoothed, null));
+        const geometry = await this.worker.prepareTriangles(
+          positions,
+          indices,
+          sigma,
+          this.creaseSetting(),
+          (stage, fraction) => this.emit('progress', `${label}: ${stage}`, fraction),
+          (unsmoothed) => this.useGeometry(unsmoothed, null),
+        );
         this.useGeometry(geometry, sigma);
         this.emit('resolved', 'model', startedAt);
         this.shownModel = null;
@@ -452,7 +498,15 @@ export class ShadingApp {
   }
 
   /** Facts about the loaded mesh, for the UI and tests. */
-  modelInfo(): { vertexCount: number; triangleCount: number; radius: number; meanEdgeLength: number; prepareMilliseconds: number; creaseAngle: number; creaseEdgeCount: number } | null {
+  modelInfo(): {
+    vertexCount: number;
+    triangleCount: number;
+    radius: number;
+    meanEdgeLength: number;
+    prepareMilliseconds: number;
+    creaseAngle: number;
+    creaseEdgeCount: number;
+  } | null {
     if (!this.geometryInfo) return null;
     const { vertexCount, triangleCount, radius, meanEdgeLength, prepareMilliseconds, creaseAngle, creaseEdgeCount } = this.geometryInfo;
     return { vertexCount, triangleCount, radius, meanEdgeLength, prepareMilliseconds, creaseAngle, creaseEdgeCount };
@@ -517,7 +571,11 @@ export class ShadingApp {
       renderer.setDrawingBufferSize(fitted.width, fitted.height, 1);
       // the browser may give a smaller drawing buffer than asked (its own canvas limit)
       if (gl.drawingBufferWidth !== fitted.width || gl.drawingBufferHeight !== fitted.height) {
-        Object.assign(fitted, { width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, limitedBy: "the browser's largest WebGL canvas" });
+        Object.assign(fitted, {
+          width: gl.drawingBufferWidth,
+          height: gl.drawingBufferHeight,
+          limitedBy: "the browser's largest WebGL canvas",
+        });
         renderer.setDrawingBufferSize(fitted.width, fitted.height, 1);
       }
       copy.width = fitted.width;
@@ -601,7 +659,10 @@ export class ShadingApp {
   private drawDifference(pass: DifferencePass, left: ShaderVariant, right: ShaderVariant, size: THREE.Vector2): void {
     const background = new THREE.Color(...hexToVector(this.settings.background).toArray());
     try {
-      for (const [side, variant] of [['left', left], ['right', right]] as const) {
+      for (const [side, variant] of [
+        ['left', left],
+        ['right', right],
+      ] as const) {
         this.materials.update(sideSettings(this.settings, side));
         this.renderDepthGradientPass(variant, size.x, size.y);
         this.mesh.material = this.materials.material(variant);
@@ -681,7 +742,12 @@ export class ShadingApp {
   }
 
   /** Pass 1 of the hessian estimator, only while a variant needs it. */
-  private renderDepthGradientPass(variant: ShaderVariant, width: number, height: number, viewport?: [number, number, number, number]): void {
+  private renderDepthGradientPass(
+    variant: ShaderVariant,
+    width: number,
+    height: number,
+    viewport?: [number, number, number, number],
+  ): void {
     if (!variant.depthGradientPass) {
       // still in use by the other side of a comparison
       if (this.compareVariant?.depthGradientPass || this.variant.depthGradientPass) return;
@@ -739,7 +805,12 @@ export class ShadingApp {
       sharpening =
         variant.sharpeningCurvature === 'smoothed'
           ? this.vertexCurvatures.ofSmoothedNormals(side, smoothed)
-          : this.vertexCurvatures.ofSharpenedNormals(side, this.geometryInfo.shadingNormals, smoothed, sideSettings(this.settings, side).lambdaSharp);
+          : this.vertexCurvatures.ofSharpenedNormals(
+              side,
+              this.geometryInfo.shadingNormals,
+              smoothed,
+              sideSettings(this.settings, side).lambdaSharp,
+            );
       if (!sharpening) return null;
     }
     return shading ? { shading, sharpening } : null;
@@ -754,9 +825,12 @@ export class ShadingApp {
   private syncAttributes(variants: ShaderVariant[]): void {
     if (!this.geometryInfo) return;
     const vertexData = variants.map((v) => ({ variant: v, data: this.vertexCurvatureData(v) }));
-    const sharpeningFor = (left: boolean) => vertexData.find(({ variant, data }) => data?.sharpening && variant.readsLeftSharpeningCurvature === left)?.data?.sharpening ?? null;
+    const sharpeningFor = (left: boolean) =>
+      vertexData.find(({ variant, data }) => data?.sharpening && variant.readsLeftSharpeningCurvature === left)?.data?.sharpening ?? null;
     const wanted: Record<string, Float32Array | null> = {
-      smoothNormal: variants.some((v) => v.needsSmoothedNormal && !v.readsLeftSmoothedNormal) ? (this.smoothed.right?.normals ?? null) : null,
+      smoothNormal: variants.some((v) => v.needsSmoothedNormal && !v.readsLeftSmoothedNormal)
+        ? (this.smoothed.right?.normals ?? null)
+        : null,
       smoothNormalLeft: variants.some((v) => v.readsLeftSmoothedNormal) ? (this.smoothed.left?.normals ?? null) : null,
       vertexCurvature: vertexData.find(({ data }) => data)?.data?.shading ?? null,
       sharpeningCurvature: sharpeningFor(false),
@@ -803,7 +877,8 @@ export class ShadingApp {
       const unsmoothed = (geometry: UnsmoothedGeometry) => this.useGeometry(geometry, null);
       const creases = this.creaseSetting();
       // the entry module may have started this very preparation before the viewer existed
-      const geometry = await (takeEarlyPreparation(model, tessellation, sigma, creases, { progress, unsmoothed }) ?? this.worker.prepareBuiltin(model, tessellation, sigma, creases, progress, unsmoothed));
+      const geometry = await (takeEarlyPreparation(model, tessellation, sigma, creases, { progress, unsmoothed }) ??
+        this.worker.prepareBuiltin(model, tessellation, sigma, creases, progress, unsmoothed));
       this.useGeometry(geometry, sigma);
       this.emit('resolved', 'model', startedAt);
       this.shownModel = model;
@@ -827,7 +902,9 @@ export class ShadingApp {
     this.emit('progress', 'Preparing the hard edges', 0);
     this.preparingModels++;
     try {
-      const geometry = await this.worker.prepareShown(sigma, this.creaseSetting(), (stage, fraction) => this.emit('progress', `hard edges: ${stage}`, fraction));
+      const geometry = await this.worker.prepareShown(sigma, this.creaseSetting(), (stage, fraction) =>
+        this.emit('progress', `hard edges: ${stage}`, fraction),
+      );
       this.useGeometry(geometry, sigma);
       this.emit('resolved', 'hard-edges', startedAt);
     } catch (error) {
@@ -906,7 +983,10 @@ export class ShadingApp {
       const leftNeedsOwn = shaderVariant(left).needsSmoothedNormal && left.sigma !== s.sigma;
       this.ensureSmoothedNormals(leftNeedsOwn, left.sigma);
       // until its own buffer arrives, the left side shows the right side's smoothing
-      this.compareVariant = this.effectiveVariant(left, undefined, { leftSmoothedNormal: leftNeedsOwn && this.smoothed.left !== null, leftSide: true });
+      this.compareVariant = this.effectiveVariant(left, undefined, {
+        leftSmoothedNormal: leftNeedsOwn && this.smoothed.left !== null,
+        leftSide: true,
+      });
     } else {
       this.ensureSmoothedNormals(false, NaN);
     }
@@ -938,7 +1018,9 @@ export class ShadingApp {
     const elevation = THREE.MathUtils.degToRad(s.cameraElevation);
     this.applyingCamera = true;
     this.controls.target.set(0, 0, 0);
-    this.camera.position.set(Math.cos(elevation) * Math.sin(azimuth), Math.sin(elevation), Math.cos(elevation) * Math.cos(azimuth)).multiplyScalar(distance);
+    this.camera.position
+      .set(Math.cos(elevation) * Math.sin(azimuth), Math.sin(elevation), Math.cos(elevation) * Math.cos(azimuth))
+      .multiplyScalar(distance);
     this.controls.minDistance = 1.05 * radius;
     this.controls.maxDistance = 100 * radius;
     this.updateClipPlanes(distance, radius);
@@ -972,7 +1054,13 @@ export class ShadingApp {
   private updateLight(): void {
     const s = this.settings;
     this.camera.updateMatrixWorld();
-    viewSpaceLightDirection(s.lightAzimuth, s.lightElevation, s.lightFollowsCamera, this.camera, this.materials.uniforms.lightDirection.value);
+    viewSpaceLightDirection(
+      s.lightAzimuth,
+      s.lightElevation,
+      s.lightFollowsCamera,
+      this.camera,
+      this.materials.uniforms.lightDirection.value,
+    );
   }
 
   private resize(): void {
@@ -996,7 +1084,7 @@ export class ShadingApp {
  * three registers the geometry again and builds a new VAO from those cached buffers, which
  * uploads nothing (WebGLAttributes.update only uploads a new or changed attribute).
  */
-function freeAttributeBuffers(geometry: THREE.BufferGeometry, removed: (GeometryAttribute)[]): void {
+function freeAttributeBuffers(geometry: THREE.BufferGeometry, removed: GeometryAttribute[]): void {
   const { index, attributes } = geometry;
   geometry.index = null;
   geometry.attributes = Object.fromEntries(removed.map((attribute, i) => [`removed${i}`, attribute]));

@@ -65,7 +65,13 @@ export class VertexCurvatureCache {
     );
   }
 
-  private lookup(kind: Kind, side: CompareSide, source: Float32Array, lambda: number, compute: () => Promise<{ curvature: Float32Array; milliseconds: number }>): Float32Array | null {
+  private lookup(
+    kind: Kind,
+    side: CompareSide,
+    source: Float32Array,
+    lambda: number,
+    compute: () => Promise<{ curvature: Float32Array; milliseconds: number }>,
+  ): Float32Array | null {
     const key = `${kind}:${side}`;
     const matches = (entry: Entry | undefined): boolean => entry !== undefined && entry.source === source && entry.lambda === lambda;
     const own = this.entries.get(key);
@@ -88,7 +94,8 @@ export class VertexCurvatureCache {
         },
         (error: unknown) => {
           if (this.entries.get(key) === entry) this.entries.delete(key); // asked again on next need
-          if (!(error instanceof SupersededError)) this.events.failed(`Could not compute the vertex curvature: ${error instanceof Error ? error.message : String(error)}`);
+          if (!(error instanceof SupersededError))
+            this.events.failed(`Could not compute the vertex curvature: ${error instanceof Error ? error.message : String(error)}`);
         },
       ),
     );

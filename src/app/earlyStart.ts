@@ -25,12 +25,19 @@ interface EarlyPreparation {
 
 let earlyWorker: GeometryWorkerClient | null = null;
 let early: EarlyPreparation | null = null;
-const keyOf = (model: ModelId, tessellation: number, sigma: number, creases: CreaseSetting) => JSON.stringify([model, tessellation, sigma, creases.mode, creases.angleDegrees]);
+const keyOf = (model: ModelId, tessellation: number, sigma: number, creases: CreaseSetting) =>
+  JSON.stringify([model, tessellation, sigma, creases.mode, creases.angleDegrees]);
 
 /** Starts the Worker and the preparation of a built-in model now. */
 export function startGeometryEarly(model: ModelId, tessellation: number, sigma: number, creases: CreaseSetting): void {
   earlyWorker = new GeometryWorkerClient();
-  const preparation: EarlyPreparation = { key: keyOf(model, tessellation, sigma, creases), prepared: null!, lastProgress: null, unsmoothed: null, listeners: null };
+  const preparation: EarlyPreparation = {
+    key: keyOf(model, tessellation, sigma, creases),
+    prepared: null!,
+    lastProgress: null,
+    unsmoothed: null,
+    listeners: null,
+  };
   preparation.prepared = earlyWorker.prepareBuiltin(
     model,
     tessellation,
@@ -60,7 +67,13 @@ export function takeEarlyWorker(): GeometryWorkerClient | null {
  * The early preparation if it is of this model, once, with its listeners attached (what
  * already arrived is replayed); else null.
  */
-export function takeEarlyPreparation(model: ModelId, tessellation: number, sigma: number, creases: CreaseSetting, listeners: Listeners): Promise<PreparedGeometry> | null {
+export function takeEarlyPreparation(
+  model: ModelId,
+  tessellation: number,
+  sigma: number,
+  creases: CreaseSetting,
+  listeners: Listeners,
+): Promise<PreparedGeometry> | null {
   const preparation = early;
   early = null;
   if (!preparation || preparation.key !== keyOf(model, tessellation, sigma, creases)) return null;

@@ -7,10 +7,13 @@ import type { ShadingApp } from './ShadingApp.ts';
 
 export function releaseContextOutOfView(app: ShadingApp, canvas: HTMLCanvasElement, margin = '100px'): () => void {
   if (typeof IntersectionObserver === 'undefined') return () => undefined;
-  const observer = new IntersectionObserver((entries) => {
-    const latest = entries[entries.length - 1];
-    app.setOnScreen(latest.isIntersecting);
-  }, { rootMargin: margin });
+  const observer = new IntersectionObserver(
+    (entries) => {
+      const latest = entries[entries.length - 1];
+      app.setOnScreen(latest.isIntersecting);
+    },
+    { rootMargin: margin },
+  );
   observer.observe(canvas);
   return () => observer.disconnect();
 }

@@ -70,10 +70,11 @@ const nextFrame = () => new Promise<void>((resolve) => requestAnimationFrame(() 
 // Instrumentation only: counts every requestAnimationFrame callback the page runs.
 let rafCallbacks = 0;
 const originalRaf = window.requestAnimationFrame.bind(window);
-window.requestAnimationFrame = (callback) => originalRaf((time) => {
-  rafCallbacks++;
-  callback(time);
-});
+window.requestAnimationFrame = (callback) =>
+  originalRaf((time) => {
+    rafCallbacks++;
+    callback(time);
+  });
 
 let app: ShadingApp | null = null;
 let renderedEvents = 0;
@@ -165,7 +166,13 @@ const api: BenchApi = {
   async timeCases(cases, repetitions, frames) {
     const a = need();
     const gl = a.renderer.getContext() as WebGL2RenderingContext;
-    const results: CaseResult[] = cases.map((c) => ({ label: c.label, perRepetitionMs: [], wallClockMs: [], programName: '', attributes: [] }));
+    const results: CaseResult[] = cases.map((c) => ({
+      label: c.label,
+      perRepetitionMs: [],
+      wallClockMs: [],
+      programName: '',
+      attributes: [],
+    }));
     let method: TimingMethod = 'readpixels-wall-clock';
     const pixel = new Uint8Array(4);
     for (let rep = 0; rep < repetitions; rep++) {
@@ -206,7 +213,14 @@ const api: BenchApi = {
         if (gl.getShaderParameter(shader, gl.SHADER_TYPE) === gl.VERTEX_SHADER) vertexSource = source;
         else fragmentSource = source;
       }
-      return { name: p.name, cacheKey: p.cacheKey, vertexChars: vertexSource.length, fragmentChars: fragmentSource.length, vertexSource, fragmentSource };
+      return {
+        name: p.name,
+        cacheKey: p.cacheKey,
+        vertexChars: vertexSource.length,
+        fragmentChars: fragmentSource.length,
+        vertexSource,
+        fragmentSource,
+      };
     });
   },
   async compileTimes(repetitions) {

@@ -81,7 +81,8 @@ export class Exporter {
           this.context.progress(`Figure: ${modeInfo(mode).label}`, captures.length / 6);
           await this.source.set({ mode, compare: 'off' });
           // a key or panel edit meanwhile would put another mode under this cell's label
-          if (this.source.get().mode !== mode || this.source.get().compare !== 'off') throw new Error('the view changed while the figure was being drawn; try again');
+          if (this.source.get().mode !== mode || this.source.get().compare !== 'off')
+            throw new Error('the view changed while the figure was being drawn; try again');
           captures.push(await this.source.captureImage(cellScale));
         }
       } finally {
@@ -97,7 +98,8 @@ export class Exporter {
       const cell = captures[0];
       const layout = figureLayout(cell.width, cell.height);
       const asked = figureLayout(Math.round(base.width * scale), Math.round(base.height * scale));
-      const limitedBy = cell.limitedBy ?? (cellScale < scale ? `the export budget of ${(MAX_EXPORT_PIXELS / 1e6).toFixed(1)} megapixels` : null);
+      const limitedBy =
+        cell.limitedBy ?? (cellScale < scale ? `the export budget of ${(MAX_EXPORT_PIXELS / 1e6).toFixed(1)} megapixels` : null);
       const size = { width: layout.width, height: layout.height, requested: { width: asked.width, height: asked.height }, limitedBy };
       const notice = reductionNotice('The figure was', size);
       if (notice) this.context.notice(notice);
@@ -107,7 +109,13 @@ export class Exporter {
     });
   }
 
-  private async encode(canvas: HTMLCanvasElement, settings: Settings, kind: ExportKind, scale: number, size: { requested: Size; limitedBy: string | null }): Promise<ExportResult> {
+  private async encode(
+    canvas: HTMLCanvasElement,
+    settings: Settings,
+    kind: ExportKind,
+    scale: number,
+    size: { requested: Size; limitedBy: string | null },
+  ): Promise<ExportResult> {
     const encoded = await new Promise<Blob | null>((resolve) => canvas.toBlob(resolve, 'image/png'));
     if (!encoded) throw new Error(`this browser could not encode a ${canvas.width} × ${canvas.height} PNG`);
     const query = this.context.permalinkQuery(settings);

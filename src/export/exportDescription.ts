@@ -18,7 +18,9 @@ export type ExportKind = 'view' | 'figure';
 
 /** A number in a file name: 4 significant digits, '.' as 'p' and '-' as 'm' (0.08 -> 0p08). */
 function nameNumber(value: number): string {
-  return String(Number(value.toPrecision(4))).replace(/\./g, 'p').replace(/-/g, 'm');
+  return String(Number(value.toPrecision(4)))
+    .replace(/\./g, 'p')
+    .replace(/-/g, 'm');
 }
 
 /** Lower case letters, digits and single hyphens only: safe on every file system and in any URL or shell. */
@@ -40,7 +42,11 @@ const LAYOUT_SHORT: Record<Exclude<Settings['compare'], 'off'>, string> = { spli
  */
 export function exportFileName(settings: Settings, kind: ExportKind, scale: number, modelName: string | null = null): string {
   const view =
-    kind === 'figure' ? 'figure' : settings.compare === 'off' ? settings.mode : `${leftMode(settings)}-vs-${settings.mode}-${LAYOUT_SHORT[settings.compare]}`;
+    kind === 'figure'
+      ? 'figure'
+      : settings.compare === 'off'
+        ? settings.mode
+        : `${leftMode(settings)}-vs-${settings.mode}-${LAYOUT_SHORT[settings.compare]}`;
   const parameters = `s${nameNumber(settings.sigma)}-ls${nameNumber(settings.lambdaSharp)}-lc${nameNumber(settings.lambdaCurv)}-a${nameNumber(settings.alpha)}`;
   const suffix = `_${parameters}_${nameNumber(scale)}x.png`;
   const prefix = `gbs_${view}_`;
@@ -113,7 +119,12 @@ export function exportTextEntries(facts: ExportFacts): PngText[] {
     { keyword: 'Settings', text: JSON.stringify(settings) },
   ];
   if (modelName !== null) {
-    entries.push({ keyword: 'Model', text: facts.modelInLink ? `${modelName} (its URL is in the permalink)` : `${modelName} (a local file: the permalink does not carry it; load it again)` });
+    entries.push({
+      keyword: 'Model',
+      text: facts.modelInLink
+        ? `${modelName} (its URL is in the permalink)`
+        : `${modelName} (a local file: the permalink does not carry it; load it again)`,
+    });
   }
   return entries;
 }

@@ -45,12 +45,30 @@ export function figureLayout(cellWidth: number, cellHeight: number): FigureLayou
     modes.forEach((mode, column) => {
       const x = gap + column * (cellWidth + gap);
       const top = gap + row * (band + cellHeight + gap);
-      cells.push({ mode, row, column, x, y: top + band, width: cellWidth, height: cellHeight, labelX: x, labelY: top + Math.round(fontPx * 1.15) });
+      cells.push({
+        mode,
+        row,
+        column,
+        x,
+        y: top + band,
+        width: cellWidth,
+        height: cellHeight,
+        labelX: x,
+        labelY: top + Math.round(fontPx * 1.15),
+      });
     });
   });
   const gridBottom = gap + FIGURE_ROWS.length * (band + cellHeight + gap);
   const width = 2 * cellWidth + 3 * gap;
-  return { width, height: gridBottom + band, fontPx, cells, captionX: gap, captionY: gridBottom + Math.round(fontPx * 1.05), captionWidth: width - 2 * gap };
+  return {
+    width,
+    height: gridBottom + band,
+    fontPx,
+    cells,
+    captionX: gap,
+    captionY: gridBottom + Math.round(fontPx * 1.05),
+    captionWidth: width - 2 * gap,
+  };
 }
 
 /** The cell scale that keeps the whole figure within maxPixels (at most `scale`). */

@@ -47,7 +47,8 @@ function readChunks(png: Uint8Array): RawChunk[] {
     const end = offset + 12 + length;
     if (end > png.length) throw new Error(`truncated PNG: chunk ${type} at byte ${offset} declares ${length} bytes, past the end`);
     const stored = view.getUint32(offset + 8 + length);
-    if (crc32(png.subarray(offset + 4, offset + 8 + length)) !== stored) throw new Error(`PNG chunk ${type} at byte ${offset} has a wrong CRC`);
+    if (crc32(png.subarray(offset + 4, offset + 8 + length)) !== stored)
+      throw new Error(`PNG chunk ${type} at byte ${offset} has a wrong CRC`);
     chunks.push({ type, offset, data: png.subarray(offset + 8, offset + 8 + length) });
     offset = end;
     if (type === 'IEND') break;
@@ -72,7 +73,8 @@ export function encodeChunk(type: string, data: Uint8Array): Uint8Array {
 /** Keywords: 1-79 printable Latin-1 characters, no leading, trailing or double spaces. */
 function checkKeyword(keyword: string): void {
   if (keyword.length < 1 || keyword.length > 79) throw new Error(`PNG text keyword must have 1 to 79 characters, got ${keyword.length}`);
-  if (!/^[\x20-\x7e\xa1-\xff]+$/.test(keyword) || /^ | $| {2}/.test(keyword)) throw new Error(`PNG text keyword "${keyword}" has characters PNG does not allow`);
+  if (!/^[\x20-\x7e\xa1-\xff]+$/.test(keyword) || /^ | $| {2}/.test(keyword))
+    throw new Error(`PNG text keyword "${keyword}" has characters PNG does not allow`);
 }
 
 /** tEXt where the text is Latin-1 (no NUL), else iTXt with UTF-8. */

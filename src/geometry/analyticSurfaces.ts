@@ -31,19 +31,50 @@ export function createSphere(radius: number, subdivisions: number): AnalyticSurf
   const directions = new Float64Array(finalVertexCount * 3);
   const phi = (1 + Math.sqrt(5)) / 2;
   const icosahedronVertices = [
-    -1, phi, 0, 1, phi, 0, -1, -phi, 0, 1, -phi, 0,
-    0, -1, phi, 0, 1, phi, 0, -1, -phi, 0, 1, -phi,
-    phi, 0, -1, phi, 0, 1, -phi, 0, -1, -phi, 0, 1,
+    -1,
+    phi,
+    0,
+    1,
+    phi,
+    0,
+    -1,
+    -phi,
+    0,
+    1,
+    -phi,
+    0,
+    0,
+    -1,
+    phi,
+    0,
+    1,
+    phi,
+    0,
+    -1,
+    -phi,
+    0,
+    1,
+    -phi,
+    phi,
+    0,
+    -1,
+    phi,
+    0,
+    1,
+    -phi,
+    0,
+    -1,
+    -phi,
+    0,
+    1,
   ];
   let vertexCount = 0;
   for (let i = 0; i < 12; i++) {
     addDirection(icosahedronVertices[i * 3], icosahedronVertices[i * 3 + 1], icosahedronVertices[i * 3 + 2]);
   }
   let triangles = new Uint32Array([
-    0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11,
-    1, 5, 9, 5, 11, 4, 11, 10, 2, 10, 7, 6, 7, 1, 8,
-    3, 9, 4, 3, 4, 2, 3, 2, 6, 3, 6, 8, 3, 8, 9,
-    4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1,
+    0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3, 9, 4, 3, 4, 2, 3, 2, 6, 3, 6, 8, 3,
+    8, 9, 4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1,
   ]);
 
   for (let level = 0; level < subdivisions; level++) {
@@ -65,8 +96,12 @@ export function createSphere(radius: number, subdivisions: number): AnalyticSurf
     };
     const refined = new Uint32Array(triangles.length * 4);
     for (let t = 0, w = 0; t < triangles.length; t += 3) {
-      const a = triangles[t], b = triangles[t + 1], c = triangles[t + 2];
-      const ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+      const a = triangles[t],
+        b = triangles[t + 1],
+        c = triangles[t + 2];
+      const ab = midpoint(a, b),
+        bc = midpoint(b, c),
+        ca = midpoint(c, a);
       refined.set([a, ab, ca, b, bc, ab, c, ca, bc, ab, bc, ca], w);
       w += 12;
     }
@@ -101,12 +136,7 @@ export function createSphere(radius: number, subdivisions: number): AnalyticSurf
  * v = 0 on the outer equator. The grid wraps in both directions, so there are exactly
  * majorSegments × minorSegments vertices and twice as many triangles.
  */
-export function createTorus(
-  majorRadius: number,
-  minorRadius: number,
-  majorSegments: number,
-  minorSegments: number,
-): AnalyticSurface {
+export function createTorus(majorRadius: number, minorRadius: number, majorSegments: number, minorSegments: number): AnalyticSurface {
   if (!Number.isInteger(majorSegments) || majorSegments < 3 || !Number.isInteger(minorSegments) || minorSegments < 3) {
     throw new RangeError(`createTorus: segment counts must be integers >= 3, got ${majorSegments} × ${minorSegments}`);
   }
@@ -118,10 +148,12 @@ export function createTorus(
   const normals = new Float32Array(vertexCount * 3);
   for (let i = 0; i < majorSegments; i++) {
     const u = (2 * Math.PI * i) / majorSegments;
-    const cosU = Math.cos(u), sinU = Math.sin(u);
+    const cosU = Math.cos(u),
+      sinU = Math.sin(u);
     for (let j = 0; j < minorSegments; j++) {
       const v = (2 * Math.PI * j) / minorSegments;
-      const cosV = Math.cos(v), sinV = Math.sin(v);
+      const cosV = Math.cos(v),
+        sinV = Math.sin(v);
       const o = (i * minorSegments + j) * 3;
       const ringRadius = majorRadius + minorRadius * cosV;
       positions[o] = ringRadius * cosU;
@@ -142,8 +174,12 @@ export function createTorus(
       const b = nextI * minorSegments + j;
       const c = nextI * minorSegments + nextJ;
       const d = i * minorSegments + nextJ;
-      indices[w++] = a; indices[w++] = b; indices[w++] = c;
-      indices[w++] = a; indices[w++] = c; indices[w++] = d;
+      indices[w++] = a;
+      indices[w++] = b;
+      indices[w++] = c;
+      indices[w++] = a;
+      indices[w++] = c;
+      indices[w++] = d;
     }
   }
   return { positions, indices, normals };
@@ -157,8 +193,5 @@ export function createTorus(
  * (R - 2r) / (2r(R - r)), negative (saddle-dominated) when r > R/2.
  */
 export function torusMeanCurvature(majorRadius: number, minorRadius: number, cosMinorAngle: number): number {
-  return (
-    (majorRadius + 2 * minorRadius * cosMinorAngle) /
-    (2 * minorRadius * (majorRadius + minorRadius * cosMinorAngle))
-  );
+  return (majorRadius + 2 * minorRadius * cosMinorAngle) / (2 * minorRadius * (majorRadius + minorRadius * cosMinorAngle));
 }

@@ -48,7 +48,9 @@ export function createBumpyShape(subdivisions = 6): IndexedMesh {
   const positions = new Float32Array(sphere.positions.length);
   const directions = sphere.normals;
   for (let o = 0; o < directions.length; o += 3) {
-    const x = directions[o], y = directions[o + 1], z = directions[o + 2];
+    const x = directions[o],
+      y = directions[o + 1],
+      z = directions[o + 2];
 
     let lobeSum = 0;
     for (const lobe of lobes) {
@@ -60,8 +62,7 @@ export function createBumpyShape(subdivisions = 6): IndexedMesh {
       MEDIUM_AMPLITUDE * noise(x * MEDIUM_FREQUENCY + 11.3, y * MEDIUM_FREQUENCY, z * MEDIUM_FREQUENCY) +
       FINE_AMPLITUDE * noise(x * FINE_FREQUENCY, y * FINE_FREQUENCY + 5.7, z * FINE_FREQUENCY);
     const ridges =
-      RIDGE_AMPLITUDE *
-      (1 - 2 * Math.abs(noise(x * RIDGE_FREQUENCY + 3.1, y * RIDGE_FREQUENCY + 7.9, z * RIDGE_FREQUENCY + 1.7)));
+      RIDGE_AMPLITUDE * (1 - 2 * Math.abs(noise(x * RIDGE_FREQUENCY + 3.1, y * RIDGE_FREQUENCY + 7.9, z * RIDGE_FREQUENCY + 1.7)));
 
     const radius = SCALE * (1 + lobeSum + bumps + ridges);
     positions[o] = x * radius;

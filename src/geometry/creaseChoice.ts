@@ -41,7 +41,8 @@ export function chooseCreaseAngle(mesh: IndexedMesh, setting: CreaseSetting): Cr
   if (mode === 'off' || angleDegrees <= 0 || angleDegrees >= 180) return { angleDegrees: CREASES_OFF, sharperEdges: NaN, bandEdges: NaN };
   if (mode === 'on') return { angleDegrees, sharperEdges: NaN, bandEdges: NaN };
   const { angles } = surveyEdgeAngles(mesh);
-  let sharperEdges = 0, bandEdges = 0;
+  let sharperEdges = 0,
+    bandEdges = 0;
   for (const angle of angles) {
     if (angle > angleDegrees) sharperEdges++;
     else if (angle > angleDegrees / 2) bandEdges++;

@@ -51,7 +51,8 @@ export function creaseMeanCurvature(mesh: IndexedMesh): Float32Array | null {
     // convex where the other face's centroid lies below this face's plane
     const centroid = faceCentroid(mesh, other.triangle);
     const a = 3 * side.from;
-    const height = (centroid[0] - positions[a]) * n1[0] + (centroid[1] - positions[a + 1]) * n1[1] + (centroid[2] - positions[a + 2]) * n1[2];
+    const height =
+      (centroid[0] - positions[a]) * n1[0] + (centroid[1] - positions[a + 1]) * n1[1] + (centroid[2] - positions[a + 2]) * n1[2];
     const sign = height < 0 ? 1 : -1;
     const b = 3 * side.to;
     const length = Math.hypot(positions[b] - positions[a], positions[b + 1] - positions[a + 1], positions[b + 2] - positions[a + 2]);
@@ -74,9 +75,15 @@ export function creaseMeanCurvature(mesh: IndexedMesh): Float32Array | null {
 
 function faceNormalRaw(mesh: IndexedMesh, triangle: number): [number, number, number] {
   const { positions: p, indices } = mesh;
-  const a = 3 * indices[3 * triangle], b = 3 * indices[3 * triangle + 1], c = 3 * indices[3 * triangle + 2];
-  const ux = p[b] - p[a], uy = p[b + 1] - p[a + 1], uz = p[b + 2] - p[a + 2];
-  const vx = p[c] - p[a], vy = p[c + 1] - p[a + 1], vz = p[c + 2] - p[a + 2];
+  const a = 3 * indices[3 * triangle],
+    b = 3 * indices[3 * triangle + 1],
+    c = 3 * indices[3 * triangle + 2];
+  const ux = p[b] - p[a],
+    uy = p[b + 1] - p[a + 1],
+    uz = p[b + 2] - p[a + 2];
+  const vx = p[c] - p[a],
+    vy = p[c + 1] - p[a + 1],
+    vz = p[c + 2] - p[a + 2];
   return [uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx];
 }
 

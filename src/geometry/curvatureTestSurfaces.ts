@@ -60,12 +60,36 @@ function parametricGrid(columns: number, rows: number, point: (u: number, v: num
 function cubeSphere(targetTriangles: number, map: (unit: Point) => Point): IndexedMesh {
   const n = Math.max(2, Math.round(Math.sqrt(targetTriangles / 12)));
   const faces: [Point, Point, Point][] = [
-    [[1, 0, 0], [0, 0, -1], [0, 1, 0]],
-    [[-1, 0, 0], [0, 0, 1], [0, 1, 0]],
-    [[0, 1, 0], [1, 0, 0], [0, 0, -1]],
-    [[0, -1, 0], [1, 0, 0], [0, 0, 1]],
-    [[0, 0, 1], [1, 0, 0], [0, 1, 0]],
-    [[0, 0, -1], [-1, 0, 0], [0, 1, 0]],
+    [
+      [1, 0, 0],
+      [0, 0, -1],
+      [0, 1, 0],
+    ],
+    [
+      [-1, 0, 0],
+      [0, 0, 1],
+      [0, 1, 0],
+    ],
+    [
+      [0, 1, 0],
+      [1, 0, 0],
+      [0, 0, -1],
+    ],
+    [
+      [0, -1, 0],
+      [1, 0, 0],
+      [0, 0, 1],
+    ],
+    [
+      [0, 0, 1],
+      [1, 0, 0],
+      [0, 1, 0],
+    ],
+    [
+      [0, 0, -1],
+      [-1, 0, 0],
+      [0, 1, 0],
+    ],
   ];
   const parts = faces.map(([normal, right, up]) =>
     parametricGrid(n, n, (u, v) => {
@@ -129,7 +153,7 @@ export const TEST_SURFACES: Record<TestSurfaceId, TestSurface> = {
       // Profile: arc lengths of cap, cylinder, cap, sampled in proportion.
       const cap = (Math.PI / 2) * CAPSULE_RADIUS;
       const total = 2 * cap + 2 * CAPSULE_HALF_LENGTH;
-      const around = Math.max(8, Math.round(Math.sqrt(target * Math.PI * CAPSULE_RADIUS / total)));
+      const around = Math.max(8, Math.round(Math.sqrt((target * Math.PI * CAPSULE_RADIUS) / total)));
       const along = Math.max(4, Math.round(target / (2 * around)));
       return parametricGrid(around, along, (u, v) => {
         const s = v * total;

@@ -14,7 +14,8 @@ export const MAX_EXACT_TRIANGLE_ID = 2 ** 24;
 
 export function deindexTriangles(positions: Float32Array, indices: Uint32Array): TriangleSoup {
   const triangleCount = Math.floor(indices.length / 3);
-  if (triangleCount > MAX_EXACT_TRIANGLE_ID) throw new Error(`${triangleCount} triangles: ids above 2^24 are not exact in a float attribute`);
+  if (triangleCount > MAX_EXACT_TRIANGLE_ID)
+    throw new Error(`${triangleCount} triangles: ids above 2^24 are not exact in a float attribute`);
   const soup = new Float32Array(triangleCount * 9);
   const ids = new Float32Array(triangleCount * 3);
   for (let t = 0; t < triangleCount; t++) {

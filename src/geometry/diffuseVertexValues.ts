@@ -65,17 +65,13 @@ export function diffuseVertexValues(
 }
 
 /** One step for xyz vectors, unrolled because this is the hot loop of normal smoothing. */
-function diffuseStepVec3(
-  source: Float32Array,
-  target: Float32Array,
-  adjacency: VertexAdjacency,
-  weight: number,
-): void {
+function diffuseStepVec3(source: Float32Array, target: Float32Array, adjacency: VertexAdjacency, weight: number): void {
   const { offsets, neighbours } = adjacency;
   const vertexCount = offsets.length - 1;
   const keep = 1 - weight;
   for (let v = 0; v < vertexCount; v++) {
-    const begin = offsets[v], end = offsets[v + 1];
+    const begin = offsets[v],
+      end = offsets[v + 1];
     const o = v * 3;
     if (end === begin) {
       target[o] = source[o];
@@ -83,7 +79,9 @@ function diffuseStepVec3(
       target[o + 2] = source[o + 2];
       continue;
     }
-    let x = 0, y = 0, z = 0;
+    let x = 0,
+      y = 0,
+      z = 0;
     for (let r = begin; r < end; r++) {
       const n = neighbours[r] * 3;
       x += source[n];
@@ -97,18 +95,13 @@ function diffuseStepVec3(
   }
 }
 
-function diffuseStep(
-  source: Float32Array,
-  target: Float32Array,
-  itemSize: number,
-  adjacency: VertexAdjacency,
-  weight: number,
-): void {
+function diffuseStep(source: Float32Array, target: Float32Array, itemSize: number, adjacency: VertexAdjacency, weight: number): void {
   const { offsets, neighbours } = adjacency;
   const vertexCount = offsets.length - 1;
   const keep = 1 - weight;
   for (let v = 0; v < vertexCount; v++) {
-    const begin = offsets[v], end = offsets[v + 1];
+    const begin = offsets[v],
+      end = offsets[v + 1];
     const neighbourWeight = end > begin ? weight / (end - begin) : 0;
     const ownWeight = end > begin ? keep : 1;
     for (let c = 0; c < itemSize; c++) {

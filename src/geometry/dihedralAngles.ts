@@ -38,10 +38,18 @@ export function computeFaceNormals(mesh: IndexedMesh): Float64Array {
   const triangleCount = Math.floor(indices.length / 3);
   const normals = new Float64Array(triangleCount * 3);
   for (let t = 0; t < triangleCount; t++) {
-    const a = indices[t * 3] * 3, b = indices[t * 3 + 1] * 3, c = indices[t * 3 + 2] * 3;
-    const abX = positions[b] - positions[a], abY = positions[b + 1] - positions[a + 1], abZ = positions[b + 2] - positions[a + 2];
-    const acX = positions[c] - positions[a], acY = positions[c + 1] - positions[a + 1], acZ = positions[c + 2] - positions[a + 2];
-    const x = abY * acZ - abZ * acY, y = abZ * acX - abX * acZ, z = abX * acY - abY * acX;
+    const a = indices[t * 3] * 3,
+      b = indices[t * 3 + 1] * 3,
+      c = indices[t * 3 + 2] * 3;
+    const abX = positions[b] - positions[a],
+      abY = positions[b + 1] - positions[a + 1],
+      abZ = positions[b + 2] - positions[a + 2];
+    const acX = positions[c] - positions[a],
+      acY = positions[c + 1] - positions[a + 1],
+      acZ = positions[c + 2] - positions[a + 2];
+    const x = abY * acZ - abZ * acY,
+      y = abZ * acX - abX * acZ,
+      z = abX * acY - abY * acX;
     const length = Math.sqrt(x * x + y * y + z * z);
     if (!(length > 0)) continue;
     normals[t * 3] = x / length;
@@ -53,7 +61,9 @@ export function computeFaceNormals(mesh: IndexedMesh): Float64Array {
 
 /** True when triangle t runs from v to w (w follows v in its corner order). */
 function runsFromTo(indices: Uint32Array, t: number, v: number, w: number): boolean {
-  const a = indices[t * 3], b = indices[t * 3 + 1], c = indices[t * 3 + 2];
+  const a = indices[t * 3],
+    b = indices[t * 3 + 1],
+    c = indices[t * 3 + 2];
   return (a === v && b === w) || (b === v && c === w) || (c === v && a === w);
 }
 
@@ -61,17 +71,15 @@ function runsFromTo(indices: Uint32Array, t: number, v: number, w: number): bool
  * The cosine of the dihedral angle between triangles t1 and t2, which share the edge
  * (v, w); NaN when either has zero area. Cheaper than the angle, for comparing with a threshold.
  */
-export function dihedralCosine(
-  indices: Uint32Array,
-  faceNormals: Float64Array,
-  t1: number,
-  t2: number,
-  v: number,
-  w: number,
-): number {
-  const o1 = t1 * 3, o2 = t2 * 3;
-  const x1 = faceNormals[o1], y1 = faceNormals[o1 + 1], z1 = faceNormals[o1 + 2];
-  const x2 = faceNormals[o2], y2 = faceNormals[o2 + 1], z2 = faceNormals[o2 + 2];
+export function dihedralCosine(indices: Uint32Array, faceNormals: Float64Array, t1: number, t2: number, v: number, w: number): number {
+  const o1 = t1 * 3,
+    o2 = t2 * 3;
+  const x1 = faceNormals[o1],
+    y1 = faceNormals[o1 + 1],
+    z1 = faceNormals[o1 + 2];
+  const x2 = faceNormals[o2],
+    y2 = faceNormals[o2 + 1],
+    z2 = faceNormals[o2 + 2];
   if ((x1 === 0 && y1 === 0 && z1 === 0) || (x2 === 0 && y2 === 0 && z2 === 0)) return NaN;
   const dot = x1 * x2 + y1 * y2 + z1 * z2;
   return runsFromTo(indices, t1, v, w) === runsFromTo(indices, t2, v, w) ? -dot : dot;
@@ -89,14 +97,22 @@ export function dihedralAngleDegrees(
   v: number,
   w: number,
 ): number {
-  const x1 = faceNormals[t1 * 3], y1 = faceNormals[t1 * 3 + 1], z1 = faceNormals[t1 * 3 + 2];
-  let x2 = faceNormals[t2 * 3], y2 = faceNormals[t2 * 3 + 1], z2 = faceNormals[t2 * 3 + 2];
+  const x1 = faceNormals[t1 * 3],
+    y1 = faceNormals[t1 * 3 + 1],
+    z1 = faceNormals[t1 * 3 + 2];
+  let x2 = faceNormals[t2 * 3],
+    y2 = faceNormals[t2 * 3 + 1],
+    z2 = faceNormals[t2 * 3 + 2];
   if ((x1 === 0 && y1 === 0 && z1 === 0) || (x2 === 0 && y2 === 0 && z2 === 0)) return NaN;
   // Consistent neighbours run along their shared edge in opposite directions.
   if (runsFromTo(indices, t1, v, w) === runsFromTo(indices, t2, v, w)) {
-    x2 = -x2; y2 = -y2; z2 = -z2;
+    x2 = -x2;
+    y2 = -y2;
+    z2 = -z2;
   }
-  const crossX = y1 * z2 - z1 * y2, crossY = z1 * x2 - x1 * z2, crossZ = x1 * y2 - y1 * x2;
+  const crossX = y1 * z2 - z1 * y2,
+    crossY = z1 * x2 - x1 * z2,
+    crossZ = x1 * y2 - y1 * x2;
   // atan2 stays accurate near 0 and 180 degrees, where acos of the dot product does not.
   return (Math.atan2(Math.sqrt(crossX * crossX + crossY * crossY + crossZ * crossZ), x1 * x2 + y1 * y2 + z1 * z2) * 180) / Math.PI;
 }
@@ -119,7 +135,8 @@ export function surveyEdgeAngles(mesh: IndexedMesh): EdgeAngleSurvey {
   // Each edge is found from its smaller vertex, so there are at most as many as corners.
   const angles = new Float64Array(indices.length);
   let angleCount = 0;
-  let boundaryEdges = 0, nonManifoldEdges = 0;
+  let boundaryEdges = 0,
+    nonManifoldEdges = 0;
   // Per vertex v, the triangles of each edge (v, w > v): counted through a "last seen by v" stamp.
   const stamp = new Int32Array(vertexCount).fill(-1);
   const firstTriangle = new Uint32Array(vertexCount);

@@ -21,19 +21,37 @@ export function createGradientNoise(seed: number): Noise3 {
   for (let i = 0; i < 512; i++) permutation[i] = base[i & 255];
 
   return (x: number, y: number, z: number): number => {
-    const floorX = Math.floor(x), floorY = Math.floor(y), floorZ = Math.floor(z);
-    const cellX = floorX & 255, cellY = floorY & 255, cellZ = floorZ & 255;
-    const fx = x - floorX, fy = y - floorY, fz = z - floorZ;
-    const u = fade(fx), v = fade(fy), w = fade(fz);
-    const a = permutation[cellX] + cellY, aa = permutation[a] + cellZ, ab = permutation[a + 1] + cellZ;
-    const b = permutation[cellX + 1] + cellY, ba = permutation[b] + cellZ, bb = permutation[b + 1] + cellZ;
-    return lerp(w,
-      lerp(v,
+    const floorX = Math.floor(x),
+      floorY = Math.floor(y),
+      floorZ = Math.floor(z);
+    const cellX = floorX & 255,
+      cellY = floorY & 255,
+      cellZ = floorZ & 255;
+    const fx = x - floorX,
+      fy = y - floorY,
+      fz = z - floorZ;
+    const u = fade(fx),
+      v = fade(fy),
+      w = fade(fz);
+    const a = permutation[cellX] + cellY,
+      aa = permutation[a] + cellZ,
+      ab = permutation[a + 1] + cellZ;
+    const b = permutation[cellX + 1] + cellY,
+      ba = permutation[b] + cellZ,
+      bb = permutation[b + 1] + cellZ;
+    return lerp(
+      w,
+      lerp(
+        v,
         lerp(u, gradient(permutation[aa], fx, fy, fz), gradient(permutation[ba], fx - 1, fy, fz)),
-        lerp(u, gradient(permutation[ab], fx, fy - 1, fz), gradient(permutation[bb], fx - 1, fy - 1, fz))),
-      lerp(v,
+        lerp(u, gradient(permutation[ab], fx, fy - 1, fz), gradient(permutation[bb], fx - 1, fy - 1, fz)),
+      ),
+      lerp(
+        v,
         lerp(u, gradient(permutation[aa + 1], fx, fy, fz - 1), gradient(permutation[ba + 1], fx - 1, fy, fz - 1)),
-        lerp(u, gradient(permutation[ab + 1], fx, fy - 1, fz - 1), gradient(permutation[bb + 1], fx - 1, fy - 1, fz - 1))));
+        lerp(u, gradient(permutation[ab + 1], fx, fy - 1, fz - 1), gradient(permutation[bb + 1], fx - 1, fy - 1, fz - 1)),
+      ),
+    );
   };
 }
 

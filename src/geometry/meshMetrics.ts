@@ -14,10 +14,16 @@ export type Vector3Tuple = [number, number, number];
 export function boundingBox(positions: Float32Array): { min: Vector3Tuple; max: Vector3Tuple } {
   const vertexCount = Math.floor(positions.length / 3);
   if (vertexCount === 0) return { min: [0, 0, 0], max: [0, 0, 0] };
-  let minX = Infinity, minY = Infinity, minZ = Infinity;
-  let maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
+  let minX = Infinity,
+    minY = Infinity,
+    minZ = Infinity;
+  let maxX = -Infinity,
+    maxY = -Infinity,
+    maxZ = -Infinity;
   for (let i = 0; i < vertexCount * 3; i += 3) {
-    const x = positions[i], y = positions[i + 1], z = positions[i + 2];
+    const x = positions[i],
+      y = positions[i + 1],
+      z = positions[i + 2];
     if (x < minX) minX = x;
     if (x > maxX) maxX = x;
     if (y < minY) minY = y;
@@ -42,7 +48,9 @@ export function modelRadius(positions: Float32Array): number {
   const [cx, cy, cz] = modelCenter(positions);
   let maxSquared = 0;
   for (let i = 0; i + 2 < positions.length; i += 3) {
-    const dx = positions[i] - cx, dy = positions[i + 1] - cy, dz = positions[i + 2] - cz;
+    const dx = positions[i] - cx,
+      dy = positions[i + 1] - cy,
+      dz = positions[i + 2] - cz;
     const squared = dx * dx + dy * dy + dz * dz;
     if (squared > maxSquared) maxSquared = squared;
   }
@@ -61,7 +69,9 @@ export function meanEdgeLength(mesh: IndexedMesh): number {
   if (triangleCount === 0) return 0;
   let sum = 0;
   for (let t = 0; t < triangleCount * 3; t += 3) {
-    const a = indices[t] * 3, b = indices[t + 1] * 3, c = indices[t + 2] * 3;
+    const a = indices[t] * 3,
+      b = indices[t + 1] * 3,
+      c = indices[t + 2] * 3;
     sum += distance(positions, a, b) + distance(positions, b, c) + distance(positions, c, a);
   }
   return sum / (triangleCount * 3);

@@ -114,8 +114,7 @@ export function prepareMesh(
   const smoothedNormals = computeSmoothedNormals(mesh, sigmaInEdgeLengths, {
     adjacency,
     oneRingNormals,
-    onProgress: (fraction) =>
-      onProgress?.(SMOOTHING_START * (1 - fraction) + SMOOTHING_END * fraction, 'smoothed normals'),
+    onProgress: (fraction) => onProgress?.(SMOOTHING_START * (1 - fraction) + SMOOTHING_END * fraction, 'smoothed normals'),
   });
 
   const prepared: PreparedMesh = { ...unsmoothed, smoothedNormals };
@@ -127,10 +126,18 @@ export function prepareMesh(
 function hasNonZeroArea(mesh: IndexedMesh): boolean {
   const { positions, indices } = mesh;
   for (let t = 0; t < indices.length; t += 3) {
-    const a = indices[t] * 3, b = indices[t + 1] * 3, c = indices[t + 2] * 3;
-    const abX = positions[b] - positions[a], abY = positions[b + 1] - positions[a + 1], abZ = positions[b + 2] - positions[a + 2];
-    const acX = positions[c] - positions[a], acY = positions[c + 1] - positions[a + 1], acZ = positions[c + 2] - positions[a + 2];
-    const x = abY * acZ - abZ * acY, y = abZ * acX - abX * acZ, z = abX * acY - abY * acX;
+    const a = indices[t] * 3,
+      b = indices[t + 1] * 3,
+      c = indices[t + 2] * 3;
+    const abX = positions[b] - positions[a],
+      abY = positions[b + 1] - positions[a + 1],
+      abZ = positions[b + 2] - positions[a + 2];
+    const acX = positions[c] - positions[a],
+      acY = positions[c + 1] - positions[a + 1],
+      acZ = positions[c + 2] - positions[a + 2];
+    const x = abY * acZ - abZ * acY,
+      y = abZ * acX - abX * acZ,
+      z = abX * acY - abY * acX;
     if (x !== 0 || y !== 0 || z !== 0) return true;
   }
   return false;

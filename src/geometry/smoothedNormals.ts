@@ -29,11 +29,7 @@ export interface SmoothedNormalOptions {
   onProgress?: (fraction: number) => void;
 }
 
-export function computeSmoothedNormals(
-  mesh: IndexedMesh,
-  sigmaInEdgeLengths: number,
-  options: SmoothedNormalOptions = {},
-): Float32Array {
+export function computeSmoothedNormals(mesh: IndexedMesh, sigmaInEdgeLengths: number, options: SmoothedNormalOptions = {}): Float32Array {
   if (!(sigmaInEdgeLengths >= 0) || !Number.isFinite(sigmaInEdgeLengths)) {
     throw new RangeError(`computeSmoothedNormals: sigma must be a finite number >= 0, got ${sigmaInEdgeLengths}`);
   }
@@ -47,7 +43,9 @@ export function computeSmoothedNormals(
   const diffused = diffuseVertexValues(oneRingNormals, 3, adjacency, steps, options.onProgress);
 
   for (let v = 0; v < diffused.length; v += 3) {
-    const x = diffused[v], y = diffused[v + 1], z = diffused[v + 2];
+    const x = diffused[v],
+      y = diffused[v + 1],
+      z = diffused[v + 2];
     const length = Math.sqrt(x * x + y * y + z * z);
     if (length > 1e-6) {
       diffused[v] = x / length;

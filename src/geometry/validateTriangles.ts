@@ -33,15 +33,25 @@ export function validateTriangles(positions: Float32Array, indices: Uint32Array 
   if (indices) {
     for (let i = 0; i < indices.length; i++) {
       if (indices[i] >= vertexCount) {
-        return fail(`face ${formatCount(Math.floor(i / 3) + 1)} refers to vertex ${formatCount(indices[i] + 1)}, but there are only ${formatCount(vertexCount)} vertices`, triangleCount);
+        return fail(
+          `face ${formatCount(Math.floor(i / 3) + 1)} refers to vertex ${formatCount(indices[i] + 1)}, but there are only ${formatCount(vertexCount)} vertices`,
+          triangleCount,
+        );
       }
     }
   }
 
   // Degenerate: repeated corner or area below a tiny fraction of the bounding box.
-  let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
+  let minX = Infinity,
+    minY = Infinity,
+    minZ = Infinity,
+    maxX = -Infinity,
+    maxY = -Infinity,
+    maxZ = -Infinity;
   for (let v = 0; v < vertexCount; v++) {
-    const x = positions[3 * v], y = positions[3 * v + 1], z = positions[3 * v + 2];
+    const x = positions[3 * v],
+      y = positions[3 * v + 1],
+      z = positions[3 * v + 2];
     if (x < minX) minX = x;
     if (x > maxX) maxX = x;
     if (y < minY) minY = y;
@@ -61,13 +71,23 @@ export function validateTriangles(positions: Float32Array, indices: Uint32Array 
       degenerateCount++;
       continue;
     }
-    const ux = positions[3 * b] - positions[3 * a], uy = positions[3 * b + 1] - positions[3 * a + 1], uz = positions[3 * b + 2] - positions[3 * a + 2];
-    const vx = positions[3 * c] - positions[3 * a], vy = positions[3 * c + 1] - positions[3 * a + 1], vz = positions[3 * c + 2] - positions[3 * a + 2];
-    const cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+    const ux = positions[3 * b] - positions[3 * a],
+      uy = positions[3 * b + 1] - positions[3 * a + 1],
+      uz = positions[3 * b + 2] - positions[3 * a + 2];
+    const vx = positions[3 * c] - positions[3 * a],
+      vy = positions[3 * c + 1] - positions[3 * a + 1],
+      vz = positions[3 * c + 2] - positions[3 * a + 2];
+    const cx = uy * vz - uz * vy,
+      cy = uz * vx - ux * vz,
+      cz = ux * vy - uy * vx;
     if (!(cx * cx + cy * cy + cz * cz > threshold) || diagonalSquared === 0) degenerateCount++;
   }
   if (degenerateCount === triangleCount) {
-    return { problem: `all ${formatCount(triangleCount)} of its faces are degenerate (zero area), so there is no surface to shade`, triangleCount, degenerateCount };
+    return {
+      problem: `all ${formatCount(triangleCount)} of its faces are degenerate (zero area), so there is no surface to shade`,
+      triangleCount,
+      degenerateCount,
+    };
   }
   return { problem: null, triangleCount, degenerateCount };
 }

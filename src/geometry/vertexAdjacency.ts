@@ -26,7 +26,9 @@ export function buildVertexAdjacency(mesh: IndexedMesh): VertexAdjacency {
   const rawNeighbours = new Uint32Array(rawOffsets[vertexCount]);
   const fill = rawOffsets.slice(0, vertexCount);
   for (let t = 0; t < cornerCount; t += 3) {
-    const a = indices[t], b = indices[t + 1], c = indices[t + 2];
+    const a = indices[t],
+      b = indices[t + 1],
+      c = indices[t + 2];
     rawNeighbours[fill[a]++] = b;
     rawNeighbours[fill[a]++] = c;
     rawNeighbours[fill[b]++] = c;

@@ -30,7 +30,9 @@ const PARALLEL_SINE = 1e-12;
 
 function checkNormalField(mesh: IndexedMesh, normals: Float32Array, name: string): void {
   if (normals.length !== mesh.positions.length) {
-    throw new RangeError(`${name}: a normal field has ${normals.length} values, the mesh has ${mesh.positions.length} position values (one xyz normal per vertex is needed)`);
+    throw new RangeError(
+      `${name}: a normal field has ${normals.length} values, the mesh has ${mesh.positions.length} position values (one xyz normal per vertex is needed)`,
+    );
   }
 }
 
@@ -41,23 +43,35 @@ function checkNormalField(mesh: IndexedMesh, normals: Float32Array, name: string
 function vertexFrames(normals: Float32Array, vertexCount: number): Float64Array {
   const frames = new Float64Array(vertexCount * 6);
   for (let i = 0; i < vertexCount; i++) {
-    const nx = normals[3 * i], ny = normals[3 * i + 1], nz = normals[3 * i + 2];
+    const nx = normals[3 * i],
+      ny = normals[3 * i + 1],
+      nz = normals[3 * i + 2];
     // helper x n with helper (1,0,0) or (0,1,0)
     let ux: number, uy: number, uz: number;
     if (Math.abs(nx) < 0.9) {
-      ux = 0; uy = -nz; uz = ny;
+      ux = 0;
+      uy = -nz;
+      uz = ny;
     } else {
-      ux = nz; uy = 0; uz = -nx;
+      ux = nz;
+      uy = 0;
+      uz = -nx;
     }
     const length = Math.sqrt(ux * ux + uy * uy + uz * uz);
     if (length > 0) {
       const s = 1 / length;
-      ux *= s; uy *= s; uz *= s;
+      ux *= s;
+      uy *= s;
+      uz *= s;
     } else {
-      ux = 0; uy = 0; uz = 0;
+      ux = 0;
+      uy = 0;
+      uz = 0;
     }
     const o = 6 * i;
-    frames[o] = ux; frames[o + 1] = uy; frames[o + 2] = uz;
+    frames[o] = ux;
+    frames[o + 1] = uy;
+    frames[o + 2] = uz;
     frames[o + 3] = ny * uz - nz * uy;
     frames[o + 4] = nz * ux - nx * uz;
     frames[o + 5] = nx * uy - ny * ux;
@@ -77,32 +91,64 @@ export function computeVertexCurvature(mesh: IndexedMesh, vertexNormals: Float32
   const corners = new Uint32Array(3);
 
   for (let t = 0; t + 2 < indices.length; t += 3) {
-    const i0 = indices[t], i1 = indices[t + 1], i2 = indices[t + 2];
-    corners[0] = i0; corners[1] = i1; corners[2] = i2;
-    const a = 3 * i0, b = 3 * i1, c = 3 * i2;
+    const i0 = indices[t],
+      i1 = indices[t + 1],
+      i2 = indices[t + 2];
+    corners[0] = i0;
+    corners[1] = i1;
+    corners[2] = i2;
+    const a = 3 * i0,
+      b = 3 * i1,
+      c = 3 * i2;
     // edges: 0 = p2 - p1, 1 = p0 - p2, 2 = p1 - p0 (edge k runs from corner k+1 to k+2)
-    const e0x = positions[c] - positions[b], e0y = positions[c + 1] - positions[b + 1], e0z = positions[c + 2] - positions[b + 2];
-    const e1x = positions[a] - positions[c], e1y = positions[a + 1] - positions[c + 1], e1z = positions[a + 2] - positions[c + 2];
-    const e2x = positions[b] - positions[a], e2y = positions[b + 1] - positions[a + 1], e2z = positions[b + 2] - positions[a + 2];
-    let fx = e0y * e1z - e0z * e1y, fy = e0z * e1x - e0x * e1z, fz = e0x * e1y - e0y * e1x;
+    const e0x = positions[c] - positions[b],
+      e0y = positions[c + 1] - positions[b + 1],
+      e0z = positions[c + 2] - positions[b + 2];
+    const e1x = positions[a] - positions[c],
+      e1y = positions[a + 1] - positions[c + 1],
+      e1z = positions[a + 2] - positions[c + 2];
+    const e2x = positions[b] - positions[a],
+      e2y = positions[b + 1] - positions[a + 1],
+      e2z = positions[b + 2] - positions[a + 2];
+    let fx = e0y * e1z - e0z * e1y,
+      fy = e0z * e1x - e0x * e1z,
+      fz = e0x * e1y - e0y * e1x;
     const doubleArea = Math.sqrt(fx * fx + fy * fy + fz * fz);
     if (!(doubleArea > 0)) continue;
     const inverseArea = 1 / doubleArea;
-    fx *= inverseArea; fy *= inverseArea; fz *= inverseArea;
+    fx *= inverseArea;
+    fy *= inverseArea;
+    fz *= inverseArea;
     const inverseEdge = 1 / Math.sqrt(e0x * e0x + e0y * e0y + e0z * e0z);
-    const tx = e0x * inverseEdge, ty = e0y * inverseEdge, tz = e0z * inverseEdge;
-    const bx = fy * tz - fz * ty, by = fz * tx - fx * tz, bz = fx * ty - fy * tx;
+    const tx = e0x * inverseEdge,
+      ty = e0y * inverseEdge,
+      tz = e0z * inverseEdge;
+    const bx = fy * tz - fz * ty,
+      by = fz * tx - fx * tz,
+      bz = fx * ty - fy * tx;
 
-    const u0 = e0x * tx + e0y * ty + e0z * tz, v0 = e0x * bx + e0y * by + e0z * bz;
-    const u1 = e1x * tx + e1y * ty + e1z * tz, v1 = e1x * bx + e1y * by + e1z * bz;
-    const u2 = e2x * tx + e2y * ty + e2z * tz, v2 = e2x * bx + e2y * by + e2z * bz;
+    const u0 = e0x * tx + e0y * ty + e0z * tz,
+      v0 = e0x * bx + e0y * by + e0z * bz;
+    const u1 = e1x * tx + e1y * ty + e1z * tz,
+      v1 = e1x * bx + e1y * by + e1z * bz;
+    const u2 = e2x * tx + e2y * ty + e2z * tz,
+      v2 = e2x * bx + e2y * by + e2z * bz;
     // normal changes along the edges, in the face frame
-    const d0x = n[c] - n[b], d0y = n[c + 1] - n[b + 1], d0z = n[c + 2] - n[b + 2];
-    const d1x = n[a] - n[c], d1y = n[a + 1] - n[c + 1], d1z = n[a + 2] - n[c + 2];
-    const d2x = n[b] - n[a], d2y = n[b + 1] - n[a + 1], d2z = n[b + 2] - n[a + 2];
-    const du0 = d0x * tx + d0y * ty + d0z * tz, dv0 = d0x * bx + d0y * by + d0z * bz;
-    const du1 = d1x * tx + d1y * ty + d1z * tz, dv1 = d1x * bx + d1y * by + d1z * bz;
-    const du2 = d2x * tx + d2y * ty + d2z * tz, dv2 = d2x * bx + d2y * by + d2z * bz;
+    const d0x = n[c] - n[b],
+      d0y = n[c + 1] - n[b + 1],
+      d0z = n[c + 2] - n[b + 2];
+    const d1x = n[a] - n[c],
+      d1y = n[a + 1] - n[c + 1],
+      d1z = n[a + 2] - n[c + 2];
+    const d2x = n[b] - n[a],
+      d2y = n[b + 1] - n[a + 1],
+      d2z = n[b + 2] - n[a + 2];
+    const du0 = d0x * tx + d0y * ty + d0z * tz,
+      dv0 = d0x * bx + d0y * by + d0z * bz;
+    const du1 = d1x * tx + d1y * ty + d1z * tz,
+      dv1 = d1x * bx + d1y * by + d1z * bz;
+    const du2 = d2x * tx + d2y * ty + d2z * tz,
+      dv2 = d2x * bx + d2y * by + d2z * bz;
     // Least squares for II = [[e, f], [f, g]]: rows (u, v, 0).(e, f, g) = du, (0, u, v).(e, f, g) = dv
     const m0 = u0 * u0 + u1 * u1 + u2 * u2;
     const m1 = u0 * v0 + u1 * v1 + u2 * v2;
@@ -121,32 +167,48 @@ export function computeVertexCurvature(mesh: IndexedMesh, vertexNormals: Float32
     const cornerWeight = doubleArea / 6;
     for (let k = 0; k < 3; k++) {
       const vertex = corners[k];
-      const nx = n[3 * vertex], ny = n[3 * vertex + 1], nz = n[3 * vertex + 2];
+      const nx = n[3 * vertex],
+        ny = n[3 * vertex + 1],
+        nz = n[3 * vertex + 2];
       const o = 6 * vertex;
-      let pux = frames[o], puy = frames[o + 1], puz = frames[o + 2];
-      let pvx = frames[o + 3], pvy = frames[o + 4], pvz = frames[o + 5];
+      let pux = frames[o],
+        puy = frames[o + 1],
+        puz = frames[o + 2];
+      let pvx = frames[o + 3],
+        pvy = frames[o + 4],
+        pvz = frames[o + 5];
       // Rodrigues rotation of the vertex frame about n x faceNormal, from n to the face normal
       const cosine = nx * fx + ny * fy + nz * fz;
-      let ax = ny * fz - nz * fy, ay = nz * fx - nx * fz, az = nx * fy - ny * fx;
+      let ax = ny * fz - nz * fy,
+        ay = nz * fx - nx * fz,
+        az = nx * fy - ny * fx;
       const sine = Math.sqrt(ax * ax + ay * ay + az * az);
       if (!(sine < PARALLEL_SINE)) {
         const s = 1 / sine;
-        ax *= s; ay *= s; az *= s;
+        ax *= s;
+        ay *= s;
+        az *= s;
         const versine = 1 - cosine;
         let kd = ax * pux + ay * puy + az * puz;
-        let cx = ay * puz - az * puy, cy = az * pux - ax * puz, cz = ax * puy - ay * pux;
+        let cx = ay * puz - az * puy,
+          cy = az * pux - ax * puz,
+          cz = ax * puy - ay * pux;
         pux = pux * cosine + cx * sine + ax * kd * versine;
         puy = puy * cosine + cy * sine + ay * kd * versine;
         puz = puz * cosine + cz * sine + az * kd * versine;
         kd = ax * pvx + ay * pvy + az * pvz;
-        cx = ay * pvz - az * pvy; cy = az * pvx - ax * pvz; cz = ax * pvy - ay * pvx;
+        cx = ay * pvz - az * pvy;
+        cy = az * pvx - ax * pvz;
+        cz = ax * pvy - ay * pvx;
         pvx = pvx * cosine + cx * sine + ax * kd * versine;
         pvy = pvy * cosine + cy * sine + ay * kd * versine;
         pvz = pvz * cosine + cz * sine + az * kd * versine;
       }
       // the rotated vertex frame in face coordinates
-      const uu = pux * tx + puy * ty + puz * tz, uv = pux * bx + puy * by + puz * bz;
-      const vu = pvx * tx + pvy * ty + pvz * tz, vv = pvx * bx + pvy * by + pvz * bz;
+      const uu = pux * tx + puy * ty + puz * tz,
+        uv = pux * bx + puy * by + puz * bz;
+      const vu = pvx * tx + pvy * ty + pvz * tz,
+        vv = pvx * bx + pvy * by + pvz * bz;
       const q = 3 * vertex;
       tensor[q] += cornerWeight * (e * uu * uu + 2 * f * uu * uv + g * uv * uv);
       tensor[q + 1] += cornerWeight * (e * uu * vu + f * (uu * vv + uv * vu) + g * uv * vv);
@@ -176,21 +238,40 @@ export function computeVertexCurvature(mesh: IndexedMesh, vertexNormals: Float32
  * write nothing.
  */
 function faceMeanCurvatureGradients(positions: Float32Array, indices: Uint32Array, t: number, out: Float64Array, offset: number): number {
-  const a = 3 * indices[t], b = 3 * indices[t + 1], c = 3 * indices[t + 2];
-  const e0x = positions[c] - positions[b], e0y = positions[c + 1] - positions[b + 1], e0z = positions[c + 2] - positions[b + 2];
-  const e1x = positions[a] - positions[c], e1y = positions[a + 1] - positions[c + 1], e1z = positions[a + 2] - positions[c + 2];
-  const e2x = positions[b] - positions[a], e2y = positions[b + 1] - positions[a + 1], e2z = positions[b + 2] - positions[a + 2];
-  let fx = e0y * e1z - e0z * e1y, fy = e0z * e1x - e0x * e1z, fz = e0x * e1y - e0y * e1x;
+  const a = 3 * indices[t],
+    b = 3 * indices[t + 1],
+    c = 3 * indices[t + 2];
+  const e0x = positions[c] - positions[b],
+    e0y = positions[c + 1] - positions[b + 1],
+    e0z = positions[c + 2] - positions[b + 2];
+  const e1x = positions[a] - positions[c],
+    e1y = positions[a + 1] - positions[c + 1],
+    e1z = positions[a + 2] - positions[c + 2];
+  const e2x = positions[b] - positions[a],
+    e2y = positions[b + 1] - positions[a + 1],
+    e2z = positions[b + 2] - positions[a + 2];
+  let fx = e0y * e1z - e0z * e1y,
+    fy = e0z * e1x - e0x * e1z,
+    fz = e0x * e1y - e0y * e1x;
   const doubleArea = Math.sqrt(fx * fx + fy * fy + fz * fz);
   if (!(doubleArea > 0)) return 0;
   const inverseArea = 1 / doubleArea;
-  fx *= inverseArea; fy *= inverseArea; fz *= inverseArea;
+  fx *= inverseArea;
+  fy *= inverseArea;
+  fz *= inverseArea;
   const inverseEdge = 1 / Math.sqrt(e0x * e0x + e0y * e0y + e0z * e0z);
-  const tx = e0x * inverseEdge, ty = e0y * inverseEdge, tz = e0z * inverseEdge;
-  const bx = fy * tz - fz * ty, by = fz * tx - fx * tz, bz = fx * ty - fy * tx;
-  const u0 = e0x * tx + e0y * ty + e0z * tz, v0 = e0x * bx + e0y * by + e0z * bz;
-  const u1 = e1x * tx + e1y * ty + e1z * tz, v1 = e1x * bx + e1y * by + e1z * bz;
-  const u2 = e2x * tx + e2y * ty + e2z * tz, v2 = e2x * bx + e2y * by + e2z * bz;
+  const tx = e0x * inverseEdge,
+    ty = e0y * inverseEdge,
+    tz = e0z * inverseEdge;
+  const bx = fy * tz - fz * ty,
+    by = fz * tx - fx * tz,
+    bz = fx * ty - fy * tx;
+  const u0 = e0x * tx + e0y * ty + e0z * tz,
+    v0 = e0x * bx + e0y * by + e0z * bz;
+  const u1 = e1x * tx + e1y * ty + e1z * tz,
+    v1 = e1x * bx + e1y * by + e1z * bz;
+  const u2 = e2x * tx + e2y * ty + e2z * tz,
+    v2 = e2x * bx + e2y * by + e2z * bz;
   const m0 = u0 * u0 + u1 * u1 + u2 * u2;
   const m1 = u0 * v0 + u1 * v1 + u2 * v2;
   const m4 = u0 * u0 + v0 * v0 + (u1 * u1 + v1 * v1) + (u2 * u2 + v2 * v2);
@@ -205,16 +286,31 @@ function faceMeanCurvatureGradients(positions: Float32Array, indices: Uint32Arra
   const s1 = -m1 * (m0 + m8) * scale;
   const s2 = m0 * m4 * scale;
   // with r0 = sum u du, r1 = sum (v du + u dv), r2 = sum v dv: (e + g) = sum_k dn_k . W_k
-  const a0 = s0 * u0 + s1 * v0, b0 = s1 * u0 + s2 * v0;
-  const a1 = s0 * u1 + s1 * v1, b1 = s1 * u1 + s2 * v1;
-  const a2 = s0 * u2 + s1 * v2, b2 = s1 * u2 + s2 * v2;
-  const w0x = a0 * tx + b0 * bx, w0y = a0 * ty + b0 * by, w0z = a0 * tz + b0 * bz;
-  const w1x = a1 * tx + b1 * bx, w1y = a1 * ty + b1 * by, w1z = a1 * tz + b1 * bz;
-  const w2x = a2 * tx + b2 * bx, w2y = a2 * ty + b2 * by, w2z = a2 * tz + b2 * bz;
+  const a0 = s0 * u0 + s1 * v0,
+    b0 = s1 * u0 + s2 * v0;
+  const a1 = s0 * u1 + s1 * v1,
+    b1 = s1 * u1 + s2 * v1;
+  const a2 = s0 * u2 + s1 * v2,
+    b2 = s1 * u2 + s2 * v2;
+  const w0x = a0 * tx + b0 * bx,
+    w0y = a0 * ty + b0 * by,
+    w0z = a0 * tz + b0 * bz;
+  const w1x = a1 * tx + b1 * bx,
+    w1y = a1 * ty + b1 * by,
+    w1z = a1 * tz + b1 * bz;
+  const w2x = a2 * tx + b2 * bx,
+    w2y = a2 * ty + b2 * by,
+    w2z = a2 * tz + b2 * bz;
   // dn_0 = n2 - n1, dn_1 = n0 - n2, dn_2 = n1 - n0, regrouped per corner
-  out[offset] = w1x - w2x; out[offset + 1] = w1y - w2y; out[offset + 2] = w1z - w2z;
-  out[offset + 3] = w2x - w0x; out[offset + 4] = w2y - w0y; out[offset + 5] = w2z - w0z;
-  out[offset + 6] = w0x - w1x; out[offset + 7] = w0y - w1y; out[offset + 8] = w0z - w1z;
+  out[offset] = w1x - w2x;
+  out[offset + 1] = w1y - w2y;
+  out[offset + 2] = w1z - w2z;
+  out[offset + 3] = w2x - w0x;
+  out[offset + 4] = w2y - w0y;
+  out[offset + 5] = w2z - w0z;
+  out[offset + 6] = w0x - w1x;
+  out[offset + 7] = w0y - w1y;
+  out[offset + 8] = w0z - w1z;
   return cornerWeight;
 }
 
@@ -246,14 +342,23 @@ export function computeMeanCurvatures(mesh: IndexedMesh, normalFields: Float32Ar
   for (let t = 0; t + 2 < indices.length; t += 3) {
     const cornerWeight = faceMeanCurvatureGradients(positions, indices, t, g, 0);
     if (cornerWeight === 0) continue;
-    const i0 = indices[t], i1 = indices[t + 1], i2 = indices[t + 2];
-    const a = 3 * i0, b = 3 * i1, c = 3 * i2;
+    const i0 = indices[t],
+      i1 = indices[t + 1],
+      i2 = indices[t + 2];
+    const a = 3 * i0,
+      b = 3 * i1,
+      c = 3 * i2;
     weight[i0] += cornerWeight;
     weight[i1] += cornerWeight;
     weight[i2] += cornerWeight;
     for (let field = 0; field < fieldCount; field++) {
       const n = normalFields[field];
-      const h = n[a] * g[0] + n[a + 1] * g[1] + n[a + 2] * g[2] + (n[b] * g[3] + n[b + 1] * g[4] + n[b + 2] * g[5]) + (n[c] * g[6] + n[c + 1] * g[7] + n[c + 2] * g[8]);
+      const h =
+        n[a] * g[0] +
+        n[a + 1] * g[1] +
+        n[a + 2] * g[2] +
+        (n[b] * g[3] + n[b + 1] * g[4] + n[b + 2] * g[5]) +
+        (n[c] * g[6] + n[c + 1] * g[7] + n[c + 2] * g[8]);
       const sum = sums[field];
       sum[i0] += h;
       sum[i1] += h;
@@ -301,14 +406,25 @@ export function meanCurvatureOperator(mesh: IndexedMesh): MeanCurvatureOperator 
 export function applyMeanCurvatureOperator(operator: MeanCurvatureOperator, normals: Float32Array): Float32Array {
   const { indices, vertexCount, cornerGradients: g, inverseWeight } = operator;
   if (normals.length !== 3 * vertexCount) {
-    throw new RangeError(`applyMeanCurvatureOperator: the normal field has ${normals.length} values, the mesh has ${3 * vertexCount} position values (one xyz normal per vertex is needed)`);
+    throw new RangeError(
+      `applyMeanCurvatureOperator: the normal field has ${normals.length} values, the mesh has ${3 * vertexCount} position values (one xyz normal per vertex is needed)`,
+    );
   }
   const sum = new Float64Array(vertexCount);
   const n = normals;
   for (let t = 0, o = 0; t + 2 < indices.length; t += 3, o += 9) {
-    const i0 = indices[t], i1 = indices[t + 1], i2 = indices[t + 2];
-    const a = 3 * i0, b = 3 * i1, c = 3 * i2;
-    const h = n[a] * g[o] + n[a + 1] * g[o + 1] + n[a + 2] * g[o + 2] + (n[b] * g[o + 3] + n[b + 1] * g[o + 4] + n[b + 2] * g[o + 5]) + (n[c] * g[o + 6] + n[c + 1] * g[o + 7] + n[c + 2] * g[o + 8]);
+    const i0 = indices[t],
+      i1 = indices[t + 1],
+      i2 = indices[t + 2];
+    const a = 3 * i0,
+      b = 3 * i1,
+      c = 3 * i2;
+    const h =
+      n[a] * g[o] +
+      n[a + 1] * g[o + 1] +
+      n[a + 2] * g[o + 2] +
+      (n[b] * g[o + 3] + n[b + 1] * g[o + 4] + n[b + 2] * g[o + 5]) +
+      (n[c] * g[o + 6] + n[c + 1] * g[o + 7] + n[c + 2] * g[o + 8]);
     sum[i0] += h;
     sum[i1] += h;
     sum[i2] += h;

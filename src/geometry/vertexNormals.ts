@@ -35,9 +35,15 @@ function accumulateFaceNormals(mesh: IndexedMesh, angleWeighted: boolean): Float
   const cornerCount = indices.length - (indices.length % 3);
 
   for (let t = 0; t < cornerCount; t += 3) {
-    const a = indices[t] * 3, b = indices[t + 1] * 3, c = indices[t + 2] * 3;
-    const abX = positions[b] - positions[a], abY = positions[b + 1] - positions[a + 1], abZ = positions[b + 2] - positions[a + 2];
-    const acX = positions[c] - positions[a], acY = positions[c + 1] - positions[a + 1], acZ = positions[c + 2] - positions[a + 2];
+    const a = indices[t] * 3,
+      b = indices[t + 1] * 3,
+      c = indices[t + 2] * 3;
+    const abX = positions[b] - positions[a],
+      abY = positions[b + 1] - positions[a + 1],
+      abZ = positions[b + 2] - positions[a + 2];
+    const acX = positions[c] - positions[a],
+      acY = positions[c + 1] - positions[a + 1],
+      acZ = positions[c + 2] - positions[a + 2];
     let faceX = abY * acZ - abZ * acY;
     let faceY = abZ * acX - abX * acZ;
     let faceZ = abX * acY - abY * acX;
@@ -48,22 +54,34 @@ function accumulateFaceNormals(mesh: IndexedMesh, angleWeighted: boolean): Float
     faceY /= faceLength;
     faceZ /= faceLength;
 
-    let weightA = 1, weightB = 1, weightC = 1;
+    let weightA = 1,
+      weightB = 1,
+      weightC = 1;
     if (angleWeighted) {
-      const bcX = positions[c] - positions[b], bcY = positions[c + 1] - positions[b + 1], bcZ = positions[c + 2] - positions[b + 2];
+      const bcX = positions[c] - positions[b],
+        bcY = positions[c + 1] - positions[b + 1],
+        bcZ = positions[c + 2] - positions[b + 2];
       // atan2(|u × v|, u · v) is accurate for tiny and near-straight angles, unlike acos.
       weightA = cornerAngle(abX, abY, abZ, acX, acY, acZ);
       weightB = cornerAngle(-abX, -abY, -abZ, bcX, bcY, bcZ);
       weightC = Math.max(0, Math.PI - weightA - weightB);
     }
-    sums[a] += weightA * faceX; sums[a + 1] += weightA * faceY; sums[a + 2] += weightA * faceZ;
-    sums[b] += weightB * faceX; sums[b + 1] += weightB * faceY; sums[b + 2] += weightB * faceZ;
-    sums[c] += weightC * faceX; sums[c + 1] += weightC * faceY; sums[c + 2] += weightC * faceZ;
+    sums[a] += weightA * faceX;
+    sums[a + 1] += weightA * faceY;
+    sums[a + 2] += weightA * faceZ;
+    sums[b] += weightB * faceX;
+    sums[b + 1] += weightB * faceY;
+    sums[b + 2] += weightB * faceZ;
+    sums[c] += weightC * faceX;
+    sums[c + 1] += weightC * faceY;
+    sums[c + 2] += weightC * faceZ;
   }
 
   const normals = new Float32Array(vertexCount * 3);
   for (let v = 0; v < vertexCount * 3; v += 3) {
-    const x = sums[v], y = sums[v + 1], z = sums[v + 2];
+    const x = sums[v],
+      y = sums[v + 1],
+      z = sums[v + 2];
     const length = Math.sqrt(x * x + y * y + z * z);
     if (length > 1e-12) {
       normals[v] = x / length;
@@ -79,6 +97,8 @@ function accumulateFaceNormals(mesh: IndexedMesh, angleWeighted: boolean): Float
 }
 
 function cornerAngle(ux: number, uy: number, uz: number, vx: number, vy: number, vz: number): number {
-  const crossX = uy * vz - uz * vy, crossY = uz * vx - ux * vz, crossZ = ux * vy - uy * vx;
+  const crossX = uy * vz - uz * vy,
+    crossY = uz * vx - ux * vz,
+    crossZ = ux * vy - uy * vx;
   return Math.atan2(Math.sqrt(crossX * crossX + crossY * crossY + crossZ * crossZ), ux * vx + uy * vy + uz * vz);
 }

@@ -24,11 +24,7 @@ import { boundingBox } from './meshMetrics.ts';
  *   (every 3 consecutive vertices form a triangle).
  * @param relativeTolerance merge distance as a fraction of the bounding-box diagonal.
  */
-export function weldVertices(
-  positions: Float32Array,
-  indices: Uint32Array | null,
-  relativeTolerance = 1e-6,
-): IndexedMesh {
+export function weldVertices(positions: Float32Array, indices: Uint32Array | null, relativeTolerance = 1e-6): IndexedMesh {
   if (positions.length % 3 !== 0) {
     throw new Error(`weldVertices: positions length ${positions.length} is not a multiple of 3`);
   }
@@ -62,9 +58,7 @@ export function weldVertices(
   const cellSize = tolerance > 0 ? 2 * tolerance : diagonal > 0 ? diagonal * 1e-6 : 1;
   const inverseCellSize = 1 / cellSize;
 
-  const representativeOf = clusterVertices(
-    positions, min, inverseCellSize, toleranceSquared,
-  );
+  const representativeOf = clusterVertices(positions, min, inverseCellSize, toleranceSquared);
   return remapTriangles(positions, cornerIndices, representativeOf);
 }
 
@@ -96,11 +90,15 @@ function clusterVertices(
   const [minX, minY, minZ] = min;
 
   for (let v = 0; v < vertexCount; v++) {
-    const x = positions[v * 3], y = positions[v * 3 + 1], z = positions[v * 3 + 2];
+    const x = positions[v * 3],
+      y = positions[v * 3 + 1],
+      z = positions[v * 3 + 2];
     const gridX = (x - minX) * inverseCellSize;
     const gridY = (y - minY) * inverseCellSize;
     const gridZ = (z - minZ) * inverseCellSize;
-    const cellX = Math.floor(gridX), cellY = Math.floor(gridY), cellZ = Math.floor(gridZ);
+    const cellX = Math.floor(gridX),
+      cellY = Math.floor(gridY),
+      cellZ = Math.floor(gridZ);
     // The second cell per axis to search: the one on the side the point is nearer to.
     const sideX = gridX - cellX < 0.5 ? -1 : 1;
     const sideY = gridY - cellY < 0.5 ? -1 : 1;
@@ -108,11 +106,8 @@ function clusterVertices(
 
     let found = -1;
     for (let corner = 0; corner < 8 && found < 0; corner++) {
-      const bucket = hashCell(
-        corner & 1 ? cellX + sideX : cellX,
-        corner & 2 ? cellY + sideY : cellY,
-        corner & 4 ? cellZ + sideZ : cellZ,
-      ) & bucketMask;
+      const bucket =
+        hashCell(corner & 1 ? cellX + sideX : cellX, corner & 2 ? cellY + sideY : cellY, corner & 4 ? cellZ + sideZ : cellZ) & bucketMask;
       for (let rep = bucketHead[bucket]; rep >= 0; rep = nextInBucket[rep]) {
         const dx = positions[rep * 3] - x;
         const dy = positions[rep * 3 + 1] - y;
@@ -138,22 +133,14 @@ function clusterVertices(
 
 /** Integer hash of a grid cell (Teschner et al. 2003 primes). `| 0` wraps huge cells harmlessly: only speed depends on the hash. */
 function hashCell(cellX: number, cellY: number, cellZ: number): number {
-  return (
-    Math.imul(cellX | 0, 73856093) ^
-    Math.imul(cellY | 0, 19349663) ^
-    Math.imul(cellZ | 0, 83492791)
-  ) >>> 0;
+  return (Math.imul(cellX | 0, 73856093) ^ Math.imul(cellY | 0, 19349663) ^ Math.imul(cellZ | 0, 83492791)) >>> 0;
 }
 
 /**
  * Rewrites triangles onto representatives, drops degenerate triangles, and compacts the
  * vertex array to the representatives still in use (kept in input order).
  */
-function remapTriangles(
-  positions: Float32Array,
-  cornerIndices: Uint32Array,
-  representativeOf: Uint32Array,
-): IndexedMesh {
+function remapTriangles(positions: Float32Array, cornerIndices: Uint32Array, representativeOf: Uint32Array): IndexedMesh {
   const inputVertexCount = representativeOf.length;
   const keptIndices = new Uint32Array(cornerIndices.length);
   const used = new Uint8Array(inputVertexCount);

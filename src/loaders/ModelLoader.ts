@@ -47,7 +47,10 @@ export class ModelLoader {
   private workerBusy = false;
   private download: AbortController | null = null;
 
-  constructor(private readonly target: LoadTarget, private readonly events: LoaderEvents) {}
+  constructor(
+    private readonly target: LoadTarget,
+    private readonly events: LoaderEvents,
+  ) {}
 
   /**
    * Loads a file from the picker or a drop; `siblings` are the other files given with it
@@ -94,7 +97,16 @@ export class ModelLoader {
 
   private async run(
     name: string,
-    obtain: (generation: number, name: string) => Promise<{ bytes: ArrayBuffer; source: LoadedModel['source']; url: string | null; downloadMilliseconds: number; siblings?: readonly File[] }>,
+    obtain: (
+      generation: number,
+      name: string,
+    ) => Promise<{
+      bytes: ArrayBuffer;
+      source: LoadedModel['source'];
+      url: string | null;
+      downloadMilliseconds: number;
+      siblings?: readonly File[];
+    }>,
   ): Promise<LoadedModel | null> {
     this.cancel();
     const generation = this.generation;
@@ -116,15 +128,26 @@ export class ModelLoader {
       }
       this.check(generation);
       const model: LoadedModel = {
-        name, source, url, formatName: parsed.formatName, meshCount: parsed.meshCount, triangleCount: parsed.triangleCount,
-        notes: parsed.notes, bytes: byteLength, downloadMilliseconds, parseMilliseconds: parsed.milliseconds,
+        name,
+        source,
+        url,
+        formatName: parsed.formatName,
+        meshCount: parsed.meshCount,
+        triangleCount: parsed.triangleCount,
+        notes: parsed.notes,
+        bytes: byteLength,
+        downloadMilliseconds,
+        parseMilliseconds: parsed.milliseconds,
         prepareMilliseconds: performance.now() - prepareStart,
       };
       this.events.loaded(model);
       return model;
     } catch (error) {
       if (error instanceof LoadCancelled || generation !== this.generation) return null;
-      const problem = error instanceof UserProblem ? error.message : `loading failed unexpectedly (${error instanceof Error ? error.message : String(error)})`;
+      const problem =
+        error instanceof UserProblem
+          ? error.message
+          : `loading failed unexpectedly (${error instanceof Error ? error.message : String(error)})`;
       this.events.error(loadErrorMessage(name, problem));
       return null;
     } finally {
@@ -139,7 +162,13 @@ export class ModelLoader {
     if (generation !== this.generation) throw new LoadCancelled();
   }
 
-  private parse(bytes: ArrayBuffer, fileName: string, baseUrl: string | null, siblings: readonly File[], generation: number): Promise<Parsed> {
+  private parse(
+    bytes: ArrayBuffer,
+    fileName: string,
+    baseUrl: string | null,
+    siblings: readonly File[],
+    generation: number,
+  ): Promise<Parsed> {
     this.worker ??= new Worker(new URL('./parseWorker.ts', import.meta.url), { type: 'module' });
     const worker = this.worker;
     this.workerBusy = true;
@@ -177,7 +206,13 @@ export class ModelLoader {
       };
       worker.addEventListener('message', onMessage);
       worker.addEventListener('error', onError);
-      const request: ParseRequest = { jobId: generation, fileName, bytes, ...(baseUrl ? { baseUrl } : {}), ...(siblings.length ? { siblings: [...siblings] } : {}) };
+      const request: ParseRequest = {
+        jobId: generation,
+        fileName,
+        bytes,
+        ...(baseUrl ? { baseUrl } : {}),
+        ...(siblings.length ? { siblings: [...siblings] } : {}),
+      };
       worker.postMessage(request, [bytes]);
     });
   }
@@ -202,11 +237,15 @@ export class ModelLoader {
       if (typeof navigator !== 'undefined' && navigator.onLine === false) {
         throw new UserProblem(`this browser is offline, and ${url.href} is not in its cache of downloaded models`);
       }
-      throw new UserProblem(`the download from ${url.host} failed: the server did not answer, or it does not let this page read the file (no CORS header Access-Control-Allow-Origin); download it yourself and drop it here instead (${error instanceof Error ? error.message : String(error)})`);
+      throw new UserProblem(
+        `the download from ${url.host} failed: the server did not answer, or it does not let this page read the file (no CORS header Access-Control-Allow-Origin); download it yourself and drop it here instead (${error instanceof Error ? error.message : String(error)})`,
+      );
     }
     this.check(generation);
     if (!response.ok) {
-      throw new UserProblem(`the server answered ${response.status}${response.statusText ? ` ${response.statusText}` : ''}${response.status === 404 ? ': there is no file at this address' : ''} (${url.href})`);
+      throw new UserProblem(
+        `the server answered ${response.status}${response.statusText ? ` ${response.statusText}` : ''}${response.status === 404 ? ': there is no file at this address' : ''} (${url.href})`,
+      );
     }
     const declared = Number(response.headers.get('content-length'));
     const total = Number.isFinite(declared) && declared > 0 ? declared : null;
@@ -220,7 +259,9 @@ export class ModelLoader {
     const bytes = await this.readBody(response, name, total, generation);
     if (this.download === controller) this.download = null;
     if (cache) {
-      const copy = new Response(bytes.slice(0), { headers: { 'content-type': response.headers.get('content-type') ?? 'application/octet-stream' } });
+      const copy = new Response(bytes.slice(0), {
+        headers: { 'content-type': response.headers.get('content-type') ?? 'application/octet-stream' },
+      });
       await cache.put(url.href, copy).catch((error: unknown) => console.warn(`[shading] could not cache ${url.href}: ${String(error)}`));
     }
     return { bytes, source: 'url' };
@@ -242,13 +283,17 @@ export class ModelLoader {
           await reader.cancel();
           throw new UserProblem(fileSizeProblem(received) ?? 'the file is too large');
         }
-        const label = total ? `Downloading ${name}: ${formatBytes(received)} of ${formatBytes(total)}` : `Downloading ${name}: ${formatBytes(received)}`;
+        const label = total
+          ? `Downloading ${name}: ${formatBytes(received)} of ${formatBytes(total)}`
+          : `Downloading ${name}: ${formatBytes(received)}`;
         this.events.progress(label, total ? Math.min(1, received / total) : 0);
       }
     } catch (error) {
       if (error instanceof UserProblem || error instanceof LoadCancelled) throw error;
       this.check(generation);
-      throw new UserProblem(`the download broke off after ${formatBytes(received)}${total ? ` of ${formatBytes(total)}` : ''} (${error instanceof Error ? error.message : String(error)})`);
+      throw new UserProblem(
+        `the download broke off after ${formatBytes(received)}${total ? ` of ${formatBytes(total)}` : ''} (${error instanceof Error ? error.message : String(error)})`,
+      );
     }
     const bytes = new Uint8Array(received);
     let offset = 0;

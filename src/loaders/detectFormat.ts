@@ -43,7 +43,10 @@ export function detectFormat(bytes: Uint8Array, fileName: string): Detected {
   const expected = EXTENSION_FORMATS[extension];
   const result = (format: ModelFormat): Detected => ({
     format,
-    note: expected && !expected.includes(format) ? `the name ends in .${extension} but the content is ${FORMAT_NAMES[format]}; read as ${FORMAT_NAMES[format]}` : null,
+    note:
+      expected && !expected.includes(format)
+        ? `the name ends in .${extension} but the content is ${FORMAT_NAMES[format]}; read as ${FORMAT_NAMES[format]}`
+        : null,
   });
 
   if (bytes.length === 0) throw new ModelLoadProblem('the file is empty (0 bytes)');
@@ -59,17 +62,25 @@ export function detectFormat(bytes: Uint8Array, fileName: string): Detected {
     if (84 + 50 * declared === bytes.length) return result('stl-binary');
   }
   if (text && first >= 0 && head[first] === 0x7b /* { */) return result('gltf');
-  if (text && first >= 0 && startsWith(head, first, 'solid') && /\bfacet\b|\bendsolid\b/.test(decodeAscii(head))) return result('stl-ascii');
+  if (text && first >= 0 && startsWith(head, first, 'solid') && /\bfacet\b|\bendsolid\b/.test(decodeAscii(head)))
+    return result('stl-ascii');
   if (text && /^[ \t]*(v|vn|vt|f|o|g|s|l|p|mtllib|usemtl)[ \t]/m.test(decodeAscii(head))) return result('obj');
   if (extension === 'stl' && !text) {
-    if (bytes.length < 84) throw new ModelLoadProblem(`it is only ${bytes.length} bytes long, too short for an STL file (a binary STL starts with an 84-byte header)`);
+    if (bytes.length < 84)
+      throw new ModelLoadProblem(
+        `it is only ${bytes.length} bytes long, too short for an STL file (a binary STL starts with an 84-byte header)`,
+      );
     return result('stl-binary');
   }
   if (extension === 'stl' && text && first >= 0 && startsWith(head, first, 'solid')) return result('stl-ascii');
   if (extension === 'ply' && startsWith(bytes, 0, 'ply')) return result('ply');
 
   const what = text ? 'text' : 'binary data';
-  const hint = expected ? ` (the name ends in .${extension}, but the content is ${what} that does not match that format)` : extension ? ` (.${extension} is not a supported extension)` : '';
+  const hint = expected
+    ? ` (the name ends in .${extension}, but the content is ${what} that does not match that format)`
+    : extension
+      ? ` (.${extension} is not a supported extension)`
+      : '';
   throw new ModelLoadProblem(`its content is not a PLY, OBJ, STL, glTF or GLB model${hint}`);
 }
 

@@ -81,7 +81,10 @@ export async function parseModel(buffer: ArrayBuffer, fileName: string, options:
       break;
   }
   const unused = (options.siblings ?? []).filter((file) => !mesh.usedSiblings?.has(file));
-  if (unused.length > 0) notes.push(`${unused.length === 1 ? 'the other file' : `the ${unused.length} other files`} given with it ${unused.length === 1 ? 'was' : 'were'} not used: ${listNames(unused.map((f) => f.name))}`);
+  if (unused.length > 0)
+    notes.push(
+      `${unused.length === 1 ? 'the other file' : `the ${unused.length} other files`} given with it ${unused.length === 1 ? 'was' : 'were'} not used: ${listNames(unused.map((f) => f.name))}`,
+    );
   options.onStage?.('checking triangles');
   const limit = triangleCountProblem((mesh.indices ? mesh.indices.length : mesh.positions.length / 3) / 3);
   if (limit) throw new ModelLoadProblem(limit);
@@ -121,13 +124,19 @@ function parsePly(buffer: ArrayBuffer, bytes: Uint8Array, notes: string[]): RawM
   const face = header.elements.find((e) => e.name === 'face');
   if (!vertex) throw new ModelLoadProblem('its PLY header declares no "vertex" element');
   for (const axis of ['x', 'y', 'z']) {
-    if (!vertex.properties.some((p) => p.name === axis && p.type !== 'list')) throw new ModelLoadProblem(`its PLY vertices have no "${axis}" property`);
+    if (!vertex.properties.some((p) => p.name === axis && p.type !== 'list'))
+      throw new ModelLoadProblem(`its PLY vertices have no "${axis}" property`);
   }
   if (!face) {
     const strips = header.elements.find((e) => /strip/i.test(e.name));
-    if (strips) throw new ModelLoadProblem(`it stores triangle strips (PLY element "${strips.name}"), which are not supported; export faces ("element face") instead`);
+    if (strips)
+      throw new ModelLoadProblem(
+        `it stores triangle strips (PLY element "${strips.name}"), which are not supported; export faces ("element face") instead`,
+      );
     const others = header.elements.filter((e) => e !== vertex).map((e) => `"${e.name}"`);
-    throw new ModelLoadProblem(`it has no faces: its PLY header declares ${formatCount(vertex.count)} vertices and no "face" element${others.length ? ` (only ${others.join(', ')})` : ''}, so it is a point cloud or edge set, which cannot be shaded`);
+    throw new ModelLoadProblem(
+      `it has no faces: its PLY header declares ${formatCount(vertex.count)} vertices and no "face" element${others.length ? ` (only ${others.join(', ')})` : ''}, so it is a point cloud or edge set, which cannot be shaded`,
+    );
   }
   if (!face.properties.some((p) => p.type === 'list' && (p.name === 'vertex_indices' || p.name === 'vertex_index'))) {
     throw new ModelLoadProblem('its PLY faces have no "vertex_indices" list');
@@ -148,7 +157,10 @@ function parsePly(buffer: ArrayBuffer, bytes: Uint8Array, notes: string[]): RawM
     }
   } else {
     const needed = header.elements.reduce((sum, e) => sum + minimumBinarySize(e), 0);
-    if (body < needed) throw new ModelLoadProblem(`${declared}, which need at least ${formatBytes(needed)} of data, but only ${formatBytes(body)} follow the header: the file is truncated`);
+    if (body < needed)
+      throw new ModelLoadProblem(
+        `${declared}, which need at least ${formatBytes(needed)} of data, but only ${formatBytes(body)} follow the header: the file is truncated`,
+      );
   }
 
   let geometry: BufferGeometry;
@@ -159,11 +171,16 @@ function parsePly(buffer: ArrayBuffer, bytes: Uint8Array, notes: string[]): RawM
   }
   const position = geometry.getAttribute('position');
   if (!position || position.count !== vertex.count) {
-    throw new ModelLoadProblem(`${declared}, but ${formatCount(position?.count ?? 0)} vertices could be read: the file is truncated or corrupt`);
+    throw new ModelLoadProblem(
+      `${declared}, but ${formatCount(position?.count ?? 0)} vertices could be read: the file is truncated or corrupt`,
+    );
   }
   const index = geometry.getIndex();
   const triangles = index ? index.count / 3 : 0;
-  if (triangles === 0) throw new ModelLoadProblem(`none of its ${formatCount(face.count)} PLY faces is a triangle or a quad (three's PLYLoader reads faces with 3 or 4 corners)`);
+  if (triangles === 0)
+    throw new ModelLoadProblem(
+      `none of its ${formatCount(face.count)} PLY faces is a triangle or a quad (three's PLYLoader reads faces with 3 or 4 corners)`,
+    );
   if (triangles < face.count) notes.push('some PLY faces have more than 4 corners and were skipped');
   return { positions: toFloat32(position.array), indices: toUint32(index!.array), meshCount: 1 };
 }
@@ -207,16 +224,20 @@ function countContentLines(bytes: Uint8Array, start: number): number {
 // ---------------------------------------------------------------------------- STL
 
 function parseBinaryStl(buffer: ArrayBuffer, notes: string[]): RawMesh {
-  if (buffer.byteLength < 84) throw new ModelLoadProblem(`it is only ${buffer.byteLength} bytes long, too short for a binary STL (84-byte header)`);
+  if (buffer.byteLength < 84)
+    throw new ModelLoadProblem(`it is only ${buffer.byteLength} bytes long, too short for a binary STL (84-byte header)`);
   const declared = new DataView(buffer).getUint32(80, true);
   const limit = triangleCountProblem(declared, 'its STL header declares');
   if (limit) throw new ModelLoadProblem(limit);
   if (declared === 0) throw new ModelLoadProblem('it has no faces: its binary STL header declares 0 triangles');
   const expected = 84 + 50 * declared;
   if (buffer.byteLength < expected) {
-    throw new ModelLoadProblem(`its binary STL header declares ${formatCount(declared)} triangles, which need ${formatBytes(expected)}, but the file has only ${formatBytes(buffer.byteLength)}: it is truncated`);
+    throw new ModelLoadProblem(
+      `its binary STL header declares ${formatCount(declared)} triangles, which need ${formatBytes(expected)}, but the file has only ${formatBytes(buffer.byteLength)}: it is truncated`,
+    );
   }
-  if (buffer.byteLength > expected) notes.push(`${formatCount(buffer.byteLength - expected)} bytes after the last STL triangle were ignored`);
+  if (buffer.byteLength > expected)
+    notes.push(`${formatCount(buffer.byteLength - expected)} bytes after the last STL triangle were ignored`);
   const exact = buffer.byteLength === expected ? buffer : buffer.slice(0, expected);
   const geometry = new STLLoader().parse(exact);
   return { positions: toFloat32(geometry.getAttribute('position').array), indices: null, meshCount: 1 };
@@ -229,11 +250,18 @@ function parseAsciiStl(buffer: ArrayBuffer, bytes: Uint8Array): RawMesh {
   const limit = triangleCountProblem(facets, 'it declares');
   if (limit) throw new ModelLoadProblem(limit);
   if (facets === 0) throw new ModelLoadProblem('it has no faces: the ASCII STL contains no "facet normal" blocks');
-  if (!/\bendsolid\b/.test(text)) throw new ModelLoadProblem(`its ASCII STL has ${formatCount(facets)} facets but no closing "endsolid": the file is truncated`);
-  if (vertices !== 3 * facets) throw new ModelLoadProblem(`its ASCII STL has ${formatCount(facets)} facets but ${formatCount(vertices)} vertices (each facet needs exactly 3): the file is malformed or truncated`);
+  if (!/\bendsolid\b/.test(text))
+    throw new ModelLoadProblem(`its ASCII STL has ${formatCount(facets)} facets but no closing "endsolid": the file is truncated`);
+  if (vertices !== 3 * facets)
+    throw new ModelLoadProblem(
+      `its ASCII STL has ${formatCount(facets)} facets but ${formatCount(vertices)} vertices (each facet needs exactly 3): the file is malformed or truncated`,
+    );
   const geometry = new STLLoader().parse(buffer);
   const position = geometry.getAttribute('position');
-  if (!position || position.count !== vertices) throw new ModelLoadProblem(`its ASCII STL has ${formatCount(vertices)} vertex lines, but ${formatCount(position?.count ?? 0)} could be read: a solid block is not closed`);
+  if (!position || position.count !== vertices)
+    throw new ModelLoadProblem(
+      `its ASCII STL has ${formatCount(vertices)} vertex lines, but ${formatCount(position?.count ?? 0)} could be read: a solid block is not closed`,
+    );
   return { positions: toFloat32(position.array), indices: null, meshCount: 1 };
 }
 
@@ -301,26 +329,47 @@ interface GltfJson {
 
 const GLTF_MODE_NAMES = ['points', 'lines', 'line loops', 'line strips'];
 const SUPPORTED_REQUIRED_EXTENSIONS = new Set([
-  'KHR_draco_mesh_compression', 'EXT_meshopt_compression', 'KHR_meshopt_compression', 'KHR_mesh_quantization', 'EXT_mesh_gpu_instancing',
-  'KHR_texture_transform', 'KHR_materials_unlit', 'KHR_texture_basisu', 'EXT_texture_webp', 'EXT_texture_avif',
+  'KHR_draco_mesh_compression',
+  'EXT_meshopt_compression',
+  'KHR_meshopt_compression',
+  'KHR_mesh_quantization',
+  'EXT_mesh_gpu_instancing',
+  'KHR_texture_transform',
+  'KHR_materials_unlit',
+  'KHR_texture_basisu',
+  'EXT_texture_webp',
+  'EXT_texture_avif',
 ]);
 
-async function parseGltf(buffer: ArrayBuffer, bytes: Uint8Array, format: 'gltf' | 'glb', fileName: string, notes: string[], options: ParseOptions): Promise<RawMesh> {
+async function parseGltf(
+  buffer: ArrayBuffer,
+  bytes: Uint8Array,
+  format: 'gltf' | 'glb',
+  fileName: string,
+  notes: string[],
+  options: ParseOptions,
+): Promise<RawMesh> {
   const json = format === 'glb' ? glbJson(bytes) : parseJson(new TextDecoder().decode(bytes));
-  if (typeof json !== 'object' || json === null || Array.isArray(json)) throw new ModelLoadProblem('its JSON is not a glTF document (not an object)');
+  if (typeof json !== 'object' || json === null || Array.isArray(json))
+    throw new ModelLoadProblem('its JSON is not a glTF document (not an object)');
   const version = json.asset?.version;
-  if (typeof version !== 'string' || !version.startsWith('2')) throw new ModelLoadProblem(`it is not glTF 2.0 (asset.version is ${JSON.stringify(version ?? null)})`);
+  if (typeof version !== 'string' || !version.startsWith('2'))
+    throw new ModelLoadProblem(`it is not glTF 2.0 (asset.version is ${JSON.stringify(version ?? null)})`);
   // GLTFLoader resolves relative URIs against a folder, not against the file's own URL.
   const resourcePath = options.baseUrl ? new URL('./', options.baseUrl).href : '';
   // External buffers of a dropped or picked file: each must be one of the files given with it.
   // Those of a URL load are fetched here, http(s) only and under the size limit (a file's
   // declared sizes are checked first, the bytes that arrive as they come), not by three's
   // loader, which would fetch any URI without a limit.
-  const siblingFiles = options.baseUrl ? new Map<string, File>() : siblingBuffers(json, fileName, buffer.byteLength, options.siblings ?? []);
+  const siblingFiles = options.baseUrl
+    ? new Map<string, File>()
+    : siblingBuffers(json, fileName, buffer.byteLength, options.siblings ?? []);
   if (options.baseUrl) checkDeclaredBufferSizes(json, buffer.byteLength);
   for (const extension of json.extensionsRequired ?? []) {
-    if (!SUPPORTED_REQUIRED_EXTENSIONS.has(extension)) throw new ModelLoadProblem(`it requires the glTF extension ${extension}, which is not supported`);
-    if (extension === 'KHR_draco_mesh_compression' && !options.draco) throw new ModelLoadProblem('it is Draco-compressed, and no Draco decoder is available here');
+    if (!SUPPORTED_REQUIRED_EXTENSIONS.has(extension))
+      throw new ModelLoadProblem(`it requires the glTF extension ${extension}, which is not supported`);
+    if (extension === 'KHR_draco_mesh_compression' && !options.draco)
+      throw new ModelLoadProblem('it is Draco-compressed, and no Draco decoder is available here');
   }
 
   // Count triangles from the accessors before anything is decoded.
@@ -361,7 +410,12 @@ async function parseGltf(buffer: ArrayBuffer, bytes: Uint8Array, format: 'gltf' 
       return url;
     }
   };
-  manager.setURLModifier((url) => objectUrls.get(url) ?? objectUrls.get(absolute(url)) ?? (options.baseUrl && !/^(data|blob):/i.test(url) ? 'data:application/octet-stream,' : url));
+  manager.setURLModifier(
+    (url) =>
+      objectUrls.get(url) ??
+      objectUrls.get(absolute(url)) ??
+      (options.baseUrl && !/^(data|blob):/i.test(url) ? 'data:application/octet-stream,' : url),
+  );
   const loader = new GLTFLoader(manager);
   loader.setMeshoptDecoder(MeshoptDecoder);
   let draco: DRACOLoader | null = null;
@@ -380,7 +434,9 @@ async function parseGltf(buffer: ArrayBuffer, bytes: Uint8Array, format: 'gltf' 
     if (error instanceof ModelLoadProblem) throw error;
     const failedBuffer = /Failed to load buffer "([^"]+)"/.exec(messageOf(error))?.[1];
     if (failedBuffer !== undefined && options.baseUrl) {
-      throw new ModelLoadProblem(`its mesh data is in the separate file "${uriFileName(failedBuffer)}", which could not be downloaded from ${new URL(failedBuffer, resourcePath).href}`);
+      throw new ModelLoadProblem(
+        `its mesh data is in the separate file "${uriFileName(failedBuffer)}", which could not be downloaded from ${new URL(failedBuffer, resourcePath).href}`,
+      );
     }
     throw new ModelLoadProblem(`three's GLTFLoader could not read it: ${messageOf(error).replace(/^THREE\.GLTFLoader:\s*/, '')}`);
   } finally {
@@ -405,8 +461,11 @@ function siblingBuffers(json: GltfJson, fileName: string, ownBytes: number, sibl
   }
   if (missing.length > 0) {
     const given = siblings.length > 0 ? ` (given with it: ${listNames(siblings.map((f) => f.name))})` : '';
-    const files = missing.length === 1 ? `the separate file ${listNames(missing)}, which was` : `the separate files ${listNames(missing)}, which were`;
-    throw new ModelLoadProblem(`its mesh data is in ${files} not given with it${given}: drop "${fileName}" together with ${missing.length === 1 ? 'that file' : 'those files'}, or select them all in the file picker`);
+    const files =
+      missing.length === 1 ? `the separate file ${listNames(missing)}, which was` : `the separate files ${listNames(missing)}, which were`;
+    throw new ModelLoadProblem(
+      `its mesh data is in ${files} not given with it${given}: drop "${fileName}" together with ${missing.length === 1 ? 'that file' : 'those files'}, or select them all in the file picker`,
+    );
   }
   const total = ownBytes + [...new Set(found.values())].reduce((sum, file) => sum + file.size, 0);
   const sizeProblem = fileSizeProblem(total);
@@ -431,7 +490,8 @@ async function downloadBuffers(json: GltfJson, resourcePath: string, ownBytes: n
     const { url, problem } = checkModelUrl(href);
     if (!url) throw new ModelLoadProblem(`its mesh data "${name}" cannot be loaded: ${problem}`);
     if (buffers.has(url.href)) continue;
-    const unreachable = (why: string) => new ModelLoadProblem(`its mesh data is in the separate file "${name}", which could not be downloaded from ${url.href} (${why})`);
+    const unreachable = (why: string) =>
+      new ModelLoadProblem(`its mesh data is in the separate file "${name}", which could not be downloaded from ${url.href} (${why})`);
     let response: Response;
     try {
       response = await fetch(url);
@@ -483,12 +543,16 @@ function parseJson(text: string): GltfJson {
 }
 
 function glbJson(bytes: Uint8Array): GltfJson {
-  if (bytes.length < 20) throw new ModelLoadProblem(`it is only ${bytes.length} bytes long, too short for a GLB file (12-byte header and a JSON chunk)`);
+  if (bytes.length < 20)
+    throw new ModelLoadProblem(`it is only ${bytes.length} bytes long, too short for a GLB file (12-byte header and a JSON chunk)`);
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
   const version = view.getUint32(4, true);
   const length = view.getUint32(8, true);
   if (version !== 2) throw new ModelLoadProblem(`it is GLB version ${version}; only version 2 is supported`);
-  if (length > bytes.length) throw new ModelLoadProblem(`its GLB header declares ${formatBytes(length)}, but the file has only ${formatBytes(bytes.length)}: it is truncated`);
+  if (length > bytes.length)
+    throw new ModelLoadProblem(
+      `its GLB header declares ${formatBytes(length)}, but the file has only ${formatBytes(bytes.length)}: it is truncated`,
+    );
   const chunkLength = view.getUint32(12, true);
   const chunkType = view.getUint32(16, true);
   if (chunkType !== 0x4e4f534a /* JSON */) throw new ModelLoadProblem('its first GLB chunk is not JSON');
@@ -496,7 +560,8 @@ function glbJson(bytes: Uint8Array): GltfJson {
   let offset = 20 + chunkLength;
   while (offset + 8 <= length) {
     const binLength = view.getUint32(offset, true);
-    if (offset + 8 + binLength > bytes.length) throw new ModelLoadProblem('its GLB binary chunk runs past the end of the file: it is truncated');
+    if (offset + 8 + binLength > bytes.length)
+      throw new ModelLoadProblem('its GLB binary chunk runs past the end of the file: it is truncated');
     offset += 8 + binLength;
   }
   return parseJson(new TextDecoder().decode(bytes.subarray(20, 20 + chunkLength)));

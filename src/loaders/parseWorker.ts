@@ -26,9 +26,16 @@ self.onmessage = async (event: MessageEvent<ParseRequest>) => {
     const { positions, indices } = parsed;
     reply(
       {
-        type: 'parsed', jobId, positions, indices,
-        formatName: parsed.formatName, meshCount: parsed.meshCount, vertexCount: parsed.vertexCount,
-        triangleCount: parsed.triangleCount, notes: parsed.notes, milliseconds: performance.now() - start,
+        type: 'parsed',
+        jobId,
+        positions,
+        indices,
+        formatName: parsed.formatName,
+        meshCount: parsed.meshCount,
+        vertexCount: parsed.vertexCount,
+        triangleCount: parsed.triangleCount,
+        notes: parsed.notes,
+        milliseconds: performance.now() - start,
       },
       [positions.buffer, ...(indices ? [indices.buffer] : [])],
     );
@@ -36,6 +43,12 @@ self.onmessage = async (event: MessageEvent<ParseRequest>) => {
     if (error instanceof ModelLoadProblem) reply({ type: 'failed', jobId, problem: error.problem, internal: false });
     else if (error instanceof RangeError && /allocation|memory|Array buffer/i.test(error.message)) {
       reply({ type: 'failed', jobId, problem: `the browser ran out of memory while reading it (${error.message})`, internal: false });
-    } else reply({ type: 'failed', jobId, problem: `reading it failed unexpectedly (${error instanceof Error ? error.message : String(error)})`, internal: true });
+    } else
+      reply({
+        type: 'failed',
+        jobId,
+        problem: `reading it failed unexpectedly (${error instanceof Error ? error.message : String(error)})`,
+        internal: true,
+      });
   }
 };

@@ -26,10 +26,22 @@ export interface PlyHeader {
 }
 
 const TYPE_SIZES: Record<string, number> = {
-  char: 1, uchar: 1, int8: 1, uint8: 1,
-  short: 2, ushort: 2, int16: 2, uint16: 2,
-  int: 4, uint: 4, int32: 4, uint32: 4, float: 4, float32: 4,
-  double: 8, float64: 8,
+  char: 1,
+  uchar: 1,
+  int8: 1,
+  uint8: 1,
+  short: 2,
+  ushort: 2,
+  int16: 2,
+  uint16: 2,
+  int: 4,
+  uint: 4,
+  int32: 4,
+  uint32: 4,
+  float: 4,
+  float32: 4,
+  double: 8,
+  float64: 8,
 };
 
 export function readPlyHeader(bytes: Uint8Array): PlyHeader {
@@ -55,18 +67,21 @@ export function readPlyHeader(bytes: Uint8Array): PlyHeader {
         break;
       case 'element': {
         const count = Number(fields[2]);
-        if (!Number.isInteger(count) || count < 0) throw new ModelLoadProblem(`its PLY header declares element "${fields[1] ?? ''}" with a bad count "${fields[2] ?? ''}"`);
+        if (!Number.isInteger(count) || count < 0)
+          throw new ModelLoadProblem(`its PLY header declares element "${fields[1] ?? ''}" with a bad count "${fields[2] ?? ''}"`);
         elements.push({ name: fields[1] ?? '', count, properties: [] });
         break;
       }
       case 'property': {
         const element = elements[elements.length - 1];
         if (!element) throw new ModelLoadProblem('its PLY header has a property before any element');
-        const property: PlyProperty = fields[1] === 'list'
-          ? { type: 'list', countType: fields[2], itemType: fields[3], name: fields[4] ?? '' }
-          : { type: fields[1] ?? '', name: fields[2] ?? '' };
+        const property: PlyProperty =
+          fields[1] === 'list'
+            ? { type: 'list', countType: fields[2], itemType: fields[3], name: fields[4] ?? '' }
+            : { type: fields[1] ?? '', name: fields[2] ?? '' };
         for (const type of property.type === 'list' ? [property.countType, property.itemType] : [property.type]) {
-          if (!type || !(type in TYPE_SIZES)) throw new ModelLoadProblem(`its PLY property "${property.name}" has an unknown type "${type ?? ''}"`);
+          if (!type || !(type in TYPE_SIZES))
+            throw new ModelLoadProblem(`its PLY property "${property.name}" has an unknown type "${type ?? ''}"`);
         }
         element.properties.push(property);
         break;

@@ -13,7 +13,8 @@ import { ACCEPTED_EXTENSIONS, extensionOf } from './detectFormat.ts';
 export function chooseModelFile<F extends { name: string }>(files: readonly F[]): { model: F; siblings: F[] } | null {
   if (files.length === 0) return null;
   const byExtension = (extension: string) => files.find((f) => extensionOf(f.name) === extension);
-  const model = byExtension('gltf') ?? byExtension('glb') ?? files.find((f) => ACCEPTED_EXTENSIONS.includes(`.${extensionOf(f.name)}`)) ?? files[0];
+  const model =
+    byExtension('gltf') ?? byExtension('glb') ?? files.find((f) => ACCEPTED_EXTENSIONS.includes(`.${extensionOf(f.name)}`)) ?? files[0];
   return { model, siblings: files.filter((f) => f !== model) };
 }
 

@@ -18,7 +18,15 @@ export class DifferencePass {
   private readonly quadCamera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0, 1);
 
   constructor(private readonly renderer: THREE.WebGLRenderer) {
-    const options = { type: THREE.UnsignedByteType, format: THREE.RGBAFormat, samples: 4, depthBuffer: true, minFilter: THREE.NearestFilter, magFilter: THREE.NearestFilter, generateMipmaps: false };
+    const options = {
+      type: THREE.UnsignedByteType,
+      format: THREE.RGBAFormat,
+      samples: 4,
+      depthBuffer: true,
+      minFilter: THREE.NearestFilter,
+      magFilter: THREE.NearestFilter,
+      generateMipmaps: false,
+    };
     this.targets = { left: new THREE.WebGLRenderTarget(1, 1, options), right: new THREE.WebGLRenderTarget(1, 1, options) };
     this.material = new THREE.ShaderMaterial({
       name: 'difference',
@@ -47,7 +55,13 @@ export class DifferencePass {
     if (target.width !== width || target.height !== height) target.setSize(width, height);
     // A target without a colour space is cleared with working-space (linear) values:
     // give it the display values so that it holds what the canvas would.
-    renderInto(this.renderer, scene, camera, target, new THREE.Color().setRGB(background.r, background.g, background.b, THREE.LinearSRGBColorSpace));
+    renderInto(
+      this.renderer,
+      scene,
+      camera,
+      target,
+      new THREE.Color().setRGB(background.r, background.g, background.b, THREE.LinearSRGBColorSpace),
+    );
   }
 
   /** Maps right minus left onto the current target (the canvas). */

@@ -12,7 +12,13 @@ export interface FloatImage {
   data: Float32Array;
 }
 
-export function renderToFloatImage(renderer: THREE.WebGLRenderer, scene: THREE.Scene, camera: THREE.Camera, width: number, height: number): FloatImage {
+export function renderToFloatImage(
+  renderer: THREE.WebGLRenderer,
+  scene: THREE.Scene,
+  camera: THREE.Camera,
+  width: number,
+  height: number,
+): FloatImage {
   if (!renderer.extensions.has('EXT_color_buffer_float')) {
     throw new Error('float read-back needs EXT_color_buffer_float, which this browser lacks');
   }
@@ -43,7 +49,11 @@ export function renderFloatPixel(
   if (!renderer.extensions.has('EXT_color_buffer_float')) {
     throw new Error('float read-back needs EXT_color_buffer_float, which this browser lacks');
   }
-  const target = new THREE.WebGLRenderTarget(size.width, size.height, { type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: true });
+  const target = new THREE.WebGLRenderTarget(size.width, size.height, {
+    type: THREE.FloatType,
+    format: THREE.RGBAFormat,
+    depthBuffer: true,
+  });
   target.viewport.set(...size.viewport);
   target.scissor.set(pixel.x, pixel.y, 1, 1);
   target.scissorTest = true;

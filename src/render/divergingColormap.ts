@@ -5,15 +5,15 @@
 export type Rgb = readonly [number, number, number];
 
 export const DIVERGING_COLORMAP: readonly Rgb[] = [
-  [0.230, 0.299, 0.754],
+  [0.23, 0.299, 0.754],
   [0.353, 0.472, 0.893],
   [0.484, 0.626, 0.975],
   [0.667, 0.779, 0.993],
   [0.865, 0.865, 0.865],
-  [0.958, 0.764, 0.670],
+  [0.958, 0.764, 0.67],
   [0.968, 0.619, 0.483],
   [0.897, 0.439, 0.334],
-  [0.706, 0.016, 0.150],
+  [0.706, 0.016, 0.15],
 ];
 
 /** The colour of a value in [-1, 1], interpolated as the shader does. */

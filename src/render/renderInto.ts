@@ -1,7 +1,13 @@
 /** Draws the scene into an off-screen target, restoring the renderer. The clear is transparent unless a colour is given. */
 import * as THREE from 'three';
 
-export function renderInto(renderer: THREE.WebGLRenderer, scene: THREE.Scene, camera: THREE.Camera, target: THREE.WebGLRenderTarget, clearColor: THREE.Color | null = null): void {
+export function renderInto(
+  renderer: THREE.WebGLRenderer,
+  scene: THREE.Scene,
+  camera: THREE.Camera,
+  target: THREE.WebGLRenderTarget,
+  clearColor: THREE.Color | null = null,
+): void {
   const previousTarget = renderer.getRenderTarget();
   const previousClear = renderer.getClearColor(new THREE.Color());
   const previousAlpha = renderer.getClearAlpha();

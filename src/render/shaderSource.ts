@@ -10,11 +10,12 @@ import triangleIdVertexShader from '../../shaders/triangleId.vert.glsl?raw';
 import triangleIdFragmentShader from '../../shaders/triangleId.frag.glsl?raw';
 import downsampleFragmentShader from '../../shaders/downsample.frag.glsl?raw';
 
-const chunkFiles = import.meta.glob('../../shaders/chunks/*.glsl', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
+const chunkFiles = import.meta.glob('../../shaders/chunks/*.glsl', { query: '?raw', import: 'default', eager: true }) as Record<
+  string,
+  string
+>;
 
-const chunks = new Map<string, string>(
-  Object.entries(chunkFiles).map(([path, source]) => [path.replace('../../shaders/', ''), source]),
-);
+const chunks = new Map<string, string>(Object.entries(chunkFiles).map(([path, source]) => [path.replace('../../shaders/', ''), source]));
 
 const INCLUDE = /^[ \t]*#include\s+"([^"]+)"[ \t]*$/gm;
 

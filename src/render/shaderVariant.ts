@@ -83,7 +83,8 @@ export function shaderVariant(settings: VariantSettings, measurement?: Measureme
   if (curvature) names.push('USE_CURVATURE');
   names.push(...methodDefines);
   const vertexMethod = methodDefines.includes('CURVATURE_METHOD_VERTEX');
-  const sharpeningCurvature = vertexMethod && needs.smoothedNormal ? (methodDefines.includes('VERTEX_CURVATURE_EXACT') ? 'sharpened' : 'smoothed') : null;
+  const sharpeningCurvature =
+    vertexMethod && needs.smoothedNormal ? (methodDefines.includes('VERTEX_CURVATURE_EXACT') ? 'sharpened' : 'smoothed') : null;
   const leftSharpening = sharpeningCurvature !== null && options.leftSide === true;
   if (leftSharpening) names.push('SHARPENING_CURVATURE_LEFT');
   if (scalingHere) names.push('USE_REFLECTANCE_SCALING');
@@ -93,14 +94,17 @@ export function shaderVariant(settings: VariantSettings, measurement?: Measureme
   if (probe) names.push('MEASURE_PROBE');
   const hessian = methodDefines.includes('CURVATURE_METHOD_HESSIAN');
   const depthGradientPass = hessian
-    ? variantOf(['PASS_DEPTH_GRADIENT', ...(needs.smoothedNormal ? ['USE_SHARPENING'] : []), ...(leftSmoothed ? ['SMOOTH_NORMAL_LEFT'] : [])], {
-        needsSmoothedNormal: needs.smoothedNormal,
-        readsLeftSmoothedNormal: leftSmoothed,
-        needsVertexCurvature: false,
-        sharpeningCurvature: null,
-        readsLeftSharpeningCurvature: false,
-        depthGradientPass: null,
-      })
+    ? variantOf(
+        ['PASS_DEPTH_GRADIENT', ...(needs.smoothedNormal ? ['USE_SHARPENING'] : []), ...(leftSmoothed ? ['SMOOTH_NORMAL_LEFT'] : [])],
+        {
+          needsSmoothedNormal: needs.smoothedNormal,
+          readsLeftSmoothedNormal: leftSmoothed,
+          needsVertexCurvature: false,
+          sharpeningCurvature: null,
+          readsLeftSharpeningCurvature: false,
+          depthGradientPass: null,
+        },
+      )
     : null;
   return variantOf(names, {
     needsSmoothedNormal: needs.smoothedNormal,

@@ -8,7 +8,12 @@ import * as THREE from 'three';
 import type { UpAxis } from '../settings/Settings.ts';
 
 const AXIS_VECTORS: Record<UpAxis, [number, number, number]> = {
-  y: [0, 1, 0], '-y': [0, -1, 0], z: [0, 0, 1], '-z': [0, 0, -1], x: [1, 0, 0], '-x': [-1, 0, 0],
+  y: [0, 1, 0],
+  '-y': [0, -1, 0],
+  z: [0, 0, 1],
+  '-z': [0, 0, -1],
+  x: [1, 0, 0],
+  '-x': [-1, 0, 0],
 };
 const WORLD_UP = new THREE.Vector3(0, 1, 0);
 

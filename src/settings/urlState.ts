@@ -20,7 +20,8 @@ export const STATE_VERSION = 1;
 export function settingsFromQuery(search: string, defaults: Settings, warn: Warn): Settings {
   const params = new URLSearchParams(search);
   const version = Number(params.get('v') ?? STATE_VERSION);
-  if (!(version <= STATE_VERSION)) warn(`link format v=${params.get('v')} is newer than this app's (${STATE_VERSION}); settings it does not know are ignored`);
+  if (!(version <= STATE_VERSION))
+    warn(`link format v=${params.get('v')} is newer than this app's (${STATE_VERSION}); settings it does not know are ignored`);
   let settings = { ...defaults };
   const preset = params.get('preset');
   if (preset !== null) {

@@ -17,7 +17,8 @@ const MAX_ECHO = 80;
 export function describeValue(raw: unknown): string {
   let text: string;
   if (typeof raw === 'string') text = JSON.stringify(raw.length > MAX_ECHO ? `${raw.slice(0, MAX_ECHO)}…` : raw);
-  else if (typeof raw === 'number' || typeof raw === 'boolean' || typeof raw === 'bigint' || raw === undefined || raw === null) text = String(raw);
+  else if (typeof raw === 'number' || typeof raw === 'boolean' || typeof raw === 'bigint' || raw === undefined || raw === null)
+    text = String(raw);
   else if (Array.isArray(raw)) text = `an array of ${raw.length}`;
   else text = `an ${typeof raw}`;
   return text.length > MAX_ECHO + 4 ? `${text.slice(0, MAX_ECHO)}…` : text;

@@ -16,7 +16,16 @@ export interface FrameStats {
 }
 
 export function frameStats(data: ArrayLike<number>): FrameStats {
-  const stats: FrameStats = { pixels: data.length / 4, modelPixels: 0, nan: 0, inf: 0, negative: 0, max: 0, aboveOne: 0, dirtyBackground: 0 };
+  const stats: FrameStats = {
+    pixels: data.length / 4,
+    modelPixels: 0,
+    nan: 0,
+    inf: 0,
+    negative: 0,
+    max: 0,
+    aboveOne: 0,
+    dirtyBackground: 0,
+  };
   for (let i = 0; i < data.length; i += 4) {
     const alpha = data[i + 3];
     if (alpha !== 1) {

@@ -12,7 +12,10 @@
  */
 import { resolveIncludes } from '../render/shaderSource.ts';
 
-const kernelFiles = import.meta.glob('../../shaders/tests/*.glsl', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
+const kernelFiles = import.meta.glob('../../shaders/tests/*.glsl', { query: '?raw', import: 'default', eager: true }) as Record<
+  string,
+  string
+>;
 
 /** Kernel sources by name (file name without .glsl). */
 export const KERNELS = new Map<string, string>(
@@ -85,14 +88,23 @@ export class GpuHarness {
   private readonly vertexArray: WebGLVertexArrayObject;
 
   constructor(canvas: HTMLCanvasElement | OffscreenCanvas = document.createElement('canvas')) {
-    const gl = canvas.getContext('webgl2', { antialias: false, depth: false, preserveDrawingBuffer: true }) as WebGL2RenderingContext | null;
+    const gl = canvas.getContext('webgl2', {
+      antialias: false,
+      depth: false,
+      preserveDrawingBuffer: true,
+    }) as WebGL2RenderingContext | null;
     if (!gl) throw new Error('the stability harness needs WebGL2');
-    if (!gl.getExtension('EXT_color_buffer_float')) throw new Error('the stability harness needs EXT_color_buffer_float (RGBA32F render targets)');
+    if (!gl.getExtension('EXT_color_buffer_float'))
+      throw new Error('the stability harness needs EXT_color_buffer_float (RGBA32F render targets)');
     this.gl = gl;
     this.vertexArray = gl.createVertexArray()!;
   }
 
-  info(): { renderer: string; fragmentHighp: { precision: number; rangeMin: number; rangeMax: number }; fragmentMediump: { precision: number; rangeMin: number; rangeMax: number } } {
+  info(): {
+    renderer: string;
+    fragmentHighp: { precision: number; rangeMin: number; rangeMax: number };
+    fragmentMediump: { precision: number; rangeMin: number; rangeMax: number };
+  } {
     const gl = this.gl;
     const format = (type: number) => {
       const f = gl.getShaderPrecisionFormat(gl.FRAGMENT_SHADER, type)!;
@@ -180,7 +192,10 @@ export class GpuHarness {
       gl.compileShader(shader);
       if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) {
         const log = gl.getShaderInfoLog(shader);
-        const numbered = text.split('\n').map((line, i) => `${String(i + 1).padStart(4)} ${line}`).join('\n');
+        const numbered = text
+          .split('\n')
+          .map((line, i) => `${String(i + 1).padStart(4)} ${line}`)
+          .join('\n');
         throw new Error(`kernel ${request.kernel} does not compile: ${log}\n${numbered}`);
       }
       return shader;
@@ -189,7 +204,8 @@ export class GpuHarness {
     gl.attachShader(program, compile(gl.VERTEX_SHADER, VERTEX_SHADER));
     gl.attachShader(program, compile(gl.FRAGMENT_SHADER, source));
     gl.linkProgram(program);
-    if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new Error(`kernel ${request.kernel} does not link: ${gl.getProgramInfoLog(program)}`);
+    if (!gl.getProgramParameter(program, gl.LINK_STATUS))
+      throw new Error(`kernel ${request.kernel} does not link: ${gl.getProgramInfoLog(program)}`);
     this.programs.set(source, program);
     return program;
   }
@@ -208,12 +224,24 @@ export class GpuHarness {
       const location = gl.getUniformLocation(program, info.size > 1 ? `${name}[0]` : name)!;
       const values = typeof value === 'boolean' ? [value ? 1 : 0] : typeof value === 'number' ? [value] : Array.from(value);
       switch (info.type) {
-        case gl.FLOAT: gl.uniform1fv(location, values); break;
-        case gl.FLOAT_VEC2: gl.uniform2fv(location, values); break;
-        case gl.FLOAT_VEC3: gl.uniform3fv(location, values); break;
-        case gl.FLOAT_VEC4: gl.uniform4fv(location, values); break;
-        case gl.INT: case gl.BOOL: gl.uniform1iv(location, values.map(Math.trunc)); break;
-        default: throw new Error(`uniform ${name}: type 0x${info.type.toString(16)} not supported by the harness`);
+        case gl.FLOAT:
+          gl.uniform1fv(location, values);
+          break;
+        case gl.FLOAT_VEC2:
+          gl.uniform2fv(location, values);
+          break;
+        case gl.FLOAT_VEC3:
+          gl.uniform3fv(location, values);
+          break;
+        case gl.FLOAT_VEC4:
+          gl.uniform4fv(location, values);
+          break;
+        case gl.INT:
+        case gl.BOOL:
+          gl.uniform1iv(location, values.map(Math.trunc));
+          break;
+        default:
+          throw new Error(`uniform ${name}: type 0x${info.type.toString(16)} not supported by the harness`);
       }
     }
   }

@@ -53,7 +53,8 @@ function uniformsFor(patch: Partial<Settings> = {}): Record<string, UniformValue
     const value: unknown = uniform.value;
     if (typeof value === 'number' || typeof value === 'boolean') plain[name] = value;
     else if (Array.isArray(value)) plain[name] = value.flatMap((v: { toArray(): number[] }) => v.toArray());
-    else if (value && typeof (value as { toArray?: unknown }).toArray === 'function') plain[name] = (value as { toArray(): number[] }).toArray();
+    else if (value && typeof (value as { toArray?: unknown }).toArray === 'function')
+      plain[name] = (value as { toArray(): number[] }).toArray();
   }
   return plain;
 }
@@ -119,11 +120,15 @@ function drawPlot(api: StabilityApi): void {
   for (let y = 0; y < size; y++) {
     for (let x = 0; x < size; x++) {
       const i = y * size + x;
-      for (const [half, value] of [[0, data[4 * i]], [1, data[4 * i + 1]]] as const) {
+      for (const [half, value] of [
+        [0, data[4 * i]],
+        [1, data[4 * i + 1]],
+      ] as const) {
         const tally = half === 0 ? counts.stable : counts.naive;
         const o = 4 * ((size - 1 - y) * 2 * size + half * size + x);
         if (Number.isNaN(value) || !Number.isFinite(value)) {
-          if (Number.isNaN(value)) tally.nan++; else tally.inf++;
+          if (Number.isNaN(value)) tally.nan++;
+          else tally.inf++;
           image.data.set([255, 0, 255, 255], o);
           continue;
         }

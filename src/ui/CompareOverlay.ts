@@ -11,7 +11,10 @@ export class CompareOverlay {
   private readonly rightLabel = document.createElement('div');
   private readonly divider = document.createElement('div');
 
-  constructor(parent: HTMLElement, private readonly onDrag: (splitPosition: number) => void) {
+  constructor(
+    parent: HTMLElement,
+    private readonly onDrag: (splitPosition: number) => void,
+  ) {
     this.leftLabel.className = 'compare-label compare-label--left';
     this.rightLabel.className = 'compare-label compare-label--right';
     this.divider.className = 'compare-divider';

@@ -5,7 +5,14 @@
  * show and write `left`, the left side's own values.
  */
 import GUI, { type Controller } from 'lil-gui';
-import { SETTINGS_SCHEMA, SETTING_KEYS, SIDE_PARAMETER_KEYS, type ParameterKey, type Settings, type SideParameterKey } from '../settings/Settings.ts';
+import {
+  SETTINGS_SCHEMA,
+  SETTING_KEYS,
+  SIDE_PARAMETER_KEYS,
+  type ParameterKey,
+  type Settings,
+  type SideParameterKey,
+} from '../settings/Settings.ts';
 import { sideSettings, type CompareSide } from '../settings/compareSides.ts';
 import { MODES } from '../settings/modes.ts';
 import { PRESETS } from '../settings/presets.ts';
@@ -68,7 +75,8 @@ export class ControlPanel {
     }
     if (actions.frame) {
       const frame = { 'frame (F)': actions.frame };
-      this.gui.add(frame, 'frame (F)').domElement.title = 'Views the model from a 3/4 angle: front right, from above, at a distance that fits it.';
+      this.gui.add(frame, 'frame (F)').domElement.title =
+        'Views the model from a 3/4 angle: front right, from above, at a distance that fits it.';
     }
     const compare = folders.get('Compare');
     if (compare) {
@@ -83,7 +91,7 @@ export class ControlPanel {
         'Which side of the comparison the Enhancement, Blinn-Phong, Toon and Gooch controls edit. The left side keeps its own values; the model, camera and light are shared.';
       const reset = { 'left = right': () => this.onChange({ left: {} }) };
       const resetControl = compare.add(reset, 'left = right');
-      resetControl.domElement.title = 'Drops the left side\'s own parameters: it follows the right side again (its mode stays).';
+      resetControl.domElement.title = "Drops the left side's own parameters: it follows the right side again (its mode stays).";
       this.comparingControls.push(editSide, resetControl);
     }
     const presets = this.gui.addFolder('Presets');
@@ -91,15 +99,19 @@ export class ControlPanel {
       default: () => this.onChange(PRESETS.default),
       seed: () => this.onChange(PRESETS.seed),
     };
-    presets.add(presetActions, 'default').name('default look').domElement.title = 'The project defaults: sigma 2, separate lambdas, G in every style.';
-    presets.add(presetActions, 'seed').name('seed-compatible').domElement.title = 'The student\'s choices: one lambda (1.1) for both uses, G in Blinn-Phong only, his curvature, weights and colours.';
+    presets.add(presetActions, 'default').name('default look').domElement.title =
+      'The project defaults: sigma 2, separate lambdas, G in every style.';
+    presets.add(presetActions, 'seed').name('seed-compatible').domElement.title =
+      "The student's choices: one lambda (1.1) for both uses, G in Blinn-Phong only, his curvature, weights and colours.";
     if (actions.copyLink) {
       const share = { 'copy link': actions.copyLink };
-      this.gui.add(share, 'copy link').domElement.title = 'Copies a link to exactly this view: model, mode, every parameter, camera and light.';
+      this.gui.add(share, 'copy link').domElement.title =
+        'Copies a link to exactly this view: model, mode, every parameter, camera and light.';
     }
     if (actions.toggleEquations) {
       const equations = { 'equations (E)': actions.toggleEquations };
-      this.gui.add(equations, 'equations (E)').domElement.title = 'Shows or hides the current mode\'s equations (sharpening n\', curvature mapping P, reflectance scale G, the style\'s shading formula) with the live parameter values, of the side being edited.';
+      this.gui.add(equations, 'equations (E)').domElement.title =
+        "Shows or hides the current mode's equations (sharpening n', curvature mapping P, reflectance scale G, the style's shading formula) with the live parameter values, of the side being edited.";
     }
     this.addExportFolder(actions);
     this.showWhatApplies();
@@ -112,7 +124,8 @@ export class ControlPanel {
     folder.close();
     const values = { scale: 2 as ExportScale };
     const scales = Object.fromEntries(EXPORT_SCALES.map((s) => [`${s}x`, s]));
-    folder.add(values, 'scale', scales).domElement.title = 'Pixels per pixel of the canvas: 2x and 4x render the same view at a higher resolution.';
+    folder.add(values, 'scale', scales).domElement.title =
+      'Pixels per pixel of the canvas: 2x and 4x render the same view at a higher resolution.';
     const button = (label: string, help: string, action: (scale: ExportScale) => Promise<void>) => {
       const run = {
         [label]: () => {
@@ -123,8 +136,16 @@ export class ControlPanel {
       const controller = folder.add(run, label);
       controller.domElement.title = help;
     };
-    button('save PNG', 'Saves what the canvas shows as a PNG; its metadata and file name hold the state (the link and every setting).', savePng);
-    button('save figure', 'Saves one PNG with Blinn-Phong, toon and Gooch (rows), plain and enhanced (columns), labelled, with the parameters as a caption.', saveFigure);
+    button(
+      'save PNG',
+      'Saves what the canvas shows as a PNG; its metadata and file name hold the state (the link and every setting).',
+      savePng,
+    );
+    button(
+      'save figure',
+      'Saves one PNG with Blinn-Phong, toon and Gooch (rows), plain and enhanced (columns), labelled, with the parameters as a caption.',
+      saveFigure,
+    );
   }
 
   /**
@@ -186,12 +207,18 @@ export class ControlPanel {
     switch (spec.kind) {
       case 'number':
         // A slider over many decades is useless; such ranges get a plain field (still clamped).
-        return spec.min > 0 && spec.max / spec.min > 1e4 ? folder.add(this.values, key) : folder.add(this.values, key, spec.min, spec.max, spec.step);
+        return spec.min > 0 && spec.max / spec.min > 1e4
+          ? folder.add(this.values, key)
+          : folder.add(this.values, key, spec.min, spec.max, spec.step);
       case 'enum': {
         const labels =
-          key === 'mode' ? Object.fromEntries(MODES.map((m) => [`${m.key}  ${m.label}`, m.id]))
-          : key === 'upAxis' ? Object.fromEntries(spec.options.map((axis) => [axis.startsWith('-') ? `−${axis.slice(1).toUpperCase()}` : `+${axis.toUpperCase()}`, axis]))
-          : spec.options;
+          key === 'mode'
+            ? Object.fromEntries(MODES.map((m) => [`${m.key}  ${m.label}`, m.id]))
+            : key === 'upAxis'
+              ? Object.fromEntries(
+                  spec.options.map((axis) => [axis.startsWith('-') ? `−${axis.slice(1).toUpperCase()}` : `+${axis.toUpperCase()}`, axis]),
+                )
+              : spec.options;
         return folder.add(this.values, key, labels);
       }
       case 'boolean':

@@ -19,7 +19,10 @@ export class CurvatureLegend {
     this.element.setAttribute('aria-label', 'curvature colour legend');
     const bar = document.createElement('div');
     bar.className = 'curvature-legend__bar';
-    const stops = DIVERGING_COLORMAP.map(([r, g, b], i) => `rgb(${Math.round(r * 255)} ${Math.round(g * 255)} ${Math.round(b * 255)}) ${(100 * i) / (DIVERGING_COLORMAP.length - 1)}%`);
+    const stops = DIVERGING_COLORMAP.map(
+      ([r, g, b], i) =>
+        `rgb(${Math.round(r * 255)} ${Math.round(g * 255)} ${Math.round(b * 255)}) ${(100 * i) / (DIVERGING_COLORMAP.length - 1)}%`,
+    );
     bar.style.background = `linear-gradient(to right, ${stops.join(', ')})`;
     const labels = document.createElement('div');
     labels.className = 'curvature-legend__labels';
@@ -39,7 +42,13 @@ export class CurvatureLegend {
       return;
     }
     // each side that shows curvature, with its own mode, estimator and range
-    const sides: [string, Settings][] = settings.compare === 'off' ? [['', settings]] : [['left: ', sideSettings(settings, 'left')], ['right: ', settings]];
+    const sides: [string, Settings][] =
+      settings.compare === 'off'
+        ? [['', settings]]
+        : [
+            ['left: ', sideSettings(settings, 'left')],
+            ['right: ', settings],
+          ];
     const shown = sides.filter(([, side]) => modeInfo(side.mode).style === 'curvature-view');
     this.element.hidden = shown.length === 0;
     if (shown.length === 0) return;

@@ -21,7 +21,11 @@ export class EquationsPanel implements Sheet {
   private latest: Settings;
 
   /** hidden: the whole panel starts hidden (embeds: only the canvas); else it starts folded to its button. */
-  constructor(parent: HTMLElement, initial: Settings, private readonly options: { hidden: boolean }) {
+  constructor(
+    parent: HTMLElement,
+    initial: Settings,
+    private readonly options: { hidden: boolean },
+  ) {
     this.latest = initial;
     this.element.className = 'equations-panel';
     this.element.setAttribute('aria-label', 'equations of the current mode');

@@ -28,7 +28,11 @@ export class ModelInput {
   private dragDepth = 0;
 
   /** gui may come later (the panel loads on demand): see addToPanel. */
-  constructor(root: HTMLElement, gui: GUI | null, private readonly handlers: ModelInputHandlers) {
+  constructor(
+    root: HTMLElement,
+    gui: GUI | null,
+    private readonly handlers: ModelInputHandlers,
+  ) {
     this.fileInput.type = 'file';
     // .bin and images may come along with a .gltf.
     this.fileInput.accept = [...ACCEPTED_EXTENSIONS, '.bin', 'image/*'].join(',');
@@ -43,9 +47,20 @@ export class ModelInput {
     this.dropZone.className = 'model-drop-zone';
     // Styled here rather than in style.css, so this UI stays one file.
     Object.assign(this.dropZone.style, {
-      position: 'absolute', inset: '12px', display: 'flex', alignItems: 'center', justifyContent: 'center',
-      border: '3px dashed rgb(255 255 255 / 0.8)', borderRadius: '12px', background: 'rgb(0 0 0 / 0.45)',
-      fontSize: '18px', textAlign: 'center', pointerEvents: 'none', zIndex: '10000', padding: '24px', boxSizing: 'border-box',
+      position: 'absolute',
+      inset: '12px',
+      display: 'flex',
+      alignItems: 'center',
+      justifyContent: 'center',
+      border: '3px dashed rgb(255 255 255 / 0.8)',
+      borderRadius: '12px',
+      background: 'rgb(0 0 0 / 0.45)',
+      fontSize: '18px',
+      textAlign: 'center',
+      pointerEvents: 'none',
+      zIndex: '10000',
+      padding: '24px',
+      boxSizing: 'border-box',
     });
     this.dropZone.hidden = true;
     const dropText = document.createElement('div');
@@ -80,7 +95,8 @@ export class ModelInput {
 
   setLoaded(model: LoadedModel): void {
     const from = model.source === 'cache' ? ', from the cache' : model.source === 'url' ? ', downloaded' : '';
-    const text = `Showing ${model.name}: ${model.formatName}, ${formatCount(model.triangleCount)} triangles, ${formatBytes(model.bytes)}${from}` +
+    const text =
+      `Showing ${model.name}: ${model.formatName}, ${formatCount(model.triangleCount)} triangles, ${formatBytes(model.bytes)}${from}` +
       (model.meshCount > 1 ? `, ${model.meshCount} meshes merged` : '') +
       (model.notes.length ? ` (${model.notes.join('; ')})` : '');
     this.statusLine.dataset.model = text;
@@ -108,9 +124,12 @@ export class ModelInput {
     };
     folder.add(actions, 'open').name('open file… (or drop one)').domElement.title =
       `PLY (ascii, binary), OBJ, STL (ascii, binary), glTF, GLB (also meshopt or Draco compressed); select a .gltf together with its .bin. Up to ${formatBytes(MAX_FILE_BYTES)} and ${formatCount(MAX_TRIANGLES)} triangles.`;
-    folder.add(actions, 'url').name('URL (http/https)').onFinishChange((value: string) => {
-      if (value.trim()) this.handlers.loadUrl(value.trim());
-    }).domElement.title = 'A model on a server that sends CORS headers; it is cached in the browser for next time.';
+    folder
+      .add(actions, 'url')
+      .name('URL (http/https)')
+      .onFinishChange((value: string) => {
+        if (value.trim()) this.handlers.loadUrl(value.trim());
+      }).domElement.title = 'A model on a server that sends CORS headers; it is cached in the browser for next time.';
     const catalog = folder.addFolder('Online catalog (needs network)');
     for (const entry of CATALOG) {
       const controller = catalog.add({ load: () => this.handlers.loadUrl(entry.url) }, 'load').name(catalogLabel(entry));
@@ -151,7 +170,10 @@ export class ModelInput {
         this.loadFiles(files);
         return;
       }
-      const uri = event.dataTransfer?.getData('text/uri-list').split(/\r?\n/).find((line) => line && !line.startsWith('#'));
+      const uri = event.dataTransfer
+        ?.getData('text/uri-list')
+        .split(/\r?\n/)
+        .find((line) => line && !line.startsWith('#'));
       if (uri) this.handlers.loadUrl(uri.trim());
       else this.handlers.problem('Nothing to load: drop a model file (PLY, OBJ, STL, glTF or GLB).');
     });

@@ -6,7 +6,10 @@ import type { MessageTopic } from '../app/messageTopic.ts';
 const MAX_WORD = 160;
 
 export function shortenLongWords(text: string): string {
-  return text.replace(new RegExp(`\\S{${MAX_WORD + 1},}`, 'g'), (word) => `${word.slice(0, MAX_WORD / 2)}…(${word.length - MAX_WORD} characters)…${word.slice(-MAX_WORD / 2)}`);
+  return text.replace(
+    new RegExp(`\\S{${MAX_WORD + 1},}`, 'g'),
+    (word) => `${word.slice(0, MAX_WORD / 2)}…(${word.length - MAX_WORD} characters)…${word.slice(-MAX_WORD / 2)}`,
+  );
 }
 
 export class StatusOverlay {

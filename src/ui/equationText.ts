@@ -58,7 +58,13 @@ export function equationsFor(all: Settings, side: CompareSide = 'right'): Equati
   if (enhanced) lines.push(...sharpeningLines(settings));
 
   const rhoD: EquationLine = ['\u03C1', sub('d'), ` = max(${n}\u00B7l, 0)`];
-  const rhoS: EquationLine = ['\u03C1', sub('s'), ` = (${n}\u00B7h)`, sup(v('shininess')), `, h = normalize(l + v), 0 where ${n}\u00B7l \u2264 0`];
+  const rhoS: EquationLine = [
+    '\u03C1',
+    sub('s'),
+    ` = (${n}\u00B7h)`,
+    sup(v('shininess')),
+    `, h = normalize(l + v), 0 where ${n}\u00B7l \u2264 0`,
+  ];
   const G = (argument: EquationLine): EquationLine => (scaled ? ['G(', ...argument, ',P)'] : argument);
   const rho = (name: string): EquationLine => ['\u03C1', sub(name)];
   const delta = (name: string): EquationLine => ['\u03B4', sub(name)];
@@ -73,27 +79,92 @@ export function equationsFor(all: Settings, side: CompareSide = 'right'): Equati
       lines.push(rhoD, rhoS);
       if (scaled) lines.push(...scalingLines(settings));
       lines.push([
-        'I = ', v('ka'), '\u00B7', ...G(['1']), '\u00B7L', sub('a'),
-        ' + ', v('kd'), '\u00B7', ...G(rho('d')), '\u00B7L', sub('d'),
-        ' + ', v('ks'), '\u00B7', ...G(rho('s')), '\u00B7L', sub('s'),
+        'I = ',
+        v('ka'),
+        '\u00B7',
+        ...G(['1']),
+        '\u00B7L',
+        sub('a'),
+        ' + ',
+        v('kd'),
+        '\u00B7',
+        ...G(rho('d')),
+        '\u00B7L',
+        sub('d'),
+        ' + ',
+        v('ks'),
+        '\u00B7',
+        ...G(rho('s')),
+        '\u00B7L',
+        sub('s'),
       ]);
       break;
     case 'toon':
       title += ' (Eq. 13)';
       lines.push(rhoD, rhoS);
-      lines.push([...delta('a'), ' = 1, ', ...delta('d'), ` = \u230A0.5 + ${v('toonQ')}\u00B7`, ...rho('d'), sup(v('toonR')), `\u230B / ${v('toonQ')}, `, ...delta('s'), ' = ', ...rho('s')]);
+      lines.push([
+        ...delta('a'),
+        ' = 1, ',
+        ...delta('d'),
+        ` = \u230A0.5 + ${v('toonQ')}\u00B7`,
+        ...rho('d'),
+        sup(v('toonR')),
+        `\u230B / ${v('toonQ')}, `,
+        ...delta('s'),
+        ' = ',
+        ...rho('s'),
+      ]);
       if (scaled) lines.push(...scalingLines(settings));
-      lines.push(['i = ', v('toonAmbientWeight'), '\u00B7', ...G(delta('a')), ' + ', v('toonDiffuseWeight'), '\u00B7', ...G(delta('d')), ' + ', ...G(delta('s'))]);
-      lines.push([`colour = c${sub1} if i > ${v('toonBand1')}, c${sub2} if i > ${v('toonBand2')}, c${sub3} if i > ${v('toonBand3')}, else c${sub4}`]);
+      lines.push([
+        'i = ',
+        v('toonAmbientWeight'),
+        '\u00B7',
+        ...G(delta('a')),
+        ' + ',
+        v('toonDiffuseWeight'),
+        '\u00B7',
+        ...G(delta('d')),
+        ' + ',
+        ...G(delta('s')),
+      ]);
+      lines.push([
+        `colour = c${sub1} if i > ${v('toonBand1')}, c${sub2} if i > ${v('toonBand2')}, c${sub3} if i > ${v('toonBand3')}, else c${sub4}`,
+      ]);
       break;
     case 'gooch': {
       title += ' (Eq. 14)';
       lines.push(['t = (1 + ', n, '\u00B7l) / 2'], rhoS);
-      lines.push(['k', sub('cool'), ' = k', sub('blue'), ` + ${v('goochA')}\u00B7k`, sub('d'), ', k', sub('warm'), ' = k', sub('yellow'), ` + ${v('goochB')}\u00B7k`, sub('d')]);
+      lines.push([
+        'k',
+        sub('cool'),
+        ' = k',
+        sub('blue'),
+        ` + ${v('goochA')}\u00B7k`,
+        sub('d'),
+        ', k',
+        sub('warm'),
+        ' = k',
+        sub('yellow'),
+        ` + ${v('goochB')}\u00B7k`,
+        sub('d'),
+      ]);
       if (scaled) lines.push(...scalingLines(settings));
       // mix(unlit, lit, t): warm on the lit side unless goochWarmOnLit is off
       const [unlit, lit] = settings.goochWarmOnLit ? ['cool', 'warm'] : ['warm', 'cool'];
-      lines.push(['I = mix(k', sub(unlit), ', k', sub(lit), ', ', ...G(['t']), ') + ', v('ks'), '\u00B7', ...G(rho('s')), '\u00B7L', sub('s')]);
+      lines.push([
+        'I = mix(k',
+        sub(unlit),
+        ', k',
+        sub(lit),
+        ', ',
+        ...G(['t']),
+        ') + ',
+        v('ks'),
+        '\u00B7',
+        ...G(rho('s')),
+        '\u00B7L',
+        sub('s'),
+      ]);
       if (!settings.goochWarmOnLit) notes.push('warm on lit side is off: cool on the lit side, as Eq. 14 reads literally.');
       break;
     }
@@ -102,14 +173,25 @@ export function equationsFor(all: Settings, side: CompareSide = 'right'): Equati
       break;
     case 'curvature-view':
       lines.push(...curvatureLines(settings));
-      lines.push([`colour = diverging(k / ${v('curvatureRange')}): blue concave ${MINUS}${v('curvatureRange')}, red convex +${v('curvatureRange')}`]);
+      lines.push([
+        `colour = diverging(k / ${v('curvatureRange')}): blue concave ${MINUS}${v('curvatureRange')}, red convex +${v('curvatureRange')}`,
+      ]);
       break;
   }
 
-  if (needs.reflectanceScaling && !scaled) notes.push(`G is not applied: "G applies to" is ${settings.reflectanceScaling}, so only enhanced Blinn-Phong scales; this mode uses n' alone.`);
-  if (scaled && settings.linkLambdas) notes.push("one lambda for both: the curvature mapping uses lambda sharpen.");
+  if (needs.reflectanceScaling && !scaled)
+    notes.push(
+      `G is not applied: "G applies to" is ${settings.reflectanceScaling}, so only enhanced Blinn-Phong scales; this mode uses n' alone.`,
+    );
+  if (scaled && settings.linkLambdas) notes.push('one lambda for both: the curvature mapping uses lambda sharpen.');
   if (all.compare === 'difference') {
-    lines.push([`difference view: colour = diverging(${formatValue('differenceGain', all.differenceGain)}\u00B7(Y`, sub('right'), ` ${MINUS} Y`, sub('left'), ')), Y = 0.2126R + 0.7152G + 0.0722B']);
+    lines.push([
+      `difference view: colour = diverging(${formatValue('differenceGain', all.differenceGain)}\u00B7(Y`,
+      sub('right'),
+      ` ${MINUS} Y`,
+      sub('left'),
+      ')), Y = 0.2126R + 0.7152G + 0.0722B',
+    ]);
   }
   if (comparing) {
     title += ` \u2014 ${shown} side`;
@@ -147,7 +229,21 @@ function curvatureLines(settings: Settings): EquationLine[] {
     case 'shape-operator':
       return [
         ['k = H\u00B7L (mean curvature \u00D7 model radius), H = \u00BD tr(G', sup(`${MINUS}1`), 'B)'],
-        ['G', sub('ij'), ' = \u2202p', sub('i'), '\u00B7\u2202p', sub('j'), ', B', sub('ij'), ' = \u2202p', sub('i'), `\u00B7\u2202${n}`, sub('j'), ' (screen derivatives, shape operator)'],
+        [
+          'G',
+          sub('ij'),
+          ' = \u2202p',
+          sub('i'),
+          '\u00B7\u2202p',
+          sub('j'),
+          ', B',
+          sub('ij'),
+          ' = \u2202p',
+          sub('i'),
+          `\u00B7\u2202${n}`,
+          sub('j'),
+          ' (screen derivatives, shape operator)',
+        ],
       ];
     case 'hessian':
       return [
@@ -156,21 +252,59 @@ function curvatureLines(settings: Settings): EquationLine[] {
       ];
     case 'vertex':
       return [
-        ['k = H\u00B7L (mean curvature \u00D7 model radius), H = \u00BD(\u03BA', sub('1'), ' + \u03BA', sub('2'), ') of per-vertex curvature tensors (Rusinkiewicz), interpolated'],
+        [
+          'k = H\u00B7L (mean curvature \u00D7 model radius), H = \u00BD(\u03BA',
+          sub('1'),
+          ' + \u03BA',
+          sub('2'),
+          ') of per-vertex curvature tensors (Rusinkiewicz), interpolated',
+        ],
         ...(modeInfo(settings.mode).enhanced
-          ? [[`K(n') = (1 + \u03BB)K(n) ${MINUS} \u03BBK(n`, sub('s'), `), \u03BB = ${formatValue('lambdaSharp', settings.lambdaSharp)}`] as EquationLine]
+          ? [
+              [
+                `K(n') = (1 + \u03BB)K(n) ${MINUS} \u03BBK(n`,
+                sub('s'),
+                `), \u03BB = ${formatValue('lambdaSharp', settings.lambdaSharp)}`,
+              ] as EquationLine,
+            ]
           : []),
       ];
     case 'vertex-exact':
       return [
-        ['k = H\u00B7L (mean curvature \u00D7 model radius), H = \u00BD(\u03BA', sub('1'), ' + \u03BA', sub('2'), `) of the vertex tensor of ${n}`, sub('v'), ' (Rusinkiewicz), interpolated'],
+        [
+          'k = H\u00B7L (mean curvature \u00D7 model radius), H = \u00BD(\u03BA',
+          sub('1'),
+          ' + \u03BA',
+          sub('2'),
+          `) of the vertex tensor of ${n}`,
+          sub('v'),
+          ' (Rusinkiewicz), interpolated',
+        ],
         ...(modeInfo(settings.mode).enhanced
-          ? [[`n'`, sub('v'), ` = normalize(n + \u03BB(n ${MINUS} n`, sub('s'), ')) per vertex, recomputed for each \u03BB and \u03C3'] as EquationLine]
+          ? [
+              [
+                `n'`,
+                sub('v'),
+                ` = normalize(n + \u03BB(n ${MINUS} n`,
+                sub('s'),
+                ')) per vertex, recomputed for each \u03BB and \u03C3',
+              ] as EquationLine,
+            ]
           : []),
       ];
     case 'seed':
       return [
-        [`k = 4\u00B7(cross(${n} ${MINUS} \u2202`, sub('x'), `${n}, ${n} + \u2202`, sub('x'), `${n}).y ${MINUS} cross(${n} ${MINUS} \u2202`, sub('y'), `${n}, ${n} + \u2202`, sub('y'), `${n}).x) / depth`],
+        [
+          `k = 4\u00B7(cross(${n} ${MINUS} \u2202`,
+          sub('x'),
+          `${n}, ${n} + \u2202`,
+          sub('x'),
+          `${n}).y ${MINUS} cross(${n} ${MINUS} \u2202`,
+          sub('y'),
+          `${n}, ${n} + \u2202`,
+          sub('y'),
+          `${n}).x) / depth`,
+        ],
         ['clamped to [', MINUS, '1, 1] (seed heuristic: depends on resolution and distance)'],
       ];
   }

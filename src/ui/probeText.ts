@@ -12,7 +12,14 @@ export interface ProbeLine {
   value: string;
 }
 
-const DELTA_NAMES = { lambert: 'ρ_d = n·l', 'blinn-phong': 'ρ_d = n·l', toon: 'δ_d, quantised', gooch: 't = (1 + n·l)/2', 'normal-view': 'ρ_d = n·l', 'curvature-view': 'ρ_d = n·l' } as const;
+const DELTA_NAMES = {
+  lambert: 'ρ_d = n·l',
+  'blinn-phong': 'ρ_d = n·l',
+  toon: 'δ_d, quantised',
+  gooch: 't = (1 + n·l)/2',
+  'normal-view': 'ρ_d = n·l',
+  'curvature-view': 'ρ_d = n·l',
+} as const;
 
 /** `settings` are the app's; a reading from the left side is labelled with that side's own values. */
 export function probeLines(reading: ProbeReading, appSettings: Settings): ProbeLine[] {
@@ -30,12 +37,15 @@ export function probeLines(reading: ProbeReading, appSettings: Settings): ProbeL
     { label: `n_s (σ = ${number(settings.sigma)})`, value: vector(reading.smoothedNormal) },
     { label: `n′ = normalize(n + ${number(settings.lambdaSharp)} (n − n_s))`, value: vector(reading.sharpenedNormal) },
     // pass 1 of the hessian method holds n' only, so its k(n) would repeat k(n')
-    { label: 'k(n), mean curvature × radius', value: hessian ? 'n/a: the hessian method’s pass 1 holds n′ only' : number(reading.curvatureOfNormal) },
-    { label: "k(n′)", value: number(reading.curvatureOfSharpened) },
+    {
+      label: 'k(n), mean curvature × radius',
+      value: hessian ? 'n/a: the hessian method’s pass 1 holds n′ only' : number(reading.curvatureOfNormal),
+    },
+    { label: 'k(n′)', value: number(reading.curvatureOfSharpened) },
     { label: `δ(n): ${delta}`, value: number(reading.deltaOfNormal) },
     { label: 'δ(n′)', value: number(reading.deltaOfSharpened) },
     { label: `P = (${number(lambdaCurv)} |k(n′)|)^${number(settings.alpha)}`, value: number(reading.curvatureMapping) },
-    { label: "G(δ(n′), P)", value: number(reading.reflectanceScale) },
+    { label: 'G(δ(n′), P)', value: number(reading.reflectanceScale) },
   ];
   lines.push({
     label: 'this mode uses',

@@ -3,8 +3,20 @@ import type { ModelId } from '../settings/Settings.ts';
 import type { CreaseSetting } from '../geometry/creaseChoice.ts';
 
 export type GeometryRequest =
-  | { type: 'prepare'; jobId: number; source: { kind: 'builtin'; id: ModelId; tessellation: number }; sigma: number; creases: CreaseSetting }
-  | { type: 'prepare'; jobId: number; source: { kind: 'triangles'; positions: Float32Array; indices: Uint32Array | null }; sigma: number; creases: CreaseSetting }
+  | {
+      type: 'prepare';
+      jobId: number;
+      source: { kind: 'builtin'; id: ModelId; tessellation: number };
+      sigma: number;
+      creases: CreaseSetting;
+    }
+  | {
+      type: 'prepare';
+      jobId: number;
+      source: { kind: 'triangles'; positions: Float32Array; indices: Uint32Array | null };
+      sigma: number;
+      creases: CreaseSetting;
+    }
   /** The mesh the Worker holds, prepared again (new crease setting): welding joins its split copies back first. */
   | { type: 'prepare'; jobId: number; source: { kind: 'shown' }; sigma: number; creases: CreaseSetting }
   | { type: 'smooth'; jobId: number; sigma: number }

@@ -5,7 +5,12 @@
 /// <reference lib="webworker" />
 import { prepareMesh, recomputeSmoothedNormals, type PreparedMesh } from '../geometry/prepareMesh.ts';
 import { builtinModel } from '../models/builtinModels.ts';
-import { applyMeanCurvatureOperator, computeMeanCurvatures, meanCurvatureOperator, type MeanCurvatureOperator } from '../geometry/vertexCurvature.ts';
+import {
+  applyMeanCurvatureOperator,
+  computeMeanCurvatures,
+  meanCurvatureOperator,
+  type MeanCurvatureOperator,
+} from '../geometry/vertexCurvature.ts';
 import { creaseMeanCurvature } from '../geometry/creaseCurvature.ts';
 import type { GeometryRequest, GeometryResponse } from './geometryProtocol.ts';
 
@@ -54,7 +59,8 @@ async function handle(request: GeometryRequest): Promise<void> {
       const start = performance.now();
       const { source } = request;
       if (source.kind === 'shown' && !current) throw new Error('no mesh prepared yet');
-      const raw = source.kind === 'builtin' ? await builtinModel(source.id, source.tessellation) : source.kind === 'shown' ? current! : source;
+      const raw =
+        source.kind === 'builtin' ? await builtinModel(source.id, source.tessellation) : source.kind === 'shown' ? current! : source;
       const prepared = prepareMesh(
         raw.positions,
         raw.indices,
@@ -63,12 +69,23 @@ async function handle(request: GeometryRequest): Promise<void> {
         request.creases,
         (unsmoothed) => {
           // Copies go to the app; the Worker keeps its own for the smoothing and later re-smoothing.
-          const geometry = { ...unsmoothed, positions: unsmoothed.positions.slice(), indices: unsmoothed.indices.slice(), shadingNormals: unsmoothed.shadingNormals.slice() };
-          reply({ type: 'unsmoothed', jobId, geometry }, [geometry.positions.buffer, geometry.indices.buffer, geometry.shadingNormals.buffer]);
+          const geometry = {
+            ...unsmoothed,
+            positions: unsmoothed.positions.slice(),
+            indices: unsmoothed.indices.slice(),
+            shadingNormals: unsmoothed.shadingNormals.slice(),
+          };
+          reply({ type: 'unsmoothed', jobId, geometry }, [
+            geometry.positions.buffer,
+            geometry.indices.buffer,
+            geometry.shadingNormals.buffer,
+          ]);
         },
       );
       current = prepared; // its smoothedNormals go to the app: re-smoothing never reads them
-      reply({ type: 'prepared', jobId, smoothedNormals: prepared.smoothedNormals, prepareMilliseconds: performance.now() - start }, [prepared.smoothedNormals.buffer]);
+      reply({ type: 'prepared', jobId, smoothedNormals: prepared.smoothedNormals, prepareMilliseconds: performance.now() - start }, [
+        prepared.smoothedNormals.buffer,
+      ]);
     } else if (request.type === 'vertexCurvature' || request.type === 'curvatureOfNormals') {
       if (!current) throw new Error('no mesh prepared yet');
       const normals = request.type === 'curvatureOfNormals' ? request.normals : current.shadingNormals;
@@ -82,7 +99,9 @@ async function handle(request: GeometryRequest): Promise<void> {
       if (!current) throw new Error('no mesh prepared yet');
       const start = performance.now();
       const smoothedNormals = recomputeSmoothedNormals(current, request.sigma);
-      reply({ type: 'smoothed', jobId, sigma: request.sigma, smoothedNormals, milliseconds: performance.now() - start }, [smoothedNormals.buffer]);
+      reply({ type: 'smoothed', jobId, sigma: request.sigma, smoothedNormals, milliseconds: performance.now() - start }, [
+        smoothedNormals.buffer,
+      ]);
     }
   } catch (error) {
     reply({ type: 'error', jobId, message: error instanceof Error ? error.message : String(error) });

@@ -37,7 +37,9 @@ const pad = (value: string | number, width: number) => String(value).padStart(wi
 const quantile = (sorted: Float64Array, q: number) => sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))];
 
 console.log('\nInterior edges whose dihedral angle exceeds each candidate crease angle (degrees), after welding as the app does');
-console.log(`${'model'.padEnd(22)}${pad('tris', 8)}${pad('edges', 8)}${CANDIDATES.map((a) => pad(`>${a}`, 7)).join('')}${pad('p99.9', 8)}${pad('max', 7)}${pad('border', 8)}${pad('non-mf', 7)}`);
+console.log(
+  `${'model'.padEnd(22)}${pad('tris', 8)}${pad('edges', 8)}${CANDIDATES.map((a) => pad(`>${a}`, 7)).join('')}${pad('p99.9', 8)}${pad('max', 7)}${pad('border', 8)}${pad('non-mf', 7)}`,
+);
 const splitRows: string[] = [];
 const autoRows: string[] = [];
 let histogramMesh: IndexedMesh | null = null;
@@ -47,27 +49,40 @@ for (const { name, mesh } of models) {
   const survey = surveyEdgeAngles(welded);
   const angles = survey.angles.filter((a) => !Number.isNaN(a)).sort();
   const counts = CANDIDATES.map((a) => angles.length - lowerBound(angles, a, true));
-  console.log(`${name.padEnd(22)}${pad(welded.indices.length / 3, 8)}${pad(survey.angles.length, 8)}${counts.map((c) => pad(c, 7)).join('')}${pad(quantile(angles, 0.999).toFixed(1), 8)}${pad(angles[angles.length - 1].toFixed(1), 7)}${pad(survey.boundaryEdges, 8)}${pad(survey.nonManifoldEdges, 7)}`);
+  console.log(
+    `${name.padEnd(22)}${pad(welded.indices.length / 3, 8)}${pad(survey.angles.length, 8)}${counts.map((c) => pad(c, 7)).join('')}${pad(quantile(angles, 0.999).toFixed(1), 8)}${pad(angles[angles.length - 1].toFixed(1), 7)}${pad(survey.boundaryEdges, 8)}${pad(survey.nonManifoldEdges, 7)}`,
+  );
   const vertexCount = welded.positions.length / 3;
-  autoRows.push(`${name.padEnd(22)}${CANDIDATES.map((a) => {
-    const decision = chooseCreaseAngle(welded, { mode: 'auto', angleDegrees: a });
-    const ratio = decision.bandEdges === 0 ? (decision.sharperEdges === 0 ? '-' : 'inf') : (decision.sharperEdges / decision.bandEdges).toFixed(2);
-    return pad(`${ratio}${decision.angleDegrees > 0 ? '*' : ''}`, 9);
-  }).join('')}`);
-  splitRows.push(`${name.padEnd(22)}${pad(vertexCount, 8)}${CANDIDATES.map((a) => pad(splitCreases(welded, a).mesh.positions.length / 3 - vertexCount, 7)).join('')}`);
+  autoRows.push(
+    `${name.padEnd(22)}${CANDIDATES.map((a) => {
+      const decision = chooseCreaseAngle(welded, { mode: 'auto', angleDegrees: a });
+      const ratio =
+        decision.bandEdges === 0 ? (decision.sharperEdges === 0 ? '-' : 'inf') : (decision.sharperEdges / decision.bandEdges).toFixed(2);
+      return pad(`${ratio}${decision.angleDegrees > 0 ? '*' : ''}`, 9);
+    }).join('')}`,
+  );
+  splitRows.push(
+    `${name.padEnd(22)}${pad(vertexCount, 8)}${CANDIDATES.map((a) => pad(splitCreases(welded, a).mesh.positions.length / 3 - vertexCount, 7)).join('')}`,
+  );
 }
 
 console.log('\nVertices added by splitCreases at each candidate crease angle');
 console.log(`${'model'.padEnd(22)}${pad('verts', 8)}${CANDIDATES.map((a) => pad(`${a}`, 7)).join('')}`);
 for (const row of splitRows) console.log(row);
 
-console.log(`\n'auto': edges above the angle / edges in (angle / 2, angle]; * = 'auto' splits (ratio >= ${AUTO_MARGIN}), - = no edge in either`);
+console.log(
+  `\n'auto': edges above the angle / edges in (angle / 2, angle]; * = 'auto' splits (ratio >= ${AUTO_MARGIN}), - = no edge in either`,
+);
 console.log(`${'model'.padEnd(22)}${CANDIDATES.map((a) => pad(`${a}`, 9)).join('')}`);
 for (const row of autoRows) console.log(row);
 
 if (histogramMesh) {
-  const angles = surveyEdgeAngles(histogramMesh).angles.filter((a) => !Number.isNaN(a)).sort();
-  console.log(`\nHistogram of the dihedral angles of ${histogramFile} (${angles.length} interior edges), 5-degree bins; # = 1 % of the edges, + = under 1 % but not empty`);
+  const angles = surveyEdgeAngles(histogramMesh)
+    .angles.filter((a) => !Number.isNaN(a))
+    .sort();
+  console.log(
+    `\nHistogram of the dihedral angles of ${histogramFile} (${angles.length} interior edges), 5-degree bins; # = 1 % of the edges, + = under 1 % but not empty`,
+  );
   for (let low = 0; low < 180; low += 5) {
     const count = lowerBound(angles, low + 5, false) - lowerBound(angles, low, false);
     if (count === 0 && low > 120) continue;
@@ -76,12 +91,15 @@ if (histogramMesh) {
     console.log(`${pad(low, 3)}-${pad(low + 5, 3)}  ${pad(count, 6)}  ${bar}`);
   }
   const between = (low: number, high: number) => lowerBound(angles, high, true) - lowerBound(angles, low, true);
-  console.log(`edges in (25, 75] degrees: ${between(25, 75)}; in (75, 95]: ${between(75, 95)}; above 95: ${angles.length - lowerBound(angles, 95, true)}`);
+  console.log(
+    `edges in (25, 75] degrees: ${between(25, 75)}; in (75, 95]: ${between(75, 95)}; above 95: ${angles.length - lowerBound(angles, 95, true)}`,
+  );
 }
 
 /** Index of the first angle >= value (or > value when strict). */
 function lowerBound(sorted: Float64Array, value: number, strict: boolean): number {
-  let low = 0, high = sorted.length;
+  let low = 0,
+    high = sorted.length;
   while (low < high) {
     const mid = (low + high) >> 1;
     if (strict ? sorted[mid] <= value : sorted[mid] < value) low = mid + 1;

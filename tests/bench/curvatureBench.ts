@@ -21,7 +21,12 @@ import { parseObj } from '../../src/geometry/parseObj.ts';
 import { createTorus } from '../../src/geometry/analyticSurfaces.ts';
 import { prepareMesh, recomputeSmoothedNormals } from '../../src/geometry/prepareMesh.ts';
 import { weldVertices } from '../../src/geometry/weldVertices.ts';
-import { applyMeanCurvatureOperator, computeMeanCurvatures, computeVertexCurvature, meanCurvatureOperator } from '../../src/geometry/vertexCurvature.ts';
+import {
+  applyMeanCurvatureOperator,
+  computeMeanCurvatures,
+  computeVertexCurvature,
+  meanCurvatureOperator,
+} from '../../src/geometry/vertexCurvature.ts';
 import { referenceVertexCurvature } from '../unit/referenceVertexCurvature.ts';
 import { peerCurvature } from './peerCurvature.ts';
 
@@ -46,7 +51,13 @@ for (let corner = 0; corner < indices.length; corner++) {
 }
 
 const operator = meanCurvatureOperator(prepared);
-const parts: Record<string, number[]> = Object.fromEntries(SIGMAS.flatMap((s) => [[`smoothing${s}`, []], [`curvature${s}`, []], [`keptOperator${s}`, []]]));
+const parts: Record<string, number[]> = Object.fromEntries(
+  SIGMAS.flatMap((s) => [
+    [`smoothing${s}`, []],
+    [`curvature${s}`, []],
+    [`keptOperator${s}`, []],
+  ]),
+);
 let record = false;
 
 /** A case: does its work once and returns the milliseconds it took. */
@@ -97,16 +108,18 @@ const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floo
 const medianMs = Object.fromEntries([...names, ...Object.keys(parts)].map((n) => [n, median(samples[n] ?? parts[n])]));
 // ratios paired within each repetition (same moment, so drift cancels), then the median
 const pairedRatio = (slow: string, fast: string) => median(samples[slow].map((t, i) => t / samples[fast][i]));
-console.log(JSON.stringify({
-  model: objPath || 'generated torus 250 x 200',
-  vertices: prepared.vertexCount,
-  triangles: prepared.triangleCount,
-  loadSigma: LOAD_SIGMA,
-  sigmas: SIGMAS,
-  repetitions,
-  medianMs,
-  peerToMeanCurvatures: pairedRatio('peer', 'meanCurvatures'),
-  beforeToVertexCurvature: pairedRatio('vertexCurvatureBefore', 'vertexCurvature'),
-  samplesMs: { ...samples, ...parts },
-  node: process.version,
-}));
+console.log(
+  JSON.stringify({
+    model: objPath || 'generated torus 250 x 200',
+    vertices: prepared.vertexCount,
+    triangles: prepared.triangleCount,
+    loadSigma: LOAD_SIGMA,
+    sigmas: SIGMAS,
+    repetitions,
+    medianMs,
+    peerToMeanCurvatures: pairedRatio('peer', 'meanCurvatures'),
+    beforeToVertexCurvature: pairedRatio('vertexCurvatureBefore', 'vertexCurvature'),
+    samplesMs: { ...samples, ...parts },
+    node: process.version,
+  }),
+);

@@ -36,11 +36,20 @@ async function load(spec: string): Promise<void> {
   const prepared = prepareMesh(parsed.positions, parsed.indices, 2);
   const t2 = performance.now();
   const peakRss = process.resourceUsage().maxRSS * 1024;
-  console.log(JSON.stringify({
-    case: 'load', name: file.name, megabytes: file.bytes.length / MB, inputTriangles: parsed.triangleCount,
-    vertices: prepared.vertexCount, triangles: prepared.triangleCount,
-    parseMs: t1 - t0, prepareMs: t2 - t1, peakRssMB: peakRss / MB, peakAboveBaselineMB: (peakRss - baselineRss) / MB,
-  }));
+  console.log(
+    JSON.stringify({
+      case: 'load',
+      name: file.name,
+      megabytes: file.bytes.length / MB,
+      inputTriangles: parsed.triangleCount,
+      vertices: prepared.vertexCount,
+      triangles: prepared.triangleCount,
+      parseMs: t1 - t0,
+      prepareMs: t2 - t1,
+      peakRssMB: peakRss / MB,
+      peakAboveBaselineMB: (peakRss - baselineRss) / MB,
+    }),
+  );
 }
 
 function soupOf(positions: Float32Array, indices: Uint32Array | null): Float32Array {
@@ -74,10 +83,18 @@ async function ratio(spec: string): Promise<void> {
     threeVertices = merged.getAttribute('position').count;
   }
   const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
-  console.log(JSON.stringify({
-    case: 'ratio', name: file.name, soupTriangles: soup.length / 9, oursMs: median(ours), threeMs: median(three),
-    ratio: median(ours) / median(three), oursVertices, threeVertices,
-  }));
+  console.log(
+    JSON.stringify({
+      case: 'ratio',
+      name: file.name,
+      soupTriangles: soup.length / 9,
+      oursMs: median(ours),
+      threeMs: median(three),
+      ratio: median(ours) / median(three),
+      oursVertices,
+      threeVertices,
+    }),
+  );
 }
 
 const [kind, spec] = process.argv.slice(2);

@@ -47,4 +47,13 @@ for (let rep = 0; rep < repetitions; rep++) {
 }
 const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
 const medians = Object.fromEntries(names.map((n) => [n, median(samples[n])]));
-console.log(JSON.stringify({ triangles, vertices: mesh.positions.length / 3, repetitions, medianMs: medians, samplesMs: samples, node: process.version }));
+console.log(
+  JSON.stringify({
+    triangles,
+    vertices: mesh.positions.length / 3,
+    repetitions,
+    medianMs: medians,
+    samplesMs: samples,
+    node: process.version,
+  }),
+);

@@ -43,14 +43,20 @@ export function peerCurvature(soupPositions: Float32Array, soupNormals: Float32A
   const curvature = new Map<string, number>();
   for (const [key, set] of neighbours) {
     const i = cornerOf.get(key)!;
-    const px = soupPositions[3 * i], py = soupPositions[3 * i + 1], pz = soupPositions[3 * i + 2];
-    const nx = soupNormals[3 * i], ny = soupNormals[3 * i + 1], nz = soupNormals[3 * i + 2];
+    const px = soupPositions[3 * i],
+      py = soupPositions[3 * i + 1],
+      pz = soupPositions[3 * i + 2];
+    const nx = soupNormals[3 * i],
+      ny = soupNormals[3 * i + 1],
+      nz = soupNormals[3 * i + 2];
     let sum = 0;
     let count = 0;
     for (const other of set) {
       if (other === key) continue; // a degenerate triangle names its own position
       const j = cornerOf.get(other)!;
-      const dx = soupPositions[3 * j] - px, dy = soupPositions[3 * j + 1] - py, dz = soupPositions[3 * j + 2] - pz;
+      const dx = soupPositions[3 * j] - px,
+        dy = soupPositions[3 * j + 1] - py,
+        dz = soupPositions[3 * j + 2] - pz;
       const length = Math.sqrt(dx * dx + dy * dy + dz * dz);
       if (length > 0) {
         sum += (nx * dx + ny * dy + nz * dz) / length;

@@ -7,14 +7,40 @@ import { promisify } from 'node:util';
 
 test.setTimeout(900_000);
 
-const MODES = ['lambert', 'blinn-phong', 'enhanced-blinn-phong', 'toon', 'enhanced-toon', 'gooch', 'enhanced-gooch', 'normal', 'enhanced-normal', 'curvature', 'enhanced-curvature'];
+const MODES = [
+  'lambert',
+  'blinn-phong',
+  'enhanced-blinn-phong',
+  'toon',
+  'enhanced-toon',
+  'gooch',
+  'enhanced-gooch',
+  'normal',
+  'enhanced-normal',
+  'curvature',
+  'enhanced-curvature',
+];
 
-interface FrameCase { label: string; medianMs: number; toFloor: number; toBlinnPhong: number; wallClockMedianMs: number; attributes: string[] }
+interface FrameCase {
+  label: string;
+  medianMs: number;
+  toFloor: number;
+  toBlinnPhong: number;
+  wallClockMedianMs: number;
+  attributes: string[];
+}
 
 function checkFrames(block: { timing: string; cases: FrameCase[] }) {
   expect(['gpu-timer-query', 'readpixels-wall-clock']).toContain(block.timing);
   // the modes with the default estimator (vertex), then enhanced Blinn-Phong with each other one
-  expect(block.cases.map((c) => c.label)).toEqual(['flat-colour floor', ...MODES, 'enhanced-blinn-phong/shape-operator', 'enhanced-blinn-phong/hessian', 'enhanced-blinn-phong/vertex-exact', 'enhanced-blinn-phong/seed']);
+  expect(block.cases.map((c) => c.label)).toEqual([
+    'flat-colour floor',
+    ...MODES,
+    'enhanced-blinn-phong/shape-operator',
+    'enhanced-blinn-phong/hessian',
+    'enhanced-blinn-phong/vertex-exact',
+    'enhanced-blinn-phong/seed',
+  ]);
   for (const c of block.cases) {
     for (const value of [c.medianMs, c.toFloor, c.toBlinnPhong, c.wallClockMedianMs]) {
       expect(Number.isFinite(value), c.label).toBe(true);
@@ -36,7 +62,11 @@ function checkFrames(block: { timing: string; cases: FrameCase[] }) {
 test('npm run bench --quick runs end to end and writes sane results', async ({ baseURL }) => {
   const out = mkdtempSync(join(tmpdir(), 'bench-'));
   const dist = process.env.PW_OUT_DIR ?? 'dist';
-  const { stdout } = await promisify(execFile)('node', ['scripts/bench.mjs', '--quick', '--base-url', baseURL!, '--dist', dist, '--out', out], { timeout: 840_000, maxBuffer: 1 << 24 });
+  const { stdout } = await promisify(execFile)(
+    'node',
+    ['scripts/bench.mjs', '--quick', '--base-url', baseURL!, '--dist', dist, '--out', out],
+    { timeout: 840_000, maxBuffer: 1 << 24 },
+  );
   expect(stdout).toContain('| target | measured | result |');
   expect(stdout).toContain('renderer: ');
 
@@ -64,7 +94,13 @@ test('npm run bench --quick runs end to end and writes sane results', async ({ b
     expect(v.compileMedianMs).toBeGreaterThan(0);
   }
   const plain = r.variants.find((v: { name: string }) => v.name === 'shading[STYLE_BLINN_PHONG]');
-  const enhanced = r.variants.find((v: { name: string }) => v.name.includes('STYLE_BLINN_PHONG') && v.name.includes('USE_SHARPENING') && !v.name.includes('CURVATURE_METHOD') && !v.name.includes('MEASURE'));
+  const enhanced = r.variants.find(
+    (v: { name: string }) =>
+      v.name.includes('STYLE_BLINN_PHONG') &&
+      v.name.includes('USE_SHARPENING') &&
+      !v.name.includes('CURVATURE_METHOD') &&
+      !v.name.includes('MEASURE'),
+  );
   expect(plain && enhanced).toBeTruthy();
 
   // start-up against the floor page: both pages drew, the app's first picture came no later than ready()
@@ -105,7 +141,20 @@ test('npm run bench --quick runs end to end and writes sane results', async ({ b
   expect(c.triangles).toBeGreaterThan(90_000);
   if (c.substitute) expect(c.substitute).toMatch(/armadillo\.obj/);
   expect(c.sigmas).toEqual([1, 2, 4]);
-  for (const key of ['peer', 'meanCurvatures', 'operatorAtLoad', 'vertexCurvature', 'vertexCurvatureBefore', 'weldSoup', 'sigma1', 'sigma2', 'sigma4', 'smoothing4', 'curvature4', 'keptOperator4']) {
+  for (const key of [
+    'peer',
+    'meanCurvatures',
+    'operatorAtLoad',
+    'vertexCurvature',
+    'vertexCurvatureBefore',
+    'weldSoup',
+    'sigma1',
+    'sigma2',
+    'sigma4',
+    'smoothing4',
+    'curvature4',
+    'keptOperator4',
+  ]) {
     expect(c.medianMs[key], key).toBeGreaterThan(0);
   }
   for (const samples of Object.values(c.samplesMs) as number[][]) expect(samples).toHaveLength(c.repetitions);

@@ -3,7 +3,10 @@ import { openApp, snapshotPixels, compareImages, expectCleanConsole, type Pixels
 import { divergingColor } from '../../src/render/divergingColormap.ts';
 
 test('each side has its own parameters: the left half equals a plain rendering with the left values', async ({ page }) => {
-  const log = await openApp(page, 'model=bumpy&mode=enhanced-blinn-phong&compare=split&compareLeftMode=enhanced-blinn-phong&left.sigma=4&left.lambdaSharp=0.5');
+  const log = await openApp(
+    page,
+    'model=bumpy&mode=enhanced-blinn-phong&compare=split&compareLeftMode=enhanced-blinn-phong&left.sigma=4&left.lambdaSharp=0.5',
+  );
   const split = await snapshotPixels(page);
   await expect(page.locator('.compare-label--left')).toHaveText('Enhanced Blinn-Phong (sigma 4, lambda sharpen 0.5)');
   await expect(page.locator('.compare-label--right')).toHaveText('Enhanced Blinn-Phong');
@@ -21,13 +24,16 @@ test('each side has its own parameters: the left half equals a plain rendering w
   expectCleanConsole(log);
 });
 
-test('the left side\'s parameters round-trip through the URL and are validated there', async ({ page }) => {
+test("the left side's parameters round-trip through the URL and are validated there", async ({ page }) => {
   const log = await openApp(page, 'model=torus&compare=side-by-side&left.lambdaSharp=0&left.sigma=1e9&left.cameraAzimuth=10&left.bogus=1');
   const settings = await page.evaluate(() => window.shading.get());
   // sigma clamps to its range; the camera is shared and unknown names are ignored
   expect(settings.left).toEqual({ lambdaSharp: 0, sigma: 8 });
   for (const key of ['left.sigma', 'left.cameraAzimuth', 'left.bogus']) {
-    expect(log.warnings.some((w) => w.includes(`"${key}"`)), `warning about ${key}`).toBe(true);
+    expect(
+      log.warnings.some((w) => w.includes(`"${key}"`)),
+      `warning about ${key}`,
+    ).toBe(true);
   }
   expect(log.errors).toEqual([]);
 
@@ -107,7 +113,7 @@ test('difference view: grey where the sides agree, and right minus left luminanc
   for (let i = 0; i < same.data.length; i += 4) {
     for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(same.data[i + c] - grey[c]));
   }
-  expect(worst, 'identical sides give the map\'s centre everywhere').toBeLessThanOrEqual(1);
+  expect(worst, "identical sides give the map's centre everywhere").toBeLessThanOrEqual(1);
 
   await page.evaluate(() => window.shading.set({ compareLeftMode: 'blinn-phong', differenceGain: 8 }));
   const difference = await snapshotPixels(page);
@@ -132,7 +138,9 @@ test('the curvature legend names each side that shows curvature, with its own es
   const caption = page.locator('.curvature-legend figcaption');
   await expect(caption).toHaveText('left: mean curvature × model radius of n — vertex tensors of n and n_s (Rusinkiewicz)');
   await page.evaluate(() => window.shading.set({ mode: 'enhanced-curvature', left: { curvatureMethod: 'hessian', curvatureRange: 5 } }));
-  await expect(caption).toHaveText("left: mean curvature × model radius of n — Hessian of depth (Sobel, 2 passes); right: mean curvature × model radius of n' — vertex tensors of n and n_s (Rusinkiewicz)");
+  await expect(caption).toHaveText(
+    "left: mean curvature × model radius of n — Hessian of depth (Sobel, 2 passes); right: mean curvature × model radius of n' — vertex tensors of n and n_s (Rusinkiewicz)",
+  );
   await expect(page.locator('.curvature-legend')).toContainText('−5 / 10 concave');
   await page.evaluate(() => window.shading.set({ compareLeftMode: 'toon' }));
   await expect(caption).toHaveText("right: mean curvature × model radius of n' — vertex tensors of n and n_s (Rusinkiewicz)");

@@ -20,7 +20,16 @@ test('moving a GUI control changes the picture and the settings', async ({ page 
 
 test('the URL round-trips the state, and a reloaded link draws the same picture', async ({ page }) => {
   await openApp(page, 'model=torus');
-  await page.evaluate(() => window.shading.set({ mode: 'enhanced-gooch', sigma: 3, lambdaSharp: 1.5, goochWarm: '#806000', lightAzimuth: -40, cameraElevation: 20 }));
+  await page.evaluate(() =>
+    window.shading.set({
+      mode: 'enhanced-gooch',
+      sigma: 3,
+      lambdaSharp: 1.5,
+      goochWarm: '#806000',
+      lightAzimuth: -40,
+      cameraElevation: 20,
+    }),
+  );
   await page.waitForFunction(() => window.location.search.includes('lightAzimuth'));
   const settings = await page.evaluate(() => window.shading.get());
   const picture = await snapshotPixels(page);
@@ -44,15 +53,27 @@ test('unknown or out-of-range URL values are ignored or clamped with a warning, 
   expect(settings.background).toBe('#4275fa');
   expect(log.errors).toEqual([]);
   for (const key of ['mode', 'sigma', 'lambdaSharp', 'nonsense', 'background']) {
-    expect(log.warnings.some((w) => w.includes(`"${key}"`)), `warning about ${key}`).toBe(true);
+    expect(
+      log.warnings.some((w) => w.includes(`"${key}"`)),
+      `warning about ${key}`,
+    ).toBe(true);
   }
 });
 
 test('keys 0-9 and L select the modes as in the seed, [ and ] step through them', async ({ page }) => {
   await openApp(page, 'model=sphere');
   const cases: [string, string][] = [
-    ['0', 'blinn-phong'], ['1', 'enhanced-blinn-phong'], ['2', 'toon'], ['3', 'enhanced-toon'], ['4', 'gooch'],
-    ['5', 'enhanced-gooch'], ['6', 'curvature'], ['7', 'enhanced-curvature'], ['8', 'normal'], ['9', 'enhanced-normal'], ['l', 'lambert'],
+    ['0', 'blinn-phong'],
+    ['1', 'enhanced-blinn-phong'],
+    ['2', 'toon'],
+    ['3', 'enhanced-toon'],
+    ['4', 'gooch'],
+    ['5', 'enhanced-gooch'],
+    ['6', 'curvature'],
+    ['7', 'enhanced-curvature'],
+    ['8', 'normal'],
+    ['9', 'enhanced-normal'],
+    ['l', 'lambert'],
   ];
   // an empty spot of the canvas (the top left holds the equations button)
   await page.locator('#viewport').click({ position: { x: 20, y: 300 } });
@@ -71,7 +92,17 @@ test('the seed-compatible preset sets one lambda for both uses and G in Blinn-Ph
   await page.locator('.lil-gui button', { hasText: 'seed-compatible' }).click();
   await page.evaluate(() => window.shading.ready());
   const settings = await page.evaluate(() => window.shading.get());
-  expect(settings).toMatchObject({ lambdaSharp: 1.1, lambdaCurv: 1.1, linkLambdas: true, reflectanceScaling: 'blinn-phong-only', curvatureMethod: 'seed', ka: 0.1, kd: 0.6, ks: 0.3, shininess: 32 });
+  expect(settings).toMatchObject({
+    lambdaSharp: 1.1,
+    lambdaCurv: 1.1,
+    linkLambdas: true,
+    reflectanceScaling: 'blinn-phong-only',
+    curvatureMethod: 'seed',
+    ka: 0.1,
+    kd: 0.6,
+    ks: 0.3,
+    shininess: 32,
+  });
   await page.evaluate(() => window.shading.set({ lambdaSharp: 0.7 }));
   expect(await page.evaluate(() => window.shading.get().lambdaCurv)).toBe(0.7);
   // G only in Blinn-Phong: with sharpening off, enhanced toon is plain toon.
@@ -89,7 +120,12 @@ test('changing sigma recomputes the smoothed normals in the Worker and changes t
   const framesWhileSmoothing = await page.evaluate(async () => {
     let frames = 0;
     let counting = true;
-    const count = () => { if (counting) { frames++; requestAnimationFrame(count); } };
+    const count = () => {
+      if (counting) {
+        frames++;
+        requestAnimationFrame(count);
+      }
+    };
     requestAnimationFrame(count);
     await window.shading.set({ sigma: 6 });
     counting = false;

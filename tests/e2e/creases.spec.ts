@@ -34,40 +34,53 @@ interface CrossingPixels {
 
 /** Rows where a horizontal line crosses a crease of more than 60 degrees between two flat faces, seen in the position image. */
 async function findCreaseCrossings(page: Page): Promise<CrossingPixels[]> {
-  return page.evaluate(async ({ near, far }) => {
-    const { data, width, height } = await window.shading.measure('position');
-    const at = (x: number, y: number) => { const o = (y * width + x) * 4; return [data[o], data[o + 1], data[o + 2], data[o + 3]]; };
-    const covered = (x: number, y: number) => x >= 0 && y >= 0 && x < width - 1 && y < height - 1 && at(x, y)[3] > 0.5 && at(x + 1, y)[3] > 0.5 && at(x, y + 1)[3] > 0.5;
-    // The face's normal from the positions of the pixel and its right and upper neighbours.
-    const geometric = (x: number, y: number) => {
-      const p = at(x, y), px = at(x + 1, y), py = at(x, y + 1);
-      const u = [px[0] - p[0], px[1] - p[1], px[2] - p[2]], v = [py[0] - p[0], py[1] - p[1], py[2] - p[2]];
-      const n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
-      const length = Math.hypot(n[0], n[1], n[2]);
-      return [n[0] / length, n[1] / length, n[2] / length];
-    };
-    const angle = (a: number[], b: number[]) => (Math.acos(Math.min(1, Math.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]))) * 180) / Math.PI;
-    const found: { x: number; y: number; fold: number }[] = [];
-    for (let y = 2; y < height - 2; y += 2) {
-      for (let x = far + 2; x < width - far - 2; x++) {
-        let flat = true;
-        for (let d = near; d <= far + 1 && flat; d++) flat = covered(x - d, y) && covered(x + d, y);
-        if (!flat) continue;
-        const left = geometric(x - near, y), right = geometric(x + near, y);
-        const fold = angle(left, right);
-        if (fold < 60) continue;
-        // Each side one flat face over the pixels read (and one more), and the same surface: no depth jump across.
-        for (let d = near; d <= far + 1 && flat; d++) flat = angle(geometric(x - d, y), left) < 1 && angle(geometric(x + d, y), right) < 1;
-        const pixelStep = Math.hypot(...[0, 1, 2].map((i) => at(x - near, y)[i] - at(x - near - 1, y)[i]));
-        const across = Math.hypot(...[0, 1, 2].map((i) => at(x + near, y)[i] - at(x - near, y)[i]));
-        if (flat && across < 4 * near * pixelStep) {
-          found.push({ x, y, fold });
-          x += 2 * far;
+  return page.evaluate(
+    async ({ near, far }) => {
+      const { data, width, height } = await window.shading.measure('position');
+      const at = (x: number, y: number) => {
+        const o = (y * width + x) * 4;
+        return [data[o], data[o + 1], data[o + 2], data[o + 3]];
+      };
+      const covered = (x: number, y: number) =>
+        x >= 0 && y >= 0 && x < width - 1 && y < height - 1 && at(x, y)[3] > 0.5 && at(x + 1, y)[3] > 0.5 && at(x, y + 1)[3] > 0.5;
+      // The face's normal from the positions of the pixel and its right and upper neighbours.
+      const geometric = (x: number, y: number) => {
+        const p = at(x, y),
+          px = at(x + 1, y),
+          py = at(x, y + 1);
+        const u = [px[0] - p[0], px[1] - p[1], px[2] - p[2]],
+          v = [py[0] - p[0], py[1] - p[1], py[2] - p[2]];
+        const n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+        const length = Math.hypot(n[0], n[1], n[2]);
+        return [n[0] / length, n[1] / length, n[2] / length];
+      };
+      const angle = (a: number[], b: number[]) =>
+        (Math.acos(Math.min(1, Math.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]))) * 180) / Math.PI;
+      const found: { x: number; y: number; fold: number }[] = [];
+      for (let y = 2; y < height - 2; y += 2) {
+        for (let x = far + 2; x < width - far - 2; x++) {
+          let flat = true;
+          for (let d = near; d <= far + 1 && flat; d++) flat = covered(x - d, y) && covered(x + d, y);
+          if (!flat) continue;
+          const left = geometric(x - near, y),
+            right = geometric(x + near, y);
+          const fold = angle(left, right);
+          if (fold < 60) continue;
+          // Each side one flat face over the pixels read (and one more), and the same surface: no depth jump across.
+          for (let d = near; d <= far + 1 && flat; d++)
+            flat = angle(geometric(x - d, y), left) < 1 && angle(geometric(x + d, y), right) < 1;
+          const pixelStep = Math.hypot(...[0, 1, 2].map((i) => at(x - near, y)[i] - at(x - near - 1, y)[i]));
+          const across = Math.hypot(...[0, 1, 2].map((i) => at(x + near, y)[i] - at(x - near, y)[i]));
+          if (flat && across < 4 * near * pixelStep) {
+            found.push({ x, y, fold });
+            x += 2 * far;
+          }
         }
       }
-    }
-    return found;
-  }, { near: NEAR, far: FAR });
+      return found;
+    },
+    { near: NEAR, far: FAR },
+  );
 }
 
 interface Reading {
@@ -85,26 +98,39 @@ interface Reading {
 }
 
 async function readCrossings(page: Page, crossings: CrossingPixels[]): Promise<Reading[]> {
-  return page.evaluate(async ({ crossings, near, far }) => {
-    await window.shading.set({ mode: 'normal' });
-    const normals = await window.shading.measure('color');
-    await window.shading.set({ mode: 'enhanced-blinn-phong' });
-    const colours = await window.shading.measure('color');
-    const curvatures = await window.shading.measure('curvature');
-    const { width } = normals;
-    const curvature = (x: number, y: number) => Math.abs(curvatures.data[(y * width + x) * 4]);
-    const normal = (x: number, y: number) => { const o = (y * width + x) * 4; return [0, 1, 2].map((i) => 2 * normals.data[o + i] - 1); };
-    const luminance = (x: number, y: number) => { const o = (y * width + x) * 4; return 0.2126 * colours.data[o] + 0.7152 * colours.data[o + 1] + 0.0722 * colours.data[o + 2]; };
-    const angle = (a: number[], b: number[]) => (Math.acos(Math.min(1, (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / (Math.hypot(a[0], a[1], a[2]) * Math.hypot(b[0], b[1], b[2])))) * 180) / Math.PI;
-    return crossings.map(({ x, y }) => ({
-      acrossNear: angle(normal(x - near, y), normal(x + near, y)),
-      withinFace: Math.max(angle(normal(x - near, y), normal(x - far, y)), angle(normal(x + near, y), normal(x + far, y))),
-      luminanceStep: Math.abs(luminance(x + far, y) - luminance(x - far, y)),
-      curvatureAtEdge: Math.max(curvature(x - 1, y), curvature(x, y), curvature(x + 1, y)),
-      curvatureFar: Math.max(curvature(x - far, y), curvature(x + far, y)),
-      edgeDarkening: Math.max(luminance(x - far, y), luminance(x + far, y)) - Math.min(luminance(x - 1, y), luminance(x, y), luminance(x + 1, y)),
-    }));
-  }, { crossings, near: NEAR, far: FAR });
+  return page.evaluate(
+    async ({ crossings, near, far }) => {
+      await window.shading.set({ mode: 'normal' });
+      const normals = await window.shading.measure('color');
+      await window.shading.set({ mode: 'enhanced-blinn-phong' });
+      const colours = await window.shading.measure('color');
+      const curvatures = await window.shading.measure('curvature');
+      const { width } = normals;
+      const curvature = (x: number, y: number) => Math.abs(curvatures.data[(y * width + x) * 4]);
+      const normal = (x: number, y: number) => {
+        const o = (y * width + x) * 4;
+        return [0, 1, 2].map((i) => 2 * normals.data[o + i] - 1);
+      };
+      const luminance = (x: number, y: number) => {
+        const o = (y * width + x) * 4;
+        return 0.2126 * colours.data[o] + 0.7152 * colours.data[o + 1] + 0.0722 * colours.data[o + 2];
+      };
+      const angle = (a: number[], b: number[]) =>
+        (Math.acos(Math.min(1, (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / (Math.hypot(a[0], a[1], a[2]) * Math.hypot(b[0], b[1], b[2])))) *
+          180) /
+        Math.PI;
+      return crossings.map(({ x, y }) => ({
+        acrossNear: angle(normal(x - near, y), normal(x + near, y)),
+        withinFace: Math.max(angle(normal(x - near, y), normal(x - far, y)), angle(normal(x + near, y), normal(x + far, y))),
+        luminanceStep: Math.abs(luminance(x + far, y) - luminance(x - far, y)),
+        curvatureAtEdge: Math.max(curvature(x - 1, y), curvature(x, y), curvature(x + 1, y)),
+        curvatureFar: Math.max(curvature(x - far, y), curvature(x + far, y)),
+        edgeDarkening:
+          Math.max(luminance(x - far, y), luminance(x + far, y)) - Math.min(luminance(x - 1, y), luminance(x, y), luminance(x + 1, y)),
+      }));
+    },
+    { crossings, near: NEAR, far: FAR },
+  );
 }
 
 /** A size x size crop around (x, yTop) of a snapshot, enlarged 3x (nearest neighbour). */
@@ -112,7 +138,11 @@ function crop3x(pixels: Pixels, x: number, yTop: number, size: number): PNG {
   const out = new PNG({ width: size * 3, height: size * 3 });
   for (let j = 0; j < size * 3; j++) {
     for (let i = 0; i < size * 3; i++) {
-      const [r, g, b] = pixelAt(pixels, Math.min(pixels.width - 1, Math.max(0, x - size / 2 + Math.floor(i / 3))), Math.min(pixels.height - 1, Math.max(0, yTop - size / 2 + Math.floor(j / 3))));
+      const [r, g, b] = pixelAt(
+        pixels,
+        Math.min(pixels.width - 1, Math.max(0, x - size / 2 + Math.floor(i / 3))),
+        Math.min(pixels.height - 1, Math.max(0, yTop - size / 2 + Math.floor(j / 3))),
+      );
       out.data.set([r, g, b, 255], (j * size * 3 + i) * 4);
     }
   }
@@ -121,7 +151,8 @@ function crop3x(pixels: Pixels, x: number, yTop: number, size: number): PNG {
 
 /** Crops side by side in rows: [[a, b], [c, d]] with a 6-px gap. */
 function grid(rows: PNG[][]): Buffer {
-  const cell = rows[0][0].width, gap = 6;
+  const cell = rows[0][0].width,
+    gap = 6;
   const sheet = new PNG({ width: rows[0].length * (cell + gap) - gap, height: rows.length * (cell + gap) - gap });
   sheet.data.fill(255);
   rows.forEach((row, r) => row.forEach((image, c) => PNG.bitblt(image, sheet, 0, 0, cell, cell, c * (cell + gap), r * (cell + gap))));
@@ -130,7 +161,9 @@ function grid(rows: PNG[][]): Buffer {
 
 const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
 
-test("fandisk: hard edges keep each face's flat normal up to the crease, and the enhancement marks the crease with its bend; off, the normals blend", async ({ page }, testInfo) => {
+test("fandisk: hard edges keep each face's flat normal up to the crease, and the enhancement marks the crease with its bend; off, the normals blend", async ({
+  page,
+}, testInfo) => {
   test.skip(!existsSync(fandiskPath), `fandisk.obj not found in ${modelsDir} (set MODELS_DIR to the folder of the scanned models)`);
   const errors: string[] = [];
   page.on('pageerror', (error) => errors.push(error.message));
@@ -139,7 +172,12 @@ test("fandisk: hard edges keep each face's flat normal up to the crease, and the
   await chooseFile(page, { name: 'fandisk.obj', bytes: new Uint8Array(readFileSync(fandiskPath)) });
   // The default 'auto' finds fandisk's creases (unit tests: 700 edges at 60 degrees).
   expect(await page.evaluate(() => window.shading.get().creases)).toBe('auto');
-  expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({ triangleCount: 12_946, vertexCount: 6475 + 710, creaseAngle: 60, creaseEdgeCount: 700 });
+  expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({
+    triangleCount: 12_946,
+    vertexCount: 6475 + 710,
+    creaseAngle: 60,
+    creaseEdgeCount: 700,
+  });
 
   const crossings = await findCreaseCrossings(page);
   expect(crossings.length, 'rows crossing a crease between two flat faces').toBeGreaterThanOrEqual(10);
@@ -153,14 +191,24 @@ test("fandisk: hard edges keep each face's flat normal up to the crease, and the
 
   // Off: the loaded file is prepared again without splitting (still fandisk, not the built-in model).
   await page.evaluate(() => window.shading.set({ creases: 'off' }));
-  expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({ triangleCount: 12_946, vertexCount: 6475, creaseAngle: 0, creaseEdgeCount: 0 });
+  expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({
+    triangleCount: 12_946,
+    vertexCount: 6475,
+    creaseAngle: 0,
+    creaseEdgeCount: 0,
+  });
   const off = await readCrossings(page, crossings);
   const offPictures = [await snapshotOf('normal'), await snapshotOf('enhanced-blinn-phong')];
 
   const range = (values: number[]) => `${Math.min(...values).toFixed(2)}..${Math.max(...values).toFixed(2)}`;
-  console.log(`hard: across ${range(hard.map((r) => r.acrossNear))}, within ${range(hard.map((r) => r.withinFace))}, step ${range(hard.map((r) => r.luminanceStep))}; off: across ${range(off.map((r) => r.acrossNear))}, within ${range(off.map((r) => r.withinFace))}, step ${range(off.map((r) => r.luminanceStep))}; folds ${range(crossings.map((c) => c.fold))}`);
-  const hardStep = median(hard.map((r) => r.luminanceStep)), offStep = median(off.map((r) => r.luminanceStep));
-  console.log(`${crossings.length} crossings; median luminance step FAR px from the edge: hard ${hardStep.toFixed(3)}, off ${offStep.toFixed(3)}; median normal angle across: hard ${median(hard.map((r) => r.acrossNear)).toFixed(1)}, off ${median(off.map((r) => r.acrossNear)).toFixed(1)} degrees`);
+  console.log(
+    `hard: across ${range(hard.map((r) => r.acrossNear))}, within ${range(hard.map((r) => r.withinFace))}, step ${range(hard.map((r) => r.luminanceStep))}; off: across ${range(off.map((r) => r.acrossNear))}, within ${range(off.map((r) => r.withinFace))}, step ${range(off.map((r) => r.luminanceStep))}; folds ${range(crossings.map((c) => c.fold))}`,
+  );
+  const hardStep = median(hard.map((r) => r.luminanceStep)),
+    offStep = median(off.map((r) => r.luminanceStep));
+  console.log(
+    `${crossings.length} crossings; median luminance step FAR px from the edge: hard ${hardStep.toFixed(3)}, off ${offStep.toFixed(3)}; median normal angle across: hard ${median(hard.map((r) => r.acrossNear)).toFixed(1)}, off ${median(off.map((r) => r.acrossNear)).toFixed(1)} degrees`,
+  );
   for (let i = 0; i < crossings.length; i++) {
     const where = `crease crossing at (${crossings[i].x}, ${crossings[i].y}), fold ${crossings[i].fold.toFixed(1)} degrees`;
     // Hard: each face's own flat normal, NEAR pixels from the edge: the normals differ by the fold, and not within a face.
@@ -172,7 +220,9 @@ test("fandisk: hard edges keep each face's flat normal up to the crease, and the
   }
   // ...and the enhancement still marks the crease: its bend (creaseCurvature.ts) is the
   // curvature there, the flat faces have none, and the edge is drawn darker than the faces.
-  console.log(`hard: curvature at the edge ${range(hard.map((r) => r.curvatureAtEdge))}, ${FAR} px in ${range(hard.map((r) => r.curvatureFar))}; edge darkening ${range(hard.map((r) => r.edgeDarkening))}`);
+  console.log(
+    `hard: curvature at the edge ${range(hard.map((r) => r.curvatureAtEdge))}, ${FAR} px in ${range(hard.map((r) => r.curvatureFar))}; edge darkening ${range(hard.map((r) => r.edgeDarkening))}`,
+  );
   expect(median(hard.map((r) => r.curvatureAtEdge))).toBeGreaterThan(10 * Math.max(1, median(hard.map((r) => r.curvatureFar))));
   expect(median(hard.map((r) => r.edgeDarkening))).toBeGreaterThan(0.1);
   expect(median(off.map((r) => r.acrossNear))).toBeLessThan(median(crossings.map((c) => c.fold)) - 30);
@@ -181,7 +231,10 @@ test("fandisk: hard edges keep each face's flat normal up to the crease, and the
   const yTop = hardPictures[0].height - 1 - middle.y;
   const sheet = grid([0, 1].map((row) => [crop3x(hardPictures[row], middle.x, yTop, 64), crop3x(offPictures[row], middle.x, yTop, 64)]));
   writeFileSync(testInfo.outputPath('fandisk-crease-3x.png'), sheet);
-  await testInfo.attach('fandisk crease, 3x: normal view and enhanced Blinn-Phong; hard edges auto (left) and off (right)', { body: sheet, contentType: 'image/png' });
+  await testInfo.attach('fandisk crease, 3x: normal view and enhanced Blinn-Phong; hard edges auto (left) and off (right)', {
+    body: sheet,
+    contentType: 'image/png',
+  });
 
   expect(await shownMessages(page)).toEqual([]);
   expect(errors).toEqual([]);
@@ -190,7 +243,12 @@ test("fandisk: hard edges keep each face's flat normal up to the crease, and the
 test('the crease setting comes from the URL, and a change while a new model is being prepared applies to that model', async ({ page }) => {
   // A 200-triangle capsule: 100 edges above 30 degrees, none above 60 (npm run measure:creases).
   await openApp(page, 'model=capsule&tessellation=200&creases=on&creaseAngle=30');
-  expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({ triangleCount: 180, vertexCount: 92 + 110, creaseAngle: 30, creaseEdgeCount: 100 });
+  expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({
+    triangleCount: 180,
+    vertexCount: 92 + 110,
+    creaseAngle: 30,
+    creaseEdgeCount: 100,
+  });
   await page.evaluate(() => window.shading.set({ creases: 'off' }));
   expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({ vertexCount: 92, creaseAngle: 0, creaseEdgeCount: 0 });
 
@@ -206,6 +264,10 @@ test('the crease setting comes from the URL, and a change while a new model is b
     const creaseChange = window.shading.set({ creases: 'off' });
     await Promise.all([modelChange, creaseChange]);
   });
-  expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({ triangleCount: 81_920, vertexCount: 40_962, creaseEdgeCount: 0 });
+  expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({
+    triangleCount: 81_920,
+    vertexCount: 40_962,
+    creaseEdgeCount: 0,
+  });
   expect(await shownMessages(page)).toEqual([]);
 });

@@ -15,10 +15,17 @@ test.afterAll(() => closeHost());
 async function openHost(page: Page, baseURL: string, appQuery = ''): Promise<void> {
   const app = new URL(`./index.html${appQuery}`, baseURL).href;
   await page.goto(`${HOST}/embed-example.html?app=${encodeURIComponent(app)}`);
-  await page.waitForFunction(() => (window as unknown as { embedHost?: { events: { type: string }[] } }).embedHost?.events.some((e) => e.type === 'ready'), null, { timeout: 60_000 });
+  await page.waitForFunction(
+    () => (window as unknown as { embedHost?: { events: { type: string }[] } }).embedHost?.events.some((e) => e.type === 'ready'),
+    null,
+    { timeout: 60_000 },
+  );
 }
 
-type Host = { send(m: object): Promise<{ type: string; value?: any; message?: string }>; postRaw(m: unknown, ms?: number): Promise<{ type: string; message?: string } | null> };
+type Host = {
+  send(m: object): Promise<{ type: string; value?: any; message?: string }>;
+  postRaw(m: unknown, ms?: number): Promise<{ type: string; message?: string } | null>;
+};
 
 test('a host page on another origin drives the app: get, set, snapshot', async ({ page, baseURL }) => {
   const chunks: string[] = [];
@@ -30,7 +37,13 @@ test('a host page on another origin drives the app: get, set, snapshot', async (
     const set = await host.send({ type: 'set', patch: { mode: 'enhanced-gooch', sigma: 3 } });
     const snapshot = await host.send({ type: 'snapshot' });
     const invalid = await host.send({ type: 'set', patch: { mode: 'no-such-mode' } });
-    return { before: before.value.mode, after: set.value.mode, sigma: set.value.sigma, snapshot: String(snapshot.value).slice(0, 22), invalidMode: invalid.value.mode };
+    return {
+      before: before.value.mode,
+      after: set.value.mode,
+      sigma: set.value.sigma,
+      snapshot: String(snapshot.value).slice(0, 22),
+      invalidMode: invalid.value.mode,
+    };
   });
   expect(results.before).toBe('enhanced-blinn-phong');
   expect(results.after).toBe('enhanced-gooch');
@@ -66,7 +79,8 @@ test('malformed, oversized and cyclic messages get an error reply, and the app k
 });
 
 test('origins= limits who may talk: unlisted origins get nothing; by default others may read but not set', async ({ page, baseURL }) => {
-  const host = (appQuery: string) => `${HOST}/embed-example.html?trust=0&app=${encodeURIComponent(new URL(`./index.html${appQuery}`, baseURL).href)}`;
+  const host = (appQuery: string) =>
+    `${HOST}/embed-example.html?trust=0&app=${encodeURIComponent(new URL(`./index.html${appQuery}`, baseURL).href)}`;
 
   // Only https://allowed.example may talk: this host hears nothing, not even 'ready'.
   await page.goto(host('?origins=https://allowed.example'));
@@ -80,7 +94,11 @@ test('origins= limits who may talk: unlisted origins get nothing; by default oth
 
   // No origins=: any origin may read, only the app's own may set.
   await page.goto(host(''));
-  await page.waitForFunction(() => (window as unknown as { embedHost: { events: { type: string }[] } }).embedHost.events.some((e) => e.type === 'ready'), null, { timeout: 60_000 });
+  await page.waitForFunction(
+    () => (window as unknown as { embedHost: { events: { type: string }[] } }).embedHost.events.some((e) => e.type === 'ready'),
+    null,
+    { timeout: 60_000 },
+  );
   const readOnly = await page.evaluate(async () => {
     const embedHost = (window as unknown as { embedHost: Host }).embedHost;
     return { get: await embedHost.send({ type: 'get' }), set: await embedHost.send({ type: 'set', patch: { mode: 'toon' } }) };

@@ -44,50 +44,76 @@ function watch(page: Page): { warnings: string[]; uncaught: string[] } {
 async function openHost(page: Page, baseURL: string, appQuery: string, { trust = true, waitReady = true } = {}): Promise<void> {
   const app = new URL(`./index.html${appQuery}`, baseURL).href;
   await page.goto(`${HOST}/embed-example.html?${trust ? '' : 'trust=0&'}app=${encodeURIComponent(app)}`);
-  if (waitReady) await page.waitForFunction(() => (window as unknown as { embedHost?: Host }).embedHost?.events.some((e) => e.type === 'ready'), null, { timeout: 60_000 });
+  if (waitReady)
+    await page.waitForFunction(() => (window as unknown as { embedHost?: Host }).embedHost?.events.some((e) => e.type === 'ready'), null, {
+      timeout: 60_000,
+    });
 }
 
 const host = (page: Page) => ({
   send: (m: object) => page.evaluate((message) => (window as unknown as { embedHost: Host }).embedHost.send(message), m),
 });
 
-test('origins= entries that are not origins are dropped with a warning, and the listed origins after them still hear the app', async ({ page, baseURL }) => {
+test('origins= entries that are not origins are dropped with a warning, and the listed origins after them still hear the app', async ({
+  page,
+  baseURL,
+}) => {
   const log = watch(page);
   // embed-example with trust=0 passes the app's own origins=: three non-origins, then this host
-  await openHost(page, baseURL!, `?embed=1&origins=${encodeURIComponent(`http://a:99999,http://[,http://127.0.0.1:4332.evil.com,${HOST}`)}`, { trust: false });
+  await openHost(
+    page,
+    baseURL!,
+    `?embed=1&origins=${encodeURIComponent(`http://a:99999,http://[,http://127.0.0.1:4332.evil.com,${HOST}`)}`,
+    { trust: false },
+  );
   const reply = await host(page).send({ type: 'set', patch: { mode: 'toon' } });
   expect(reply.type).toBe('result'); // the listed host may write
   expect(reply.value.mode).toBe('toon');
   for (const entry of ['http://a:99999', 'http://[', 'http://127.0.0.1:4332.evil.com']) {
-    expect(log.warnings.some((w) => w.includes(`origins: "${entry}" is not an origin`)), entry).toBe(true);
+    expect(
+      log.warnings.some((w) => w.includes(`origins: "${entry}" is not an origin`)),
+      entry,
+    ).toBe(true);
   }
   expect(log.uncaught).toEqual([]);
 });
 
-test('a host whose origin is null may read (replies go to "*"), may not set (an error with its id), and gets nothing when origins= leaves it out', async ({ page, baseURL }, testInfo) => {
+test('a host whose origin is null may read (replies go to "*"), may not set (an error with its id), and gets nothing when origins= leaves it out', async ({
+  page,
+  baseURL,
+}, testInfo) => {
   const log = watch(page);
   const app = (query: string) => new URL(`./index.html?embed=1${query}`, baseURL).href;
   // a file:// page has an opaque origin ("null"), as data: pages and sandboxed frames do (a
   // data: page may not frame a loopback address, and a sandbox would be inherited by the app)
   const openNullHost = async (src: string) => {
     const file = testInfo.outputPath(`null-host-${Date.now()}.html`);
-    writeFileSync(file, `<iframe id="f" src="${src}" width="200" height="150"></iframe><script>
+    writeFileSync(
+      file,
+      `<iframe id="f" src="${src}" width="200" height="150"></iframe><script>
       window.replies = []; window.addEventListener('message', (e) => window.replies.push(e.data));
       window.ask = (m) => document.getElementById('f').contentWindow.postMessage(m, '*');
-    </script>`);
+    </script>`,
+    );
     await page.goto(pathToFileURL(file).href);
     expect(await page.evaluate(() => window.origin)).toBe('null');
   };
   const appFrame = () => page.frames().find((f) => f.url().startsWith(new URL(baseURL!).origin));
 
   await openNullHost(app(''));
-  await page.waitForFunction(() => (window as unknown as { replies: Reply[] }).replies.some((r) => r.type === 'ready'), null, { timeout: 60_000 });
+  await page.waitForFunction(() => (window as unknown as { replies: Reply[] }).replies.some((r) => r.type === 'ready'), null, {
+    timeout: 60_000,
+  });
   await page.evaluate(() => {
     const w = window as unknown as { ask(m: object): void };
     w.ask({ type: 'get', id: 'read-1' });
     w.ask({ type: 'set', id: 'write-1', patch: { mode: 'toon' } });
   });
-  await page.waitForFunction(() => (window as unknown as { replies: Reply[] }).replies.filter((r) => r.id !== undefined).length === 2, null, { timeout: 30_000 });
+  await page.waitForFunction(
+    () => (window as unknown as { replies: Reply[] }).replies.filter((r) => r.id !== undefined).length === 2,
+    null,
+    { timeout: 30_000 },
+  );
   const replies = await page.evaluate(() => (window as unknown as { replies: Reply[] }).replies.filter((r) => r.id !== undefined));
   expect(replies.find((r) => r.id === 'read-1')).toMatchObject({ type: 'result', value: { mode: 'enhanced-blinn-phong' } });
   expect(replies.find((r) => r.id === 'write-1')).toMatchObject({ type: 'error' });
@@ -100,12 +126,21 @@ test('a host whose origin is null may read (replies go to "*"), may not set (an 
   await appFrame()!.evaluate(() => window.shading.ready());
   await page.evaluate(() => (window as unknown as { ask(m: object): void }).ask({ type: 'get', id: 'ignored' }));
   // messages are delivered in order: once the app's frame has one posted after the host's, the host's was handled
-  await appFrame()!.evaluate(() => new Promise((resolve) => { window.addEventListener('message', resolve, { once: true }); window.postMessage({ type: 'get' }, '*'); }));
+  await appFrame()!.evaluate(
+    () =>
+      new Promise((resolve) => {
+        window.addEventListener('message', resolve, { once: true });
+        window.postMessage({ type: 'get' }, '*');
+      }),
+  );
   expect(await page.evaluate(() => (window as unknown as { replies: Reply[] }).replies.length)).toBe(0);
   expect(log.uncaught).toEqual([]);
 });
 
-test('inside sandbox="allow-scripts" the embed says which sandbox flags it needs; with allow-same-origin it runs', async ({ page, baseURL }) => {
+test('inside sandbox="allow-scripts" the embed says which sandbox flags it needs; with allow-same-origin it runs', async ({
+  page,
+  baseURL,
+}) => {
   const app = new URL('./index.html?embed=1', baseURL).href;
   pageHtml = `<!doctype html><iframe id="strict" sandbox="allow-scripts" src="${app}" width="400" height="300"></iframe>
     <iframe id="enough" sandbox="allow-scripts allow-same-origin" src="${app}" width="200" height="150"></iframe>`;
@@ -121,7 +156,10 @@ test('inside sandbox="allow-scripts" the embed says which sandbox flags it needs
 
 const PROTOTYPE_KEYS = ['__proto__', 'constructor', 'toString', 'valueOf', 'hasOwnProperty'];
 
-test('keys named like Object.prototype members are refused with the usual warning: set patches, ?preset= and URL keys', async ({ page, baseURL }) => {
+test('keys named like Object.prototype members are refused with the usual warning: set patches, ?preset= and URL keys', async ({
+  page,
+  baseURL,
+}) => {
   const log = watch(page);
   const query = PROTOTYPE_KEYS.map((k) => `${k}=1`).join('&');
   await openHost(page, baseURL!, `?embed=1&preset=__proto__&${query}`);
@@ -137,11 +175,19 @@ test('keys named like Object.prototype members are refused with the usual warnin
     expect(log.warnings.filter((w) => w.includes(`unknown setting "${key}" ignored`)).length, key).toBe(2);
   }
   const frame = page.frames().find((f) => f.url().startsWith(new URL(baseURL!).origin))!;
-  expect(await frame.evaluate(() => Object.keys(Object.prototype).length + Object.getOwnPropertyNames(Object.prototype).filter((n) => /^\d|sigma|mode/.test(n)).length)).toBe(0);
+  expect(
+    await frame.evaluate(
+      () =>
+        Object.keys(Object.prototype).length + Object.getOwnPropertyNames(Object.prototype).filter((n) => /^\d|sigma|mode/.test(n)).length,
+    ),
+  ).toBe(0);
   expect(log.uncaught).toEqual([]);
 });
 
-test('binary payloads and oversized structures are refused before they are walked, and the refusal carries the id', async ({ page, baseURL }) => {
+test('binary payloads and oversized structures are refused before they are walked, and the refusal carries the id', async ({
+  page,
+  baseURL,
+}) => {
   await openHost(page, baseURL!, '?embed=1');
   const results = await page.evaluate(async () => {
     const embedHost = (window as unknown as { embedHost: Host }).embedHost;
@@ -169,10 +215,18 @@ test('binary payloads and oversized structures are refused before they are walke
   expect(results.cyclic.message).toContain('cyclic');
   for (const reply of Object.values(results).filter((r) => typeof r === 'object')) expect(typeof (reply as Reply).id).toBe('number');
   expect(results.stillWorks).toBe(2); // none of the refused patches applied
-  console.log(`[embed messages] refusal round trips (ms, shared machine, not asserted): ${Object.entries(results).filter(([, r]) => typeof r === 'object').map(([k, r]) => `${k} ${(r as { milliseconds: number }).milliseconds.toFixed(0)}`).join(', ')}`);
+  console.log(
+    `[embed messages] refusal round trips (ms, shared machine, not asserted): ${Object.entries(results)
+      .filter(([, r]) => typeof r === 'object')
+      .map(([k, r]) => `${k} ${(r as { milliseconds: number }).milliseconds.toFixed(0)}`)
+      .join(', ')}`,
+  );
 });
 
-test('warnings name the real value (NaN, Infinity), a 100 KB model URL is shortened in the page, and 10,000 unknown URL parameters give a few warnings', async ({ page, baseURL }) => {
+test('warnings name the real value (NaN, Infinity), a 100 KB model URL is shortened in the page, and 10,000 unknown URL parameters give a few warnings', async ({
+  page,
+  baseURL,
+}) => {
   const log = watch(page);
   await openHost(page, baseURL!, '?embed=1');
   await page.evaluate(async () => {
@@ -189,11 +243,14 @@ test('warnings name the real value (NaN, Infinity), a 100 KB model URL is shorte
   // it is dropped on the page as a link, which the app loads like ?model=<url>
   await page.goto('./');
   await page.waitForFunction(() => window.shading !== undefined);
-  await page.evaluate((url) => {
-    const transfer = new DataTransfer();
-    transfer.setData('text/uri-list', url);
-    document.getElementById('app')!.dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }));
-  }, `http://127.0.0.1:9/${'a'.repeat(100_000)}.obj`);
+  await page.evaluate(
+    (url) => {
+      const transfer = new DataTransfer();
+      transfer.setData('text/uri-list', url);
+      document.getElementById('app')!.dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }));
+    },
+    `http://127.0.0.1:9/${'a'.repeat(100_000)}.obj`,
+  );
   const status = page.locator('.status-message').last();
   await expect(status).toBeVisible({ timeout: 60_000 });
   const text = (await status.textContent()) ?? '';
@@ -223,7 +280,10 @@ test('warnings name the real value (NaN, Infinity), a 100 KB model URL is shorte
   expect(log.uncaught).toEqual([]);
 });
 
-test('the contract: a reader origin that sends set gets an error with its id; an origin with no access gets nothing', async ({ page, baseURL }) => {
+test('the contract: a reader origin that sends set gets an error with its id; an origin with no access gets nothing', async ({
+  page,
+  baseURL,
+}) => {
   // no origins=: this host (another origin) may read, not write
   await openHost(page, baseURL!, '?embed=1', { trust: false });
   const refused = await host(page).send({ type: 'set', patch: { mode: 'toon' } });

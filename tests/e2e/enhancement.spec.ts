@@ -35,7 +35,8 @@ async function localContrast(page: import('@playwright/test').Page): Promise<num
     const image = await window.shading.measure('color');
     const { width, height, data } = image;
     const luminance = new Float32Array(width * height);
-    for (let i = 0; i < width * height; i++) luminance[i] = data[4 * i + 3] === 1 ? 0.299 * data[4 * i] + 0.587 * data[4 * i + 1] + 0.114 * data[4 * i + 2] : NaN;
+    for (let i = 0; i < width * height; i++)
+      luminance[i] = data[4 * i + 3] === 1 ? 0.299 * data[4 * i] + 0.587 * data[4 * i + 1] + 0.114 * data[4 * i + 2] : NaN;
     let sum = 0;
     let count = 0;
     for (let y = 1; y < height - 1; y++) {

@@ -47,7 +47,11 @@ for (const estimator of ESTIMATORS) {
     await openApp(page, `model=bumpy&curvatureMethod=${estimator}&lambdaCurv=0.3`);
     const result = await page.evaluate(async () => {
       const out: Record<string, { finite: boolean; meanDifference: number }> = {};
-      for (const [plain, enhanced] of [['blinn-phong', 'enhanced-blinn-phong'], ['toon', 'enhanced-toon'], ['gooch', 'enhanced-gooch']]) {
+      for (const [plain, enhanced] of [
+        ['blinn-phong', 'enhanced-blinn-phong'],
+        ['toon', 'enhanced-toon'],
+        ['gooch', 'enhanced-gooch'],
+      ]) {
         await window.shading.set({ mode: plain as never });
         const a = await window.shading.measure('color');
         await window.shading.set({ mode: enhanced as never });

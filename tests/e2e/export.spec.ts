@@ -6,7 +6,16 @@
 import { test, expect, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { readFile } from 'node:fs/promises';
-import { openApp, snapshotPixels, compareImages, expectCleanConsole, canvasScreenshot, waitForStillFrame, agreementAwayFromEdges, type Pixels } from './support/appPage.ts';
+import {
+  openApp,
+  snapshotPixels,
+  compareImages,
+  expectCleanConsole,
+  canvasScreenshot,
+  waitForStillFrame,
+  agreementAwayFromEdges,
+  type Pixels,
+} from './support/appPage.ts';
 import { chooseFile } from './support/badInputCorpus.ts';
 import { readTextChunks } from '../../src/export/pngText.ts';
 import { figureLayout } from '../../src/export/figureLayout.ts';
@@ -33,7 +42,10 @@ async function openExportFolder(page: Page): Promise<void> {
 /** Picks the scale in the Export folder, presses the button and returns the decoded download. */
 async function saveThroughPanel(page: Page, button: 'save PNG' | 'save figure', scale: '1x' | '2x' | '4x'): Promise<Saved> {
   await openExportFolder(page);
-  await page.locator('.lil-controller', { has: page.locator('.lil-name', { hasText: /^scale$/ }) }).locator('select').selectOption({ label: scale });
+  await page
+    .locator('.lil-controller', { has: page.locator('.lil-name', { hasText: /^scale$/ }) })
+    .locator('select')
+    .selectOption({ label: scale });
   const downloaded = page.waitForEvent('download', { timeout: 110_000 });
   await page.locator('.lil-gui button', { hasText: button }).click();
   const download = await downloaded;
@@ -41,7 +53,12 @@ async function saveThroughPanel(page: Page, button: 'save PNG' | 'save figure', 
   const bytes = await readFile(await download.path());
   const png = PNG.sync.read(bytes);
   const text = Object.fromEntries(readTextChunks(new Uint8Array(bytes)).map((entry) => [entry.keyword, entry.text]));
-  return { fileName: download.suggestedFilename(), notices, pixels: { width: png.width, height: png.height, data: new Uint8Array(png.data) }, text };
+  return {
+    fileName: download.suggestedFilename(),
+    notices,
+    pixels: { width: png.width, height: png.height, data: new Uint8Array(png.data) },
+    text,
+  };
 }
 
 /** Each 2 x 2 block averaged (sRGB values as stored, like a plain image resize). */
@@ -53,7 +70,13 @@ function halve(image: Pixels): Pixels {
     for (let x = 0; x < width; x++) {
       for (let c = 0; c < 4; c++) {
         let sum = 0;
-        for (const [dx, dy] of [[0, 0], [1, 0], [0, 1], [1, 1]]) sum += image.data[4 * ((2 * y + dy) * image.width + 2 * x + dx) + c];
+        for (const [dx, dy] of [
+          [0, 0],
+          [1, 0],
+          [0, 1],
+          [1, 1],
+        ])
+          sum += image.data[4 * ((2 * y + dy) * image.width + 2 * x + dx) + c];
         data[4 * (y * width + x) + c] = Math.round(sum / 4);
       }
     }
@@ -63,19 +86,27 @@ function halve(image: Pixels): Pixels {
 
 function crop(image: Pixels, x0: number, y0: number, width: number, height: number): Pixels {
   const data = new Uint8Array(width * height * 4);
-  for (let y = 0; y < height; y++) data.set(image.data.subarray(4 * ((y0 + y) * image.width + x0), 4 * ((y0 + y) * image.width + x0 + width)), 4 * y * width);
+  for (let y = 0; y < height; y++)
+    data.set(image.data.subarray(4 * ((y0 + y) * image.width + x0), 4 * ((y0 + y) * image.width + x0 + width)), 4 * y * width);
   return { width, height, data };
 }
 
 /** Mean absolute difference over RGB, in 0-255 levels. */
 function meanDifference(a: Pixels, b: Pixels): number {
   let sum = 0;
-  for (let i = 0; i < a.data.length; i += 4) sum += Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) + Math.abs(a.data[i + 2] - b.data[i + 2]);
+  for (let i = 0; i < a.data.length; i += 4)
+    sum += Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) + Math.abs(a.data[i + 2] - b.data[i + 2]);
   return sum / ((a.data.length / 4) * 3);
 }
 
 /** Columns [first, last] of a region holding dark (text) pixels, or null when it holds none. */
-function inkColumns(image: Pixels, x0: number, y0: number, width: number, height: number): { first: number; last: number; count: number } | null {
+function inkColumns(
+  image: Pixels,
+  x0: number,
+  y0: number,
+  width: number,
+  height: number,
+): { first: number; last: number; count: number } | null {
   let first = Infinity;
   let last = -Infinity;
   let count = 0;
@@ -92,15 +123,24 @@ function inkColumns(image: Pixels, x0: number, y0: number, width: number, height
   return count > 0 ? { first, last, count } : null;
 }
 
-test('PNG at 1x, 2x and 4x: exactly scale x the canvas, rendered at that size; 1x equals the screen (its still frame away from edges), 2x halved equals 1x', async ({ page }) => {
+test('PNG at 1x, 2x and 4x: exactly scale x the canvas, rendered at that size; 1x equals the screen (its still frame away from edges), 2x halved equals 1x', async ({
+  page,
+}) => {
   const log = await openApp(page, 'model=bumpy&mode=enhanced-gooch');
-  const canvas = await page.evaluate(() => ({ width: document.getElementById('viewport')!.clientWidth, height: document.getElementById('viewport')!.clientHeight }));
+  const canvas = await page.evaluate(() => ({
+    width: document.getElementById('viewport')!.clientWidth,
+    height: document.getElementById('viewport')!.clientHeight,
+  }));
   expect(canvas).toEqual({ width: 800, height: 600 });
 
   const one = await saveThroughPanel(page, 'save PNG', '1x');
   const two = await saveThroughPanel(page, 'save PNG', '2x');
   const four = await saveThroughPanel(page, 'save PNG', '4x');
-  expect([one, two, four].map((s) => [s.pixels.width, s.pixels.height])).toEqual([[800, 600], [1600, 1200], [3200, 2400]]);
+  expect([one, two, four].map((s) => [s.pixels.width, s.pixels.height])).toEqual([
+    [800, 600],
+    [1600, 1200],
+    [3200, 2400],
+  ]);
   expect([one, two, four].map((s) => s.fileName)).toEqual([
     'gbs_enhanced-gooch_bumpy_s2-ls2-lc0p08-a2_1x.png',
     'gbs_enhanced-gooch_bumpy_s2-ls2-lc0p08-a2_2x.png',
@@ -114,8 +154,10 @@ test('PNG at 1x, 2x and 4x: exactly scale x the canvas, rendered at that size; 1
   // hidden): the same away from edges, smoother at them
   await waitForStillFrame(page);
   const screen = agreementAwayFromEdges(one.pixels, await canvasScreenshot(page), 2);
-  console.log(`1x export vs the 1x frame: max difference ${drawn.maxDifference}, ${(100 * drawn.differingFraction).toFixed(3)} % of pixels differ by > 2; ` +
-    `vs the still frame on screen: ${(100 * screen.differing).toFixed(3)} % of ${screen.compared} pixels away from edges differ by > 2`);
+  console.log(
+    `1x export vs the 1x frame: max difference ${drawn.maxDifference}, ${(100 * drawn.differingFraction).toFixed(3)} % of pixels differ by > 2; ` +
+      `vs the still frame on screen: ${(100 * screen.differing).toFixed(3)} % of ${screen.compared} pixels away from edges differ by > 2`,
+  );
   expect(drawn.differingFraction).toBeLessThan(0.001);
   expect(screen.compared).toBeGreaterThan(50_000);
   expect(screen.differing).toBeLessThan(0.001);
@@ -127,28 +169,38 @@ test('PNG at 1x, 2x and 4x: exactly scale x the canvas, rendered at that size; 1
   const quarterOfFour = halve(halve(four.pixels));
   const twoVsOne = meanDifference(halfOfTwo, one.pixels);
   const fourVsOne = meanDifference(quarterOfFour, one.pixels);
-  const plainVsEnhanced = await page.evaluate(() => window.shading.set({ mode: 'gooch' })).then(() => snapshotPixels(page)).then((plain) => meanDifference(plain, one.pixels));
+  const plainVsEnhanced = await page
+    .evaluate(() => window.shading.set({ mode: 'gooch' }))
+    .then(() => snapshotPixels(page))
+    .then((plain) => meanDifference(plain, one.pixels));
   const uniformBlocks = (image: Pixels) => {
     let uniform = 0;
-    for (let y = 0; y < image.height; y += 2) for (let x = 0; x < image.width; x += 2) {
-      const at = (dx: number, dy: number) => 4 * ((y + dy) * image.width + x + dx);
-      if ([at(1, 0), at(0, 1), at(1, 1)].every((j) => [0, 1, 2].every((c) => image.data[j + c] === image.data[at(0, 0) + c]))) uniform++;
-    }
+    for (let y = 0; y < image.height; y += 2)
+      for (let x = 0; x < image.width; x += 2) {
+        const at = (dx: number, dy: number) => 4 * ((y + dy) * image.width + x + dx);
+        if ([at(1, 0), at(0, 1), at(1, 1)].every((j) => [0, 1, 2].every((c) => image.data[j + c] === image.data[at(0, 0) + c]))) uniform++;
+      }
     return uniform / ((image.width / 2) * (image.height / 2));
   };
   const modelBlocks = uniformBlocks(crop(two.pixels, 500, 200, 600, 800));
-  console.log(`mean |difference| (0-255): 2x halved vs 1x ${twoVsOne.toFixed(3)}, 4x quartered vs 1x ${fourVsOne.toFixed(3)}, Gooch vs enhanced Gooch ${plainVsEnhanced.toFixed(3)}; uniform 2x2 blocks on the model at 2x: ${(100 * modelBlocks).toFixed(1)} %`);
+  console.log(
+    `mean |difference| (0-255): 2x halved vs 1x ${twoVsOne.toFixed(3)}, 4x quartered vs 1x ${fourVsOne.toFixed(3)}, Gooch vs enhanced Gooch ${plainVsEnhanced.toFixed(3)}; uniform 2x2 blocks on the model at 2x: ${(100 * modelBlocks).toFixed(1)} %`,
+  );
   expect(twoVsOne).toBeLessThan(1.5);
   expect(fourVsOne).toBeLessThan(1.5);
   expect(plainVsEnhanced, 'the measure tells different pictures apart').toBeGreaterThan(4 * Math.max(twoVsOne, fourVsOne));
   expect(modelBlocks).toBeLessThan(0.5);
 
   // the app is back at its own size and picture
-  expect(await page.evaluate(() => [document.getElementById('viewport') as HTMLCanvasElement].map((c) => [c.width, c.height])[0])).toEqual([800, 600]);
+  expect(await page.evaluate(() => [document.getElementById('viewport') as HTMLCanvasElement].map((c) => [c.width, c.height])[0])).toEqual([
+    800, 600,
+  ]);
   expectCleanConsole(log);
 });
 
-test('comparison layouts export as shown: split, side by side and difference at 1x equal the screen (its still frame away from edges), 2x has twice the size', async ({ page }) => {
+test('comparison layouts export as shown: split, side by side and difference at 1x equal the screen (its still frame away from edges), 2x has twice the size', async ({
+  page,
+}) => {
   await openApp(page, 'model=torus&mode=enhanced-toon&compare=split&splitPosition=0.4&left.lambdaCurv=0');
   const cases: [string, string][] = [
     ['split', 'gbs_toon-vs-enhanced-toon-split_torus_s2-ls2-lc0p08-a2_1x.png'],
@@ -163,15 +215,33 @@ test('comparison layouts export as shown: split, side by side and difference at 
     await waitForStillFrame(page);
     const atRest = agreementAwayFromEdges(one.pixels, await canvasScreenshot(page), 2);
     const two = await saveThroughPanel(page, 'save PNG', '2x');
-    results.push({ layout, fileName: one.fileName === fileName ? 'as expected' : one.fileName, differing: compareImages(one.pixels, drawn, 2).differingFraction, differingAtRest: atRest.compared > 100_000 ? atRest.differing : NaN, twoSize: [two.pixels.width, two.pixels.height], title: one.text.Title });
+    results.push({
+      layout,
+      fileName: one.fileName === fileName ? 'as expected' : one.fileName,
+      differing: compareImages(one.pixels, drawn, 2).differingFraction,
+      differingAtRest: atRest.compared > 100_000 ? atRest.differing : NaN,
+      twoSize: [two.pixels.width, two.pixels.height],
+      title: one.text.Title,
+    });
   }
-  console.log(results.map((r) => `${r.layout}: ${(100 * r.differing).toFixed(3)} % differ from the 1x frame, ${(100 * r.differingAtRest).toFixed(3)} % of those away from edges from the still frame`).join('; '));
+  console.log(
+    results
+      .map(
+        (r) =>
+          `${r.layout}: ${(100 * r.differing).toFixed(3)} % differ from the 1x frame, ${(100 * r.differingAtRest).toFixed(3)} % of those away from edges from the still frame`,
+      )
+      .join('; '),
+  );
   expect(results.map((r) => r.fileName)).toEqual(['as expected', 'as expected', 'as expected']);
   expect(results.every((r) => r.differing < 0.001)).toBe(true);
   // (the difference view's thin lines: 2x2 samples find some a 1x pixel's one sample misses,
   // measured 0.1 % of these pixels on the torus; NaN, too few pixels compared, fails too)
   expect(results.every((r) => r.differingAtRest < 0.003)).toBe(true);
-  expect(results.map((r) => r.twoSize)).toEqual([[1600, 1200], [1600, 1200], [1600, 1200]]);
+  expect(results.map((r) => r.twoSize)).toEqual([
+    [1600, 1200],
+    [1600, 1200],
+    [1600, 1200],
+  ]);
   expect(results.map((r) => r.title)).toEqual([
     'Toon | Enhanced toon (split view) on torus',
     'Toon | Enhanced toon (side by side) on torus',
@@ -179,12 +249,28 @@ test('comparison layouts export as shown: split, side by side and difference at 
   ]);
 });
 
-test('the PNG carries the state: its permalink reproduces every setting, its Settings JSON is exact', async ({ page, context, baseURL }) => {
+test('the PNG carries the state: its permalink reproduces every setting, its Settings JSON is exact', async ({
+  page,
+  context,
+  baseURL,
+}) => {
   await openApp(page);
   await page.evaluate(() =>
     window.shading.set({
-      model: 'capsule', mode: 'enhanced-toon', sigma: 3.5, lambdaSharp: 1.25, lambdaCurv: 0.2, alpha: 1.5, toonQ: 5, goochWarm: '#ff8800',
-      cameraAzimuth: 33, cameraElevation: -12, cameraDistance: 3.2, lightAzimuth: 100, compare: 'side-by-side', left: { sigma: 0.5, lambdaCurv: 0 },
+      model: 'capsule',
+      mode: 'enhanced-toon',
+      sigma: 3.5,
+      lambdaSharp: 1.25,
+      lambdaCurv: 0.2,
+      alpha: 1.5,
+      toonQ: 5,
+      goochWarm: '#ff8800',
+      cameraAzimuth: 33,
+      cameraElevation: -12,
+      cameraDistance: 3.2,
+      lightAzimuth: 100,
+      compare: 'side-by-side',
+      left: { sigma: 0.5, lambdaCurv: 0 },
     }),
   );
   const state = await page.evaluate(() => window.shading.get());
@@ -194,7 +280,16 @@ test('the PNG carries the state: its permalink reproduces every setting, its Set
     return String(gl.getParameter(gl.getExtension('WEBGL_debug_renderer_info')!.UNMASKED_RENDERER_WEBGL));
   });
 
-  expect(Object.keys(saved.text)).toEqual(['Title', 'Software', 'Renderer', 'Creation Time', 'Description', 'Permalink query', 'Permalink', 'Settings']);
+  expect(Object.keys(saved.text)).toEqual([
+    'Title',
+    'Software',
+    'Renderer',
+    'Creation Time',
+    'Description',
+    'Permalink query',
+    'Permalink',
+    'Settings',
+  ]);
   expect(saved.text.Software).toContain(`Geometry-based shading ${version}`);
   expect(saved.text.Renderer).toBe(renderer);
   expect(Math.abs(Date.parse(saved.text['Creation Time']) - Date.now())).toBeLessThan(120_000);
@@ -245,10 +340,20 @@ test('file names: model, mode, parameters and scale in safe characters, also for
   expectCleanConsole(log);
 });
 
-test('figure: Blinn-Phong, toon, Gooch (rows) x plain, enhanced (columns), each cell the direct render of its mode, labelled', async ({ page }) => {
+test('figure: Blinn-Phong, toon, Gooch (rows) x plain, enhanced (columns), each cell the direct render of its mode, labelled', async ({
+  page,
+}) => {
   const log = await openApp(page, 'model=bunny&mode=enhanced-gooch&compare=split&cameraAzimuth=20');
   // the state, the address (as a set of parameters; the figure may write it in canonical order) and the history
-  const where = () => page.evaluate(() => ({ settings: window.shading.get(), query: [...new URLSearchParams(location.search)].filter(([k]) => k !== 'v').map((p) => p.join('=')).sort(), history: history.length }));
+  const where = () =>
+    page.evaluate(() => ({
+      settings: window.shading.get(),
+      query: [...new URLSearchParams(location.search)]
+        .filter(([k]) => k !== 'v')
+        .map((p) => p.join('='))
+        .sort(),
+      history: history.length,
+    }));
   const before = await where();
   const figure = await saveThroughPanel(page, 'save figure', '1x');
   const after = await where();
@@ -273,15 +378,23 @@ test('figure: Blinn-Phong, toon, Gooch (rows) x plain, enhanced (columns), each 
   }
   const cellPixels = Object.fromEntries(layout.cells.map((c) => [c.mode, crop(figure.pixels, c.x, c.y, c.width, c.height)]));
   const cellVsDirect = layout.cells.map((c) => ({ mode: c.mode, ...compareImages(cellPixels[c.mode], direct[c.mode], 2) }));
-  const plainVsEnhanced = [['blinn-phong', 'enhanced-blinn-phong'], ['toon', 'enhanced-toon'], ['gooch', 'enhanced-gooch']].map(([a, b]) => meanDifference(cellPixels[a], cellPixels[b]));
-  console.log(cellVsDirect.map((c) => `${c.mode}: max ${c.maxDifference}`).join(', '), `| plain vs enhanced mean |difference|: ${plainVsEnhanced.map((d) => d.toFixed(2)).join(', ')}`);
+  const plainVsEnhanced = [
+    ['blinn-phong', 'enhanced-blinn-phong'],
+    ['toon', 'enhanced-toon'],
+    ['gooch', 'enhanced-gooch'],
+  ].map(([a, b]) => meanDifference(cellPixels[a], cellPixels[b]));
+  console.log(
+    cellVsDirect.map((c) => `${c.mode}: max ${c.maxDifference}`).join(', '),
+    `| plain vs enhanced mean |difference|: ${plainVsEnhanced.map((d) => d.toFixed(2)).join(', ')}`,
+  );
   expect(cellVsDirect.filter((c) => c.differingFraction >= 0.001)).toEqual([]);
   expect(plainVsEnhanced.every((d) => d > 2)).toBe(true);
 
   // labels: ink in each band above a picture, wider for "Enhanced ..." than for its plain style; a caption under the grid
   const ink = layout.cells.map((c) => inkColumns(figure.pixels, c.x, c.labelY - layout.fontPx, c.width, c.y - (c.labelY - layout.fontPx)));
   expect(ink.every((i) => i !== null && i.count > 30)).toBe(true);
-  for (let row = 0; row < 3; row++) expect(ink[2 * row + 1]!.last - ink[2 * row + 1]!.first).toBeGreaterThan(ink[2 * row]!.last - ink[2 * row]!.first + layout.fontPx * 3);
+  for (let row = 0; row < 3; row++)
+    expect(ink[2 * row + 1]!.last - ink[2 * row + 1]!.first).toBeGreaterThan(ink[2 * row]!.last - ink[2 * row]!.first + layout.fontPx * 3);
   const captionTop = layout.captionY - layout.fontPx;
   const caption = inkColumns(figure.pixels, 0, captionTop, layout.width, layout.height - captionTop);
   expect(caption!.last - caption!.first).toBeGreaterThan(layout.width / 3);
@@ -322,11 +435,21 @@ test.describe('a GPU with small limits', () => {
 
   test('the API refuses a scale other than 1, 2 or 4 with a clear message', async ({ page }) => {
     await openApp(page);
-    const message = await page.evaluate(() => window.shading.exportPng(3).then(() => 'resolved', (error: Error) => error.message));
+    const message = await page.evaluate(() =>
+      window.shading.exportPng(3).then(
+        () => 'resolved',
+        (error: Error) => error.message,
+      ),
+    );
     expect(message).toBe('the export scale must be 1, 2, 4; got 3');
     const ok = await page.evaluate(async () => {
       const result = await window.shading.exportFigure(1);
-      return { fileName: result.fileName, width: result.width, cells: result.cells?.length, png: result.dataUrl.startsWith('data:image/png;base64,') };
+      return {
+        fileName: result.fileName,
+        width: result.width,
+        cells: result.cells?.length,
+        png: result.dataUrl.startsWith('data:image/png;base64,'),
+      };
     });
     expect(ok).toEqual({ fileName: 'gbs_figure_bumpy_s2-ls2-lc0p08-a2_1x.png', width: figureLayout(800, 600).width, cells: 6, png: true });
   });

@@ -10,8 +10,21 @@ import type { AddressInfo } from 'node:net';
 import { openApp } from './support/appPage.ts';
 import { createSphere } from '../../src/geometry/analyticSurfaces.ts';
 import {
-  badInputCorpus, chooseFile, dropFile, finishedLoads, modelCoverage, shownMessages, waitForNextLoad,
-  writeGlb, writeGltf, writeObj, writePlyAscii, writePlyBinary, writeStlAscii, writeStlBinary, type ModelFile,
+  badInputCorpus,
+  chooseFile,
+  dropFile,
+  finishedLoads,
+  modelCoverage,
+  shownMessages,
+  waitForNextLoad,
+  writeGlb,
+  writeGltf,
+  writeObj,
+  writePlyAscii,
+  writePlyBinary,
+  writeStlAscii,
+  writeStlBinary,
+  type ModelFile,
 } from './support/badInputCorpus.ts';
 
 const encode = (s: string) => new TextEncoder().encode(s);
@@ -55,7 +68,16 @@ test.describe('formats', () => {
 
   test('a glTF with several nodes is merged with its node transforms', async ({ page }) => {
     await openApp(page);
-    await dropFile(page, { name: 'three-spheres.glb', bytes: writeGlb(sphere, { translations: [[0, 0, 0], [4, 0, 0], [-4, 0, 0]] }) });
+    await dropFile(page, {
+      name: 'three-spheres.glb',
+      bytes: writeGlb(sphere, {
+        translations: [
+          [0, 0, 0],
+          [4, 0, 0],
+          [-4, 0, 0],
+        ],
+      }),
+    });
     const info = await page.evaluate(() => window.shading.modelInfo());
     expect(info).toMatchObject({ vertexCount: 3 * SPHERE_VERTICES, triangleCount: 3 * SPHERE_TRIANGLES });
     // Bounding box 10 x 2 x 2 around the centre: radius = distance to a vertex at x = +-5.
@@ -86,7 +108,9 @@ test.describe('formats', () => {
 test.describe('bad input', () => {
   const corpus = badInputCorpus();
 
-  test(`a corpus of ${corpus.length} bad files: each is named in a clear message, the previous model stays and renders`, async ({ page }) => {
+  test(`a corpus of ${corpus.length} bad files: each is named in a clear message, the previous model stays and renders`, async ({
+    page,
+  }) => {
     test.setTimeout(300_000);
     expect(corpus.length).toBeGreaterThanOrEqual(30);
     const errors = collectPageErrors(page);
@@ -114,7 +138,7 @@ test.describe('bad input', () => {
     expect(errors, 'uncaught exceptions').toEqual([]);
   });
 
-  test('a refused file\'s message goes when a good file is shown; a message about something else stays', async ({ page }) => {
+  test("a refused file's message goes when a good file is shown; a message about something else stays", async ({ page }) => {
     const errors = collectPageErrors(page);
     await openApp(page);
     // a problem of another kind: the browser refuses the clipboard, so "copy link" fails
@@ -129,9 +153,18 @@ test.describe('bad input', () => {
     await dropFile(page, { name: 'good.obj', bytes: encode(writeObj(sphere, 1)) });
     await expect(page.locator('.model-status')).toContainText('Showing good.obj');
     const messages = await shownMessages(page);
-    expect(messages.filter((m) => m.includes(refused.name)), 'the refused file\'s message').toEqual([]);
-    expect(messages.filter((m) => m.includes('Could not copy to the clipboard')), 'still true: nothing was copied').toHaveLength(1);
-    expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({ vertexCount: SPHERE_VERTICES, triangleCount: SPHERE_TRIANGLES });
+    expect(
+      messages.filter((m) => m.includes(refused.name)),
+      "the refused file's message",
+    ).toEqual([]);
+    expect(
+      messages.filter((m) => m.includes('Could not copy to the clipboard')),
+      'still true: nothing was copied',
+    ).toHaveLength(1);
+    expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({
+      vertexCount: SPHERE_VERTICES,
+      triangleCount: SPHERE_TRIANGLES,
+    });
     expect(await modelCoverage(page)).toBeGreaterThan(0.05);
     // a later refusal is shown again, above the good model, which stays
     await dropFile(page, refused);
@@ -145,7 +178,9 @@ test.describe('bad input', () => {
     await page.evaluate(() => {
       const transfer = new DataTransfer();
       transfer.setData('text/plain', 'hello');
-      document.getElementById('viewport')!.dispatchEvent(new DragEvent('drop', { bubbles: true, cancelable: true, dataTransfer: transfer }));
+      document
+        .getElementById('viewport')!
+        .dispatchEvent(new DragEvent('drop', { bubbles: true, cancelable: true, dataTransfer: transfer }));
     });
     await expect(page.locator('.status-message').last()).toContainText('Nothing to load');
   });
@@ -159,13 +194,20 @@ test.describe('URLs', () => {
     let requests = 0;
     await page.route(`${host}/**`, (route) => {
       requests++;
-      return route.fulfill({ status: 200, body, headers: { 'access-control-allow-origin': '*', 'content-type': 'application/octet-stream' } });
+      return route.fulfill({
+        status: 200,
+        body,
+        headers: { 'access-control-allow-origin': '*', 'content-type': 'application/octet-stream' },
+      });
     });
     const errors = collectPageErrors(page);
     await openApp(page, `model=${encodeURIComponent(`${host}/scans/sphere.ply`)}&mode=gooch`);
     await page.waitForFunction(() => (document.querySelector('.model-status') as HTMLElement).dataset.state === 'loaded');
     await page.evaluate(() => window.shading.ready());
-    expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({ vertexCount: SPHERE_VERTICES, triangleCount: SPHERE_TRIANGLES });
+    expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({
+      vertexCount: SPHERE_VERTICES,
+      triangleCount: SPHERE_TRIANGLES,
+    });
     await expect(page.locator('.model-status')).toContainText('downloaded');
     expect(requests).toBe(1);
     await expect.poll(() => new URL(page.url()).searchParams.get('model')).toBe(`${host}/scans/sphere.ply`);
@@ -180,7 +222,9 @@ test.describe('URLs', () => {
 
   {
     test('a 404 gives a clear message and keeps the model', async ({ page }) => {
-      await page.route(`${host}/**`, (route) => route.fulfill({ status: 404, body: 'not here', headers: { 'access-control-allow-origin': '*' } }));
+      await page.route(`${host}/**`, (route) =>
+        route.fulfill({ status: 404, body: 'not here', headers: { 'access-control-allow-origin': '*' } }),
+      );
       const expected = /answered 404.*no file at this address/;
       const errors = collectPageErrors(page);
       await openApp(page);
@@ -242,7 +286,11 @@ test.describe('progress and cancellation', () => {
         response.end(slowBody);
         return;
       }
-      response.writeHead(200, { 'access-control-allow-origin': '*', 'content-type': 'application/octet-stream', 'content-length': String(slowBody.length) });
+      response.writeHead(200, {
+        'access-control-allow-origin': '*',
+        'content-type': 'application/octet-stream',
+        'content-length': String(slowBody.length),
+      });
       const chunk = Math.ceil(slowBody.length / 12);
       let sent = 0;
       const timer = setInterval(() => {
@@ -335,13 +383,21 @@ test.describe('progress and cancellation', () => {
     await expect(page.locator('.model-status')).toContainText('Showing tetra.ply');
     // the stages the app reported for big.stl, in order: parsed, then prepared up to the held answer
     const labels = await page.evaluate(() => (window as unknown as HoldWindow).progressLabels);
-    const bigStages = labels.filter((label) => label.includes('big.stl')).map((label) => label.split(': ').pop()).filter((stage, i, all) => stage !== all[i - 1]);
+    const bigStages = labels
+      .filter((label) => label.includes('big.stl'))
+      .map((label) => label.split(': ').pop())
+      .filter((stage, i, all) => stage !== all[i - 1]);
     const preparing = bigStages.indexOf('Preparing "big.stl" (binary STL, 327,680 triangles)');
     expect(bigStages.slice(0, preparing), 'read and parsed first').toEqual(['Reading big.stl', 'reading binary STL', 'checking triangles']);
     // then every stage of the geometry Worker, in order, up to "done" (whose answer is held)
     const geometryStages = bigStages.slice(preparing + 1);
-    const order = ['welding', 'shading normals', 'adjacency', 'smoothed normals', 'metrics', 'done'].map((stage) => geometryStages.indexOf(stage));
-    expect(order.every((index, i) => index >= 0 && (i === 0 || index > order[i - 1])), `stages: ${geometryStages.join(' | ')}`).toBe(true);
+    const order = ['welding', 'shading normals', 'adjacency', 'smoothed normals', 'metrics', 'done'].map((stage) =>
+      geometryStages.indexOf(stage),
+    );
+    expect(
+      order.every((index, i) => index >= 0 && (i === 0 || index > order[i - 1])),
+      `stages: ${geometryStages.join(' | ')}`,
+    ).toBe(true);
     expect(geometryStages[0]).toBe('welding');
     expect(geometryStages.at(-1)).toBe('done');
     // the cancelled job's late answer is dropped: the small model stays
@@ -387,7 +443,8 @@ async function holdBigPreparedAnswer(page: Page): Promise<void> {
           set: (handler: (event: MessageEvent) => void) => {
             setOnMessage.call(this, (event: MessageEvent) => {
               const data = event.data as { type?: string; geometry?: { triangleCount: number } };
-              if (data.type === 'prepared' && (data.geometry?.triangleCount ?? 0) > 100_000) hold.heldPrepared = () => handler.call(this, event);
+              if (data.type === 'prepared' && (data.geometry?.triangleCount ?? 0) > 100_000)
+                hold.heldPrepared = () => handler.call(this, event);
               else handler.call(this, event);
             });
           },

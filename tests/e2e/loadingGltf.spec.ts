@@ -11,7 +11,17 @@ import { fileURLToPath } from 'node:url';
 import { openApp, pictureDifference } from './support/appPage.ts';
 import { createSphere } from '../../src/geometry/analyticSurfaces.ts';
 import {
-  chooseFile, chooseFiles, dropFile, dropFiles, finishedLoads, shownMessages, waitForNextLoad, writeGlb, writeGltf, writeGltfWithBin, type ModelFile,
+  chooseFile,
+  chooseFiles,
+  dropFile,
+  dropFiles,
+  finishedLoads,
+  shownMessages,
+  waitForNextLoad,
+  writeGlb,
+  writeGltf,
+  writeGltfWithBin,
+  type ModelFile,
 } from './support/badInputCorpus.ts';
 import { writeDracoGlb, writeMeshoptGlb } from './support/compressedGltf.ts';
 
@@ -29,10 +39,13 @@ function collectPageErrors(page: Page): string[] {
 async function logRequests(context: BrowserContext, appOrigin: string): Promise<{ all: string[]; foreign: string[] }> {
   const log = { all: [] as string[], foreign: [] as string[] };
   context.on('request', (request) => log.all.push(request.url()));
-  await context.route((url) => url.origin !== appOrigin && /^https?:$/.test(url.protocol), (route) => {
-    log.foreign.push(route.request().url());
-    return route.abort();
-  });
+  await context.route(
+    (url) => url.origin !== appOrigin && /^https?:$/.test(url.protocol),
+    (route) => {
+      log.foreign.push(route.request().url());
+      return route.abort();
+    },
+  );
   return log;
 }
 
@@ -53,7 +66,11 @@ async function currentView(page: Page): Promise<View> {
 }
 
 test.describe('compressed glTF', () => {
-  test('Draco and meshopt GLB weld back to the uncompressed original, and their decoders come from the app itself', async ({ page, context, baseURL }) => {
+  test('Draco and meshopt GLB weld back to the uncompressed original, and their decoders come from the app itself', async ({
+    page,
+    context,
+    baseURL,
+  }) => {
     const appOrigin = new URL(baseURL!).origin;
     const requests = await logRequests(context, appOrigin);
     const errors = collectPageErrors(page);
@@ -81,11 +98,19 @@ test.describe('compressed glTF', () => {
     await expect(page.locator('.model-status')).toContainText('Showing sphere-meshopt.glb: GLB, 5,120 triangles');
     const fromMeshopt = await currentView(page);
 
-    for (const [name, view, error] of [['draco', fromDraco, draco.maxPositionError], ['meshopt', fromMeshopt, meshopt.maxPositionError]] as const) {
-      expect({ vertexCount: view.vertexCount, triangleCount: view.triangleCount }, name).toEqual({ vertexCount: original.vertexCount, triangleCount: original.triangleCount });
+    for (const [name, view, error] of [
+      ['draco', fromDraco, draco.maxPositionError],
+      ['meshopt', fromMeshopt, meshopt.maxPositionError],
+    ] as const) {
+      expect({ vertexCount: view.vertexCount, triangleCount: view.triangleCount }, name).toEqual({
+        vertexCount: original.vertexCount,
+        triangleCount: original.triangleCount,
+      });
       expect(Math.abs(view.radius - original.radius), name).toBeLessThanOrEqual(error + 1e-6);
       const difference = pictureDifference(original.color, view.color);
-      console.log(`${name}: ${(difference.coverageMismatch * 100).toFixed(3)} % of pixels covered in one picture only, mean colour difference ${difference.meanColorDifference.toExponential(2)} over ${(difference.covered * 100).toFixed(1)} % covered`);
+      console.log(
+        `${name}: ${(difference.coverageMismatch * 100).toFixed(3)} % of pixels covered in one picture only, mean colour difference ${difference.meanColorDifference.toExponential(2)} over ${(difference.covered * 100).toFixed(1)} % covered`,
+      );
       expect(difference.covered, name).toBeGreaterThan(0.2);
       expect(difference.coverageMismatch, name).toBeLessThan(0.002);
       expect(difference.meanColorDifference, name).toBeLessThan(2e-3);
@@ -93,8 +118,14 @@ test.describe('compressed glTF', () => {
 
     // The Draco decoder was fetched while decoding, from this app's own assets; nothing left the origin.
     const decoderFiles = dracoRequests.filter((url) => /draco_(decoder|wasm_wrapper)[^/]*\.(wasm|js)$/.test(url));
-    expect(decoderFiles.some((url) => url.endsWith('.wasm')), `requests while decoding Draco: ${dracoRequests.join(', ')}`).toBe(true);
-    expect(decoderFiles.every((url) => url.startsWith(`${appOrigin}/`)), decoderFiles.join(', ')).toBe(true);
+    expect(
+      decoderFiles.some((url) => url.endsWith('.wasm')),
+      `requests while decoding Draco: ${dracoRequests.join(', ')}`,
+    ).toBe(true);
+    expect(
+      decoderFiles.every((url) => url.startsWith(`${appOrigin}/`)),
+      decoderFiles.join(', '),
+    ).toBe(true);
     const outside = requests.all.filter((url) => /^https?:/.test(url) && !url.startsWith(`${appOrigin}/`));
     expect(outside).toEqual([]);
     expect(requests.foreign).toEqual([]);
@@ -102,16 +133,22 @@ test.describe('compressed glTF', () => {
     expect(errors).toEqual([]);
   });
 
-  test('the built app contains three\'s Draco decoder (wasm and its JavaScript wrapper)', () => {
+  test("the built app contains three's Draco decoder (wasm and its JavaScript wrapper)", () => {
     const assets = resolve(repositoryRoot, process.env.PW_OUT_DIR ?? 'dist', 'assets');
     expect(existsSync(assets), assets).toBe(true);
     const files = readdirSync(assets);
     const library = resolve(repositoryRoot, 'node_modules/three/examples/jsm/libs/draco');
-    for (const [prefix, extension, source] of [['draco_decoder-', '.wasm', 'draco_decoder.wasm'], ['draco_wasm_wrapper-', '.js', 'draco_wasm_wrapper.js']]) {
+    for (const [prefix, extension, source] of [
+      ['draco_decoder-', '.wasm', 'draco_decoder.wasm'],
+      ['draco_wasm_wrapper-', '.js', 'draco_wasm_wrapper.js'],
+    ]) {
       const reference = readFileSync(resolve(library, source));
       const bundled = files.filter((f) => f.startsWith(prefix) && f.endsWith(extension));
       // The same bytes as three's own copy (Vite copies it as an asset; the gltf/ variant is bundled too).
-      expect(bundled.some((f) => readFileSync(resolve(assets, f)).equals(reference)), `${source} among ${bundled.join(', ')}`).toBe(true);
+      expect(
+        bundled.some((f) => readFileSync(resolve(assets, f)).equals(reference)),
+        `${source} among ${bundled.join(', ')}`,
+      ).toBe(true);
     }
   });
 });
@@ -144,9 +181,13 @@ test.describe('.gltf with a separate .bin', () => {
     const before = await page.evaluate(() => window.shading.modelInfo());
     await dropFiles(page, [gltfFile, texture]);
     const dropped = (await shownMessages(page)).pop() ?? '';
-    expect(dropped).toContain('Could not load "sphere.gltf": its mesh data is in the separate file "sphere data.bin", which was not given with it (given with it: "albedo.png"): drop "sphere.gltf" together with that file, or select them all in the file picker.');
+    expect(dropped).toContain(
+      'Could not load "sphere.gltf": its mesh data is in the separate file "sphere data.bin", which was not given with it (given with it: "albedo.png"): drop "sphere.gltf" together with that file, or select them all in the file picker.',
+    );
     await chooseFile(page, gltfFile);
-    expect((await shownMessages(page)).pop()).toContain('the separate file "sphere data.bin", which was not given with it: drop "sphere.gltf"');
+    expect((await shownMessages(page)).pop()).toContain(
+      'the separate file "sphere data.bin", which was not given with it: drop "sphere.gltf"',
+    );
     expect(await page.evaluate(() => window.shading.modelInfo())).toEqual(before);
     expect(errors).toEqual([]);
   });
@@ -159,7 +200,10 @@ test.describe('.gltf with a separate .bin', () => {
     expect(await shownMessages(page)).toEqual([]);
   });
 
-  test('?model=<url of a .gltf> fetches its .bin from beside it; a missing .bin is named and the model stays', async ({ page, context }) => {
+  test('?model=<url of a .gltf> fetches its .bin from beside it; a missing .bin is named and the model stays', async ({
+    page,
+    context,
+  }) => {
     const host = 'https://models.test.invalid';
     const served: string[] = [];
     await context.route(`${host}/**`, (route) => {
@@ -193,7 +237,9 @@ test.describe('.gltf with a separate .bin', () => {
     await page.locator('.lil-gui input[type=text]').last().press('Enter');
     await waitForNextLoad(page, loads);
     const last = (await shownMessages(page)).pop() ?? '';
-    expect(last).toContain(`Could not load "sphere.gltf": its mesh data is in the separate file "sphere data.bin", which could not be downloaded from ${host}/broken/sphere%20data.bin`);
+    expect(last).toContain(
+      `Could not load "sphere.gltf": its mesh data is in the separate file "sphere data.bin", which could not be downloaded from ${host}/broken/sphere%20data.bin`,
+    );
     expect(await page.evaluate(() => window.shading.modelInfo())).toEqual(before);
 
     // A .bin declared larger than the limit is refused before it is fetched.
@@ -201,7 +247,9 @@ test.describe('.gltf with a separate .bin', () => {
     await page.locator('.lil-gui input[type=text]').last().fill(`${host}/huge/sphere.gltf`);
     await page.locator('.lil-gui input[type=text]').last().press('Enter');
     await waitForNextLoad(page, loads + 1);
-    expect((await shownMessages(page)).pop()).toContain('"sphere.gltf": with the buffer files it declares it is 300.0 MB, above the limit of 256.0 MB per model');
+    expect((await shownMessages(page)).pop()).toContain(
+      '"sphere.gltf": with the buffer files it declares it is 300.0 MB, above the limit of 256.0 MB per model',
+    );
     expect(served.slice(fetchedBefore)).toEqual(['/huge/sphere.gltf']);
     expect(await page.evaluate(() => window.shading.modelInfo())).toEqual(before);
 
@@ -209,7 +257,9 @@ test.describe('.gltf with a separate .bin', () => {
     await page.locator('.lil-gui input[type=text]').last().fill(`${host}/file-uri/sphere.gltf`);
     await page.locator('.lil-gui input[type=text]').last().press('Enter');
     await waitForNextLoad(page, loads + 2);
-    expect((await shownMessages(page)).pop()).toContain('"sphere.gltf": its mesh data "passwd" cannot be loaded: only http:// and https:// URLs can be loaded, not file:');
+    expect((await shownMessages(page)).pop()).toContain(
+      '"sphere.gltf": its mesh data "passwd" cannot be loaded: only http:// and https:// URLs can be loaded, not file:',
+    );
     expect(await page.evaluate(() => window.shading.modelInfo())).toEqual(before);
     expect(errors).toEqual([]);
   });

@@ -43,7 +43,10 @@ async function processMemory(browser: Browser): Promise<{ type: string; rssMB: n
   return out;
 }
 
-test('a 2,000,000-triangle binary PLY loads through the file picker and renders like the built-in torus', async ({ page, browser }, testInfo) => {
+test('a 2,000,000-triangle binary PLY loads through the file picker and renders like the built-in torus', async ({
+  page,
+  browser,
+}, testInfo) => {
   test.setTimeout(300_000);
   const errors = collectPageErrors(page);
   // The built-in torus (R = 1, r = 0.6) as the reference picture.
@@ -77,7 +80,9 @@ test('a 2,000,000-triangle binary PLY loads through the file picker and renders 
   // Time from the input's change event to the load being finished and then drawn.
   await page.evaluate(() => {
     const w = window as unknown as { fileArrived: number; loadFinished: number };
-    document.querySelector('input.model-file-input')!.addEventListener('change', () => (w.fileArrived = performance.now()), { capture: true });
+    document
+      .querySelector('input.model-file-input')!
+      .addEventListener('change', () => (w.fileArrived = performance.now()), { capture: true });
     const status = document.querySelector('.model-status')!;
     new MutationObserver(() => (w.loadFinished = performance.now())).observe(status, { attributes: true, attributeFilter: ['data-loads'] });
   });
@@ -104,13 +109,15 @@ test('a 2,000,000-triangle binary PLY loads through the file picker and renders 
   const processes = await processMemory(browser);
   const renderer = processes.filter((p) => p.type === 'renderer').sort((a, b) => b.peakMB - a.peakMB)[0];
   const gpu = processes.find((p) => p.type === 'GPU');
-  console.log([
-    `2M-triangle PLY (${(bytes.length / MB).toFixed(1)} MB): ${(timing.loadFinished - timing.fileArrived).toFixed(0)} ms from the file's arrival to the loaded model, ` +
-      `${(drawn - timing.fileArrived).toFixed(0)} ms to the drawn frame (geometry preparation ${info!.prepareMilliseconds.toFixed(0)} ms)`,
-    `main-thread JS heap with ArrayBuffers: ${heapBefore.toFixed(0)} MB before, peak sampled ${heapPeak.toFixed(0)} MB, ${heapAfter.toFixed(0)} MB after`,
-    `renderer process (page and its Workers): ${renderer?.rssMB.toFixed(0)} MB resident now, peak ${renderer?.peakMB.toFixed(0)} MB; GPU process (SwiftShader): ${gpu?.rssMB.toFixed(0)} MB now, peak ${gpu?.peakMB.toFixed(0)} MB`,
-    `picture against the built-in torus: ${(difference.coverageMismatch * 100).toFixed(2)} % of pixels covered in one only, mean colour difference ${difference.meanColorDifference.toExponential(2)} over ${(difference.covered * 100).toFixed(1)} % covered`,
-  ].join('\n'));
+  console.log(
+    [
+      `2M-triangle PLY (${(bytes.length / MB).toFixed(1)} MB): ${(timing.loadFinished - timing.fileArrived).toFixed(0)} ms from the file's arrival to the loaded model, ` +
+        `${(drawn - timing.fileArrived).toFixed(0)} ms to the drawn frame (geometry preparation ${info!.prepareMilliseconds.toFixed(0)} ms)`,
+      `main-thread JS heap with ArrayBuffers: ${heapBefore.toFixed(0)} MB before, peak sampled ${heapPeak.toFixed(0)} MB, ${heapAfter.toFixed(0)} MB after`,
+      `renderer process (page and its Workers): ${renderer?.rssMB.toFixed(0)} MB resident now, peak ${renderer?.peakMB.toFixed(0)} MB; GPU process (SwiftShader): ${gpu?.rssMB.toFixed(0)} MB now, peak ${gpu?.peakMB.toFixed(0)} MB`,
+      `picture against the built-in torus: ${(difference.coverageMismatch * 100).toFixed(2)} % of pixels covered in one only, mean colour difference ${difference.meanColorDifference.toExponential(2)} over ${(difference.covered * 100).toFixed(1)} % covered`,
+    ].join('\n'),
+  );
 
   // The same shape: the same pixels covered (up to the coarser tessellation's silhouette)
   // and the same shading.
@@ -131,7 +138,10 @@ test('a file above 256 MiB is refused with the limit named before it is read, an
   // A sparse 257 MiB file built in the page (one 1 MiB chunk repeated): no bytes cross the protocol.
   const elapsed = await page.evaluate(() => {
     const chunk = new Uint8Array(1024 * 1024);
-    const file = new File(Array.from({ length: 257 }, () => chunk), 'scan.ply');
+    const file = new File(
+      Array.from({ length: 257 }, () => chunk),
+      'scan.ply',
+    );
     const transfer = new DataTransfer();
     transfer.items.add(file);
     const target = document.getElementById('viewport')!;
@@ -140,7 +150,8 @@ test('a file above 256 MiB is refused with the limit named before it is read, an
       const status = document.querySelector('.model-status')!;
       new MutationObserver(() => resolve(performance.now() - start)).observe(status, { attributes: true, attributeFilter: ['data-loads'] });
     });
-    for (const type of ['dragenter', 'dragover', 'drop']) target.dispatchEvent(new DragEvent(type, { bubbles: true, cancelable: true, dataTransfer: transfer }));
+    for (const type of ['dragenter', 'dragover', 'drop'])
+      target.dispatchEvent(new DragEvent(type, { bubbles: true, cancelable: true, dataTransfer: transfer }));
     return refused;
   });
   await waitForNextLoad(page, before);

@@ -42,7 +42,9 @@ for (const { file, faces } of SCANS) {
       await page.evaluate((m) => window.shading.set({ mode: m }), mode);
       const image = await page.evaluate(async () => {
         const { data, width, height } = await window.shading.measure('color', 96, 72);
-        let covered = 0, finite = true, lit = 0;
+        let covered = 0,
+          finite = true,
+          lit = 0;
         for (let i = 0; i < data.length; i += 4) {
           if (data[i + 3] < 0.5) continue;
           covered++;
@@ -75,7 +77,9 @@ test('loading the armadillo never blocks the main thread for more than 100 ms (l
     // The app's work starts when the input's change event arrives. Playwright's setInputFiles
     // hands the 3 MB over the DevTools protocol inside one renderer task before that (about
     // 2 s here), which a real file picker does not do, so that task is reported but not judged.
-    document.querySelector('input.model-file-input')!.addEventListener('change', () => (w.fileArrived = performance.now()), { capture: true });
+    document
+      .querySelector('input.model-file-input')!
+      .addEventListener('change', () => (w.fileArrived = performance.now()), { capture: true });
   });
   await chooseFile(page, model!);
   const end = await page.evaluate(() => performance.now());
@@ -87,7 +91,9 @@ test('loading the armadillo never blocks the main thread for more than 100 ms (l
   const harness = longTasks.filter((t) => t.start < fileArrived && t.start + t.duration >= fileArrived - 5);
   const app = longTasks.filter((t) => t.start >= fileArrived - 1 && t.start <= end);
   const longest = Math.max(0, ...app.map((t) => t.duration));
-  console.log(`armadillo: ${(end - fileArrived).toFixed(0)} ms from the file's arrival to the drawn model; long tasks (> 50 ms) in that time: ${app.map((t) => t.duration.toFixed(0)).join(', ') || 'none'} (longest ${longest.toFixed(0)} ms); Playwright's file hand-over before it: ${harness.map((t) => t.duration.toFixed(0)).join(', ') || 'none'} ms`);
+  console.log(
+    `armadillo: ${(end - fileArrived).toFixed(0)} ms from the file's arrival to the drawn model; long tasks (> 50 ms) in that time: ${app.map((t) => t.duration.toFixed(0)).join(', ') || 'none'} (longest ${longest.toFixed(0)} ms); Playwright's file hand-over before it: ${harness.map((t) => t.duration.toFixed(0)).join(', ') || 'none'} ms`,
+  );
   expect(Number.isFinite(fileArrived)).toBe(true);
   expect(longest).toBeLessThanOrEqual(100);
 });

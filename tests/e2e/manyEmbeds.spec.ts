@@ -33,10 +33,20 @@ const BACKGROUND: [number, number, number] = [0x42, 0x75, 0xfa];
 
 /** The host page, served on the second origin: its script answers window.many.ask(i, message). */
 function hostPage(appBase: string, embeds = EMBEDS): string {
-  const frames = embeds.map((e, i) => {
-    const query = new URLSearchParams({ embed: '1', origins: HOST, model: e.model, tessellation: '2000', mode: e.mode, cameraAzimuth: String(e.cameraAzimuth), cameraElevation: String(e.cameraElevation) });
-    return `<section style="height: 640px"><h2>Figure ${i + 1}</h2><iframe id="f${i}" width="200" height="150" src="${appBase}index.html?${query}"></iframe></section>`;
-  }).join('\n');
+  const frames = embeds
+    .map((e, i) => {
+      const query = new URLSearchParams({
+        embed: '1',
+        origins: HOST,
+        model: e.model,
+        tessellation: '2000',
+        mode: e.mode,
+        cameraAzimuth: String(e.cameraAzimuth),
+        cameraElevation: String(e.cameraElevation),
+      });
+      return `<section style="height: 640px"><h2>Figure ${i + 1}</h2><iframe id="f${i}" width="200" height="150" src="${appBase}index.html?${query}"></iframe></section>`;
+    })
+    .join('\n');
   return `<!doctype html><html><body style="margin:0">${frames}<script>
     const pending = new Map(); let nextId = 1; const ready = new Set(); const errors = [];
     const frames = [...document.querySelectorAll('iframe')];
@@ -64,7 +74,8 @@ function decode(dataUrl: string): Pixels {
  * background. A lost context's snapshot is transparent black: neither.
  */
 function pictureShares(pixels: Pixels): { model: number; background: number } {
-  let model = 0, background = 0;
+  let model = 0,
+    background = 0;
   for (let i = 0; i < pixels.data.length; i += 4) {
     if (pixels.data[i + 3] !== 255) continue;
     const d = Math.max(...[0, 1, 2].map((c) => Math.abs(pixels.data[i + c] - BACKGROUND[c])));
@@ -90,14 +101,21 @@ function chromiumMemory(): { gpuMB: number; totalMB: number } | null {
       try {
         const stat = readFileSync(`/proc/${entry}/stat`, 'utf8');
         parents.set(Number(entry), Number(stat.slice(stat.lastIndexOf(')') + 2).split(' ')[1]));
-      } catch { /* gone */ }
+      } catch {
+        /* gone */
+      }
     }
     const mine = new Set([process.pid]);
     for (let grew = true; grew;) {
       grew = false;
-      for (const [pid, parent] of parents) if (mine.has(parent) && !mine.has(pid)) { mine.add(pid); grew = true; }
+      for (const [pid, parent] of parents)
+        if (mine.has(parent) && !mine.has(pid)) {
+          mine.add(pid);
+          grew = true;
+        }
     }
-    let gpu = 0, total = 0;
+    let gpu = 0,
+      total = 0;
     for (const pid of mine) {
       if (pid === process.pid) continue;
       try {
@@ -106,7 +124,9 @@ function chromiumMemory(): { gpuMB: number; totalMB: number } | null {
         const rss = Number(/VmRSS:\s+(\d+)/.exec(readFileSync(`/proc/${pid}/status`, 'utf8'))?.[1] ?? 0) / 1024;
         total += rss;
         if (cmdline.includes('--type=gpu-process')) gpu += rss;
-      } catch { /* gone */ }
+      } catch {
+        /* gone */
+      }
     }
     return { gpuMB: Math.round(gpu), totalMB: Math.round(total) };
   } catch {
@@ -130,12 +150,17 @@ async function embedFrames(page: Page): Promise<Frame[]> {
   return Promise.all(EMBEDS.map(async (_, i) => (await page.locator(`#f${i}`).elementHandle())!.contentFrame().then((f) => f!)));
 }
 
-test('24 embeds on one page, scrolled through: each shows its model and keeps its state, also when scrolled back', async ({ page, baseURL }) => {
+test('24 embeds on one page, scrolled through: each shows its model and keeps its state, also when scrolled back', async ({
+  page,
+  baseURL,
+}) => {
   test.setTimeout(420_000);
   const started = Date.now();
   const consoleLost: string[] = [];
   const uncaught: string[] = [];
-  page.on('console', (m) => { if (/context.*lost|too many active webgl/i.test(m.text())) consoleLost.push(m.text()); });
+  page.on('console', (m) => {
+    if (/context.*lost|too many active webgl/i.test(m.text())) consoleLost.push(m.text());
+  });
   page.on('pageerror', (e) => uncaught.push(e.message));
   hostHtml = hostPage(new URL('./', baseURL!).href);
   await page.goto(`${HOST}/many-embeds.html`);
@@ -149,17 +174,30 @@ test('24 embeds on one page, scrolled through: each shows its model and keeps it
     return Math.round((metrics.find((m) => m.name === 'JSHeapUsedSize')?.value ?? NaN) / 2 ** 20);
   };
 
-  const ask = (i: number, message: object) => page.evaluate(([index, m]) => (window as unknown as { many: { ask(i: number, m: object): Promise<{ type: string; value?: any; message?: string }> } }).many.ask(index, m), [i, message] as const);
+  const ask = (i: number, message: object) =>
+    page.evaluate(
+      ([index, m]) =>
+        (window as unknown as { many: { ask(i: number, m: object): Promise<{ type: string; value?: any; message?: string }> } }).many.ask(
+          index,
+          m,
+        ),
+      [i, message] as const,
+    );
   const firstPictures: Pixels[] = [];
   const rows: string[] = [];
   let maxLive = 0;
   const visit = async (i: number) => {
     await page.locator(`#f${i}`).scrollIntoViewIfNeeded();
     // its 'ready' (first frame drawn) says it listens; a message sent before would be lost
-    await page.waitForFunction((index) => (window as unknown as { many: { ready: Set<number> } }).many.ready.has(index), i, { timeout: 60_000 }).catch(async (error) => {
-      const seen = await page.evaluate(() => { const many = (window as unknown as { many: { ready: Set<number>; errors: string[] } }).many; return `ready ${[...many.ready].join(',')}; errors ${many.errors.join(' | ')}`; });
-      throw new Error(`embed ${i + 1} sent no 'ready' (${seen}): ${error}`);
-    });
+    await page
+      .waitForFunction((index) => (window as unknown as { many: { ready: Set<number> } }).many.ready.has(index), i, { timeout: 60_000 })
+      .catch(async (error) => {
+        const seen = await page.evaluate(() => {
+          const many = (window as unknown as { many: { ready: Set<number>; errors: string[] } }).many;
+          return `ready ${[...many.ready].join(',')}; errors ${many.errors.join(' | ')}`;
+        });
+        throw new Error(`embed ${i + 1} sent no 'ready' (${seen}): ${error}`);
+      });
     const snapshot = await ask(i, { type: 'snapshot' });
     expect(snapshot.type, `embed ${i + 1}: ${snapshot.message}`).toBe('result');
     const state = await ask(i, { type: 'get' });
@@ -176,7 +214,9 @@ test('24 embeds on one page, scrolled through: each shows its model and keeps it
     expect(state).toMatchObject({ ...EMBEDS[i], tessellation: 2000 });
     firstPictures.push(pixels);
     const memory = chromiumMemory();
-    rows.push(`embed ${String(i + 1).padStart(2)}  model ${(100 * fraction).toFixed(0).padStart(3)} %  live contexts ${String(live).padStart(2)}  JS heap ${await heapMB()} MB  Chromium RSS ${memory ? `${memory.totalMB} MB (GPU process ${memory.gpuMB} MB)` : 'n/a'}`);
+    rows.push(
+      `embed ${String(i + 1).padStart(2)}  model ${(100 * fraction).toFixed(0).padStart(3)} %  live contexts ${String(live).padStart(2)}  JS heap ${await heapMB()} MB  Chromium RSS ${memory ? `${memory.totalMB} MB (GPU process ${memory.gpuMB} MB)` : 'n/a'}`,
+    );
   }
   // back up to the first ones, which a page of 24 used to leave blank: the same picture
   for (let i = 7; i >= 0; i--) {
@@ -185,39 +225,56 @@ test('24 embeds on one page, scrolled through: each shows its model and keeps it
     expect(compareImages(firstPictures[i], pixels, 2).differingFraction, `embed ${i + 1} scrolled back`).toBeLessThan(0.001);
   }
   // how long each came back took, in the embed's own clock (performance.measure by the app)
-  const restores = (await Promise.all(frames.map((f) => f.evaluate(() => performance.getEntriesByName('shading: context restored').map((e) => e.duration))))).flat();
+  const restores = (
+    await Promise.all(frames.map((f) => f.evaluate(() => performance.getEntriesByName('shading: context restored').map((e) => e.duration))))
+  ).flat();
   restores.sort((a, b) => a - b);
   const median = restores[Math.floor(restores.length / 2)];
   console.log(`[many embeds] ${rows.join('\n[many embeds] ')}`);
-  console.log(`[many embeds] ${restores.length} context restores: median ${median?.toFixed(0)} ms, max ${restores.at(-1)?.toFixed(0)} ms (shared 2-core machine, SwiftShader; not asserted)`);
-  console.log(`[many embeds] most live contexts seen at once: ${maxLive}; console lines about lost contexts: ${consoleLost.length}; test took ${((Date.now() - started) / 1000).toFixed(0)} s`);
+  console.log(
+    `[many embeds] ${restores.length} context restores: median ${median?.toFixed(0)} ms, max ${restores.at(-1)?.toFixed(0)} ms (shared 2-core machine, SwiftShader; not asserted)`,
+  );
+  console.log(
+    `[many embeds] most live contexts seen at once: ${maxLive}; console lines about lost contexts: ${consoleLost.length}; test took ${((Date.now() - started) / 1000).toFixed(0)} s`,
+  );
   expect(maxLive).toBeLessThanOrEqual(16);
   expect(uncaught).toEqual([]);
 });
 
-test('an embed whose context was taken away for good comes back with its picture once it is scrolled out and in again', async ({ page, baseURL }) => {
+test('an embed whose context was taken away for good comes back with its picture once it is scrolled out and in again', async ({
+  page,
+  baseURL,
+}) => {
   const uncaught: string[] = [];
   page.on('pageerror', (e) => uncaught.push(e.message));
   hostHtml = hostPage(new URL('./', baseURL!).href, EMBEDS.slice(0, 2));
   await page.goto(`${HOST}/`);
   await page.waitForFunction(() => (window as unknown as { many: { ready: Set<number> } }).many.ready.has(0), null, { timeout: 60_000 });
   const frame = (await (await page.locator('#f0').elementHandle())!.contentFrame())!;
-  const ask = (message: object) => page.evaluate((m) => (window as unknown as { many: { ask(i: number, m: object): Promise<{ type: string; value?: any }> } }).many.ask(0, m), message);
+  const ask = (message: object) =>
+    page.evaluate(
+      (m) => (window as unknown as { many: { ask(i: number, m: object): Promise<{ type: string; value?: any }> } }).many.ask(0, m),
+      message,
+    );
   const before = decode((await ask({ type: 'snapshot' })).value);
   expect(modelFraction(before)).toBeGreaterThan(0.05);
   // the test plays the browser: it takes the context twice; the app asks it back once per showing
-  const takeContext = () => frame.evaluate(async () => {
-    const canvas = document.getElementById('viewport') as HTMLCanvasElement;
-    const lost = new Promise((resolve) => canvas.addEventListener('webglcontextlost', resolve, { once: true }));
-    canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!.loseContext();
-    await lost;
-  });
-  const restored = frame.evaluate(() => new Promise((resolve) => document.getElementById('viewport')!.addEventListener('webglcontextrestored', resolve, { once: true })));
+  const takeContext = () =>
+    frame.evaluate(async () => {
+      const canvas = document.getElementById('viewport') as HTMLCanvasElement;
+      const lost = new Promise((resolve) => canvas.addEventListener('webglcontextlost', resolve, { once: true }));
+      canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!.loseContext();
+      await lost;
+    });
+  const restored = frame.evaluate(
+    () => new Promise((resolve) => document.getElementById('viewport')!.addEventListener('webglcontextrestored', resolve, { once: true })),
+  );
   await takeContext();
   await restored;
   await takeContext();
   await expect(frame.locator('.status-message').last()).toContainText('context was lost');
-  const contextLost = () => frame.evaluate(() => (document.getElementById('viewport') as HTMLCanvasElement).getContext('webgl2')!.isContextLost());
+  const contextLost = () =>
+    frame.evaluate(() => (document.getElementById('viewport') as HTMLCanvasElement).getContext('webgl2')!.isContextLost());
   expect(await contextLost()).toBe(true);
   // scrolled away and back: asked for again, and the picture is the one it had
   await page.locator('#f1').scrollIntoViewIfNeeded();

@@ -13,16 +13,21 @@ const SIZE = { width: 200, height: 150 };
 
 /** Sampled pixels of two read-backs: every 3rd covered pixel's channels. */
 async function samples(page: Page, kinds: [string, string], analytic = false): Promise<{ a: number[]; b: number[] }[]> {
-  return page.evaluate(async ({ kinds, size, analytic }) => {
-    const a = await window.shading.measure(kinds[0] as 'triangle', size.width, size.height, { analyticCurvature: analytic && kinds[0] === 'curvature' });
-    const b = await window.shading.measure(kinds[1] as 'position', size.width, size.height);
-    const out: { a: number[]; b: number[] }[] = [];
-    for (let i = 0; i < a.data.length / 4; i += 3) {
-      if (a.data[4 * i + 3] !== 1 || b.data[4 * i + 3] !== 1) continue;
-      out.push({ a: [...a.data.subarray(4 * i, 4 * i + 4)], b: [...b.data.subarray(4 * i, 4 * i + 4)] });
-    }
-    return out;
-  }, { kinds, size: SIZE, analytic });
+  return page.evaluate(
+    async ({ kinds, size, analytic }) => {
+      const a = await window.shading.measure(kinds[0] as 'triangle', size.width, size.height, {
+        analyticCurvature: analytic && kinds[0] === 'curvature',
+      });
+      const b = await window.shading.measure(kinds[1] as 'position', size.width, size.height);
+      const out: { a: number[]; b: number[] }[] = [];
+      for (let i = 0; i < a.data.length / 4; i += 3) {
+        if (a.data[4 * i + 3] !== 1 || b.data[4 * i + 3] !== 1) continue;
+        out.push({ a: [...a.data.subarray(4 * i, 4 * i + 4)], b: [...b.data.subarray(4 * i, 4 * i + 4)] });
+      }
+      return out;
+    },
+    { kinds, size: SIZE, analytic },
+  );
 }
 
 test("measure('triangle'): each pixel's surface point lies in the triangle whose id it reads", async ({ page }) => {
@@ -35,7 +40,10 @@ test("measure('triangle'): each pixel's surface point lies in the triangle whose
   expect(pixels.length).toBeGreaterThan(1_000);
   let inside = 0;
   const ids = new Set<number>();
-  for (const { a: [id], b: [x, y, z] } of pixels) {
+  for (const {
+    a: [id],
+    b: [x, y, z],
+  } of pixels) {
     expect(Number.isInteger(id) && id >= 0 && id < triangleCount).toBe(true);
     ids.add(id);
     const corner = (k: number) => [0, 1, 2].map((c) => mesh.positions[3 * mesh.indices[3 * id + k] + c]);
@@ -69,7 +77,10 @@ for (const surface of TEST_SURFACE_IDS) {
     const pixels = await samples(page, ['curvature', 'position'], true);
     expect(pixels.length).toBeGreaterThan(500);
     let worst = 0;
-    for (const { a: [curvature, valid], b: [x, y, z] } of pixels) {
+    for (const {
+      a: [curvature, valid],
+      b: [x, y, z],
+    } of pixels) {
       expect(valid).toBe(1);
       const truth = TEST_SURFACES[surface].meanCurvature(x, y, z) * radius;
       // the capsule's curvature jumps at |y| = half length: float rounding may put a point on either side
@@ -83,7 +94,12 @@ for (const surface of TEST_SURFACE_IDS) {
 
 test('the analytic estimator is refused for a model without a closed form, with the reason', async ({ page }) => {
   await openApp(page, 'model=bumpy');
-  const message = await page.evaluate(() => window.shading.measure('color', 40, 30, { analyticCurvature: true }).then(() => 'no error', (error: Error) => error.message));
+  const message = await page.evaluate(() =>
+    window.shading.measure('color', 40, 30, { analyticCurvature: true }).then(
+      () => 'no error',
+      (error: Error) => error.message,
+    ),
+  );
   expect(message).toContain('the analytic estimator exists only for the test surfaces');
   expect(message).toContain('"bumpy"');
   // the curvature methods offered to users do not include it

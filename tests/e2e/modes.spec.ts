@@ -15,7 +15,13 @@ for (const model of ['sphere', 'bumpy'] as const) {
 
     // On a sphere n - n_s is ~0 and the curvature is 1 everywhere, so P = (0.08 * 1)^2 is
     // tiny: every enhanced mode looks like its plain one there, and must.
-    const enhancementPairs = ['blinn-phong|enhanced-blinn-phong', 'toon|enhanced-toon', 'gooch|enhanced-gooch', 'normal|enhanced-normal', 'curvature|enhanced-curvature'];
+    const enhancementPairs = [
+      'blinn-phong|enhanced-blinn-phong',
+      'toon|enhanced-toon',
+      'gooch|enhanced-gooch',
+      'normal|enhanced-normal',
+      'curvature|enhanced-curvature',
+    ];
     const expectedAlike = new Set(model === 'sphere' ? enhancementPairs : []);
     for (let i = 0; i < MODE_IDS.length; i++) {
       for (let j = i + 1; j < MODE_IDS.length; j++) {

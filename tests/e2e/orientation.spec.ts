@@ -12,7 +12,14 @@ function addBox(mesh: { positions: number[]; indices: number[] }, [x0, y0, z0]: 
   const base = mesh.positions.length / 3;
   for (const z of [z0, z1]) for (const y of [y0, y1]) for (const x of [x0, x1]) mesh.positions.push(x, y, z);
   // corner i: x = bit 0, y = bit 1, z = bit 2
-  const quads = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]];
+  const quads = [
+    [0, 2, 3, 1],
+    [4, 5, 7, 6],
+    [0, 1, 5, 4],
+    [2, 6, 7, 3],
+    [0, 4, 6, 2],
+    [1, 3, 7, 5],
+  ];
   for (const [a, b, c, d] of quads) mesh.indices.push(base + a, base + b, base + c, base + a, base + c, base + d);
 }
 
@@ -45,7 +52,8 @@ async function silhouette(page: Page): Promise<Silhouette> {
       for (let x = 0; x < image.width; x++) if (image.data[4 * (row * image.width + x) + 3] > 0.5) covered++;
       widths.push(covered);
     }
-    let left = image.width, right = -1;
+    let left = image.width,
+      right = -1;
     for (let row = 0; row < image.height; row++) {
       for (let x = 0; x < image.width; x++) {
         if (image.data[4 * (row * image.width + x) + 3] > 0.5) {
@@ -54,14 +62,20 @@ async function silhouette(page: Page): Promise<Silhouette> {
         }
       }
     }
-    const rows = widths.map((w, i) => [w, i]).filter(([w]) => w > 0).map(([, i]) => i);
+    const rows = widths
+      .map((w, i) => [w, i])
+      .filter(([w]) => w > 0)
+      .map(([, i]) => i);
     const [top, bottom] = [rows[0], rows[rows.length - 1]];
     const height = bottom - top + 1;
     const band = Math.max(2, Math.round(height * 0.015));
     const mean = (from: number) => widths.slice(from, from + band).reduce((a, b) => a + b, 0) / band;
     const at = (fraction: number) => mean(top + Math.round(height * fraction));
     return {
-      aspect: height / (right - left + 1), topWidth: mean(top), bottomWidth: mean(bottom - band + 1), middleWidth: at(0.4),
+      aspect: height / (right - left + 1),
+      topWidth: mean(top),
+      bottomWidth: mean(bottom - band + 1),
+      middleWidth: at(0.4),
       widthAt: { '9%': at(0.09), '40%': at(0.4), '60%': at(0.6), '91%': at(0.91) },
     };
   });
@@ -98,7 +112,7 @@ test('a Z-up model with upAxis z stands tall, its base down; +Y (the default) sh
   expectCleanConsole(log);
 });
 
-test('a loaded file keeps the permalink\'s state: up axis and camera from the URL stay', async ({ page }) => {
+test("a loaded file keeps the permalink's state: up axis and camera from the URL stay", async ({ page }) => {
   const log = await openApp(page, 'mode=lambert&upAxis=z&cameraAzimuth=20&cameraElevation=10');
   await dropFile(page, PEDESTAL);
   expect(await page.evaluate(() => window.shading.get())).toMatchObject({ upAxis: 'z', cameraAzimuth: 20, cameraElevation: 10 });
@@ -109,7 +123,7 @@ test('a loaded file keeps the permalink\'s state: up axis and camera from the UR
   expectCleanConsole(log);
 });
 
-test('frame (button, key F, API) views the model from a 3/4 angle: the column\'s top face comes into view', async ({ page }) => {
+test("frame (button, key F, API) views the model from a 3/4 angle: the column's top face comes into view", async ({ page }) => {
   const log = await openApp(page, 'mode=lambert&upAxis=z');
   await dropFile(page, PEDESTAL);
   const front = await silhouette(page);

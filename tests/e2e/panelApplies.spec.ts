@@ -8,8 +8,10 @@ import { openApp, expectCleanConsole } from './support/appPage.ts';
 import { dropFile, writeObj } from './support/badInputCorpus.ts';
 import { createSphere } from '../../src/geometry/analyticSurfaces.ts';
 
-const control = (page: Page, label: string) => page.locator('.lil-controller').filter({ has: page.locator('.lil-name', { hasText: new RegExp(`^${label}$`) }) });
-const folder = (page: Page, title: string) => page.locator('.lil-gui:not(.lil-root)', { has: page.locator(':scope > .lil-title', { hasText: new RegExp(`^${title}`) }) });
+const control = (page: Page, label: string) =>
+  page.locator('.lil-controller').filter({ has: page.locator('.lil-name', { hasText: new RegExp(`^${label}$`) }) });
+const folder = (page: Page, title: string) =>
+  page.locator('.lil-gui:not(.lil-root)', { has: page.locator(':scope > .lil-title', { hasText: new RegExp(`^${title}`) }) });
 
 test('tessellation shows for a generated shape only: not for the bunny, not for a loaded file', async ({ page }) => {
   const log = await openApp(page, 'model=bunny');
@@ -64,7 +66,7 @@ test('each style shows its own folder; a plain view of normals hides the enhance
   expectCleanConsole(log);
 });
 
-test('comparing shows the comparison\'s controls, and the edited side decides the shading ones', async ({ page }) => {
+test("comparing shows the comparison's controls, and the edited side decides the shading ones", async ({ page }) => {
   const log = await openApp(page, 'mode=enhanced-toon');
   await folder(page, 'Compare').locator(':scope > .lil-title').click(); // the folder starts closed
   await expect(control(page, 'compare')).toBeVisible();

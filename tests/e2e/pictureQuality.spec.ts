@@ -25,9 +25,13 @@ async function readBack(page: Page): Promise<{ curvature: ScalarImage; triangles
       return btoa(text);
     };
     return {
-      width: curvature.width, height: curvature.height,
-      k: base64(channel(curvature.data, 0)), kAlpha: base64(channel(curvature.data, 3)),
-      id: base64(channel(triangles.data, 0)), depth: base64(channel(triangles.data, 1)), idAlpha: base64(channel(triangles.data, 3)),
+      width: curvature.width,
+      height: curvature.height,
+      k: base64(channel(curvature.data, 0)),
+      kAlpha: base64(channel(curvature.data, 3)),
+      id: base64(channel(triangles.data, 0)),
+      depth: base64(channel(triangles.data, 1)),
+      idAlpha: base64(channel(triangles.data, 3)),
     };
   });
   const floats = (text: string) => new Float32Array(new Uint8Array(Buffer.from(text, 'base64')).buffer);
@@ -57,7 +61,9 @@ for (const model of ['bumpy', 'bunny'] as const) {
     const settings = await page.evaluate(() => window.shading.get());
     expect(settings.mode).toBe('enhanced-blinn-phong');
     const measured = await metrics(page);
-    console.log(`${model}, default (${settings.curvatureMethod}): blockiness ${measured.blockiness.toFixed(3)}, facet contrast ${measured.facetContrast.toFixed(3)}`);
+    console.log(
+      `${model}, default (${settings.curvatureMethod}): blockiness ${measured.blockiness.toFixed(3)}, facet contrast ${measured.facetContrast.toFixed(3)}`,
+    );
     expect(measured.covered).toBeGreaterThan(50_000);
     expect(measured.blockiness).toBeLessThanOrEqual(LIMITS.blockiness);
     expect(measured.facetContrast).toBeLessThanOrEqual(LIMITS.facetContrast);

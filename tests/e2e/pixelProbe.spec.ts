@@ -1,7 +1,7 @@
 import { test, expect } from '@playwright/test';
 import { openApp, expectCleanConsole } from './support/appPage.ts';
 
-test('the probe at the centre of a sphere facing the camera reads n = (0, 0, 1), k = 1 and the method\'s P and G', async ({ page }) => {
+test("the probe at the centre of a sphere facing the camera reads n = (0, 0, 1), k = 1 and the method's P and G", async ({ page }) => {
   const log = await openApp(page, 'model=sphere&tessellation=40000&mode=enhanced-blinn-phong&lambdaCurv=0.5&alpha=1.5');
   const reading = (await page.evaluate(() => window.shading.probe(400, 300)))!;
   expect(reading.covered).toBe(true);
@@ -21,7 +21,7 @@ test('the probe at the centre of a sphere facing the camera reads n = (0, 0, 1),
   expectCleanConsole(log);
 });
 
-test('the probe\'s n\' and k(n\') are those of the sharpening formula and of the curvature read-back', async ({ page }) => {
+test("the probe's n' and k(n') are those of the sharpening formula and of the curvature read-back", async ({ page }) => {
   await openApp(page, 'model=bumpy&mode=enhanced-gooch&lambdaSharp=3');
   const reading = (await page.evaluate(() => window.shading.probe(300, 300)))!;
   expect(reading.covered).toBe(true);
@@ -104,14 +104,20 @@ test('an open probe follows changes: a new mode or parameter is read again at th
 test('on a portrait canvas the probe reads the pixel as drawn (no side-by-side zoom outside side by side)', async ({ page }) => {
   await page.setViewportSize({ width: 360, height: 640 });
   await openApp(page, 'model=bumpy&mode=enhanced-toon');
-  for (const [x, y] of [[180, 320], [120, 250]]) {
+  for (const [x, y] of [
+    [180, 320],
+    [120, 250],
+  ]) {
     const reading = (await page.evaluate(([px, py]) => window.shading.probe(px, py), [x, y]))!;
-    const curvature = await page.evaluate(async ([px, py]) => {
-      const image = await window.shading.measure('curvature');
-      const ratio = image.width / window.innerWidth;
-      const row = image.height - 1 - Math.floor(py * ratio);
-      return image.data[4 * (row * image.width + Math.floor(px * ratio))];
-    }, [x, y]);
+    const curvature = await page.evaluate(
+      async ([px, py]) => {
+        const image = await window.shading.measure('curvature');
+        const ratio = image.width / window.innerWidth;
+        const row = image.height - 1 - Math.floor(py * ratio);
+        return image.data[4 * (row * image.width + Math.floor(px * ratio))];
+      },
+      [x, y],
+    );
     expect(reading.covered).toBe(true);
     expect(reading.curvatureOfSharpened).toBeCloseTo(curvature, 4);
   }

@@ -33,7 +33,8 @@ function coverage(pixels: Pixels, background: string): { covered: number; corner
   const isBackground = (i: number) => Math.max(...bg.map((c, k) => Math.abs(pixels.data[i + k] - c))) <= 2;
   let covered = 0;
   for (let i = 0; i < pixels.data.length; i += 4) if (!isBackground(i)) covered++;
-  const w = pixels.width, h = pixels.height;
+  const w = pixels.width,
+    h = pixels.height;
   const corners = [0, w - 1, (h - 1) * w, h * w - 1].every((p) => isBackground(4 * p));
   return { covered: covered / (w * h), cornersAreBackground: corners };
 }
@@ -60,7 +61,10 @@ test('the app loads from a subfolder of a plain static server: every file from t
   expect(facts.cornersAreBackground).toBe(true);
   expect(compareImages(atRoot, fromSubfolder, 2).differingFraction, 'the same picture as at the root').toBeLessThan(0.001);
   expect(requestsOutside(), 'requests outside the subfolder or failed').toEqual([]);
-  expect(host.requests.some((r) => /^\/courses\/shading\/assets\/geometryWorker-.*\.js$/.test(r.path)), 'the geometry Worker came from the subfolder').toBe(true);
+  expect(
+    host.requests.some((r) => /^\/courses\/shading\/assets\/geometryWorker-.*\.js$/.test(r.path)),
+    'the geometry Worker came from the subfolder',
+  ).toBe(true);
   expectCleanConsole(log);
 });
 
@@ -71,11 +75,17 @@ test('a permalink opened from the subfolder shows its state, as at the root', as
   await page.goto(`${host.origin}${UNDER}?${query}`);
   await page.waitForFunction(() => window.shading !== undefined);
   await page.evaluate(() => window.shading.ready());
-  expect(await page.evaluate(() => window.shading.get())).toMatchObject({ mode: 'enhanced-gooch', model: 'torus', background: '#ffffff', cameraElevation: 30, upAxis: 'z' });
+  expect(await page.evaluate(() => window.shading.get())).toMatchObject({
+    mode: 'enhanced-gooch',
+    model: 'torus',
+    background: '#ffffff',
+    cameraElevation: 30,
+    upAxis: 'z',
+  });
   const fromSubfolder = await snapshotPixels(page);
   const facts = coverage(fromSubfolder, '#ffffff');
   expect(facts.covered).toBeGreaterThan(0.05);
-  expect(facts.cornersAreBackground, 'the link\'s white background').toBe(true);
+  expect(facts.cornersAreBackground, "the link's white background").toBe(true);
   expect(compareImages(atRoot, fromSubfolder, 2).differingFraction).toBeLessThan(0.001);
   // the address bar keeps the subfolder
   expect(new URL(page.url()).pathname).toBe(UNDER);
@@ -85,7 +95,11 @@ test('a permalink opened from the subfolder shows its state, as at the root', as
 
 test('an embed from the subfolder: the example host page drives it, its snapshot shows the model', async ({ page }) => {
   await page.goto(`${host.origin}${UNDER}embed-example.html`);
-  await page.waitForFunction(() => (window as unknown as { embedHost?: { events: { type: string }[] } }).embedHost?.events.some((e) => e.type === 'ready'), null, { timeout: 60_000 });
+  await page.waitForFunction(
+    () => (window as unknown as { embedHost?: { events: { type: string }[] } }).embedHost?.events.some((e) => e.type === 'ready'),
+    null,
+    { timeout: 60_000 },
+  );
   const reply = await page.evaluate(async () => {
     type Host = { send(m: object): Promise<{ type: string; value?: unknown }> };
     const embedHost = (window as unknown as { embedHost: Host }).embedHost;

@@ -11,7 +11,9 @@ test.setTimeout(600_000);
 
 test('npm run report runs the tiny sweep end to end and writes sane results', async ({ baseURL }) => {
   const out = mkdtempSync(join(tmpdir(), 'report-'));
-  const { stdout } = await promisify(execFile)('node', ['scripts/report.mjs', '--sweep', 'tiny', '--base-url', baseURL!, '--out', out], { timeout: 540_000 });
+  const { stdout } = await promisify(execFile)('node', ['scripts/report.mjs', '--sweep', 'tiny', '--base-url', baseURL!, '--out', out], {
+    timeout: 540_000,
+  });
   expect(stdout).toContain('| target |');
 
   const result = JSON.parse(readFileSync(join(out, 'results.json'), 'utf8'));
@@ -21,15 +23,23 @@ test('npm run report runs the tiny sweep end to end and writes sane results', as
     expect(['gpu-timer-query', 'readpixels-wall-clock']).toContain(row.timing);
     expect(row.frameMilliseconds).toBeGreaterThan(0);
     expect(row.error.awayFromSilhouette.pixels).toBeGreaterThan(1_000);
-    for (const value of [row.error.all.median, row.error.all.p95, row.error.all.rms, row.error.awayFromSilhouette.median]) expect(Number.isFinite(value)).toBe(true);
+    for (const value of [row.error.all.median, row.error.all.p95, row.error.all.rms, row.error.awayFromSilhouette.median])
+      expect(Number.isFinite(value)).toBe(true);
     // away from the silhouette is a subset, so its tail can be no worse
     expect(row.error.awayFromSilhouette.pixels).toBeLessThan(row.error.all.pixels);
     if (row.estimator === 'vertex') expect(row.precomputeMilliseconds).toBeGreaterThan(0);
     else expect(row.precomputeMilliseconds).toBeNull();
   }
-  const shapeOperatorSphere = result.rows.find((r: { surface: string; estimator: string }) => r.surface === 'sphere' && r.estimator === 'shape-operator');
+  const shapeOperatorSphere = result.rows.find(
+    (r: { surface: string; estimator: string }) => r.surface === 'sphere' && r.estimator === 'shape-operator',
+  );
   expect(shapeOperatorSphere.error.awayFromSilhouette.median).toBeLessThan(0.05);
-  expect(result.invariance.map((r: { label: string }) => r.label)).toEqual(['as framed', 'zoomed 2x', 'model scaled by 1e6', 'model scaled by 1e-6']);
+  expect(result.invariance.map((r: { label: string }) => r.label)).toEqual([
+    'as framed',
+    'zoomed 2x',
+    'model scaled by 1e6',
+    'model scaled by 1e-6',
+  ]);
   expect(result.targets).toHaveLength(6);
   // the small-case versions of the issue's targets
   for (const target of result.targets) expect(target.pass, target.name).toBe(true);
@@ -49,9 +59,19 @@ test('npm run report runs the tiny sweep end to end and writes sane results', as
   const picture = result.pictureQuality;
   const estimators = [...CURVATURE_METHODS];
   expect(picture.rows.map((r: { model: string; estimator: string }) => `${r.model}/${r.estimator}`)).toEqual([
-    ...estimators.map((e) => `sphere 2.5k/${e}`), 'sphere 2.5k/analytic', ...estimators.map((e) => `bumpy/${e}`),
+    ...estimators.map((e) => `sphere 2.5k/${e}`),
+    'sphere 2.5k/analytic',
+    ...estimators.map((e) => `bumpy/${e}`),
   ]);
-  type Row = { model: string; estimator: string; blockiness: number; facetContrast: number; roughness: number; frameMilliseconds: number; pictureError: { mean: number; pixels: number } | null };
+  type Row = {
+    model: string;
+    estimator: string;
+    blockiness: number;
+    facetContrast: number;
+    roughness: number;
+    frameMilliseconds: number;
+    pictureError: { mean: number; pixels: number } | null;
+  };
   const row = (model: string, estimator: string): Row => picture.rows.find((r: Row) => r.model === model && r.estimator === estimator);
   for (const r of picture.rows as Row[]) {
     expect(Number.isFinite(r.roughness), `${r.model} ${r.estimator} roughness`).toBe(true);

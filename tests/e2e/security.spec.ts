@@ -49,7 +49,9 @@ test('the dev server serves the same policy and the app runs under it', async ({
       server.close(() => resolve(address.port));
     });
   });
-  const dev = spawn('node_modules/.bin/vite', ['--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'], { stdio: 'ignore' });
+  const dev = spawn('node_modules/.bin/vite', ['--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'], {
+    stdio: 'ignore',
+  });
   try {
     const url = `http://127.0.0.1:${port}/`;
     for (let i = 0; i < 150; i++) {

@@ -25,8 +25,12 @@ async function evaluate(page: Page, request: KernelRequest): Promise<StabilityRe
 }
 
 /** Sample i's output vec4. */
-const out = (result: StabilityResult, i: number): [number, number, number, number] =>
-  [result.data[4 * i], result.data[4 * i + 1], result.data[4 * i + 2], result.data[4 * i + 3]];
+const out = (result: StabilityResult, i: number): [number, number, number, number] => [
+  result.data[4 * i],
+  result.data[4 * i + 1],
+  result.data[4 * i + 2],
+  result.data[4 * i + 3],
+];
 
 const FLOAT_MAX = 3.4028234663852886e38;
 const f32 = (x: number) => Math.fround(x);
@@ -41,7 +45,9 @@ function normalize(v: Vec3): Vec3 {
 test.describe('G(delta, P) and P(k) on the GPU', () => {
   test.beforeEach(async ({ page }) => openHarness(page));
 
-  test('G is finite and in [0, 1] for every delta and P; the naive Eq. 8 gives NaN at delta = 1 once exp(P) overflows', async ({ page }) => {
+  test('G is finite and in [0, 1] for every delta and P; the naive Eq. 8 gives NaN at delta = 1 once exp(P) overflows', async ({
+    page,
+  }) => {
     const deltas = [0, 1e-30, 1e-7, 0.5, f32(1 - 1e-7), 1];
     const Ps = [0, 1e-30, 1e-7, 1, 80, 88, 89, 1e4, FLOAT_MAX, Infinity];
     const input: number[] = [];
@@ -135,7 +141,9 @@ test.describe('G(delta, P) and P(k) on the GPU', () => {
     for (let k = 0; k < Ps.length; k++) expect(out(b, i++)[0]).toBe(1);
     const steep80 = out(b, i++)[0];
     const steep16 = out(b, i)[0];
-    console.log(`steep limit: G(1 - 2^-24, 16.6) = ${steep16.toPrecision(3)}, G(1 - 2^-24, 80) = ${steep80.toExponential(2)} (G(1, P) = 1): for P > ~16.6 the rise to 1 is narrower than one float step of delta`);
+    console.log(
+      `steep limit: G(1 - 2^-24, 16.6) = ${steep16.toPrecision(3)}, G(1 - 2^-24, 80) = ${steep80.toExponential(2)} (G(1, P) = 1): for P > ~16.6 the rise to 1 is narrower than one float step of delta`,
+    );
 
     // delta -> 0+: G / delta -> e^-P.
     const tinyDeltas = [1e-2, 1e-4, 1e-6, 1e-8, 1e-10];
@@ -181,7 +189,9 @@ test.describe('G(delta, P) and P(k) on the GPU', () => {
           expect(G1).toBe(0.5);
         }
       });
-      console.log(`alpha ${alpha}: P(1e-30) = ${out(result, 1)[0].toExponential(2)}, P(1e-7) = ${out(result, 24)[0].toExponential(2)}, P(1) = ${out(result, 31)[0]}`);
+      console.log(
+        `alpha ${alpha}: P(1e-30) = ${out(result, 1)[0].toExponential(2)}, P(1e-7) = ${out(result, 24)[0].toExponential(2)}, P(1) = ${out(result, 31)[0]}`,
+      );
     }
   });
 
@@ -205,12 +215,16 @@ test.describe('G(delta, P) and P(k) on the GPU', () => {
           for (const G of [G1, G2]) if (!(Number.isFinite(G) && G >= 0 && G <= 1)) problems.push(`G = ${G} at ${where}`);
           // Inside the settings' ranges (lambdaCurv <= 4, alpha in [0.1, 6]) and the curvature
           // chunk's clamp (|k| <= 1e4), P itself is finite too.
-          if (lambdaCurv <= 4 && alpha >= 0.1 && alpha <= 6 && Math.abs(k) <= 1e4 && !Number.isFinite(P)) problems.push(`P = ${P} in range at ${where}`);
+          if (lambdaCurv <= 4 && alpha >= 0.1 && alpha <= 6 && Math.abs(k) <= 1e4 && !Number.isFinite(P))
+            problems.push(`P = ${P} in range at ${where}`);
           if (d === 1 && G1 !== 1) problems.push(`G(1, P) = ${G1} at ${where}`);
           if (d === 0 && G1 !== 0) problems.push(`G(0, P) = ${G1} at ${where}`);
           Ps.push(P);
         }
-        if (lambdaCurv === 4 || alpha === 0) summary.push(`lambdaCurv ${lambdaCurv} alpha ${alpha}: P over k = ${curvatures.map((k, j) => `${k}->${Ps[j * deltas.length].toPrecision(3)}`).join(' ')}`);
+        if (lambdaCurv === 4 || alpha === 0)
+          summary.push(
+            `lambdaCurv ${lambdaCurv} alpha ${alpha}: P over k = ${curvatures.map((k, j) => `${k}->${Ps[j * deltas.length].toPrecision(3)}`).join(' ')}`,
+          );
       }
     }
     console.log(summary.join('\n'));
@@ -222,10 +236,32 @@ test.describe('normals, sharpening, light and view through the real style chunks
   test.beforeEach(async ({ page }) => openHarness(page));
 
   test('safeNormalize and safePow: zero, tiny, huge, Inf and NaN vectors give a unit vector', async ({ page }) => {
-    const vectors: Vec3[] = [[0, 0, 0], [1e-20, 0, 0], [3e-20, -4e-20, 0], [1e-38, 1e-38, 0], [1e20, 1e20, 0], [3e38, 3e38, 3e38], [Infinity, 0, 0], [NaN, 0, 1], [0.6, 0.8, 0], [-0, -0, -0]];
+    const vectors: Vec3[] = [
+      [0, 0, 0],
+      [1e-20, 0, 0],
+      [3e-20, -4e-20, 0],
+      [1e-38, 1e-38, 0],
+      [1e20, 1e20, 0],
+      [3e38, 3e38, 3e38],
+      [Infinity, 0, 0],
+      [NaN, 0, 1],
+      [0.6, 0.8, 0],
+      [-0, -0, -0],
+    ];
     const fallback: Vec3 = [0, 0, 1];
     // safePow's callers pass x in [0, 1] (they clamp n.h), where x^e is in [0, 1] for e >= 0.
-    const pows: Array<[number, number]> = [[0, 0], [0, 1024], [1e-30, 0], [1, 1e30], [f32(1 - 1e-7), 1e30], [0.5, 0], [0.5, 1e30], [1e-30, 1e-30], [1, 0], [0.9, 1024]];
+    const pows: Array<[number, number]> = [
+      [0, 0],
+      [0, 1024],
+      [1e-30, 0],
+      [1, 1e30],
+      [f32(1 - 1e-7), 1e30],
+      [0.5, 0],
+      [0.5, 1e30],
+      [1e-30, 1e-30],
+      [1, 0],
+      [0.9, 1024],
+    ];
     const result = await evaluate(page, {
       kernel: 'common',
       inputs: [vectors.flatMap((v) => [...v, 0]), vectors.flatMap(() => [...fallback, 0]), pows.flatMap(([x, e]) => [x, e, 0, 0])],
@@ -234,14 +270,24 @@ test.describe('normals, sharpening, light and view through the real style chunks
     vectors.forEach((v, i) => {
       const [x, y, z, p] = out(result, i);
       const length = Math.hypot(x, y, z);
-      lines.push(`safeNormalize(${v.join(', ')}) = (${[x, y, z].map((c) => c.toPrecision(4)).join(', ')}); safePow(${pows[i].join(', ')}) = ${p}`);
+      lines.push(
+        `safeNormalize(${v.join(', ')}) = (${[x, y, z].map((c) => c.toPrecision(4)).join(', ')}); safePow(${pows[i].join(', ')}) = ${p}`,
+      );
       expect(Math.abs(length - 1), `|safeNormalize(${v})| = ${length}`).toBeLessThan(1e-6);
       expect(p >= 0 && p <= 1, `safePow(${pows[i]}) = ${p}`).toBe(true);
     });
     console.log(lines.join('\n'));
     // Tiny and huge vectors keep their direction; only undefined ones fall back.
-    expect(out(result, 2).slice(0, 3).map((c) => Number(c.toFixed(5)))).toEqual([0.6, -0.8, 0]);
-    expect(out(result, 4).slice(0, 3).map((c) => Number(c.toFixed(5)))).toEqual([0.70711, 0.70711, 0]);
+    expect(
+      out(result, 2)
+        .slice(0, 3)
+        .map((c) => Number(c.toFixed(5))),
+    ).toEqual([0.6, -0.8, 0]);
+    expect(
+      out(result, 4)
+        .slice(0, 3)
+        .map((c) => Number(c.toFixed(5))),
+    ).toEqual([0.70711, 0.70711, 0]);
     expect(out(result, 0).slice(0, 3)).toEqual(fallback);
   });
 
@@ -254,8 +300,20 @@ test.describe('normals, sharpening, light and view through the real style chunks
       { name: 'lambda -0.5, n_s = -n: sum vanishes', n, ns: [-n[0], -n[1], -n[2]], lambda: -0.5, expect: n },
       { name: 'lambda -1, n_s = 0: sum vanishes', n, ns: [0, 0, 0], lambda: -1, expect: n },
       { name: 'lambda 8', n, ns: other, lambda: 8 },
-      { name: 'lambda 1e30: direction of n - n_s', n, ns: other, lambda: 1e30, expect: normalize([n[0] - other[0], n[1] - other[1], n[2] - other[2]]) },
-      { name: 'lambda -1e30: direction of n_s - n', n, ns: other, lambda: -1e30, expect: normalize([other[0] - n[0], other[1] - n[1], other[2] - n[2]]) },
+      {
+        name: 'lambda 1e30: direction of n - n_s',
+        n,
+        ns: other,
+        lambda: 1e30,
+        expect: normalize([n[0] - other[0], n[1] - other[1], n[2] - other[2]]),
+      },
+      {
+        name: 'lambda -1e30: direction of n_s - n',
+        n,
+        ns: other,
+        lambda: -1e30,
+        expect: normalize([other[0] - n[0], other[1] - n[1], other[2] - n[2]]),
+      },
       { name: 'lambda 1e30, n_s = n', n, ns: n, lambda: 1e30, expect: n },
       { name: 'lambda 8, n_s = -n (flipped)', n, ns: [-n[0], -n[1], -n[2]], lambda: 8, expect: n },
       { name: 'lambda 2, n_s nearly -n', n, ns: normalize([-n[0] + 1e-4, -n[1], -n[2]]), lambda: -0.5 },
@@ -279,25 +337,33 @@ test.describe('normals, sharpening, light and view through the real style chunks
 
   /** The style defines of a mode, from the app's own variant builder (curvature is an input here). */
   function styleDefines(mode: ModeId): string[] {
-    return Object.keys(shaderVariant({ mode, curvatureMethod: 'shape-operator', reflectanceScaling: 'all-styles' }).defines)
-      .filter((name) => name !== 'USE_CURVATURE' && !name.startsWith('MEASURE_') && name !== 'CURVATURE_METHOD_SEED');
+    return Object.keys(shaderVariant({ mode, curvatureMethod: 'shape-operator', reflectanceScaling: 'all-styles' }).defines).filter(
+      (name) => name !== 'USE_CURVATURE' && !name.startsWith('MEASURE_') && name !== 'CURVATURE_METHOD_SEED',
+    );
   }
 
   /** The largest value a mode's unclamped colour can take (its term weights times the colours). */
   function colourBound(mode: ModeId, u: Record<string, unknown>): number {
     const max = (name: string) => Math.max(...(u[name] as number[]));
-    const ka = u.ka as number, kd = u.kd as number, ks = u.ks as number;
+    const ka = u.ka as number,
+      kd = u.kd as number,
+      ks = u.ks as number;
     if (mode === 'lambert') return ka * max('ambientColor') + kd * max('diffuseColor');
     if (mode.endsWith('blinn-phong')) return ka * max('ambientColor') + kd * max('diffuseColor') + ks * max('specularColor');
     if (mode.endsWith('toon')) return Math.max(max('toonColor1'), max('toonColor2'), max('toonColor3'), max('toonColor4'));
     if (mode.endsWith('gooch')) {
-      const tones = [0, 1, 2].flatMap((c) => [(u.goochWarm as number[])[c] + (u.goochB as number) * (u.goochSurface as number[])[c], (u.goochCool as number[])[c] + (u.goochA as number) * (u.goochSurface as number[])[c]]);
+      const tones = [0, 1, 2].flatMap((c) => [
+        (u.goochWarm as number[])[c] + (u.goochB as number) * (u.goochSurface as number[])[c],
+        (u.goochCool as number[])[c] + (u.goochA as number) * (u.goochSurface as number[])[c],
+      ]);
       return Math.max(...tones) + ks * max('specularColor');
     }
     return 1; // normal view 0.5 n + 0.5 and the colour map
   }
 
-  test('every mode: zero, flipped, tiny normals; light behind, along the view and opposite it; shininess 0 and huge; extreme lambdas', async ({ page }) => {
+  test('every mode: zero, flipped, tiny normals; light behind, along the view and opposite it; shininess 0 and huge; extreme lambdas', async ({
+    page,
+  }) => {
     test.setTimeout(300_000);
     const n = normalize([0.2, 0.3, 0.93]);
     const view: Vec3 = [0, 0, -3]; // the eye looks along -z; the view direction is +z
@@ -313,12 +379,16 @@ test.describe('normals, sharpening, light and view through the real style chunks
     ];
     const curvatures = [0, 1e-7, 1, -1, 1e4, -1e4];
     const inputs: number[][] = [[], [], [], []];
-    for (const vn of normals) for (const facing of [1, -1]) for (const ns of smoothNormals) for (const k of curvatures) for (const l of lights) {
-      inputs[0].push(...vn, facing);
-      inputs[1].push(...ns, k);
-      inputs[2].push(...view, 0);
-      inputs[3].push(...l, 0);
-    }
+    for (const vn of normals)
+      for (const facing of [1, -1])
+        for (const ns of smoothNormals)
+          for (const k of curvatures)
+            for (const l of lights) {
+              inputs[0].push(...vn, facing);
+              inputs[1].push(...ns, k);
+              inputs[2].push(...view, 0);
+              inputs[3].push(...l, 0);
+            }
     // Light, view and normal all along one direction a: n.h is 1 up to rounding, and rounds
     // above 1 for some a, where (n.h)^shininess overflows for a huge exponent.
     let seed = 12345;
@@ -346,7 +416,14 @@ test.describe('normals, sharpening, light and view through the real style chunks
     const report: string[] = [];
     for (const mode of MODE_IDS) {
       const defines = styleDefines(mode);
-      let samples = 0, nan = 0, inf = 0, negative = 0, aboveBound = 0, aboveOne = 0, maxValue = 0, nanP = 0;
+      let samples = 0,
+        nan = 0,
+        inf = 0,
+        negative = 0,
+        aboveBound = 0,
+        aboveOne = 0,
+        maxValue = 0,
+        nanP = 0;
       for (const patch of settingsCases) {
         const uniforms = await page.evaluate((p) => window.stability.uniformsFor(p), patch);
         // shininess, lambdas and alpha beyond the settings' ranges go straight to the uniforms
@@ -369,7 +446,9 @@ test.describe('normals, sharpening, light and view through the real style chunks
           if (Number.isNaN(result.data[4 * i + 3])) nanP++;
         }
       }
-      report.push(`${mode.padEnd(22)} ${samples} channels: NaN ${nan}, Inf ${inf}, < 0 ${negative}, > bound ${aboveBound}, > 1 ${aboveOne}, max ${maxValue.toFixed(4)}`);
+      report.push(
+        `${mode.padEnd(22)} ${samples} channels: NaN ${nan}, Inf ${inf}, < 0 ${negative}, > bound ${aboveBound}, > 1 ${aboveOne}, max ${maxValue.toFixed(4)}`,
+      );
       expect({ mode, nan, inf, negative, aboveBound, nanP }).toEqual({ mode, nan: 0, inf: 0, negative: 0, aboveBound: 0, nanP: 0 });
     }
     console.log(report.join('\n'));
@@ -384,8 +463,14 @@ test.describe('screen-space curvature (shaders/chunks/curvature.glsl) on chosen 
     const positions: number[] = [];
     const normals: number[] = [];
     // tangent directions of the surface at m, in the screen's x and y
-    for (const [dx, dy] of [[0, 0], [1, 0], [0, 1], [1, 1]]) {
-      const x = R * m[0] + dx * h, y = R * m[1] + dy * h;
+    for (const [dx, dy] of [
+      [0, 0],
+      [1, 0],
+      [0, 1],
+      [1, 1],
+    ]) {
+      const x = R * m[0] + dx * h,
+        y = R * m[1] + dy * h;
       const zz = R * R - x * x - y * y;
       const z = Math.sqrt(Math.max(zz, 0));
       const normal = normalize([x, y, z]);
@@ -395,28 +480,56 @@ test.describe('screen-space curvature (shaders/chunks/curvature.glsl) on chosen 
     return { positions, normals };
   }
 
-  test('finite and clamped for curvature 0, tiny, huge, at silhouettes, edge-on and on NaN input; 1/R where resolvable', async ({ page }) => {
+  test('finite and clamped for curvature 0, tiny, huge, at silhouettes, edge-on and on NaN input; 1/R where resolvable', async ({
+    page,
+  }) => {
     const cases: Array<{ name: string; quad: { positions: number[]; normals: number[] }; expected?: number; tolerance?: number }> = [];
     // Resolvable: the pixel step h is 1e-3 R and the depth 3 max(R, 1) (positions are in model
     // radii, so a small feature can be close to the eye but the model centre is >= 1.05 away).
-    for (const R of [1e-3, 0.1, 1, 10, 1e3, 1e6]) cases.push({ name: `sphere R ${R}`, quad: sphereQuad(R, 3 * Math.max(R, 1), normalize([0.1, 0.2, 1]), R * 1e-3), expected: 1 / R, tolerance: 0.01 });
-    cases.push({ name: 'sphere R 1e-5: H = 1e5, clamped to 1e4', quad: sphereQuad(1e-5, 3e-5, [0, 0, 1], 1e-8), expected: 1e4, tolerance: 0 });
+    for (const R of [1e-3, 0.1, 1, 10, 1e3, 1e6])
+      cases.push({
+        name: `sphere R ${R}`,
+        quad: sphereQuad(R, 3 * Math.max(R, 1), normalize([0.1, 0.2, 1]), R * 1e-3),
+        expected: 1 / R,
+        tolerance: 0.01,
+      });
+    cases.push({
+      name: 'sphere R 1e-5: H = 1e5, clamped to 1e4',
+      quad: sphereQuad(1e-5, 3e-5, [0, 0, 1], 1e-8),
+      expected: 1e4,
+      tolerance: 0,
+    });
     // Unresolvable: steps of a few float ulps of the depth. Only finiteness and the clamp hold.
     cases.push({ name: 'sphere R 1e-3 at depth 3, h 1e-6 (4 ulps of depth)', quad: sphereQuad(1e-3, 3, [0, 0, 1], 1e-6) });
     cases.push({ name: 'sphere R 1e-6 at depth 3, h 1e-9 (below one ulp)', quad: sphereQuad(1e-6, 3, [0, 0, 1], 1e-9) });
     cases.push({ name: 'sphere silhouette (n.v = 0.01)', quad: sphereQuad(1, 3, normalize([0.99995, 0, 0.01]), -1e-6) });
     cases.push({ name: 'sphere silhouette (n.v = 0)', quad: sphereQuad(1, 3, [1, 0, 0], -1e-4) });
-    const flat = { positions: [0, 0, -3, 0, 1e-3, 0, -3, 0, 0, 1e-3, -3, 0, 1e-3, 1e-3, -3, 0], normals: Array(4).fill([0, 0, 1, 0]).flat() };
+    const flat = {
+      positions: [0, 0, -3, 0, 1e-3, 0, -3, 0, 0, 1e-3, -3, 0, 1e-3, 1e-3, -3, 0],
+      normals: Array(4).fill([0, 0, 1, 0]).flat(),
+    };
     cases.push({ name: 'plane', quad: flat, expected: 0, tolerance: 0 });
-    const edgeOn = { positions: [0, 0, -3, 0, 1e-3, 0, -3, 0, 0, 0, -3, 0, 1e-3, 0, -3, 0], normals: [0, 1, 0, 0, 0.1, 0.99, 0, 0, 0, 1, 0, 0, 0.1, 0.99, 0, 0] };
+    const edgeOn = {
+      positions: [0, 0, -3, 0, 1e-3, 0, -3, 0, 0, 0, -3, 0, 1e-3, 0, -3, 0],
+      normals: [0, 1, 0, 0, 0.1, 0.99, 0, 0, 0, 1, 0, 0, 0.1, 0.99, 0, 0],
+    };
     cases.push({ name: 'edge-on footprint (dp/dy = 0)', quad: edgeOn, expected: 0, tolerance: 0 });
-    const collinear = { positions: [0, 0, -3, 0, 1e-3, 1e-3, -3, 0, 2e-3, 2e-3, -3, 0, 3e-3, 3e-3, -3, 0], normals: [0, 0, 1, 0, 0.1, 0, 0.995, 0, 0.2, 0, 0.98, 0, 0.3, 0, 0.954, 0] };
+    const collinear = {
+      positions: [0, 0, -3, 0, 1e-3, 1e-3, -3, 0, 2e-3, 2e-3, -3, 0, 3e-3, 3e-3, -3, 0],
+      normals: [0, 0, 1, 0, 0.1, 0, 0.995, 0, 0.2, 0, 0.98, 0, 0.3, 0, 0.954, 0],
+    };
     cases.push({ name: 'collinear footprint (dp/dx || dp/dy)', quad: collinear, expected: 0, tolerance: 0 });
     const normalJump = { positions: flat.positions, normals: [0, 0, 1, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0] };
     cases.push({ name: 'normal jumps across the quad (crease)', quad: normalJump });
-    const tinyFootprint = { positions: [0, 0, -1, 0, 1e-30, 0, -1, 0, 0, 1e-30, -1, 0, 1e-30, 1e-30, -1, 0], normals: [0, 0, 1, 0, 0.1, 0, 0.995, 0, 0, 0.1, 0.995, 0, 0.1, 0.1, 0.99, 0] };
+    const tinyFootprint = {
+      positions: [0, 0, -1, 0, 1e-30, 0, -1, 0, 0, 1e-30, -1, 0, 1e-30, 1e-30, -1, 0],
+      normals: [0, 0, 1, 0, 0.1, 0, 0.995, 0, 0, 0.1, 0.995, 0, 0.1, 0.1, 0.99, 0],
+    };
     cases.push({ name: 'footprint 1e-30 (underflow)', quad: tinyFootprint });
-    const hugeFootprint = { positions: [0, 0, -1, 0, 1e20, 0, -1, 0, 0, 1e20, -1, 0, 1e20, 1e20, -1, 0], normals: [0, 0, 1, 0, 0.1, 0, 0.995, 0, 0, 0.1, 0.995, 0, 0.1, 0.1, 0.99, 0] };
+    const hugeFootprint = {
+      positions: [0, 0, -1, 0, 1e20, 0, -1, 0, 0, 1e20, -1, 0, 1e20, 1e20, -1, 0],
+      normals: [0, 0, 1, 0, 0.1, 0, 0.995, 0, 0, 0.1, 0.995, 0, 0.1, 0.1, 0.99, 0],
+    };
     cases.push({ name: 'footprint 1e20 (overflow)', quad: hugeFootprint });
     const nanQuad = { positions: [NaN, 0, -1, 0, 1e-3, 0, -1, 0, 0, 1e-3, -1, 0, 1e-3, 1e-3, -1, 0], normals: flat.normals };
     cases.push({ name: 'NaN position', quad: nanQuad });
@@ -428,7 +541,11 @@ test.describe('screen-space curvature (shaders/chunks/curvature.glsl) on chosen 
       const result = await evaluate(page, {
         kernel: 'curvature',
         width: 2,
-        inputs: [cases.flatMap((c) => c.quad.positions), cases.flatMap((c) => c.quad.normals), cases.flatMap(() => [1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0])],
+        inputs: [
+          cases.flatMap((c) => c.quad.positions),
+          cases.flatMap((c) => c.quad.normals),
+          cases.flatMap(() => [1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0]),
+        ],
         defines: method === 'seed' ? ['CURVATURE_METHOD_SEED'] : [],
         uniforms: { lambdaCurv: 4, alpha: 6 },
       });

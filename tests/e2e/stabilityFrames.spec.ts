@@ -23,7 +23,10 @@ function colourBound(mode: ModeId, s: Settings): number {
   if (mode.endsWith('blinn-phong')) return s.ka * hexMax(s.ambientColor) + s.kd * hexMax(s.diffuseColor) + s.ks * hexMax(s.specularColor);
   if (mode.endsWith('toon')) return Math.max(...[s.toonColor1, s.toonColor2, s.toonColor3, s.toonColor4].map(hexMax));
   if (mode.endsWith('gooch')) {
-    const tones = [0, 1, 2].flatMap((c) => [hexChannel(s.goochWarm, c) + s.goochB * hexChannel(s.goochSurface, c), hexChannel(s.goochCool, c) + s.goochA * hexChannel(s.goochSurface, c)]);
+    const tones = [0, 1, 2].flatMap((c) => [
+      hexChannel(s.goochWarm, c) + s.goochB * hexChannel(s.goochSurface, c),
+      hexChannel(s.goochCool, c) + s.goochA * hexChannel(s.goochSurface, c),
+    ]);
     return Math.max(...tones) + s.ks * hexMax(s.specularColor);
   }
   return 1; // normal view and colour map
@@ -49,7 +52,22 @@ const EXTREMES: Array<[string, Partial<Settings>]> = [
   ['hessian f = 1, grazing', { curvatureMethod: 'hessian', hessianForeshortening: 1, cameraElevation: 89, lambdaCurv: 4 }],
   ['vertex estimator, lambdaCurv 4', { curvatureMethod: 'vertex', lambdaCurv: 4 }],
   ['seed estimator, lambdaCurv 4', { curvatureMethod: 'seed', lambdaCurv: 4 }],
-  ['all at once', { lambdaSharp: 8, lambdaCurv: 4, alpha: 6, shininess: 1024, ka: 1, kd: 1, ks: 1, modelScale: 1e6, cameraDistance: 1.05, lightAzimuth: 180, lightElevation: 0 }],
+  [
+    'all at once',
+    {
+      lambdaSharp: 8,
+      lambdaCurv: 4,
+      alpha: 6,
+      shininess: 1024,
+      ka: 1,
+      kd: 1,
+      ks: 1,
+      modelScale: 1e6,
+      cameraDistance: 1.05,
+      lightAzimuth: 180,
+      lightElevation: 0,
+    },
+  ],
 ];
 
 const SIZE: [number, number] = [200, 150];
@@ -78,7 +96,9 @@ for (const model of ['bumpy', 'torus'] as const) {
         if (stats.max > bound * (1 + 1e-5)) problems.push(`${where}: max ${stats.max} above the bound ${bound}`);
         // at cameraDistance 100 the model covers ~10 of the 200 x 150 read-back's pixels
         if (stats.modelPixels < 5) problems.push(`${where}: only ${stats.modelPixels} model pixels`);
-        lines.push(`${where.padEnd(58)} model px ${String(stats.modelPixels).padStart(5)}  NaN ${stats.nan} Inf ${stats.inf} <0 ${stats.negative}  max ${stats.max.toFixed(3)} (bound ${bound.toFixed(3)})  >1 px ${stats.aboveOne}`);
+        lines.push(
+          `${where.padEnd(58)} model px ${String(stats.modelPixels).padStart(5)}  NaN ${stats.nan} Inf ${stats.inf} <0 ${stats.negative}  max ${stats.max.toFixed(3)} (bound ${bound.toFixed(3)})  >1 px ${stats.aboveOne}`,
+        );
       }
     }
     console.log(lines.join('\n'));
@@ -96,12 +116,19 @@ test.describe('meshes with faults through the real viewer (stability.html)', () 
       const theta = (Math.PI * i) / n;
       for (let j = 0; j <= n; j++) {
         const phi = (2 * Math.PI * j) / n;
-        positions.push(offset[0] + radius * Math.sin(theta) * Math.cos(phi), offset[1] + radius * Math.cos(theta), offset[2] + radius * Math.sin(theta) * Math.sin(phi));
+        positions.push(
+          offset[0] + radius * Math.sin(theta) * Math.cos(phi),
+          offset[1] + radius * Math.cos(theta),
+          offset[2] + radius * Math.sin(theta) * Math.sin(phi),
+        );
       }
     }
     for (let i = 0; i < n; i++) {
       for (let j = 0; j < n; j++) {
-        const a = i * (n + 1) + j, b = a + 1, c = a + n + 1, d = c + 1;
+        const a = i * (n + 1) + j,
+          b = a + 1,
+          c = a + n + 1,
+          d = c + 1;
         indices.push(a, b, d, a, d, c);
       }
     }
@@ -110,35 +137,61 @@ test.describe('meshes with faults through the real viewer (stability.html)', () 
 
   const faults: Array<[string, () => { positions: number[]; indices: number[] }]> = [
     ['clean', () => grid(24)],
-    ['degenerate triangles (collinear and repeated corners)', () => {
-      const m = grid(24);
-      m.indices.push(0, 0, 1, 5, 6, 6);
-      const p0 = m.positions.length / 3;
-      m.positions.push(2, 0, 0, 2.5, 0, 0, 3, 0, 0); // collinear: zero area
-      m.indices.push(p0, p0 + 1, p0 + 2);
-      return m;
-    }],
-    ['every triangle duplicated', () => { const m = grid(24); m.indices.push(...m.indices); return m; }],
-    ['duplicated with opposite winding', () => {
-      const m = grid(24);
-      const flipped: number[] = [];
-      for (let t = 0; t < m.indices.length; t += 3) flipped.push(m.indices[t], m.indices[t + 2], m.indices[t + 1]);
-      m.indices.push(...flipped);
-      return m;
-    }],
-    ['inconsistent winding (every other triangle flipped)', () => {
-      const m = grid(24);
-      for (let t = 0; t < m.indices.length; t += 6) [m.indices[t + 1], m.indices[t + 2]] = [m.indices[t + 2], m.indices[t + 1]];
-      return m;
-    }],
-    ['isolated vertices', () => { const m = grid(24); m.positions.push(5, 5, 5, -5, 0, 0); return m; }],
-    ['non-manifold edge (three fins on one edge)', () => {
-      const m = grid(24);
-      const p0 = m.positions.length / 3;
-      m.positions.push(0, 0, 1.5, 0, 1, 1.5, 1, 0.5, 1.5, -1, 0.5, 1.5, 0, 0.5, 2.5);
-      m.indices.push(p0, p0 + 1, p0 + 2, p0, p0 + 1, p0 + 3, p0, p0 + 1, p0 + 4);
-      return m;
-    }],
+    [
+      'degenerate triangles (collinear and repeated corners)',
+      () => {
+        const m = grid(24);
+        m.indices.push(0, 0, 1, 5, 6, 6);
+        const p0 = m.positions.length / 3;
+        m.positions.push(2, 0, 0, 2.5, 0, 0, 3, 0, 0); // collinear: zero area
+        m.indices.push(p0, p0 + 1, p0 + 2);
+        return m;
+      },
+    ],
+    [
+      'every triangle duplicated',
+      () => {
+        const m = grid(24);
+        m.indices.push(...m.indices);
+        return m;
+      },
+    ],
+    [
+      'duplicated with opposite winding',
+      () => {
+        const m = grid(24);
+        const flipped: number[] = [];
+        for (let t = 0; t < m.indices.length; t += 3) flipped.push(m.indices[t], m.indices[t + 2], m.indices[t + 1]);
+        m.indices.push(...flipped);
+        return m;
+      },
+    ],
+    [
+      'inconsistent winding (every other triangle flipped)',
+      () => {
+        const m = grid(24);
+        for (let t = 0; t < m.indices.length; t += 6) [m.indices[t + 1], m.indices[t + 2]] = [m.indices[t + 2], m.indices[t + 1]];
+        return m;
+      },
+    ],
+    [
+      'isolated vertices',
+      () => {
+        const m = grid(24);
+        m.positions.push(5, 5, 5, -5, 0, 0);
+        return m;
+      },
+    ],
+    [
+      'non-manifold edge (three fins on one edge)',
+      () => {
+        const m = grid(24);
+        const p0 = m.positions.length / 3;
+        m.positions.push(0, 0, 1.5, 0, 1, 1.5, 1, 0.5, 1.5, -1, 0.5, 1.5, 0, 0.5, 2.5);
+        m.indices.push(p0, p0 + 1, p0 + 2, p0, p0 + 1, p0 + 3, p0, p0 + 1, p0 + 4);
+        return m;
+      },
+    ],
     ['a single triangle', () => ({ positions: [0, 0, 0, 1, 0, 0, 0, 1, 0], indices: [0, 1, 2] })],
     ['1e-6 across', () => grid(24, 5e-7)],
     ['1e6 across', () => grid(24, 5e5)],
@@ -169,7 +222,9 @@ test.describe('meshes with faults through the real viewer (stability.html)', () 
         if (stats.modelPixels === 0) problems.push(`${name} ${mode}: nothing drawn`);
       }
       if (totals.nan || totals.inf || totals.negative || totals.dirty) problems.push(`${name}: ${JSON.stringify(totals)}`);
-      lines.push(`${name.padEnd(52)} ${info!.vertexCount} vertices, ${info!.triangleCount} triangles; over 11 modes: model px ${totals.modelPixels}, NaN ${totals.nan}, Inf ${totals.inf}, <0 ${totals.negative}, max ${totals.max.toFixed(3)}`);
+      lines.push(
+        `${name.padEnd(52)} ${info!.vertexCount} vertices, ${info!.triangleCount} triangles; over 11 modes: model px ${totals.modelPixels}, NaN ${totals.nan}, Inf ${totals.inf}, <0 ${totals.negative}, max ${totals.max.toFixed(3)}`,
+      );
     }
     console.log(lines.join('\n'));
     expect(problems).toEqual([]);

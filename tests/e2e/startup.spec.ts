@@ -16,7 +16,9 @@ declare global {
 /** 240 x 240 CSS pixels just left of the canvas centre (clear of the panel on the right and the overlays), RGBA. */
 async function centre(page: Page): Promise<Uint8Array> {
   const box = (await page.locator('#viewport').boundingBox())!;
-  const png = PNG.sync.read(await page.screenshot({ clip: { x: box.x + box.width / 2 - 260, y: box.y + box.height / 2 - 120, width: 240, height: 240 } }));
+  const png = PNG.sync.read(
+    await page.screenshot({ clip: { x: box.x + box.width / 2 - 260, y: box.y + box.height / 2 - 120, width: 240, height: 240 } }),
+  );
   return new Uint8Array(png.data);
 }
 

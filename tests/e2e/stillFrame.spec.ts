@@ -6,7 +6,16 @@
 import { test, expect, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { writeFileSync } from 'node:fs';
-import { openApp, canvasScreenshot, waitForStillFrame, expectCleanConsole, agreementAwayFromEdges, rgb, colorDistance as distance, type Pixels } from './support/appPage.ts';
+import {
+  openApp,
+  canvasScreenshot,
+  waitForStillFrame,
+  expectCleanConsole,
+  agreementAwayFromEdges,
+  rgb,
+  colorDistance as distance,
+  type Pixels,
+} from './support/appPage.ts';
 import type { Settings } from '../../src/settings/Settings.ts';
 
 const frames = (page: Page) => page.evaluate(() => window.shading.frames());
@@ -83,7 +92,9 @@ test('after an orbit stops, one still frame is drawn, then nothing while idle; n
   expectCleanConsole(log);
 });
 
-test('the still frame antialiases toon band edges the 1x frame leaves stair-stepped, keeps silhouettes antialiased, and equals 1x away from edges', async ({ page }) => {
+test('the still frame antialiases toon band edges the 1x frame leaves stair-stepped, keeps silhouettes antialiased, and equals 1x away from edges', async ({
+  page,
+}) => {
   await openApp(page, 'model=sphere&tessellation=10000&mode=toon');
   await waitForStillFrame(page);
   const { moving, still } = await movingAndStill(page);
@@ -93,7 +104,8 @@ test('the still frame antialiases toon band edges the 1x frame leaves stair-step
   // a band edge is a step between two values. The still frame has values between them.
   const background = rgb(moving, 2, 2);
   const inside = (x: number, y: number) => {
-    for (let dy = -5; dy <= 5; dy++) for (let dx = -5; dx <= 5; dx++) if (distance(rgb(moving, x + dx, y + dy), background) <= 2) return false;
+    for (let dy = -5; dy <= 5; dy++)
+      for (let dx = -5; dx <= 5; dx++) if (distance(rgb(moving, x + dx, y + dy), background) <= 2) return false;
     return true;
   };
   const counts = new Map<string, number>();
@@ -112,20 +124,24 @@ test('the still frame antialiases toon band edges the 1x frame leaves stair-step
 
   // the silhouette: on each row crossing it on the left, a pixel between model and background
   const softRows = (image: Pixels) => {
-    let rows = 0, soft = 0;
+    let rows = 0,
+      soft = 0;
     for (let y = 100; y < 500; y++) {
       const x = Array.from({ length: image.width / 2 }, (_, i) => i).find((i) => distance(rgb(image, i, y), background) > 2);
       if (x === undefined || x === 0) continue;
       rows++;
-      const edge = rgb(image, x, y), inner = rgb(image, x + 3, y);
+      const edge = rgb(image, x, y),
+        inner = rgb(image, x + 3, y);
       if (distance(edge, inner) > 2) soft++;
     }
     return soft / Math.max(1, rows);
   };
   const flat = agreementAwayFromEdges(moving, still, 2);
-  console.log(`toon sphere: ${bands.length} band colours on ${insidePixels.length} inside pixels; pixels between bands: 1x ${betweenMoving}, still ${betweenStill}; ` +
-    `silhouette rows with an intermediate edge pixel: 1x ${(100 * softRows(moving)).toFixed(0)} %, still ${(100 * softRows(still)).toFixed(0)} %; ` +
-    `away from edges ${flat.compared} px, ${(100 * flat.differing).toFixed(3)} % differ by > 2`);
+  console.log(
+    `toon sphere: ${bands.length} band colours on ${insidePixels.length} inside pixels; pixels between bands: 1x ${betweenMoving}, still ${betweenStill}; ` +
+      `silhouette rows with an intermediate edge pixel: 1x ${(100 * softRows(moving)).toFixed(0)} %, still ${(100 * softRows(still)).toFixed(0)} %; ` +
+      `away from edges ${flat.compared} px, ${(100 * flat.differing).toFixed(3)} % differ by > 2`,
+  );
   expect(bands.length).toBeGreaterThanOrEqual(3);
   expect(betweenMoving).toBeLessThan(0.001 * insidePixels.length);
   expect(betweenStill).toBeGreaterThan(300); // the band edges run for several hundred pixels
@@ -142,7 +158,10 @@ function quadBlockiness(image: Pixels, background: number[]): number {
     const [r, g, b] = rgb(image, x, y);
     return 0.2126 * r + 0.7152 * g + 0.0722 * b;
   };
-  let across = 0, acrossCount = 0, within = 0, withinCount = 0;
+  let across = 0,
+    acrossCount = 0,
+    within = 0,
+    withinCount = 0;
   for (let y = 0; y < image.height; y++) {
     for (let x = 0; x + 1 < image.width; x++) {
       if (distance(rgb(image, x, y), background) <= 2 || distance(rgb(image, x + 1, y), background) <= 2) continue;
@@ -160,7 +179,9 @@ function quadBlockiness(image: Pixels, background: number[]): number {
   return across / acrossCount / (within / withinCount);
 }
 
-test('on bumpy with the shape-operator estimator, the still frame has no 2x2 blocks in the enhanced shading where the 1x frame has them, and equals 1x away from edges', async ({ page }) => {
+test('on bumpy with the shape-operator estimator, the still frame has no 2x2 blocks in the enhanced shading where the 1x frame has them, and equals 1x away from edges', async ({
+  page,
+}) => {
   // the dFdx shape-operator estimator: its curvature is constant over each 2x2 quad of pixels
   await openApp(page, 'model=bumpy&mode=enhanced-blinn-phong&curvatureMethod=shape-operator');
   await waitForStillFrame(page);
@@ -169,7 +190,9 @@ test('on bumpy with the shape-operator estimator, the still frame has no 2x2 blo
   const background = rgb(moving, 2, 2);
   const [blockyMoving, blockyStill] = [quadBlockiness(moving, background), quadBlockiness(still, background)];
   const flat = agreementAwayFromEdges(moving, still, 3);
-  console.log(`bumpy enhanced Blinn-Phong: luminance quad blockiness 1x ${blockyMoving.toFixed(3)}, still ${blockyStill.toFixed(3)}; away from edges ${flat.compared} px, ${(100 * flat.differing).toFixed(3)} % differ by > 3`);
+  console.log(
+    `bumpy enhanced Blinn-Phong: luminance quad blockiness 1x ${blockyMoving.toFixed(3)}, still ${blockyStill.toFixed(3)}; away from edges ${flat.compared} px, ${(100 * flat.differing).toFixed(3)} % differ by > 3`,
+  );
   expect(blockyMoving).toBeGreaterThan(1.04);
   expect(Math.abs(blockyStill - 1)).toBeLessThan(Math.min(0.02, (blockyMoving - 1) / 3));
   expect(flat.compared).toBeGreaterThan(50_000);
@@ -187,22 +210,29 @@ test('comparison layouts: the still frame is the same split, side-by-side and di
     const flat = agreementAwayFromEdges(moving, still, 2);
     // and it is the still frame, not the 1x one: edges differ
     let edgesDiffer = 0;
-    for (let i = 0; i < moving.data.length; i += 4) if (distance([moving.data[i], moving.data[i + 1], moving.data[i + 2]], [still.data[i], still.data[i + 1], still.data[i + 2]]) > 10) edgesDiffer++;
-    results.push(`${layout}: ${flat.compared} px away from edges, ${(100 * flat.differing).toFixed(3)} % differ by > 2; ${edgesDiffer} px differ by > 10`);
+    for (let i = 0; i < moving.data.length; i += 4)
+      if (distance([moving.data[i], moving.data[i + 1], moving.data[i + 2]], [still.data[i], still.data[i + 1], still.data[i + 2]]) > 10)
+        edgesDiffer++;
+    results.push(
+      `${layout}: ${flat.compared} px away from edges, ${(100 * flat.differing).toFixed(3)} % differ by > 2; ${edgesDiffer} px differ by > 10`,
+    );
     expect(flat.compared, layout).toBeGreaterThan(100_000);
     // the difference view's thin lines: 2x2 samples find some that a 1x pixel's one sample misses
     expect(flat.differing, layout).toBeLessThan(layout === 'difference' ? 0.003 : 0.001);
     expect(edgesDiffer, layout).toBeGreaterThan(50);
     if (layout === 'side-by-side') {
       // each half still shows a whole sphere: its centre is on the model
-      for (const x of [still.width / 4, (3 * still.width) / 4]) expect(distance(rgb(still, x, still.height / 2), rgb(still, 2, 2)), layout).toBeGreaterThan(20);
+      for (const x of [still.width / 4, (3 * still.width) / 4])
+        expect(distance(rgb(still, x, still.height / 2), rgb(still, 2, 2)), layout).toBeGreaterThan(20);
     }
   }
   console.log(results.join('\n'));
   expectCleanConsole(log);
 });
 
-test('no still frame while the context is lost; after it comes back (by itself or restored), the still frame does too', async ({ page }) => {
+test('no still frame while the context is lost; after it comes back (by itself or restored), the still frame does too', async ({
+  page,
+}) => {
   const log = await openApp(page, 'model=sphere&tessellation=10000&mode=toon');
   await waitForStillFrame(page);
   const lose = (restore: boolean) =>
@@ -219,7 +249,9 @@ test('no still frame while the context is lost; after it comes back (by itself o
     }, restore);
   // The app asks for a lost context back by itself, once per showing (embedVisibility): the
   // first loss comes back with its still frame, a second one stays lost until restored.
-  const restoredByApp = page.evaluate(() => new Promise((resolve) => document.getElementById('viewport')!.addEventListener('webglcontextrestored', resolve, { once: true })));
+  const restoredByApp = page.evaluate(
+    () => new Promise((resolve) => document.getElementById('viewport')!.addEventListener('webglcontextrestored', resolve, { once: true })),
+  );
   await lose(false);
   await restoredByApp;
   await waitForStillFrame(page);
@@ -240,7 +272,9 @@ test('no still frame while the context is lost; after it comes back (by itself o
 test.describe('at device pixel ratio 2', () => {
   test.use({ deviceScaleFactor: 2 });
 
-  test('an 800 x 600 canvas (1600 x 1200 pixels) gets a 3200 x 2400 still frame: the same split composition, supersampled', async ({ page }) => {
+  test('an 800 x 600 canvas (1600 x 1200 pixels) gets a 3200 x 2400 still frame: the same split composition, supersampled', async ({
+    page,
+  }) => {
     const log = await openApp(page, 'model=sphere&tessellation=10000&mode=enhanced-toon&compare=split&splitPosition=0.4');
     await waitForStillFrame(page);
     const { moving, still } = await movingAndStill(page);
@@ -248,8 +282,12 @@ test.describe('at device pixel ratio 2', () => {
     saveCrops('pixel-ratio-2-split-1x-vs-still', moving, still, 560, 80, 200, 200);
     const flat = agreementAwayFromEdges(moving, still, 2);
     let edgesDiffer = 0;
-    for (let i = 0; i < moving.data.length; i += 4) if (distance([moving.data[i], moving.data[i + 1], moving.data[i + 2]], [still.data[i], still.data[i + 1], still.data[i + 2]]) > 10) edgesDiffer++;
-    console.log(`pixel ratio 2, split: ${flat.compared} px away from edges, ${(100 * flat.differing).toFixed(3)} % differ by > 2; ${edgesDiffer} px differ by > 10`);
+    for (let i = 0; i < moving.data.length; i += 4)
+      if (distance([moving.data[i], moving.data[i + 1], moving.data[i + 2]], [still.data[i], still.data[i + 1], still.data[i + 2]]) > 10)
+        edgesDiffer++;
+    console.log(
+      `pixel ratio 2, split: ${flat.compared} px away from edges, ${(100 * flat.differing).toFixed(3)} % differ by > 2; ${edgesDiffer} px differ by > 10`,
+    );
     expect(flat.compared).toBeGreaterThan(400_000);
     expect(flat.differing).toBeLessThan(0.001);
     expect(edgesDiffer).toBeGreaterThan(50);

@@ -7,7 +7,9 @@ import { openApp, snapshotPixels, compareImages, type Pixels } from './support/a
 
 const equationsBody = (page: Page) => page.locator('.equations-panel__body');
 
-test('equations: E opens the current mode\'s formula with the live lambda; it follows the settings, the mode and the edited side', async ({ page }) => {
+test("equations: E opens the current mode's formula with the live lambda; it follows the settings, the mode and the edited side", async ({
+  page,
+}) => {
   await openApp(page, 'model=sphere&tessellation=10000&mode=enhanced-blinn-phong&lambdaSharp=1.5&lambdaCurv=0.2&alpha=1.25');
   await expect(equationsBody(page)).toBeHidden();
   await page.keyboard.press('e');
@@ -26,7 +28,9 @@ test('equations: E opens the current mode\'s formula with the live lambda; it fo
   await expect(equationsBody(page)).not.toContainText("n' =");
 
   // a comparison: the panel names the side, and "edit side: left" shows the left side's own values
-  await page.evaluate(() => window.shading.set({ mode: 'enhanced-toon', compare: 'split', compareLeftMode: 'enhanced-toon', left: { lambdaSharp: 0.75 } }));
+  await page.evaluate(() =>
+    window.shading.set({ mode: 'enhanced-toon', compare: 'split', compareLeftMode: 'enhanced-toon', left: { lambdaSharp: 0.75 } }),
+  );
   await expect(page.locator('.equations-panel h2')).toHaveText('Enhanced toon (Eq. 13) — right side');
   await expect(equationsBody(page)).toContainText('normalize(n + 3.25 (n − ns))');
   const compareFolder = page.locator('.lil-gui .lil-title', { hasText: /^Compare$/ });
@@ -54,7 +58,12 @@ test('every control of the panel has a tooltip, the Compare ones included', asyn
   );
   expect(untitled).toEqual([]);
   const titles = await page.evaluate(() =>
-    Object.fromEntries([...document.querySelectorAll<HTMLElement>('.lil-gui .lil-controller')].map((c) => [c.querySelector('.lil-name')?.textContent ?? '', c.title])),
+    Object.fromEntries(
+      [...document.querySelectorAll<HTMLElement>('.lil-gui .lil-controller')].map((c) => [
+        c.querySelector('.lil-name')?.textContent ?? '',
+        c.title,
+      ]),
+    ),
   );
   expect(titles['edit side']).toContain('left side');
   expect(titles['left = right']).toContain('follows the right side');
@@ -70,7 +79,13 @@ function modelCoverage(pixels: Pixels): number {
   const background = [pixels.data[0], pixels.data[1], pixels.data[2]];
   let covered = 0;
   for (let i = 0; i < pixels.data.length; i += 4) {
-    if (Math.abs(pixels.data[i] - background[0]) + Math.abs(pixels.data[i + 1] - background[1]) + Math.abs(pixels.data[i + 2] - background[2]) > 6) covered++;
+    if (
+      Math.abs(pixels.data[i] - background[0]) +
+        Math.abs(pixels.data[i + 1] - background[1]) +
+        Math.abs(pixels.data[i + 2] - background[2]) >
+      6
+    )
+      covered++;
   }
   return covered / (pixels.data.length / 4);
 }
@@ -81,7 +96,8 @@ test.describe('touch', () => {
   type Point = { x: number; y: number };
   async function touchGesture(page: Page, from: Point[], to: Point[], steps = 8): Promise<void> {
     const cdp = await page.context().newCDPSession(page);
-    const at = (t: number) => from.map((p, i) => ({ x: p.x + (to[i].x - p.x) * t, y: p.y + (to[i].y - p.y) * t, id: i, radiusX: 4, radiusY: 4, force: 1 }));
+    const at = (t: number) =>
+      from.map((p, i) => ({ x: p.x + (to[i].x - p.x) * t, y: p.y + (to[i].y - p.y) * t, id: i, radiusX: 4, radiusY: 4, force: 1 }));
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(0) });
     for (let step = 1; step <= steps; step++) {
       await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(step / steps) });
@@ -111,7 +127,17 @@ test.describe('touch', () => {
     await openApp(page, 'model=sphere&tessellation=10000&mode=lambert&cameraDistance=8');
     const before = await page.evaluate(() => window.shading.get().cameraDistance);
     const coverageBefore = modelCoverage(await snapshotPixels(page));
-    await touchGesture(page, [{ x: 250, y: 300 }, { x: 350, y: 300 }], [{ x: 200, y: 300 }, { x: 400, y: 300 }]);
+    await touchGesture(
+      page,
+      [
+        { x: 250, y: 300 },
+        { x: 350, y: 300 },
+      ],
+      [
+        { x: 200, y: 300 },
+        { x: 400, y: 300 },
+      ],
+    );
     const after = await page.evaluate(() => window.shading.get());
     const coverageAfter = modelCoverage(await snapshotPixels(page));
     // the fingers' distance doubled: OrbitControls divides the distance by that ratio
@@ -153,20 +179,27 @@ interface LayoutFacts {
 /** What a viewer sees of the layout: the document's width, the canvas, each shown overlay's box, the smallest text. */
 async function layoutFacts(frame: Page | Frame): Promise<LayoutFacts> {
   return frame.evaluate(() => {
-    const OVERLAYS = '.equations-panel__toggle, .equations-panel__body, .pixel-probe, .curvature-legend, .model-status, .compare-label, .lil-gui.lil-root, .shortcut-help, .status-progress, .status-message, .status-notice, .panel-toggle';
+    const OVERLAYS =
+      '.equations-panel__toggle, .equations-panel__body, .pixel-probe, .curvature-legend, .model-status, .compare-label, .lil-gui.lil-root, .shortcut-help, .status-progress, .status-message, .status-notice, .panel-toggle';
     const shown = (e: Element) => e.getClientRects().length > 0 && getComputedStyle(e).visibility !== 'hidden';
     const box = (e: Element, name: string) => {
       const r = e.getBoundingClientRect();
       return { name, left: r.left, top: r.top, right: r.right, bottom: r.bottom };
     };
     const elements = [...document.querySelectorAll(OVERLAYS)].filter(shown);
-    const nameOf = (e: Element) => e.className.toString().split(' ')[0] + (e.classList.contains('compare-label--left') ? '--left' : e.classList.contains('compare-label--right') ? '--right' : '');
+    const nameOf = (e: Element) =>
+      e.className.toString().split(' ')[0] +
+      (e.classList.contains('compare-label--left') ? '--left' : e.classList.contains('compare-label--right') ? '--right' : '');
     let smallest = { size: Infinity, text: '' };
     for (const root of elements) {
       for (const element of [root, ...root.querySelectorAll('*')]) {
         // lil-gui's <select> is see-through over its own display of the value
         if (!shown(element) || getComputedStyle(element).opacity === '0') continue;
-        const ownText = [...element.childNodes].filter((n) => n.nodeType === Node.TEXT_NODE).map((n) => n.textContent ?? '').join('').trim();
+        const ownText = [...element.childNodes]
+          .filter((n) => n.nodeType === Node.TEXT_NODE)
+          .map((n) => n.textContent ?? '')
+          .join('')
+          .trim();
         const text = element instanceof HTMLInputElement || element instanceof HTMLSelectElement ? element.value : ownText;
         if (!text) continue;
         const size = parseFloat(getComputedStyle(element).fontSize);
@@ -197,7 +230,9 @@ function layoutProblems(facts: LayoutFacts, label: string, options: { modal?: st
   }
   for (const o of facts.overlays) {
     if (o.left < -0.5 || o.top < -0.5 || o.right > width + 0.5 || o.bottom > height + 0.5) {
-      problems.push(`${label}: ${o.name} ${Math.round(o.left)},${Math.round(o.top)}-${Math.round(o.right)},${Math.round(o.bottom)} leaves the ${width}x${height} viewport`);
+      problems.push(
+        `${label}: ${o.name} ${Math.round(o.left)},${Math.round(o.top)}-${Math.round(o.right)},${Math.round(o.bottom)} leaves the ${width}x${height} viewport`,
+      );
     }
   }
   // the shortcut list is modal (dismissed with ? or Escape): it may cover the rest meanwhile
@@ -208,7 +243,8 @@ function layoutProblems(facts: LayoutFacts, label: string, options: { modal?: st
       const b = tiled[j];
       const overlapX = Math.min(a.right, b.right) - Math.max(a.left, b.left);
       const overlapY = Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top);
-      if (overlapX > 0.5 && overlapY > 0.5) problems.push(`${label}: ${a.name} and ${b.name} overlap by ${Math.round(overlapX)}x${Math.round(overlapY)} px`);
+      if (overlapX > 0.5 && overlapY > 0.5)
+        problems.push(`${label}: ${a.name} and ${b.name} overlap by ${Math.round(overlapX)}x${Math.round(overlapY)} px`);
     }
   }
   if (facts.clipped.length) problems.push(`${label}: cut off sideways: ${facts.clipped.join(', ')}`);
@@ -222,7 +258,11 @@ const OBJ_TETRAHEDRON = ['v 0 0 0', 'v 1 0 0', 'v 0 1 0', 'v 0 0 1', 'f 1 3 2', 
  * split comparison, equations, pixel probe, panel, shortcut list) and collects the layout's
  * problems in each, with the smallest text seen.
  */
-async function walkThroughStates(page: Page, frame: Page | Frame, label: string): Promise<{ problems: string[]; smallestText: number; smallestAt: string }> {
+async function walkThroughStates(
+  page: Page,
+  frame: Page | Frame,
+  label: string,
+): Promise<{ problems: string[]; smallestText: number; smallestAt: string }> {
   const problems: string[] = [];
   let smallestText = Infinity;
   let smallestAt = '';
@@ -239,7 +279,9 @@ async function walkThroughStates(page: Page, frame: Page | Frame, label: string)
   };
   const { width, height } = await frame.evaluate(() => ({ width: window.innerWidth, height: window.innerHeight }));
 
-  await frame.locator('.model-file-input').setInputFiles({ name: 'tetrahedron.obj', mimeType: 'text/plain', buffer: Buffer.from(OBJ_TETRAHEDRON) });
+  await frame
+    .locator('.model-file-input')
+    .setInputFiles({ name: 'tetrahedron.obj', mimeType: 'text/plain', buffer: Buffer.from(OBJ_TETRAHEDRON) });
   await expect(frame.locator('.model-status')).toContainText('tetrahedron.obj');
   await frame.evaluate(() => window.shading.set({ mode: 'enhanced-curvature', compare: 'split', splitPosition: 0.5 }));
   await expect(frame.locator('.curvature-legend')).toBeVisible();
@@ -277,7 +319,9 @@ const VIEWPORTS = [
   { width: 3840, height: 2160 },
 ];
 
-test('layout from 320 px to 4K: no sideways scrolling, the canvas fills the window, overlays inside and apart, text readable', async ({ browser }, testInfo) => {
+test('layout from 320 px to 4K: no sideways scrolling, the canvas fills the window, overlays inside and apart, text readable', async ({
+  browser,
+}, testInfo) => {
   test.setTimeout(600_000);
   const problems: string[] = [];
   const smallest: Record<string, { size: number; at: string }> = {};
@@ -292,7 +336,10 @@ test('layout from 320 px to 4K: no sideways scrolling, the canvas fills the wind
     if (viewport.width === 320 || viewport.width === 3840) {
       // the state with the most on screen in which nothing is folded away: legend, labels, status, equations
       await page.evaluate(() => window.shading.set({ mode: 'enhanced-blinn-phong' }));
-      await page.locator('.equations-panel__body').isVisible().then((open) => (open ? null : page.keyboard.press('e')));
+      await page
+        .locator('.equations-panel__body')
+        .isVisible()
+        .then((open) => (open ? null : page.keyboard.press('e')));
       await page.screenshot({ path: testInfo.outputPath(`layout-${label}.png`) });
     }
     await page.close();
@@ -301,7 +348,8 @@ test('layout from 320 px to 4K: no sideways scrolling, the canvas fills the wind
   // at least 12 CSS px everywhere; on the 4K projector scaled with the screen (12 laptop pixels of 2.8 px)
   const sizes = Object.fromEntries(Object.entries(smallest).map(([label, { size }]) => [label, size]));
   testInfo.annotations.push({ type: 'smallest text (px)', description: JSON.stringify(smallest) });
-  for (const [label, { size, at }] of Object.entries(smallest)) expect(size, at).toBeGreaterThanOrEqual(label === '3840x2160' ? 30 : label === '1920x1080' ? 16 : 12);
+  for (const [label, { size, at }] of Object.entries(smallest))
+    expect(size, at).toBeGreaterThanOrEqual(label === '3840x2160' ? 30 : label === '1920x1080' ? 16 : 12);
   expect(sizes['3840x2160']).toBeGreaterThan(2.5 * sizes['1280x800']);
 });
 
@@ -312,14 +360,17 @@ test('layout in a 320-px iframe: the app and the embed both fit the frame', asyn
   for (const query of ['model=bumpy&tessellation=20000', 'embed=1&model=bumpy&tessellation=20000']) {
     // the host page is on the app's origin, as a course page embedding it would be
     await page.goto(new URL('./?model=sphere&tessellation=200', baseURL).href);
-    await page.evaluate((src) => {
-      document.body.replaceChildren();
-      document.body.style.overflow = 'auto';
-      const frame = document.createElement('iframe');
-      frame.src = src;
-      frame.style.cssText = 'width: 320px; height: 480px; border: 0; display: block; margin: 20px;';
-      document.body.append(frame);
-    }, new URL(`./?${query}`, baseURL).href);
+    await page.evaluate(
+      (src) => {
+        document.body.replaceChildren();
+        document.body.style.overflow = 'auto';
+        const frame = document.createElement('iframe');
+        frame.src = src;
+        frame.style.cssText = 'width: 320px; height: 480px; border: 0; display: block; margin: 20px;';
+        document.body.append(frame);
+      },
+      new URL(`./?${query}`, baseURL).href,
+    );
     const frame = page.frames().find((f) => f !== page.mainFrame())!;
     await frame.waitForFunction(() => window.shading !== undefined);
     await frame.evaluate(() => window.shading.ready());

@@ -11,7 +11,12 @@ const uploads = (page: Page) => page.evaluate(() => structuredClone((window as u
 function since(before: Uploads, after: Uploads) {
   const calls = after.calls.slice(before.calls.length);
   const bytes = (target: number) => calls.filter((c) => c.target === target).reduce((s, c) => s + c.bytes, 0);
-  return { calls, indexBytes: bytes(ELEMENT_ARRAY_BUFFER), vertexBytes: bytes(ARRAY_BUFFER), liveBuffers: after.created - after.deleted - (before.created - before.deleted) };
+  return {
+    calls,
+    indexBytes: bytes(ELEMENT_ARRAY_BUFFER),
+    vertexBytes: bytes(ARRAY_BUFFER),
+    liveBuffers: after.created - after.deleted - (before.created - before.deleted),
+  };
 }
 
 test('a probe or a mode switch uploads only the derived attributes it needs, and frees them after', async ({ page }) => {
@@ -31,7 +36,13 @@ test('a probe or a mode switch uploads only the derived attributes it needs, and
   const needed = (3 + 1 + 1) * 4 * V; // n_s (3 floats), K(n) and K(n_s) (1 float each)
   const before = await uploads(page);
   await page.evaluate(() => window.shading.set({ mode: 'enhanced-blinn-phong' }));
-  expect(await page.evaluate(() => window.shading.resources().attributes)).toEqual(['normal', 'position', 'sharpeningCurvature', 'smoothNormal', 'vertexCurvature']);
+  expect(await page.evaluate(() => window.shading.resources().attributes)).toEqual([
+    'normal',
+    'position',
+    'sharpeningCurvature',
+    'smoothNormal',
+    'vertexCurvature',
+  ]);
   const added = since(before, await uploads(page));
   expect(added.indexBytes).toBe(0);
   expect(added.vertexBytes).toBeLessThanOrEqual(needed);
@@ -52,7 +63,10 @@ test('a probe or a mode switch uploads only the derived attributes it needs, and
     const step = since(before, await uploads(page));
     expect(step.indexBytes, `probe ${probe + 1}: index re-uploaded`).toBe(0);
     expect(step.vertexBytes, `probe ${probe + 1}: vertex bytes uploaded`).toBeLessThanOrEqual(needed);
-    expect(step.calls.filter((c) => c.bytes === 12 * V), 'only n_s of the 12-bytes-a-vertex arrays').toHaveLength(1);
+    expect(
+      step.calls.filter((c) => c.bytes === 12 * V),
+      'only n_s of the 12-bytes-a-vertex arrays',
+    ).toHaveLength(1);
     expect(step.liveBuffers, `probe ${probe + 1}: buffers left alive`).toBe(0);
     expect(await page.evaluate(() => window.shading.resources().attributes)).toEqual(['normal', 'position']);
   }

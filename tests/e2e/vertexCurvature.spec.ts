@@ -18,9 +18,10 @@ async function curvatureValues(page: Page, patch: Record<string, unknown>): Prom
   }, patch);
 }
 
-const meanAbs = (values: number[]) => values.filter(Number.isFinite).reduce((sum, v) => sum + Math.abs(v), 0) / values.filter(Number.isFinite).length;
+const meanAbs = (values: number[]) =>
+  values.filter(Number.isFinite).reduce((sum, v) => sum + Math.abs(v), 0) / values.filter(Number.isFinite).length;
 
-test("enhanced curvature is (1 + lambda) K(n) - lambda K(n_s): K(n) at lambda 0, linear in lambda, and not K(n)", async ({ page }) => {
+test('enhanced curvature is (1 + lambda) K(n) - lambda K(n_s): K(n) at lambda 0, linear in lambda, and not K(n)', async ({ page }) => {
   await openApp(page, 'model=bumpy&mode=curvature&curvatureMethod=vertex');
   const ofNormal = await curvatureValues(page, {});
   const at0 = await curvatureValues(page, { mode: 'enhanced-curvature', lambdaSharp: 0 });
@@ -46,18 +47,21 @@ test("enhanced curvature is (1 + lambda) K(n) - lambda K(n_s): K(n) at lambda 0,
   expect(change / covered).toBeGreaterThan(0.2 * scale);
 });
 
-test("vertex agrees with vertex-exact, the tensor of the sharpened vertex normals, on bumpy", async ({ page }) => {
+test('vertex agrees with vertex-exact, the tensor of the sharpened vertex normals, on bumpy', async ({ page }) => {
   await openApp(page, 'model=bumpy&mode=enhanced-curvature&lambdaSharp=2');
   const combined = await curvatureValues(page, { curvatureMethod: 'vertex' });
   const exact = await curvatureValues(page, { curvatureMethod: 'vertex-exact' });
-  const differences = combined.map((v, i) => Math.abs(v - exact[i])).filter(Number.isFinite).sort((a, b) => a - b);
+  const differences = combined
+    .map((v, i) => Math.abs(v - exact[i]))
+    .filter(Number.isFinite)
+    .sort((a, b) => a - b);
   const median = differences[Math.floor(differences.length / 2)];
   console.log(JSON.stringify({ median, scale: meanAbs(exact) }));
   expect(differences.length).toBeGreaterThan(50_000);
   expect(median).toBeLessThan(0.1 * meanAbs(exact));
 });
 
-test('on a sphere, n and n_s bend alike: the curvature of n\' stays 1 for any lambda', async ({ page }) => {
+test("on a sphere, n and n_s bend alike: the curvature of n' stays 1 for any lambda", async ({ page }) => {
   await openApp(page, 'model=sphere&tessellation=10000&mode=enhanced-curvature&curvatureMethod=vertex&lambdaSharp=4');
   const sphere = await curvatureStats(page, { kind: 'sphere-front' });
   expect(sphere.count).toBeGreaterThan(1_000);

@@ -22,7 +22,10 @@ test('enhanced normal view on the bumpy model differs from the plain one where d
     const background = plain.data[i] === r0 && plain.data[i + 1] === g0 && plain.data[i + 2] === b0;
     if (background) continue;
     covered++;
-    const d = Math.abs(plain.data[i] - enhanced.data[i]) + Math.abs(plain.data[i + 1] - enhanced.data[i + 1]) + Math.abs(plain.data[i + 2] - enhanced.data[i + 2]);
+    const d =
+      Math.abs(plain.data[i] - enhanced.data[i]) +
+      Math.abs(plain.data[i + 1] - enhanced.data[i + 1]) +
+      Math.abs(plain.data[i + 2] - enhanced.data[i + 2]);
     if (d > 12) changed++;
   }
   expect(covered).toBeGreaterThan(50_000);

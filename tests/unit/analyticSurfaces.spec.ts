@@ -18,7 +18,8 @@ function isClosedManifold(mesh: IndexedMesh): boolean {
     }
   }
   for (const key of directedEdges) {
-    const from = Math.floor(key / vertexCount), to = key % vertexCount;
+    const from = Math.floor(key / vertexCount),
+      to = key % vertexCount;
     if (!directedEdges.has(to * vertexCount + from)) return false;
   }
   return true;
@@ -50,7 +51,9 @@ function outwardFraction(surface: IndexedMesh & { normals: Float32Array }): numb
   const { positions: p, indices, normals } = surface;
   let outward = 0;
   for (let t = 0; t < indices.length; t += 3) {
-    const a = indices[t] * 3, b = indices[t + 1] * 3, c = indices[t + 2] * 3;
+    const a = indices[t] * 3,
+      b = indices[t + 1] * 3,
+      c = indices[t + 2] * 3;
     const ab = [p[b] - p[a], p[b + 1] - p[a + 1], p[b + 2] - p[a + 2]];
     const ac = [p[c] - p[a], p[c + 1] - p[a + 1], p[c + 2] - p[a + 2]];
     const face = [ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2], ab[0] * ac[1] - ab[1] * ac[0]];
@@ -65,7 +68,8 @@ test('icosphere counts, radius and exact normals', () => {
     expect(sphere.indices.length / 3).toBe(20 * 4 ** level);
     expect(sphere.positions.length / 3).toBe(10 * 4 ** level + 2);
     // Worst deviations, asserted once (an expect per vertex is slow).
-    let radiusError = 0, normalError = 0;
+    let radiusError = 0,
+      normalError = 0;
     for (let o = 0; o < sphere.positions.length; o += 3) {
       const radius = Math.hypot(sphere.positions[o], sphere.positions[o + 1], sphere.positions[o + 2]);
       radiusError = Math.max(radiusError, Math.abs(radius - 2));
@@ -91,18 +95,23 @@ test('icosphere is welded, closed, connected and outward-facing', () => {
 });
 
 test('torus: z is the symmetry axis, normals are exact, surface is welded, closed and outward', () => {
-  const R = 1.5, r = 0.5;
+  const R = 1.5,
+    r = 0.5;
   const torus = createTorus(R, r, 48, 24);
   expect(torus.positions.length / 3).toBe(48 * 24);
   expect(torus.indices.length / 3).toBe(2 * 48 * 24);
-  let tubeError = 0, normalError = 0;
+  let tubeError = 0,
+    normalError = 0;
   for (let o = 0; o < torus.positions.length; o += 3) {
-    const x = torus.positions[o], y = torus.positions[o + 1], z = torus.positions[o + 2];
+    const x = torus.positions[o],
+      y = torus.positions[o + 1],
+      z = torus.positions[o + 2];
     // Distance from the core circle (radius R in the xy plane) is r everywhere.
     const ringDistance = Math.hypot(x, y) - R;
     tubeError = Math.max(tubeError, Math.abs(Math.hypot(ringDistance, z) - r));
     // The normal points from the core circle to the point.
-    const coreX = (R * x) / Math.hypot(x, y), coreY = (R * y) / Math.hypot(x, y);
+    const coreX = (R * x) / Math.hypot(x, y),
+      coreY = (R * y) / Math.hypot(x, y);
     normalError = Math.max(
       normalError,
       Math.abs(torus.normals[o] - (x - coreX) / r),
@@ -126,26 +135,38 @@ test('torus: z is the symmetry axis, normals are exact, surface is welded, close
  */
 function numericalTorusMeanCurvature(R: number, r: number, v: number): number {
   const point = (uu: number, vv: number) => [
-    (R + r * Math.cos(vv)) * Math.cos(uu), (R + r * Math.cos(vv)) * Math.sin(uu), r * Math.sin(vv),
+    (R + r * Math.cos(vv)) * Math.cos(uu),
+    (R + r * Math.cos(vv)) * Math.sin(uu),
+    r * Math.sin(vv),
   ];
-  const h = 1e-4, u = 0.3;
+  const h = 1e-4,
+    u = 0.3;
   const d = (f: (s: number) => number[], s: number) => f(s + h).map((value, i) => (value - f(s - h)[i]) / (2 * h));
-  const pu = d((s) => point(s, v), u), pv = d((s) => point(u, s), v);
-  const second = (f: (s: number) => number[], s: number) =>
-    f(s + h).map((value, i) => (value - 2 * f(s)[i] + f(s - h)[i]) / (h * h));
-  const puu = second((s) => point(s, v), u), pvv = second((s) => point(u, s), v);
+  const pu = d((s) => point(s, v), u),
+    pv = d((s) => point(u, s), v);
+  const second = (f: (s: number) => number[], s: number) => f(s + h).map((value, i) => (value - 2 * f(s)[i] + f(s - h)[i]) / (h * h));
+  const puu = second((s) => point(s, v), u),
+    pvv = second((s) => point(u, s), v);
   const puv = d((s) => d((t) => point(t, s), u), v);
   const dot = (a: number[], b: number[]) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
   const cross = [pu[1] * pv[2] - pu[2] * pv[1], pu[2] * pv[0] - pu[0] * pv[2], pu[0] * pv[1] - pu[1] * pv[0]];
   const length = Math.hypot(cross[0], cross[1], cross[2]);
   const normal = cross.map((c) => c / length); // outward (checked by the orientation test)
-  const E = dot(pu, pu), F = dot(pu, pv), G = dot(pv, pv);
-  const L = dot(puu, normal), M = dot(puv, normal), N = dot(pvv, normal);
+  const E = dot(pu, pu),
+    F = dot(pu, pv),
+    G = dot(pv, pv);
+  const L = dot(puu, normal),
+    M = dot(puv, normal),
+    N = dot(pvv, normal);
   return -(E * N - 2 * F * M + G * L) / (2 * (E * G - F * F));
 }
 
 test('torus mean curvature formula: matches the fundamental forms, outer convex, inner concave when r > R/2', () => {
-  for (const [R, r] of [[1, 0.3], [1, 0.6], [2, 1.5]]) {
+  for (const [R, r] of [
+    [1, 0.3],
+    [1, 0.6],
+    [2, 1.5],
+  ]) {
     for (const v of [0, 0.7, Math.PI / 2, 2, Math.PI]) {
       expect(torusMeanCurvature(R, r, Math.cos(v))).toBeCloseTo(numericalTorusMeanCurvature(R, r, v), 3);
     }

@@ -66,7 +66,17 @@ test('a linked lambda disables lambda curvature; the view, model and background 
   expect(applicability('lambdaCurv', at({ linkLambdas: false }), right)).toBe('shown');
   for (const mode of MODE_IDS) {
     const shown = shownKeys(at({ mode }));
-    for (const key of ['mode', 'model', 'modelScale', 'upAxis', 'compare', 'cameraAzimuth', 'cameraElevation', 'cameraDistance', 'background'] as const) {
+    for (const key of [
+      'mode',
+      'model',
+      'modelScale',
+      'upAxis',
+      'compare',
+      'cameraAzimuth',
+      'cameraElevation',
+      'cameraDistance',
+      'background',
+    ] as const) {
       expect(shown, `${mode}: ${key}`).toContain(key);
     }
   }
@@ -84,10 +94,17 @@ test('comparing: the edited side decides the shading parameters; the light shows
 
 test('the URL and the API still accept every key, whatever applies', () => {
   const warnings: string[] = [];
-  const settings = settingsFromQuery('?mode=normal&model=bunny&tessellation=5000&toonQ=7&hessianForeshortening=0.4&goochA=0.3', { ...DEFAULT_SETTINGS }, (w) => warnings.push(w));
+  const settings = settingsFromQuery(
+    '?mode=normal&model=bunny&tessellation=5000&toonQ=7&hessianForeshortening=0.4&goochA=0.3',
+    { ...DEFAULT_SETTINGS },
+    (w) => warnings.push(w),
+  );
   expect(warnings).toEqual([]);
   expect(settings).toMatchObject({ tessellation: 5000, toonQ: 7, hessianForeshortening: 0.4, goochA: 0.3 });
   expect(shownKeys(settings)).not.toContain('toonQ');
-  expect(validatePatch({ curvatureRange: 50, splitPosition: 0.3 }, (w) => warnings.push(w))).toEqual({ curvatureRange: 50, splitPosition: 0.3 });
+  expect(validatePatch({ curvatureRange: 50, splitPosition: 0.3 }, (w) => warnings.push(w))).toEqual({
+    curvatureRange: 50,
+    splitPosition: 0.3,
+  });
   expect(warnings).toEqual([]);
 });

@@ -27,10 +27,15 @@ test('radius about 1, one welded surface, finite positions', () => {
 test('relief at several scales: large radial range and normals far from radial', () => {
   const shape = createBumpyShape();
   const normals = computeShadingNormals(shape);
-  let minRadius = Infinity, maxRadius = 0, tiltedVertices = 0, inwardFacing = 0;
+  let minRadius = Infinity,
+    maxRadius = 0,
+    tiltedVertices = 0,
+    inwardFacing = 0;
   const vertexCount = shape.positions.length / 3;
   for (let o = 0; o < shape.positions.length; o += 3) {
-    const x = shape.positions[o], y = shape.positions[o + 1], z = shape.positions[o + 2];
+    const x = shape.positions[o],
+      y = shape.positions[o + 1],
+      z = shape.positions[o + 2];
     const radius = Math.hypot(x, y, z);
     minRadius = Math.min(minRadius, radius);
     maxRadius = Math.max(maxRadius, radius);
@@ -38,7 +43,9 @@ test('relief at several scales: large radial range and normals far from radial',
     if (cosine < Math.cos((20 * Math.PI) / 180)) tiltedVertices++;
     if (cosine < 0) inwardFacing++;
   }
-  console.log(`bumpy shape: radius range ${minRadius.toFixed(3)}..${maxRadius.toFixed(3)}, ${(100 * tiltedVertices / vertexCount).toFixed(1)} % of normals > 20° from radial`);
+  console.log(
+    `bumpy shape: radius range ${minRadius.toFixed(3)}..${maxRadius.toFixed(3)}, ${((100 * tiltedVertices) / vertexCount).toFixed(1)} % of normals > 20° from radial`,
+  );
   // Broad lobes: the radius varies by more than a third.
   expect(maxRadius / minRadius).toBeGreaterThan(1.5);
   // Bumps and ridges tilt many normals strongly, yet the surface never folds over.

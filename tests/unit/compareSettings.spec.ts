@@ -13,8 +13,12 @@ function collectWarnings(): { warn: (message: string) => void; warnings: string[
   return { warn: (message) => warnings.push(message), warnings };
 }
 
-test('the left side lays its own values over the right side\'s, with its own mode', () => {
-  const settings = applyPatch({ ...DEFAULT_SETTINGS }, { mode: 'enhanced-toon', sigma: 3, left: { lambdaSharp: 0, toonBands: 5 } } as Partial<Settings>);
+test("the left side lays its own values over the right side's, with its own mode", () => {
+  const settings = applyPatch({ ...DEFAULT_SETTINGS }, {
+    mode: 'enhanced-toon',
+    sigma: 3,
+    left: { lambdaSharp: 0, toonBands: 5 },
+  } as Partial<Settings>);
   expect(leftMode(settings)).toBe('toon');
   const left = sideSettings(settings, 'left');
   expect(left.mode).toBe('toon');
@@ -26,19 +30,25 @@ test('the left side lays its own values over the right side\'s, with its own mod
   expect(applyPatch(settings, { left: { alpha: 1 } }).left).toEqual({ alpha: 1 });
 });
 
-test('the left side\'s values are validated like any setting, and shared ones are refused', () => {
+test("the left side's values are validated like any setting, and shared ones are refused", () => {
   const { warn, warnings } = collectWarnings();
   const patch = validatePatch({ left: { sigma: -5, lambdaSharp: 'x', cameraAzimuth: 10, mode: 'toon', alpha: 3 } }, warn);
   expect(patch.left).toEqual({ sigma: 0, alpha: 3 });
   for (const key of ['left.sigma', 'left.lambdaSharp', 'left.cameraAzimuth', 'left.mode']) {
-    expect(warnings.some((w) => w.includes(`"${key}"`)), key).toBe(true);
+    expect(
+      warnings.some((w) => w.includes(`"${key}"`)),
+      key,
+    ).toBe(true);
   }
   expect(validatePatch({ left: [1, 2] }, warn).left).toBeUndefined();
   expect(validatePatch({ left: null }, warn).left).toBeUndefined();
 });
 
 test('left.<key> round-trips through the query string', () => {
-  const settings = applyPatch({ ...DEFAULT_SETTINGS }, { compare: 'split', left: { sigma: 5, goochWarm: '#804000', linkLambdas: true } } as Partial<Settings>);
+  const settings = applyPatch({ ...DEFAULT_SETTINGS }, {
+    compare: 'split',
+    left: { sigma: 5, goochWarm: '#804000', linkLambdas: true },
+  } as Partial<Settings>);
   const query = queryFromSettings(settings, DEFAULT_SETTINGS);
   expect(query).toContain('left.sigma=5');
   const { warn, warnings } = collectWarnings();
@@ -48,10 +58,18 @@ test('left.<key> round-trips through the query string', () => {
 });
 
 const READING: ProbeReading = {
-  side: null, mode: 'enhanced-blinn-phong', covered: true,
-  normal: [0, 0, 1], smoothedNormal: [0, 0.1, 0.995], sharpenedNormal: [0, -0.2, 0.98],
-  curvatureOfNormal: 1, curvatureOfSharpened: 1.5, deltaOfNormal: 0.7, deltaOfSharpened: 0.6,
-  curvatureMapping: 0.0144, reflectanceScale: 0.59,
+  side: null,
+  mode: 'enhanced-blinn-phong',
+  covered: true,
+  normal: [0, 0, 1],
+  smoothedNormal: [0, 0.1, 0.995],
+  sharpenedNormal: [0, -0.2, 0.98],
+  curvatureOfNormal: 1,
+  curvatureOfSharpened: 1.5,
+  deltaOfNormal: 0.7,
+  deltaOfSharpened: 0.6,
+  curvatureMapping: 0.0144,
+  reflectanceScale: 0.59,
 };
 
 test('the probe readout names each quantity with the live parameters of the probed side', () => {
@@ -70,7 +88,9 @@ test('the probe readout names each quantity with the live parameters of the prob
 });
 
 test('the probe readout: background, the hessian method, tiny and non-finite values', () => {
-  expect(probeLines({ ...READING, covered: false }, { ...DEFAULT_SETTINGS })).toEqual([{ label: 'Enhanced Blinn-Phong', value: 'background: no surface here' }]);
+  expect(probeLines({ ...READING, covered: false }, { ...DEFAULT_SETTINGS })).toEqual([
+    { label: 'Enhanced Blinn-Phong', value: 'background: no surface here' },
+  ]);
   const hessian = probeLines(READING, { ...DEFAULT_SETTINGS, curvatureMethod: 'hessian' });
   expect(hessian.find((l) => l.label.startsWith('k(n),'))!.value).toMatch(/^n\/a/);
   const odd = probeLines({ ...READING, curvatureMapping: 2.5e-7, reflectanceScale: Number.NaN }, { ...DEFAULT_SETTINGS });

@@ -22,12 +22,42 @@ const OFF: CreaseSetting = { mode: 'off', angleDegrees: 60 };
 function cube(): IndexedMesh {
   const positions = new Float32Array([0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1]);
   const indices = new Uint32Array([
-    0, 2, 1, 0, 3, 2, // z = 0
-    4, 5, 6, 4, 6, 7, // z = 1
-    0, 1, 5, 0, 5, 4, // y = 0
-    3, 7, 6, 3, 6, 2, // y = 1
-    0, 4, 7, 0, 7, 3, // x = 0
-    1, 2, 6, 1, 6, 5, // x = 1
+    0,
+    2,
+    1,
+    0,
+    3,
+    2, // z = 0
+    4,
+    5,
+    6,
+    4,
+    6,
+    7, // z = 1
+    0,
+    1,
+    5,
+    0,
+    5,
+    4, // y = 0
+    3,
+    7,
+    6,
+    3,
+    6,
+    2, // y = 1
+    0,
+    4,
+    7,
+    0,
+    7,
+    3, // x = 0
+    1,
+    2,
+    6,
+    1,
+    6,
+    5, // x = 1
   ]);
   return { positions, indices };
 }

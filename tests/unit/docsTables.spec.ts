@@ -74,9 +74,17 @@ test('the mode table lists each mode once, by key', () => {
 
 test('the src/ folder table must match the folders', () => {
   expect(sourceFolders(root)).toContain('src/geometry/');
-  const missing = updateDocs(root, 'check', withChange('README.md', (text) => text.replace(/^\| `src\/ui\/` \|.*\n/m, '')));
+  const missing = updateDocs(
+    root,
+    'check',
+    withChange('README.md', (text) => text.replace(/^\| `src\/ui\/` \|.*\n/m, '')),
+  );
   expect(missing.problems).toEqual(['README.md: the "src-folders" table does not mention src/ui/']);
-  const extra = updateDocs(root, 'check', withChange('README.md', (text) => text.replace('| `src/ui/` |', '| `src/interface/` |')));
+  const extra = updateDocs(
+    root,
+    'check',
+    withChange('README.md', (text) => text.replace('| `src/ui/` |', '| `src/interface/` |')),
+  );
   expect(extra.problems).toEqual([
     'README.md: the "src-folders" table does not mention src/ui/',
     'README.md: the "src-folders" table names src/interface/, which does not exist',
@@ -84,11 +92,21 @@ test('the src/ folder table must match the folders', () => {
 });
 
 test('broken markers, unknown regions and unplaced tables are reported', () => {
-  const unclosed = updateDocs(root, 'check', withChange('docs/method.md', (text) => text.replace(/(<!-- generated:seed-preset -->[\s\S]*?)<!-- \/generated -->/, '$1')));
+  const unclosed = updateDocs(
+    root,
+    'check',
+    withChange('docs/method.md', (text) => text.replace(/(<!-- generated:seed-preset -->[\s\S]*?)<!-- \/generated -->/, '$1')),
+  );
   expect(unclosed.problems.some((p) => p.startsWith('docs/method.md: 1 "<!-- generated:... -->" and 0'))).toBe(true);
   // with its region broken, the seed table is in no file any more
-  expect(unclosed.problems).toContain('the generated table "seed-preset" is in no file (add <!-- generated:seed-preset --><!-- /generated --> where it belongs)');
-  const unknown = updateDocs(root, 'check', withChange('docs/method.md', (text) => `${text}\n<!-- generated:colours -->\n<!-- /generated -->\n`));
+  expect(unclosed.problems).toContain(
+    'the generated table "seed-preset" is in no file (add <!-- generated:seed-preset --><!-- /generated --> where it belongs)',
+  );
+  const unknown = updateDocs(
+    root,
+    'check',
+    withChange('docs/method.md', (text) => `${text}\n<!-- generated:colours -->\n<!-- /generated -->\n`),
+  );
   expect(unknown.problems).toEqual(['docs/method.md: region "generated:colours" has no generator (known: modes, parameters, seed-preset)']);
 });
 
@@ -101,7 +119,11 @@ test('npm run docs:check exits 1 on a stale copy and npm run docs repairs it', (
     const script = join(root, 'scripts/docs-tables.mjs');
     const run = (...args: string[]) => {
       try {
-        return { status: 0, stderr: '', stdout: execFileSync(process.execPath, [script, '--root', scratch, ...args], { encoding: 'utf8', stdio: 'pipe' }) };
+        return {
+          status: 0,
+          stderr: '',
+          stdout: execFileSync(process.execPath, [script, '--root', scratch, ...args], { encoding: 'utf8', stdio: 'pipe' }),
+        };
       } catch (error) {
         const failed = error as { status: number; stderr: string; stdout: string };
         return { status: failed.status, stderr: failed.stderr, stdout: failed.stdout };
@@ -111,7 +133,10 @@ test('npm run docs:check exits 1 on a stale copy and npm run docs repairs it', (
 
     const api = join(scratch, 'docs/api.md');
     const original = readFileSync(api, 'utf8');
-    writeFileSync(api, original.replace('| `sigma` | sigma (edge lengths) | 0 .. 8 | 2 |', '| `sigma` | sigma (edge lengths) | 0 .. 8 | 3 |'));
+    writeFileSync(
+      api,
+      original.replace('| `sigma` | sigma (edge lengths) | 0 .. 8 | 2 |', '| `sigma` | sigma (edge lengths) | 0 .. 8 | 3 |'),
+    );
     const stale = run('--check');
     expect(stale.status).toBe(1);
     expect(stale.stderr).toContain('stale generated table docs/api.md: parameters');

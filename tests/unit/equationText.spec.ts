@@ -42,12 +42,20 @@ test('every mode: its own formula; the enhanced ones add the sharpening with lam
 });
 
 test('live values: the curvature mapping P and the shading weights carry the current numbers', () => {
-  const settings = withMode('enhanced-blinn-phong', { lambdaCurv: 0.125, alpha: 1.7, ka: 0.15, kd: 0.55, ks: 0.42, shininess: 64, linkLambdas: false });
+  const settings = withMode('enhanced-blinn-phong', {
+    lambdaCurv: 0.125,
+    alpha: 1.7,
+    ka: 0.15,
+    kd: 0.55,
+    ks: 0.42,
+    shininess: 64,
+    linkLambdas: false,
+  });
   const { body } = text(settings);
   expect(body).toContain('P = (0.125·|k|)^1.70');
   expect(body).toContain('G(δ,P) = δ / (δ + (1 − δ)·e^P)');
   expect(body).toContain('I = 0.15·G(1,P)·L_a + 0.55·G(ρ_d,P)·L_d + 0.42·G(ρ_s,P)·L_s');
-  expect(body).toContain('(n\'·h)^64');
+  expect(body).toContain("(n'·h)^64");
   // one lambda for both: P uses lambda sharpen, and the panel says so
   const linked = text({ ...settings, linkLambdas: true, lambdaSharp: 1.1, lambdaCurv: 1.1 });
   expect(linked.body).toContain('P = (1.10·|k|)^1.70');
@@ -64,7 +72,12 @@ test('G only where the scope says: enhanced toon under "blinn-phong-only" has no
 });
 
 test('comparison: the title names the side, and the left side shows its own mode and values', () => {
-  const settings = withMode('enhanced-gooch', { compare: 'split', compareLeftMode: 'enhanced-toon', lambdaSharp: 2, left: { lambdaSharp: 0.75, toonQ: 5 } });
+  const settings = withMode('enhanced-gooch', {
+    compare: 'split',
+    compareLeftMode: 'enhanced-toon',
+    lambdaSharp: 2,
+    left: { lambdaSharp: 0.75, toonQ: 5 },
+  });
   const right = text(settings, 'right');
   const left = text(settings, 'left');
   expect(right.title).toBe('Enhanced Gooch (Eq. 14) — right side');
@@ -78,7 +91,7 @@ test('comparison: the title names the side, and the left side shows its own mode
   expect(text({ ...settings, compare: 'difference', differenceGain: 8 }).body).toContain('diverging(8·(Y_right − Y_left))');
 });
 
-test('numbers keep the slider step\'s decimals, more only when the value has them', () => {
+test("numbers keep the slider step's decimals, more only when the value has them", () => {
   expect(formatValue('lambdaSharp', 2)).toBe('2.00');
   expect(formatValue('lambdaCurv', 0.08)).toBe('0.080');
   expect(formatValue('lambdaCurv', 0.0825)).toBe('0.0825');

@@ -7,14 +7,26 @@ import { fileSizeProblem, MAX_FILE_BYTES } from '../../src/loaders/limits.ts';
 import { weldVertices } from '../../src/geometry/weldVertices.ts';
 import { createSphere } from '../../src/geometry/analyticSurfaces.ts';
 import {
-  badInputCorpus, writeGlb, writeGltf, writeGltfWithBin, writeObj, writePlyAscii, writePlyBinary, writeStlAscii, writeStlBinary, TETRAHEDRON,
+  badInputCorpus,
+  writeGlb,
+  writeGltf,
+  writeGltfWithBin,
+  writeObj,
+  writePlyAscii,
+  writePlyBinary,
+  writeStlAscii,
+  writeStlBinary,
+  TETRAHEDRON,
 } from '../e2e/support/badInputCorpus.ts';
 import { writeDracoGlb, writeMeshoptGlb } from '../e2e/support/compressedGltf.ts';
 import { chooseModelFile, findSibling } from '../../src/loaders/siblingFiles.ts';
 
 // three's FileLoader (used by GLTFLoader for data: URIs) reports progress with a DOM event Node lacks.
 (globalThis as { ProgressEvent?: unknown }).ProgressEvent ??= class extends Event {
-  constructor(type: string, readonly init: object = {}) {
+  constructor(
+    type: string,
+    readonly init: object = {},
+  ) {
     super(type);
     Object.assign(this, init);
   }
@@ -46,11 +58,23 @@ for (const [name, bytes] of formats) {
 }
 
 test('glTF nodes: each node transform is applied and the meshes are merged', async () => {
-  const parsed = await parseModel(bufferOf(writeGlb(sphere, { translations: [[0, 0, 0], [5, 0, 0], [0, 0, -5]] })), 'three.glb');
+  const parsed = await parseModel(
+    bufferOf(
+      writeGlb(sphere, {
+        translations: [
+          [0, 0, 0],
+          [5, 0, 0],
+          [0, 0, -5],
+        ],
+      }),
+    ),
+    'three.glb',
+  );
   expect(parsed.meshCount).toBe(3);
   const welded = weldVertices(parsed.positions, parsed.indices);
   expect(welded.indices.length / 3).toBe(3 * 1280);
-  let maxX = -Infinity, minZ = Infinity;
+  let maxX = -Infinity,
+    minZ = Infinity;
   for (let i = 0; i < parsed.positions.length; i += 3) {
     maxX = Math.max(maxX, parsed.positions[i]);
     minZ = Math.min(minZ, parsed.positions[i + 2]);
@@ -67,13 +91,16 @@ test('meshopt + KHR_mesh_quantization GLB (encoded by meshoptimizer) welds back 
   expect([welded.positions.length / 3, welded.indices.length / 3]).toEqual([642, 1280]);
   // Dequantized by the node's scale and translation: within one 16-bit step of the original.
   let worst = 0;
-  for (let i = 0; i < parsed.positions.length; i += 3) worst = Math.max(worst, Math.abs(Math.hypot(parsed.positions[i], parsed.positions[i + 1], parsed.positions[i + 2]) - 1));
+  for (let i = 0; i < parsed.positions.length; i += 3)
+    worst = Math.max(worst, Math.abs(Math.hypot(parsed.positions[i], parsed.positions[i + 1], parsed.positions[i + 2]) - 1));
   expect(worst).toBeLessThan(1 / 32767);
 });
 
 test('a Draco GLB in Node (no decoder Workers) is refused with a message, not a crash', async () => {
   const glb = await writeDracoGlb(sphere);
-  await expect(parseModel(bufferOf(glb.bytes), 'sphere-draco.glb')).rejects.toThrow(/Draco-compressed, and no Draco decoder is available here/);
+  await expect(parseModel(bufferOf(glb.bytes), 'sphere-draco.glb')).rejects.toThrow(
+    /Draco-compressed, and no Draco decoder is available here/,
+  );
 });
 
 test('a .gltf with its .bin given alongside (percent-encoded URI, other case) welds back to the sphere', async () => {
@@ -89,7 +116,9 @@ test('a .gltf with its .bin given alongside (percent-encoded URI, other case) we
 
 test('a .gltf whose .bin is missing names the missing file and the files that were given', async () => {
   const { gltf } = writeGltfWithBin(sphere, 'sphere.bin');
-  await expect(parseModel(bufferOf(encode(gltf)), 'sphere.gltf', { siblings: [new File([new Uint8Array(4)], 'other.bin')] })).rejects.toThrow(
+  await expect(
+    parseModel(bufferOf(encode(gltf)), 'sphere.gltf', { siblings: [new File([new Uint8Array(4)], 'other.bin')] }),
+  ).rejects.toThrow(
     'its mesh data is in the separate file "sphere.bin", which was not given with it (given with it: "other.bin"): drop "sphere.gltf" together with that file, or select them all in the file picker',
   );
 });

@@ -4,17 +4,9 @@ import { test, expect } from '@playwright/test';
 import { parseObj } from '../../src/geometry/parseObj.ts';
 
 test('a single triangle, with comments and ignored lines', () => {
-  const mesh = parseObj([
-    '# a comment',
-    'o thing',
-    'v 0 0 0',
-    'v 1.5 0 0',
-    'vt 0.5 0.5',
-    'vn 0 0 1',
-    'v 0 2 -3e-1',
-    's off',
-    'f 1 2 3',
-  ].join('\n'));
+  const mesh = parseObj(
+    ['# a comment', 'o thing', 'v 0 0 0', 'v 1.5 0 0', 'vt 0.5 0.5', 'vn 0 0 1', 'v 0 2 -3e-1', 's off', 'f 1 2 3'].join('\n'),
+  );
   expect(Array.from(mesh.positions)).toEqual([0, 0, 0, 1.5, 0, 0, 0, 2, Math.fround(-0.3)]);
   expect(Array.from(mesh.indices)).toEqual([0, 1, 2]);
 });

@@ -41,8 +41,8 @@ test('1M-triangle soup: welding and smoothing (timings logged)', () => {
   const prepare = bestTime(1, () => prepareMesh(soup, null, 2));
   console.log(
     `1M-triangle torus soup: weld ${weld.ms.toFixed(0)} ms; smoothing sigma 0 ${sigma0.ms.toFixed(0)} ms, ` +
-    `sigma 2 (8 steps) ${sigma2.ms.toFixed(0)} ms, sigma 2 incl. adjacency + one-ring ${sigma2Cold.ms.toFixed(0)} ms; ` +
-    `prepareMesh ${prepare.ms.toFixed(0)} ms`,
+      `sigma 2 (8 steps) ${sigma2.ms.toFixed(0)} ms, sigma 2 incl. adjacency + one-ring ${sigma2Cold.ms.toFixed(0)} ms; ` +
+      `prepareMesh ${prepare.ms.toFixed(0)} ms`,
   );
   expect(sigma2.result.length).toBe(mesh.positions.length);
   expect(prepare.result.triangleCount).toBe(1_000_000);
@@ -61,9 +61,9 @@ test('armadillo.obj: parse, weld and smoothing timings', () => {
   const prepare = bestTime(1, () => prepareMesh(raw.positions, raw.indices, 2));
   console.log(
     `armadillo (${raw.positions.length / 3} vertices, ${raw.indices.length / 3} triangles → ` +
-    `${mesh.positions.length / 3} welded): read+parse ${parse.ms.toFixed(0)} ms, weld ${weld.ms.toFixed(1)} ms, ` +
-    `weld as soup ${weldSoup.ms.toFixed(1)} ms, smoothing sigma 0 ${sigma0.ms.toFixed(1)} ms, sigma 2 ${sigma2.ms.toFixed(1)} ms, ` +
-    `prepareMesh ${prepare.ms.toFixed(0)} ms`,
+      `${mesh.positions.length / 3} welded): read+parse ${parse.ms.toFixed(0)} ms, weld ${weld.ms.toFixed(1)} ms, ` +
+      `weld as soup ${weldSoup.ms.toFixed(1)} ms, smoothing sigma 0 ${sigma0.ms.toFixed(1)} ms, sigma 2 ${sigma2.ms.toFixed(1)} ms, ` +
+      `prepareMesh ${prepare.ms.toFixed(0)} ms`,
   );
   expect(weldSoup.result.positions.length).toBe(mesh.positions.length);
   expect(sigma2.result.length).toBe(mesh.positions.length);

@@ -1,7 +1,15 @@
 import { test, expect } from '@playwright/test';
 import {
-  channelOf, crawlIndex, facetContrast, luminanceOf, paretoFrontOf, pictureError, quadBlockiness, roughness,
-  type ScalarImage, type TriangleImage,
+  channelOf,
+  crawlIndex,
+  facetContrast,
+  luminanceOf,
+  paretoFrontOf,
+  pictureError,
+  quadBlockiness,
+  roughness,
+  type ScalarImage,
+  type TriangleImage,
 } from '../../src/report/pictureQuality.ts';
 
 const W = 64;
@@ -39,7 +47,14 @@ test('quad blockiness counts only pairs of covered pixels', () => {
   // blocky where uncovered, smooth where covered: 1
   const covered = (x: number) => x < 32;
   expect(quadBlockiness(image((x) => (x < 32 ? x : 100 * Math.floor(x / 2)), covered))).toBeCloseTo(1, 5);
-  expect(quadBlockiness(image(() => 1, () => false))).toBeNaN();
+  expect(
+    quadBlockiness(
+      image(
+        () => 1,
+        () => false,
+      ),
+    ),
+  ).toBeNaN();
 });
 
 test('roughness: 0 for a constant, 2 for a +-1 checkerboard, independent of the curvature scale', () => {
@@ -53,15 +68,30 @@ test('roughness: 0 for a constant, 2 for a +-1 checkerboard, independent of the 
 
 test('facet contrast: 1 when the triangles do not show, the step ratio when they do', () => {
   const stripes = triangles((x) => Math.floor(x / 4));
-  expect(facetContrast(image((x, y) => x + y), stripes, 0.1)).toBeCloseTo(1, 5);
+  expect(
+    facetContrast(
+      image((x, y) => x + y),
+      stripes,
+      0.1,
+    ),
+  ).toBeCloseTo(1, 5);
   // a step of 5 at every triangle edge on top of unit steps: across 6, inside 1
-  expect(facetContrast(image((x, y) => x + y + 5 * Math.floor(x / 4)), stripes, 0.1)).toBeCloseTo(6, 5);
+  expect(
+    facetContrast(
+      image((x, y) => x + y + 5 * Math.floor(x / 4)),
+      stripes,
+      0.1,
+    ),
+  ).toBeCloseTo(6, 5);
 });
 
 test('facet contrast compares each edge with its own two triangles: small triangles where |dK| is large are no facets', () => {
   // left: 16-px triangles, unit steps; right: 2x2-px triangles and steps of 4, no jumps at their edges
   const curvature = image((x, y) => (x < 32 ? x + y : 4 * x + 4 * y));
-  const mixed = triangles((x, y) => (x < 32 ? Math.floor(x / 16) : 1000 + Math.floor(y / 2) * W + Math.floor(x / 2)), (x) => (x < 32 ? 5 : 9));
+  const mixed = triangles(
+    (x, y) => (x < 32 ? Math.floor(x / 16) : 1000 + Math.floor(y / 2) * W + Math.floor(x / 2)),
+    (x) => (x < 32 ? 5 : 9),
+  );
   expect(facetContrast(curvature, mixed, 0.1)).toBeCloseTo(1, 5);
   // the same two regions with a step of 2 at every edge of the small triangles: across 6 against inside 4
   const stepped = image((x, y) => (x < 32 ? x + y : 4 * x + 4 * y + 2 * Math.floor(x / 2) + 2 * Math.floor(y / 2)));
@@ -75,7 +105,7 @@ test('facet contrast of a linearly interpolated random field on a triangulation 
   // 8-px grid cells split along the diagonal, random vertex values, linear interpolation
   const cell = 8;
   let seed = 7;
-  const random = () => ((seed = (seed * 16807) % 2147483647) / 2147483647);
+  const random = () => (seed = (seed * 16807) % 2147483647) / 2147483647;
   const vertex = Array.from({ length: (W / cell + 2) * (H / cell + 2) }, random);
   const at = (i: number, j: number) => vertex[j * (W / cell + 2) + i];
   const field = (x: number, y: number) => {
@@ -102,7 +132,13 @@ test('facet contrast is local and in one direction: a smooth field on long thin 
   // K varies along x only, faster and faster; the triangles are 3-px-wide columns, so pairs
   // inside a triangle are mostly vertical (dK = 0). Compared with whole-triangle means this read 2.
   const columns = triangles((x) => Math.floor(x / 3));
-  expect(facetContrast(image((x) => 0.01 * x * x), columns, 0.1)).toBeCloseTo(1, 5);
+  expect(
+    facetContrast(
+      image((x) => 0.01 * x * x),
+      columns,
+      0.1,
+    ),
+  ).toBeCloseTo(1, 5);
 });
 
 test('facet contrast leaves out pairs across a hard edge when the normals are given', () => {
@@ -119,7 +155,10 @@ test('facet contrast leaves out pairs across an occlusion (a depth jump)', () =>
   // the right half is another part of the model, much further away, with other curvature
   const far = (x: number) => x >= 32;
   const curvature = image((x, y) => (far(x) ? 50 : x + y));
-  const occluded = triangles((x) => (far(x) ? 1000 + Math.floor(x / 4) : Math.floor(x / 4)), (x) => (far(x) ? 9 : 5));
+  const occluded = triangles(
+    (x) => (far(x) ? 1000 + Math.floor(x / 4) : Math.floor(x / 4)),
+    (x) => (far(x) ? 9 : 5),
+  );
   expect(facetContrast(curvature, occluded, 0.1)).toBeCloseTo(1, 5);
   // the same jump read as a mesh edge (a huge allowed depth step) counts
   expect(facetContrast(curvature, occluded, 10)).toBeGreaterThan(2);
@@ -128,9 +167,18 @@ test('facet contrast leaves out pairs across an occlusion (a depth jump)', () =>
 test('picture error: 0 for the same picture, the offset for a shifted one, coverage mismatch counted', () => {
   const reference = image((x, y) => 0.2 + 0.005 * x + 0.002 * y);
   expect(pictureError(reference, reference)).toMatchObject({ mean: 0, p95: 0, pixels: W * H, coverageMismatch: 0 });
-  const brighter = pictureError(image((x, y) => 0.3 + 0.005 * x + 0.002 * y), reference);
+  const brighter = pictureError(
+    image((x, y) => 0.3 + 0.005 * x + 0.002 * y),
+    reference,
+  );
   expect(brighter.mean).toBeCloseTo(0.1, 5);
-  const smaller = pictureError(image((x, y) => 0.2 + 0.005 * x + 0.002 * y, (x) => x < 48), reference);
+  const smaller = pictureError(
+    image(
+      (x, y) => 0.2 + 0.005 * x + 0.002 * y,
+      (x) => x < 48,
+    ),
+    reference,
+  );
   expect(smaller.coverageMismatch).toBeCloseTo(0.25, 5);
   expect(smaller.pixels).toBe((W * H * 3) / 4);
 });
@@ -168,5 +216,11 @@ test('Pareto front: the cheapest, then each point that lowers the error', () => 
     { name: 'd', ms: 5, error: 0.9 },
     { name: 'e', ms: 40, error: NaN },
   ];
-  expect(paretoFrontOf(points, (p) => p.ms, (p) => p.error).map((p) => p.name)).toEqual(['d', 'a', 'c']);
+  expect(
+    paretoFrontOf(
+      points,
+      (p) => p.ms,
+      (p) => p.error,
+    ).map((p) => p.name),
+  ).toEqual(['d', 'a', 'c']);
 });

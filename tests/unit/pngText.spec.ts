@@ -14,7 +14,8 @@ function samplePng(): Uint8Array {
 function chunkTypes(png: Uint8Array): string[] {
   const types: string[] = [];
   const view = new DataView(png.buffer, png.byteOffset, png.byteLength);
-  for (let offset = 8; offset < png.length; offset += 12 + view.getUint32(offset)) types.push(String.fromCharCode(...png.subarray(offset + 4, offset + 8)));
+  for (let offset = 8; offset < png.length; offset += 12 + view.getUint32(offset))
+    types.push(String.fromCharCode(...png.subarray(offset + 4, offset + 8)));
   return types;
 }
 

@@ -13,18 +13,27 @@ function expectSound(prepared: PreparedMesh, label: string): void {
   expect(allUnitAndFinite(prepared.smoothedNormals), `${label}: smoothed normals unit and finite`).toBe(true);
   expect(prepared.positions.every(Number.isFinite), `${label}: positions finite`).toBe(true);
   expect(Number.isFinite(prepared.radius) && prepared.radius > 0, `${label}: radius ${prepared.radius}`).toBe(true);
-  expect(Number.isFinite(prepared.meanEdgeLength) && prepared.meanEdgeLength > 0, `${label}: mean edge ${prepared.meanEdgeLength}`).toBe(true);
+  expect(Number.isFinite(prepared.meanEdgeLength) && prepared.meanEdgeLength > 0, `${label}: mean edge ${prepared.meanEdgeLength}`).toBe(
+    true,
+  );
   expect(prepared.center.every(Number.isFinite), `${label}: centre`).toBe(true);
-  expect(prepared.indices.every((index) => index < prepared.vertexCount), `${label}: indices in range`).toBe(true);
+  expect(
+    prepared.indices.every((index) => index < prepared.vertexCount),
+    `${label}: indices in range`,
+  ).toBe(true);
 }
 
 /** Outward normal error against the sphere's analytic normal (position - centre). */
 function sphereNormalError(prepared: PreparedMesh, center: [number, number, number]): number {
   const analytic = new Float32Array(prepared.positions.length);
   for (let o = 0; o < analytic.length; o += 3) {
-    const x = prepared.positions[o] - center[0], y = prepared.positions[o + 1] - center[1], z = prepared.positions[o + 2] - center[2];
+    const x = prepared.positions[o] - center[0],
+      y = prepared.positions[o + 1] - center[1],
+      z = prepared.positions[o + 2] - center[2];
     const r = Math.hypot(x, y, z);
-    analytic[o] = x / r; analytic[o + 1] = y / r; analytic[o + 2] = z / r;
+    analytic[o] = x / r;
+    analytic[o + 1] = y / r;
+    analytic[o + 2] = z / r;
   }
   return angleStatsDegrees(prepared.shadingNormals, analytic).max;
 }
@@ -57,9 +66,16 @@ test('zero-area faces: dropped when corners coincide, kept but without a normal 
   expectSound(prepared, 'zero-area faces');
   expect(prepared.triangleCount).toBe(sphere.indices.length / 3 + 1); // repeated-corner ones dropped, collinear kept
   // the sphere's own normals are unaffected
-  expect(sphereNormalError({ ...prepared, positions: prepared.positions.slice(0, n * 3), shadingNormals: prepared.shadingNormals.slice(0, n * 3) }, [0, 0, 0])).toBeLessThan(3);
+  expect(
+    sphereNormalError(
+      { ...prepared, positions: prepared.positions.slice(0, n * 3), shadingNormals: prepared.shadingNormals.slice(0, n * 3) },
+      [0, 0, 0],
+    ),
+  ).toBeLessThan(3);
   // only zero-area triangles: nothing to shade
-  expect(() => prepareMesh(new Float32Array([0, 0, 0, 1, 1, 1, 2, 2, 2, 3, 3, 3]), new Uint32Array([0, 1, 2, 1, 2, 3]), 2)).toThrow(/zero area|degenerate/);
+  expect(() => prepareMesh(new Float32Array([0, 0, 0, 1, 1, 1, 2, 2, 2, 3, 3, 3]), new Uint32Array([0, 1, 2, 1, 2, 3]), 2)).toThrow(
+    /zero area|degenerate/,
+  );
 });
 
 test('a single triangle: its face normal everywhere', () => {
@@ -127,7 +143,13 @@ test('isolated vertices are dropped; non-manifold edges keep finite unit normals
 test('models 1e-6 and 1e6 across, and 1 across but 1e5 from the origin: same normals as at unit size', () => {
   const reference = prepareMesh(createSphere(1, 3).positions, createSphere(1, 3).indices, 2);
   const lines: string[] = [];
-  for (const [label, scale, offset] of [['1e-6 across', 5e-7, 0], ['1e6 across', 5e5, 0], ['1 across, offset 1e5', 0.5, 1e5], ['1e-20 across', 5e-21, 0], ['1e30 across', 5e29, 0]] as const) {
+  for (const [label, scale, offset] of [
+    ['1e-6 across', 5e-7, 0],
+    ['1e6 across', 5e5, 0],
+    ['1 across, offset 1e5', 0.5, 1e5],
+    ['1e-20 across', 5e-21, 0],
+    ['1e30 across', 5e29, 0],
+  ] as const) {
     const sphere = createSphere(1, 3);
     const positions = new Float32Array(sphere.positions.length);
     for (let i = 0; i < positions.length; i++) positions[i] = sphere.positions[i] * scale + offset;
@@ -136,7 +158,9 @@ test('models 1e-6 and 1e6 across, and 1 across but 1e5 from the origin: same nor
     expect(prepared.vertexCount, label).toBe(reference.vertexCount);
     const error = sphereNormalError(prepared, [offset, offset, offset]);
     const vsReference = angleStatsDegrees(prepared.smoothedNormals, reference.smoothedNormals).max;
-    lines.push(`${label}: radius ${prepared.radius.toPrecision(4)}, max normal error ${error.toFixed(3)} deg, smoothed vs unit size ${vsReference.toFixed(3)} deg`);
+    lines.push(
+      `${label}: radius ${prepared.radius.toPrecision(4)}, max normal error ${error.toFixed(3)} deg, smoothed vs unit size ${vsReference.toFixed(3)} deg`,
+    );
     // float32 positions near 1e5 are quantised to 2^-7 = 0.0078, i.e. 1.6 % of a radius of 0.5
     expect(error, label).toBeLessThan(offset ? 8 : 2);
     if (!offset) expect(vsReference, label).toBeLessThan(1e-3);

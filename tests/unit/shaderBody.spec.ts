@@ -14,7 +14,19 @@ const read = (name: string) => readFileSync(resolve(shaders, name), 'utf8');
 const code = (source: string) => source.replace(/\/\/.*$/gm, '').replace(/\/\*[\s\S]*?\*\//g, '');
 
 // What the body does: none of it may be called from the two files that include it.
-const BODY_CALLS = ['sharpenNormal', 'meanCurvature', 'curvatureMapping', 'expOfCurvatureMapping', 'reflectanceScaling', 'lambertShading', 'blinnPhongShading', 'toonShading', 'goochShading', 'divergingColor', 'safeNormalize'];
+const BODY_CALLS = [
+  'sharpenNormal',
+  'meanCurvature',
+  'curvatureMapping',
+  'expOfCurvatureMapping',
+  'reflectanceScaling',
+  'lambertShading',
+  'blinnPhongShading',
+  'toonShading',
+  'goochShading',
+  'divergingColor',
+  'safeNormalize',
+];
 
 for (const file of ['shading.frag.glsl', 'tests/fragment.glsl']) {
   test(`${file} takes the shading body from chunks/shadeSurface.glsl and copies none of it`, () => {
@@ -30,7 +42,16 @@ for (const file of ['shading.frag.glsl', 'tests/fragment.glsl']) {
 
 test('the body chunk is where the styles are evaluated', () => {
   const body = code(read('chunks/shadeSurface.glsl'));
-  for (const name of ['sharpenNormal', 'meanCurvature', 'curvatureMapping', 'lambertShading', 'blinnPhongShading', 'toonShading', 'goochShading', 'divergingColor']) {
+  for (const name of [
+    'sharpenNormal',
+    'meanCurvature',
+    'curvatureMapping',
+    'lambertShading',
+    'blinnPhongShading',
+    'toonShading',
+    'goochShading',
+    'divergingColor',
+  ]) {
     expect(body).toMatch(new RegExp(`\\b${name}\\s*\\(`));
   }
 });

@@ -14,9 +14,7 @@ import { createBumpyShape } from '../../src/geometry/bumpyShape.ts';
 import { weldVertices } from '../../src/geometry/weldVertices.ts';
 import { meanEdgeLength } from '../../src/geometry/meshMetrics.ts';
 import type { IndexedMesh } from '../../src/geometry/IndexedMesh.ts';
-import {
-  allUnitAndFinite, angleStatsDegrees, loadObj, meanDifferenceLength, missingModelMessage, modelPath,
-} from './support.ts';
+import { allUnitAndFinite, angleStatsDegrees, loadObj, meanDifferenceLength, missingModelMessage, modelPath } from './support.ts';
 
 const SIGMAS = [0, 1, 2, 4];
 const DEFAULT_SIGMA = 2;
@@ -52,11 +50,12 @@ test('smoothing actually smooths: the error a noisy sphere adds over the clean s
   const noisyMesh = { positions: noisy, indices: sphere.indices };
   // The clean sphere's own error (the small bias of uniform weights on the slightly
   // irregular icosphere, growing with sigma) is subtracted: what remains is noise.
-  const meanError = (mesh: IndexedMesh, sigma: number) =>
-    angleStatsDegrees(computeSmoothedNormals(mesh, sigma), sphere.normals).mean;
+  const meanError = (mesh: IndexedMesh, sigma: number) => angleStatsDegrees(computeSmoothedNormals(mesh, sigma), sphere.normals).mean;
   const sigmas = [0, 1, 2, 4];
   const noiseErrors = sigmas.map((sigma) => meanError(noisyMesh, sigma) - meanError(sphere, sigma));
-  console.log(`noisy sphere, mean angle added by the noise for sigma ${sigmas.join('/')}: ${noiseErrors.map((e) => e.toFixed(3)).join(', ')}°`);
+  console.log(
+    `noisy sphere, mean angle added by the noise for sigma ${sigmas.join('/')}: ${noiseErrors.map((e) => e.toFixed(3)).join(', ')}°`,
+  );
   expect(noiseErrors[0]).toBeGreaterThan(1);
   for (let i = 1; i < noiseErrors.length; i++) expect(noiseErrors[i]).toBeLessThan(noiseErrors[i - 1]);
   expect(noiseErrors[noiseErrors.length - 1]).toBeLessThan(0.1);
@@ -80,7 +79,11 @@ test('results are unit length and finite, also for isolated vertices and degener
 
 test('progress is reported once per diffusion step and ends at 1', () => {
   const mesh = createSphere(1, 2);
-  for (const [sigma, expectedSteps] of [[2, 8], [1.5, 5], [0, 1]] as const) {
+  for (const [sigma, expectedSteps] of [
+    [2, 8],
+    [1.5, 5],
+    [0, 1],
+  ] as const) {
     const fractions: number[] = [];
     computeSmoothedNormals(mesh, sigma, { onProgress: (fraction) => fractions.push(fraction) });
     // sigma 1.5 → 2·1.5² = 4.5 steps: 4 full and 1 partial.
@@ -142,8 +145,10 @@ function createTriangularGrid(size: number): { mesh: IndexedMesh; indexOf: (colu
   const indices: number[] = [];
   for (let row = 0; row + 1 < size; row++) {
     for (let column = 0; column + 1 < size; column++) {
-      const a = indexOf(column, row), b = indexOf(column + 1, row);
-      const c = indexOf(column, row + 1), d = indexOf(column + 1, row + 1);
+      const a = indexOf(column, row),
+        b = indexOf(column + 1, row);
+      const c = indexOf(column, row + 1),
+        d = indexOf(column + 1, row + 1);
       if (row % 2 === 0) indices.push(a, b, c, b, d, c);
       else indices.push(a, b, d, a, d, c);
     }
@@ -160,20 +165,25 @@ test('diffusing a delta on a regular triangulation gives per-axis variance sigma
   expect(adjacency.offsets[centre + 1] - adjacency.offsets[centre]).toBe(6);
   for (let r = adjacency.offsets[centre]; r < adjacency.offsets[centre + 1]; r++) {
     const n = adjacency.neighbours[r];
-    expect(Math.hypot(
-      mesh.positions[n * 3] - mesh.positions[centre * 3],
-      mesh.positions[n * 3 + 1] - mesh.positions[centre * 3 + 1],
-    )).toBeCloseTo(1, 5);
+    expect(
+      Math.hypot(mesh.positions[n * 3] - mesh.positions[centre * 3], mesh.positions[n * 3 + 1] - mesh.positions[centre * 3 + 1]),
+    ).toBeCloseTo(1, 5);
   }
 
-  const centreX = mesh.positions[centre * 3], centreY = mesh.positions[centre * 3 + 1];
+  const centreX = mesh.positions[centre * 3],
+    centreY = mesh.positions[centre * 3 + 1];
   for (const sigma of [0.5, 1, 1.5, 2, 3, 4]) {
     const delta = new Float32Array(size * size);
     delta[centre] = 1;
     const diffused = diffuseVertexValues(delta, 1, adjacency, diffusionStepsForSigma(sigma));
-    let mass = 0, varianceX = 0, varianceY = 0, meanX = 0, meanY = 0;
+    let mass = 0,
+      varianceX = 0,
+      varianceY = 0,
+      meanX = 0,
+      meanY = 0;
     for (let v = 0; v < size * size; v++) {
-      const dx = mesh.positions[v * 3] - centreX, dy = mesh.positions[v * 3 + 1] - centreY;
+      const dx = mesh.positions[v * 3] - centreX,
+        dy = mesh.positions[v * 3 + 1] - centreY;
       mass += diffused[v];
       meanX += diffused[v] * dx;
       meanY += diffused[v] * dy;
@@ -182,7 +192,9 @@ test('diffusing a delta on a regular triangulation gives per-axis variance sigma
     }
     varianceX /= mass;
     varianceY /= mass;
-    console.log(`grid delta, sigma ${sigma}: variance x ${varianceX.toFixed(4)}, y ${varianceY.toFixed(4)}, expected ${(sigma * sigma).toFixed(4)}`);
+    console.log(
+      `grid delta, sigma ${sigma}: variance x ${varianceX.toFixed(4)}, y ${varianceY.toFixed(4)}, expected ${(sigma * sigma).toFixed(4)}`,
+    );
     expect(mass).toBeCloseTo(1, 4);
     expect(Math.abs(meanX / mass)).toBeLessThan(1e-4);
     expect(Math.abs(meanY / mass)).toBeLessThan(1e-4);
@@ -202,11 +214,14 @@ test('on an icosphere (uneven edges), the kernel width is sigma × mean edge len
     delta[centre] = 1;
     const diffused = diffuseVertexValues(delta, 1, adjacency, diffusionStepsForSigma(sigma));
     const c = centre * 3;
-    let mass = 0, radialMoment = 0;
+    let mass = 0,
+      radialMoment = 0;
     for (let v = 0; v < vertexCount; v++) {
       if (diffused[v] === 0) continue;
       const o = v * 3;
-      const cosine = sphere.normals[o] * sphere.normals[c] + sphere.normals[o + 1] * sphere.normals[c + 1] +
+      const cosine =
+        sphere.normals[o] * sphere.normals[c] +
+        sphere.normals[o + 1] * sphere.normals[c + 1] +
         sphere.normals[o + 2] * sphere.normals[c + 2];
       const geodesic = Math.acos(Math.min(1, cosine));
       mass += diffused[v];

@@ -17,6 +17,11 @@ test('no still frame (1x stays) when twice the buffer exceeds a GPU limit or the
   expect(supersampleSize({ width: 100, height: 2000 }, { ...swiftShader, maxViewportDims: [8192, 2048] })).toBeNull();
   // a pixel-ratio-2 laptop screen, 1280 x 800 CSS: 5120 x 3200 would be 16.4 MP
   expect(5120 * 3200).toBeGreaterThan(MAX_SUPERSAMPLE_PIXELS);
-  expect(supersampleSize({ width: 2560, height: 1600 }, { ...swiftShader, maxTextureSize: 16384, maxRenderbufferSize: 16384, maxViewportDims: [16384, 16384] })).toBeNull();
+  expect(
+    supersampleSize(
+      { width: 2560, height: 1600 },
+      { ...swiftShader, maxTextureSize: 16384, maxRenderbufferSize: 16384, maxViewportDims: [16384, 16384] },
+    ),
+  ).toBeNull();
   expect(supersampleSize({ width: 0, height: 600 }, swiftShader)).toBeNull();
 });

@@ -58,7 +58,8 @@ export function angleStatsDegrees(a: Float32Array, b: Float32Array): { mean: num
   let max = 0;
   const count = a.length / 3;
   for (let o = 0; o < a.length; o += 3) {
-    const cosine = (a[o] * b[o] + a[o + 1] * b[o + 1] + a[o + 2] * b[o + 2]) /
+    const cosine =
+      (a[o] * b[o] + a[o + 1] * b[o + 1] + a[o + 2] * b[o + 2]) /
       (Math.hypot(a[o], a[o + 1], a[o + 2]) * Math.hypot(b[o], b[o + 1], b[o + 2]));
     const angle = (Math.acos(Math.min(1, Math.max(-1, cosine))) * 180) / Math.PI;
     sum += angle;

@@ -35,7 +35,8 @@ test('icosphere rings have valence 5 or 6, no duplicates or self, and are symmet
   expect(duplicateOrSelf).toBe(0);
   let asymmetric = 0;
   for (const edge of edges) {
-    const a = Math.floor(edge / vertexCount), b = edge % vertexCount;
+    const a = Math.floor(edge / vertexCount),
+      b = edge % vertexCount;
     if (!edges.has(b * vertexCount + a)) asymmetric++;
   }
   expect(asymmetric).toBe(0);

@@ -1,5 +1,10 @@
 import { test, expect } from '@playwright/test';
-import { applyMeanCurvatureOperator, computeMeanCurvatures, computeVertexCurvature, meanCurvatureOperator } from '../../src/geometry/vertexCurvature.ts';
+import {
+  applyMeanCurvatureOperator,
+  computeMeanCurvatures,
+  computeVertexCurvature,
+  meanCurvatureOperator,
+} from '../../src/geometry/vertexCurvature.ts';
 import { computeShadingNormals } from '../../src/geometry/vertexNormals.ts';
 import { TEST_SURFACES, TEST_SURFACE_IDS } from '../../src/geometry/curvatureTestSurfaces.ts';
 import { prepareMesh, type PreparedMesh } from '../../src/geometry/prepareMesh.ts';
@@ -58,7 +63,10 @@ test('vertex curvature is signed: convex sphere > 0, the torus inner ring < 0', 
 // ---------- the fast implementation against the straightforward one it replaced ----------
 
 /** The models the app ships (analytic ones at the default tessellation) and the shared armadillo. */
-const AGREEMENT_MODELS = [...MODEL_IDS.map((id) => ({ name: id, file: null as string | null })), { name: 'armadillo.obj', file: 'armadillo.obj' }];
+const AGREEMENT_MODELS = [
+  ...MODEL_IDS.map((id) => ({ name: id, file: null as string | null })),
+  { name: 'armadillo.obj', file: 'armadillo.obj' },
+];
 
 async function preparedModel(name: string, file: string | null): Promise<PreparedMesh | null> {
   if (file !== null) {
@@ -75,7 +83,11 @@ async function preparedModel(name: string, file: string | null): Promise<Prepare
  * Largest |a - b| / max(1e-6 |b|, floor) over the vertices: <= 1 means within 1e-6
  * relative or `floor` absolute. Also the largest |a - b| and the largest |a - b| / |b|.
  */
-function worstDeviation(actual: ArrayLike<number>, expected: ArrayLike<number>, floor = 1e-9): { worst: number; maxAbsolute: number; maxRelative: number } {
+function worstDeviation(
+  actual: ArrayLike<number>,
+  expected: ArrayLike<number>,
+  floor = 1e-9,
+): { worst: number; maxAbsolute: number; maxRelative: number } {
   let worst = 0;
   let maxAbsolute = 0;
   let maxRelative = 0;
@@ -136,9 +148,9 @@ for (const { name, file } of AGREEMENT_MODELS) {
       const exact = worstDeviation(sharedUnit, referenceUnit, 1e-9 * scale);
       console.log(
         `${name} ${fieldName} (${mesh.vertexCount} vertices, max |H| ${scale.toPrecision(3)}): computeVertexCurvature max |dH| ${mean.maxAbsolute.toExponential(2)}, ` +
-        `max |dK| ${gaussian.maxAbsolute.toExponential(2)}; computeMeanCurvatures max |dH| ${shared.maxAbsolute.toExponential(2)} ` +
-        `(${(shared.maxAbsolute / scale).toExponential(2)} of max |H|), with unit-in-double normals ${exact.maxAbsolute.toExponential(2)} ` +
-        `(${(exact.maxAbsolute / scale).toExponential(2)} of max |H|)`,
+          `max |dK| ${gaussian.maxAbsolute.toExponential(2)}; computeMeanCurvatures max |dH| ${shared.maxAbsolute.toExponential(2)} ` +
+          `(${(shared.maxAbsolute / scale).toExponential(2)} of max |H|), with unit-in-double normals ${exact.maxAbsolute.toExponential(2)} ` +
+          `(${(exact.maxAbsolute / scale).toExponential(2)} of max |H|)`,
       );
       expect(shared.worst, 'computeMeanCurvatures, float32 normals').toBeLessThanOrEqual(1);
       expect(exact.worst, 'computeMeanCurvatures, unit normals').toBeLessThanOrEqual(1);

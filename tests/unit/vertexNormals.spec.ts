@@ -48,10 +48,30 @@ test('angle weighting makes the shading normal independent of how a face is spli
 
 test('isolated vertices and degenerate triangles give unit normals, never NaN', () => {
   const positions = new Float32Array([
-    0, 0, 0, 1, 0, 0, 0, 1, 0, // 0-2: a good triangle
-    5, 5, 5, // 3: isolated
-    2, 0, 0, 3, 0, 0, 4, 0, 0, // 4-6: collinear triangle (zero area)
-    7, 7, 7, // 7: only in a triangle with a repeated index
+    0,
+    0,
+    0,
+    1,
+    0,
+    0,
+    0,
+    1,
+    0, // 0-2: a good triangle
+    5,
+    5,
+    5, // 3: isolated
+    2,
+    0,
+    0,
+    3,
+    0,
+    0,
+    4,
+    0,
+    0, // 4-6: collinear triangle (zero area)
+    7,
+    7,
+    7, // 7: only in a triangle with a repeated index
   ]);
   const indices = new Uint32Array([0, 1, 2, 4, 5, 6, 7, 7, 0]);
   const mesh = { positions, indices };

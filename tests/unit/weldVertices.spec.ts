@@ -8,13 +8,9 @@ import { seededRandom, toTriangleSoup } from './support.ts';
 
 /** Unit cube, 8 corners, 12 outward triangles. */
 function createCube(): IndexedMesh {
-  const positions = new Float32Array([
-    0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0,
-    0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1,
-  ]);
+  const positions = new Float32Array([0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1]);
   const indices = new Uint32Array([
-    0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4,
-    2, 3, 7, 2, 7, 6, 1, 2, 6, 1, 6, 5, 3, 0, 4, 3, 4, 7,
+    0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 2, 3, 7, 2, 7, 6, 1, 2, 6, 1, 6, 5, 3, 0, 4, 3, 4, 7,
   ]);
   return { positions, indices };
 }
@@ -57,7 +53,9 @@ function separatedSoup(mesh: IndexedMesh, spacing: number, seed: number): Float3
   const vertexCount = mesh.positions.length / 3;
   const directions = new Float64Array(vertexCount * 3);
   for (let v = 0; v < vertexCount; v++) {
-    const z = 2 * random() - 1, angle = 2 * Math.PI * random(), planar = Math.sqrt(1 - z * z);
+    const z = 2 * random() - 1,
+      angle = 2 * Math.PI * random(),
+      planar = Math.sqrt(1 - z * z);
     directions.set([planar * Math.cos(angle), planar * Math.sin(angle), z], v * 3);
   }
   const copiesSoFar = new Uint32Array(vertexCount);
@@ -130,7 +128,12 @@ test('pairs closer than the tolerance merge and farther pairs do not, across gri
   const pairCount = 2000;
   // Frame corners fix the bounding box to the unit cube, so tolerance = 1e-4 × √3.
   const tolerance = relativeTolerance * Math.sqrt(3);
-  for (const [factor, expectMerge] of [[0.5, true], [0.98, true], [1.5, false], [1.02, false]] as const) {
+  for (const [factor, expectMerge] of [
+    [0.5, true],
+    [0.98, true],
+    [1.5, false],
+    [1.02, false],
+  ] as const) {
     const soup = new Float32Array((pairCount * 2 + 1) * 9);
     soup.set([0, 0, 0, 1, 1, 1, 1, 0, 0], 0);
     for (let p = 0; p < pairCount; p++) {
@@ -146,10 +149,20 @@ test('pairs closer than the tolerance merge and farther pairs do not, across gri
       const distance = factor * tolerance;
       const o = 9 + p * 18;
       soup.set([x, y, z, x + 0.01, y, z, x, y + 0.01, z], o);
-      soup.set([
-        x + distance * planar * Math.cos(angle), y + distance * planar * Math.sin(angle), z + distance * zDirection,
-        x, y, z + 0.01, x + 0.01, y + 0.01, z,
-      ], o + 9);
+      soup.set(
+        [
+          x + distance * planar * Math.cos(angle),
+          y + distance * planar * Math.sin(angle),
+          z + distance * zDirection,
+          x,
+          y,
+          z + 0.01,
+          x + 0.01,
+          y + 0.01,
+          z,
+        ],
+        o + 9,
+      );
     }
     const welded = weldVertices(soup, null, relativeTolerance);
     const expectedVertexCount = 3 + pairCount * (expectMerge ? 5 : 6);
@@ -171,15 +184,34 @@ test('the tolerance is relative: scaling the mesh by 1e6 or 1e-6 gives the same 
   // And a mesh whose points are 3e-6 × diagonal apart stays unwelded at every scale.
   const spread = separatedSoup(sphere, 3e-6 * diagonal, 5);
   for (const scale of [1, 1e6, 1e-6]) {
-    const welded = weldVertices(spread.map((value) => value * scale), null);
+    const welded = weldVertices(
+      spread.map((value) => value * scale),
+      null,
+    );
     expect(welded.positions.length / 3, `scale ${scale}`).toBe(spread.length / 3);
   }
 });
 
 test('triangles that become degenerate are dropped, with their unused vertices', () => {
   const positions = new Float32Array([
-    0, 0, 0, 1, 0, 0, 0, 1, 0, // a good triangle
-    0, 0, 0, 1e-9, 0, 0, 5, 5, 5, // first two corners weld: degenerate
+    0,
+    0,
+    0,
+    1,
+    0,
+    0,
+    0,
+    1,
+    0, // a good triangle
+    0,
+    0,
+    0,
+    1e-9,
+    0,
+    0,
+    5,
+    5,
+    5, // first two corners weld: degenerate
   ]);
   const welded = weldVertices(positions, null);
   expect(welded.indices.length / 3).toBe(1);

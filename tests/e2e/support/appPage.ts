@@ -69,9 +69,12 @@ export function columnsDifference(a: Pixels, b: Pixels, x0: number, x1: number):
 
 /** Pixels covered in one picture only, and the mean colour difference where both are covered. */
 export function pictureDifference(a: number[], b: number[]): { coverageMismatch: number; meanColorDifference: number; covered: number } {
-  let mismatch = 0, both = 0, sum = 0;
+  let mismatch = 0,
+    both = 0,
+    sum = 0;
   for (let i = 0; i < a.length; i += 4) {
-    const inA = a[i + 3] > 0.5, inB = b[i + 3] > 0.5;
+    const inA = a[i + 3] > 0.5,
+      inB = b[i + 3] > 0.5;
     if (inA !== inB) mismatch++;
     else if (inA) {
       both++;
@@ -107,7 +110,8 @@ export function rgb(image: Pixels, x: number, y: number): [number, number, numbe
 }
 
 /** Largest per-channel difference of two colours. */
-export const colorDistance = (a: number[], b: number[]): number => Math.max(Math.abs(a[0] - b[0]), Math.abs(a[1] - b[1]), Math.abs(a[2] - b[2]));
+export const colorDistance = (a: number[], b: number[]): number =>
+  Math.max(Math.abs(a[0] - b[0]), Math.abs(a[1] - b[1]), Math.abs(a[2] - b[2]));
 
 /** Pixels whose (2r+1)^2 neighbourhood in `image` has one colour (within 1): away from every edge. */
 function uniformNeighbourhood(image: Pixels, radius: number): boolean[] {
@@ -116,7 +120,8 @@ function uniformNeighbourhood(image: Pixels, radius: number): boolean[] {
     for (let x = radius; x < image.width - radius; x++) {
       const centre = rgb(image, x, y);
       let same = true;
-      for (let dy = -radius; dy <= radius && same; dy++) for (let dx = -radius; dx <= radius && same; dx++) same = colorDistance(rgb(image, x + dx, y + dy), centre) <= 1;
+      for (let dy = -radius; dy <= radius && same; dy++)
+        for (let dx = -radius; dx <= radius && same; dx++) same = colorDistance(rgb(image, x + dx, y + dy), centre) <= 1;
       flat[y * image.width + x] = same;
     }
   }
@@ -126,7 +131,8 @@ function uniformNeighbourhood(image: Pixels, radius: number): boolean[] {
 /** Over the pixels away from edges in `reference`: the share of pixels differing by more than `tolerance`, and how many were compared. */
 export function agreementAwayFromEdges(reference: Pixels, other: Pixels, tolerance: number): { compared: number; differing: number } {
   const flat = uniformNeighbourhood(reference, 2);
-  let compared = 0, differing = 0;
+  let compared = 0,
+    differing = 0;
   for (let y = 0; y < reference.height; y++) {
     for (let x = 0; x < reference.width; x++) {
       if (!flat[y * reference.width + x]) continue;

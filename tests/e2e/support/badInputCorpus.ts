@@ -36,18 +36,44 @@ function triangleCount(mesh: MeshData): number {
 // ------------------------------------------------------------------ writers
 
 export function writePlyAscii(mesh: MeshData, options: { faceCount?: number; vertexCountHeader?: number } = {}): Uint8Array {
-  const lines = ['ply', 'format ascii 1.0', 'comment written by the loading tests',
-    `element vertex ${options.vertexCountHeader ?? vertexCount(mesh)}`, 'property float x', 'property float y', 'property float z',
-    `element face ${options.faceCount ?? triangleCount(mesh)}`, 'property list uchar int vertex_indices', 'end_header'];
-  for (let v = 0; v < vertexCount(mesh); v++) lines.push(`${mesh.positions[3 * v]} ${mesh.positions[3 * v + 1]} ${mesh.positions[3 * v + 2]}`);
-  for (let t = 0; t < triangleCount(mesh); t++) lines.push(`3 ${mesh.indices[3 * t]} ${mesh.indices[3 * t + 1]} ${mesh.indices[3 * t + 2]}`);
+  const lines = [
+    'ply',
+    'format ascii 1.0',
+    'comment written by the loading tests',
+    `element vertex ${options.vertexCountHeader ?? vertexCount(mesh)}`,
+    'property float x',
+    'property float y',
+    'property float z',
+    `element face ${options.faceCount ?? triangleCount(mesh)}`,
+    'property list uchar int vertex_indices',
+    'end_header',
+  ];
+  for (let v = 0; v < vertexCount(mesh); v++)
+    lines.push(`${mesh.positions[3 * v]} ${mesh.positions[3 * v + 1]} ${mesh.positions[3 * v + 2]}`);
+  for (let t = 0; t < triangleCount(mesh); t++)
+    lines.push(`3 ${mesh.indices[3 * t]} ${mesh.indices[3 * t + 1]} ${mesh.indices[3 * t + 2]}`);
   return text(lines.join('\n') + '\n');
 }
 
-export function writePlyBinary(mesh: MeshData, littleEndian = true, options: { vertexCountHeader?: number; faceCountHeader?: number } = {}): Uint8Array {
-  const header = text(['ply', `format binary_${littleEndian ? 'little' : 'big'}_endian 1.0`,
-    `element vertex ${options.vertexCountHeader ?? vertexCount(mesh)}`, 'property float x', 'property float y', 'property float z',
-    `element face ${options.faceCountHeader ?? triangleCount(mesh)}`, 'property list uchar uint vertex_indices', 'end_header', ''].join('\n'));
+export function writePlyBinary(
+  mesh: MeshData,
+  littleEndian = true,
+  options: { vertexCountHeader?: number; faceCountHeader?: number } = {},
+): Uint8Array {
+  const header = text(
+    [
+      'ply',
+      `format binary_${littleEndian ? 'little' : 'big'}_endian 1.0`,
+      `element vertex ${options.vertexCountHeader ?? vertexCount(mesh)}`,
+      'property float x',
+      'property float y',
+      'property float z',
+      `element face ${options.faceCountHeader ?? triangleCount(mesh)}`,
+      'property list uchar uint vertex_indices',
+      'end_header',
+      '',
+    ].join('\n'),
+  );
   const body = new DataView(new ArrayBuffer(vertexCount(mesh) * 12 + triangleCount(mesh) * 13));
   let o = 0;
   for (let i = 0; i < mesh.positions.length; i++, o += 4) body.setFloat32(o, mesh.positions[i], littleEndian);
@@ -60,7 +86,8 @@ export function writePlyBinary(mesh: MeshData, littleEndian = true, options: { v
 
 export function writeObj(mesh: MeshData, objects = 1): string {
   const lines = ['# written by the loading tests'];
-  for (let v = 0; v < vertexCount(mesh); v++) lines.push(`v ${mesh.positions[3 * v]} ${mesh.positions[3 * v + 1]} ${mesh.positions[3 * v + 2]}`);
+  for (let v = 0; v < vertexCount(mesh); v++)
+    lines.push(`v ${mesh.positions[3 * v]} ${mesh.positions[3 * v + 1]} ${mesh.positions[3 * v + 2]}`);
   const perObject = Math.ceil(triangleCount(mesh) / objects);
   for (let t = 0; t < triangleCount(mesh); t++) {
     if (t % perObject === 0) lines.push(`o part${t / perObject}`);
@@ -146,7 +173,9 @@ function gltfParts(mesh: MeshData, options: GltfOptions): { json: Record<string,
 
 export function writeGltf(mesh: MeshData, options: GltfOptions = {}): string {
   const { json, bin } = gltfParts(mesh, options);
-  (json.buffers as { uri?: string }[])[0].uri = options.externalBuffer ? 'mesh.bin' : `data:application/octet-stream;base64,${toBase64(bin)}`;
+  (json.buffers as { uri?: string }[])[0].uri = options.externalBuffer
+    ? 'mesh.bin'
+    : `data:application/octet-stream;base64,${toBase64(bin)}`;
   return JSON.stringify(json);
 }
 
@@ -250,58 +279,224 @@ export function badInputCorpus(): BadInput[] {
   const cases: BadInput[] = [
     { what: 'an empty PLY file', name: 'empty.ply', bytes: new Uint8Array(0), expected: /empty/ },
     { what: 'an empty OBJ file', name: 'empty.obj', bytes: new Uint8Array(0), expected: /empty/ },
-    { what: 'random bytes without extension', name: 'noise', bytes: randomBytes(4096, 1), expected: /not a PLY, OBJ, STL, glTF or GLB model/ },
+    {
+      what: 'random bytes without extension',
+      name: 'noise',
+      bytes: randomBytes(4096, 1),
+      expected: /not a PLY, OBJ, STL, glTF or GLB model/,
+    },
     { what: 'random bytes named .ply', name: 'noise.ply', bytes: randomBytes(4096, 2), expected: /name ends in \.ply/ },
     { what: 'random bytes named .obj', name: 'noise.obj', bytes: randomBytes(2000, 3), expected: /name ends in \.obj/ },
     { what: 'random bytes named .stl', name: 'noise.stl', bytes: randomBytes(3000, 4), expected: /STL header declares/ },
     { what: 'random bytes after a GLB magic', name: 'noise.glb', bytes: concat(text('glTF'), randomBytes(500, 5)), expected: /GLB/ },
-    { what: 'plain text named .stl', name: 'readme.stl', bytes: text('This is not a model at all.\nJust text.\n'), expected: /not a PLY, OBJ, STL, glTF or GLB model/ },
-    { what: 'a binary PLY cut in half', name: 'truncated-binary.ply', bytes: plyBinary.subarray(0, Math.floor(plyBinary.length * 0.6)), expected: /truncated/ },
+    {
+      what: 'plain text named .stl',
+      name: 'readme.stl',
+      bytes: text('This is not a model at all.\nJust text.\n'),
+      expected: /not a PLY, OBJ, STL, glTF or GLB model/,
+    },
+    {
+      what: 'a binary PLY cut in half',
+      name: 'truncated-binary.ply',
+      bytes: plyBinary.subarray(0, Math.floor(plyBinary.length * 0.6)),
+      expected: /truncated/,
+    },
     { what: 'an ASCII PLY cut in half', name: 'truncated-ascii.ply', bytes: writePlyAscii(tet).subarray(0, 240), expected: /truncated/ },
-    { what: 'a PLY header without end_header', name: 'no-end-header.ply', bytes: text('ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n'), expected: /end_header/ },
-    { what: 'a PLY header with more vertices than the data', name: 'too-many-vertices.ply', bytes: writePlyBinary(tet, true, { vertexCountHeader: 5000 }), expected: /5,000 vertices.*truncated/ },
-    { what: 'an ASCII PLY header with more faces than the data', name: 'too-many-faces.ply', bytes: writePlyAscii(tet, { faceCount: 40 }), expected: /40 faces.*truncated/ },
-    { what: 'a NaN coordinate in an ASCII PLY', name: 'nan.ply', bytes: writePlyAscii(nan), expected: /vertex 2 has a coordinate that is NaN/ },
-    { what: 'an Infinity coordinate in a big-endian binary PLY', name: 'inf.ply', bytes: writePlyBinary(inf, false), expected: /vertex 3 has a coordinate that is Infinity/ },
-    { what: 'a face index out of range in a PLY', name: 'bad-index.ply', bytes: writePlyBinary(outOfRange), expected: /face 2 refers to vertex 100, but there are only 4 vertices/ },
-    { what: 'a PLY with zero faces', name: 'zero-faces.ply', bytes: writePlyAscii({ positions: tet.positions, indices: [] }), expected: /declares 0 faces/ },
-    { what: 'a PLY point cloud', name: 'points.ply', bytes: text(plyHeader(['element vertex 3', 'property float x', 'property float y', 'property float z']) + '0 0 0\n1 0 0\n0 1 0\n'), expected: /point cloud/ },
-    { what: 'a PLY of triangle strips', name: 'strips.ply', bytes: text(plyHeader(['element vertex 4', 'property float x', 'property float y', 'property float z', 'element tristrips 1', 'property list int int vertex_indices']) + '0 0 0\n1 0 0\n0 1 0\n1 1 0\n4 0 1 2 3\n'), expected: /triangle strips/ },
+    {
+      what: 'a PLY header without end_header',
+      name: 'no-end-header.ply',
+      bytes: text('ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n'),
+      expected: /end_header/,
+    },
+    {
+      what: 'a PLY header with more vertices than the data',
+      name: 'too-many-vertices.ply',
+      bytes: writePlyBinary(tet, true, { vertexCountHeader: 5000 }),
+      expected: /5,000 vertices.*truncated/,
+    },
+    {
+      what: 'an ASCII PLY header with more faces than the data',
+      name: 'too-many-faces.ply',
+      bytes: writePlyAscii(tet, { faceCount: 40 }),
+      expected: /40 faces.*truncated/,
+    },
+    {
+      what: 'a NaN coordinate in an ASCII PLY',
+      name: 'nan.ply',
+      bytes: writePlyAscii(nan),
+      expected: /vertex 2 has a coordinate that is NaN/,
+    },
+    {
+      what: 'an Infinity coordinate in a big-endian binary PLY',
+      name: 'inf.ply',
+      bytes: writePlyBinary(inf, false),
+      expected: /vertex 3 has a coordinate that is Infinity/,
+    },
+    {
+      what: 'a face index out of range in a PLY',
+      name: 'bad-index.ply',
+      bytes: writePlyBinary(outOfRange),
+      expected: /face 2 refers to vertex 100, but there are only 4 vertices/,
+    },
+    {
+      what: 'a PLY with zero faces',
+      name: 'zero-faces.ply',
+      bytes: writePlyAscii({ positions: tet.positions, indices: [] }),
+      expected: /declares 0 faces/,
+    },
+    {
+      what: 'a PLY point cloud',
+      name: 'points.ply',
+      bytes: text(plyHeader(['element vertex 3', 'property float x', 'property float y', 'property float z']) + '0 0 0\n1 0 0\n0 1 0\n'),
+      expected: /point cloud/,
+    },
+    {
+      what: 'a PLY of triangle strips',
+      name: 'strips.ply',
+      bytes: text(
+        plyHeader([
+          'element vertex 4',
+          'property float x',
+          'property float y',
+          'property float z',
+          'element tristrips 1',
+          'property list int int vertex_indices',
+        ]) + '0 0 0\n1 0 0\n0 1 0\n1 1 0\n4 0 1 2 3\n',
+      ),
+      expected: /triangle strips/,
+    },
     { what: 'a PLY with only degenerate faces', name: 'degenerate.ply', bytes: writePlyAscii(degenerate), expected: /degenerate/ },
-    { what: 'a PLY with only pentagons', name: 'pentagons.ply', bytes: text(plyHeader(['element vertex 5', 'property float x', 'property float y', 'property float z', 'element face 1', 'property list uchar int vertex_indices']) + '0 0 0\n1 0 0\n1 1 0\n0.5 1.5 0\n0 1 0\n5 0 1 2 3 4\n'), expected: /triangle or a quad/ },
-    { what: 'a PLY in an unknown format', name: 'middle-endian.ply', bytes: text('ply\nformat binary_middle_endian 1.0\nelement vertex 0\nend_header\n'), expected: /binary_middle_endian/ },
-    { what: 'a PLY declaring more faces than the limit', name: 'huge.ply', bytes: text(plyHeader(['element vertex 3', 'property float x', 'property float y', 'property float z', 'element face 10000000', 'property list uchar int vertex_indices'])), expected: /10,000,000 triangles, above the limit of 4,000,000/ },
-    { what: 'a binary STL cut short', name: 'truncated.stl', bytes: writeStlBinary(tet).subarray(0, 150), expected: /declares 4 triangles.*truncated/ },
-    { what: 'a binary STL declaring more triangles than the limit', name: 'huge.stl', bytes: writeStlBinary({ positions: [], indices: [] }, 5_000_000), expected: /5,000,000 triangles, above the limit of 4,000,000/ },
-    { what: 'a binary STL with zero triangles', name: 'zero.stl', bytes: writeStlBinary({ positions: [], indices: [] }), expected: /declares 0 triangles/ },
+    {
+      what: 'a PLY with only pentagons',
+      name: 'pentagons.ply',
+      bytes: text(
+        plyHeader([
+          'element vertex 5',
+          'property float x',
+          'property float y',
+          'property float z',
+          'element face 1',
+          'property list uchar int vertex_indices',
+        ]) + '0 0 0\n1 0 0\n1 1 0\n0.5 1.5 0\n0 1 0\n5 0 1 2 3 4\n',
+      ),
+      expected: /triangle or a quad/,
+    },
+    {
+      what: 'a PLY in an unknown format',
+      name: 'middle-endian.ply',
+      bytes: text('ply\nformat binary_middle_endian 1.0\nelement vertex 0\nend_header\n'),
+      expected: /binary_middle_endian/,
+    },
+    {
+      what: 'a PLY declaring more faces than the limit',
+      name: 'huge.ply',
+      bytes: text(
+        plyHeader([
+          'element vertex 3',
+          'property float x',
+          'property float y',
+          'property float z',
+          'element face 10000000',
+          'property list uchar int vertex_indices',
+        ]),
+      ),
+      expected: /10,000,000 triangles, above the limit of 4,000,000/,
+    },
+    {
+      what: 'a binary STL cut short',
+      name: 'truncated.stl',
+      bytes: writeStlBinary(tet).subarray(0, 150),
+      expected: /declares 4 triangles.*truncated/,
+    },
+    {
+      what: 'a binary STL declaring more triangles than the limit',
+      name: 'huge.stl',
+      bytes: writeStlBinary({ positions: [], indices: [] }, 5_000_000),
+      expected: /5,000,000 triangles, above the limit of 4,000,000/,
+    },
+    {
+      what: 'a binary STL with zero triangles',
+      name: 'zero.stl',
+      bytes: writeStlBinary({ positions: [], indices: [] }),
+      expected: /declares 0 triangles/,
+    },
     { what: 'a binary STL with a NaN coordinate', name: 'nan.stl', bytes: writeStlBinary(nan), expected: /not a finite number/ },
-    { what: 'a binary STL with only zero-area faces', name: 'flat.stl', bytes: writeStlBinary(collinear), expected: /degenerate \(zero area\)/ },
+    {
+      what: 'a binary STL with only zero-area faces',
+      name: 'flat.stl',
+      bytes: writeStlBinary(collinear),
+      expected: /degenerate \(zero area\)/,
+    },
     { what: 'a binary STL of 40 bytes', name: 'tiny.stl', bytes: randomBytes(40, 7), expected: /too short/ },
-    { what: 'an ASCII STL without endsolid', name: 'truncated-ascii.stl', bytes: text(stlAscii.slice(0, stlAscii.indexOf('endsolid'))), expected: /endsolid/ },
-    { what: 'an ASCII STL facet with two vertices', name: 'two-vertices.stl', bytes: text('solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\nendsolid t\n'), expected: /exactly 3/ },
-    { what: 'an ASCII STL without facets', name: 'no-facets.stl', bytes: text('solid empty\nendsolid empty\n'), expected: /no "facet normal"/ },
-    { what: 'an OBJ with a NaN coordinate', name: 'nan.obj', bytes: text(writeObj(tet).replace('v 1 0 0', 'v nan 0 0')), expected: /line 3: bad vertex coordinate "nan"/ },
-    { what: 'an OBJ with a face index out of range', name: 'bad-index.obj', bytes: text(writeObj(tet).replace('f 1 3 2', 'f 1 3 9')), expected: /face index 9 out of range/ },
-    { what: 'an OBJ cut inside a face line', name: 'truncated.obj', bytes: text('v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2'), expected: /line 6: face needs at least 3 vertices/ },
+    {
+      what: 'an ASCII STL without endsolid',
+      name: 'truncated-ascii.stl',
+      bytes: text(stlAscii.slice(0, stlAscii.indexOf('endsolid'))),
+      expected: /endsolid/,
+    },
+    {
+      what: 'an ASCII STL facet with two vertices',
+      name: 'two-vertices.stl',
+      bytes: text('solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\nendsolid t\n'),
+      expected: /exactly 3/,
+    },
+    {
+      what: 'an ASCII STL without facets',
+      name: 'no-facets.stl',
+      bytes: text('solid empty\nendsolid empty\n'),
+      expected: /no "facet normal"/,
+    },
+    {
+      what: 'an OBJ with a NaN coordinate',
+      name: 'nan.obj',
+      bytes: text(writeObj(tet).replace('v 1 0 0', 'v nan 0 0')),
+      expected: /line 3: bad vertex coordinate "nan"/,
+    },
+    {
+      what: 'an OBJ with a face index out of range',
+      name: 'bad-index.obj',
+      bytes: text(writeObj(tet).replace('f 1 3 2', 'f 1 3 9')),
+      expected: /face index 9 out of range/,
+    },
+    {
+      what: 'an OBJ cut inside a face line',
+      name: 'truncated.obj',
+      bytes: text('v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2'),
+      expected: /line 6: face needs at least 3 vertices/,
+    },
     { what: 'an OBJ with vertices and no faces', name: 'no-faces.obj', bytes: text('v 0 0 0\nv 1 0 0\nv 0 1 0\n'), expected: /no faces/ },
     { what: 'an OBJ with lines only', name: 'lines.obj', bytes: text('v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2 3\n'), expected: /line object/ },
     { what: 'an OBJ with points only', name: 'points.obj', bytes: text('v 0 0 0\nv 1 0 0\nv 0 1 0\np 1 2 3\n'), expected: /point object/ },
-    { what: 'an OBJ with only degenerate faces', name: 'degenerate.obj', bytes: text('v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\nf 1 1 2\n'), expected: /degenerate/ },
+    {
+      what: 'an OBJ with only degenerate faces',
+      name: 'degenerate.obj',
+      bytes: text('v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\nf 1 1 2\n'),
+      expected: /degenerate/,
+    },
     { what: 'a glTF cut short', name: 'truncated.gltf', bytes: text(writeGltf(tet).slice(0, 200)), expected: /not valid JSON/ },
-    { what: 'a glTF whose .bin was not given with it', name: 'external.gltf', bytes: text(writeGltf(tet, { externalBuffer: true })), expected: /separate file "mesh\.bin", which was not given with it: drop "external\.gltf" together with that file/ },
+    {
+      what: 'a glTF whose .bin was not given with it',
+      name: 'external.gltf',
+      bytes: text(writeGltf(tet, { externalBuffer: true })),
+      expected: /separate file "mesh\.bin", which was not given with it: drop "external\.gltf" together with that file/,
+    },
     { what: 'a glTF of points', name: 'points.gltf', bytes: text(writeGltf(tet, { mode: 0 })), expected: /points only/ },
     { what: 'a GLB of line strips', name: 'lines.glb', bytes: writeGlb(tet, { mode: 3 }), expected: /line strips only/ },
     { what: 'a GLB cut short', name: 'truncated.glb', bytes: glb.subarray(0, glb.length - 30), expected: /truncated/ },
     { what: 'a glTF 1.0 file', name: 'old.gltf', bytes: text(writeGltf(tet, { version: '1.0' })), expected: /not glTF 2\.0/ },
     { what: 'a GLB with a NaN coordinate', name: 'nan.glb', bytes: writeGlb(nan), expected: /not a finite number/ },
     { what: 'a GLB with an index out of range', name: 'bad-index.glb', bytes: writeGlb(outOfRange), expected: /refers to vertex 100/ },
-    { what: 'a glTF requiring an unknown extension', name: 'unknown-extension.gltf', bytes: text(writeGltf(tet, { extensionsRequired: ['EXT_imaginary'] })), expected: /requires the glTF extension EXT_imaginary/ },
+    {
+      what: 'a glTF requiring an unknown extension',
+      name: 'unknown-extension.gltf',
+      bytes: text(writeGltf(tet, { extensionsRequired: ['EXT_imaginary'] })),
+      expected: /requires the glTF extension EXT_imaginary/,
+    },
   ];
   return cases;
 }
 
 // ------------------------------------------------------------------ feeding files to the page
-
 
 /** Finished loads so far (ModelInput counts them in data-loads). */
 export async function finishedLoads(page: Page): Promise<number> {
@@ -309,7 +504,9 @@ export async function finishedLoads(page: Page): Promise<number> {
 }
 
 async function waitForLoads(page: Page, count: number): Promise<void> {
-  await page.waitForFunction((n) => Number((document.querySelector('.model-status') as HTMLElement | null)?.dataset.loads) >= n, count, { timeout: 110_000 });
+  await page.waitForFunction((n) => Number((document.querySelector('.model-status') as HTMLElement | null)?.dataset.loads) >= n, count, {
+    timeout: 110_000,
+  });
   await page.evaluate(() => window.shading.ready());
 }
 
@@ -321,7 +518,10 @@ export async function chooseFile(page: Page, file: ModelFile, wait = true): Prom
 /** Chooses several files at once in the file input (it is `multiple`), as a user selecting them. */
 export async function chooseFiles(page: Page, files: ModelFile[], wait = true): Promise<void> {
   const before = await finishedLoads(page);
-  await page.setInputFiles('input.model-file-input', files.map((file) => ({ name: file.name, mimeType: 'application/octet-stream', buffer: Buffer.from(file.bytes) })));
+  await page.setInputFiles(
+    'input.model-file-input',
+    files.map((file) => ({ name: file.name, mimeType: 'application/octet-stream', buffer: Buffer.from(file.bytes) })),
+  );
   if (wait) await waitForLoads(page, before + 1);
 }
 
@@ -333,14 +533,17 @@ export async function dropFile(page: Page, file: ModelFile, wait = true): Promis
 /** Drops several files at once (one DataTransfer holding all of them). */
 export async function dropFiles(page: Page, files: ModelFile[], wait = true): Promise<void> {
   const before = await finishedLoads(page);
-  await page.evaluate((list) => {
-    const transfer = new DataTransfer();
-    for (const { name, base64 } of list) transfer.items.add(new File([Uint8Array.from(atob(base64), (c) => c.charCodeAt(0))], name));
-    const target = document.getElementById('viewport')!;
-    for (const type of ['dragenter', 'dragover', 'drop']) {
-      target.dispatchEvent(new DragEvent(type, { bubbles: true, cancelable: true, dataTransfer: transfer }));
-    }
-  }, files.map((file) => ({ name: file.name, base64: toBase64(file.bytes) })));
+  await page.evaluate(
+    (list) => {
+      const transfer = new DataTransfer();
+      for (const { name, base64 } of list) transfer.items.add(new File([Uint8Array.from(atob(base64), (c) => c.charCodeAt(0))], name));
+      const target = document.getElementById('viewport')!;
+      for (const type of ['dragenter', 'dragover', 'drop']) {
+        target.dispatchEvent(new DragEvent(type, { bubbles: true, cancelable: true, dataTransfer: transfer }));
+      }
+    },
+    files.map((file) => ({ name: file.name, base64: toBase64(file.bytes) })),
+  );
   if (wait) await waitForLoads(page, before + 1);
 }
 

@@ -111,12 +111,18 @@ export async function writeDracoGlb(mesh: MeshData, bits = 16): Promise<Compress
     scene: 0,
     scenes: [{ nodes: [0] }],
     nodes: [{ mesh: 0 }],
-    meshes: [{
-      primitives: [{
-        attributes: { POSITION: 0 }, indices: 1, mode: 4,
-        extensions: { KHR_draco_mesh_compression: { bufferView: 0, attributes: { POSITION: positionId } } },
-      }],
-    }],
+    meshes: [
+      {
+        primitives: [
+          {
+            attributes: { POSITION: 0 },
+            indices: 1,
+            mode: 4,
+            extensions: { KHR_draco_mesh_compression: { bufferView: 0, attributes: { POSITION: positionId } } },
+          },
+        ],
+      },
+    ],
     // Draco accessors have no bufferView: their data is the decoded stream.
     accessors: [
       { componentType: FLOAT, count: points, type: 'VEC3', min, max },
@@ -162,8 +168,16 @@ export async function writeMeshoptGlb(mesh: MeshData): Promise<CompressedGlb> {
   bin.set(vertexStream);
   bin.set(indexStream, indexOffset);
 
-  const qMin = [0, 1, 2].map((k) => { let m = Infinity; for (let v = 0; v < vertexCount; v++) m = Math.min(m, quantized[4 * v + k]); return m; });
-  const qMax = [0, 1, 2].map((k) => { let m = -Infinity; for (let v = 0; v < vertexCount; v++) m = Math.max(m, quantized[4 * v + k]); return m; });
+  const qMin = [0, 1, 2].map((k) => {
+    let m = Infinity;
+    for (let v = 0; v < vertexCount; v++) m = Math.min(m, quantized[4 * v + k]);
+    return m;
+  });
+  const qMax = [0, 1, 2].map((k) => {
+    let m = -Infinity;
+    for (let v = 0; v < vertexCount; v++) m = Math.max(m, quantized[4 * v + k]);
+    return m;
+  });
   const rawVertexBytes = vertexCount * 8;
   const rawIndexBytes = indices.length * indexSize;
   const json = {
@@ -180,12 +194,37 @@ export async function writeMeshoptGlb(mesh: MeshData): Promise<CompressedGlb> {
     ],
     bufferViews: [
       {
-        buffer: 1, byteOffset: 0, byteLength: rawVertexBytes, byteStride: 8, target: 34962,
-        extensions: { EXT_meshopt_compression: { buffer: 0, byteOffset: 0, byteLength: vertexStream.length, byteStride: 8, mode: 'ATTRIBUTES', count: vertexCount } },
+        buffer: 1,
+        byteOffset: 0,
+        byteLength: rawVertexBytes,
+        byteStride: 8,
+        target: 34962,
+        extensions: {
+          EXT_meshopt_compression: {
+            buffer: 0,
+            byteOffset: 0,
+            byteLength: vertexStream.length,
+            byteStride: 8,
+            mode: 'ATTRIBUTES',
+            count: vertexCount,
+          },
+        },
       },
       {
-        buffer: 1, byteOffset: rawVertexBytes, byteLength: rawIndexBytes, target: 34963,
-        extensions: { EXT_meshopt_compression: { buffer: 0, byteOffset: indexOffset, byteLength: indexStream.length, byteStride: indexSize, mode: 'TRIANGLES', count: indices.length } },
+        buffer: 1,
+        byteOffset: rawVertexBytes,
+        byteLength: rawIndexBytes,
+        target: 34963,
+        extensions: {
+          EXT_meshopt_compression: {
+            buffer: 0,
+            byteOffset: indexOffset,
+            byteLength: indexStream.length,
+            byteStride: indexSize,
+            mode: 'TRIANGLES',
+            count: indices.length,
+          },
+        },
       },
     ],
     buffers: [

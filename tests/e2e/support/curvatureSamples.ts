@@ -46,7 +46,7 @@ export async function curvatureStats(page: Page, region: SurfaceRegion): Promise
         const r = region.minorRadius;
         const cosV = (Math.hypot(x, y) - R) / r;
         inside = (region.cosAbove === undefined || cosV > region.cosAbove) && (region.cosBelow === undefined || cosV < region.cosBelow);
-        truth = radius * (R + 2 * r * cosV) / (2 * r * (R + r * cosV));
+        truth = (radius * (R + 2 * r * cosV)) / (2 * r * (R + r * cosV));
       }
       if (!inside) continue;
       values.push(curvature.data[i]);

@@ -7,8 +7,14 @@ import { readFile } from 'node:fs/promises';
 import { extname, join, normalize, resolve } from 'node:path';
 
 const TYPES: Record<string, string> = {
-  '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml',
-  '.wasm': 'application/wasm', '.json': 'application/json', '.png': 'image/png', '.map': 'application/json',
+  '.html': 'text/html',
+  '.js': 'text/javascript',
+  '.css': 'text/css',
+  '.svg': 'image/svg+xml',
+  '.wasm': 'application/wasm',
+  '.json': 'application/json',
+  '.png': 'image/png',
+  '.map': 'application/json',
 };
 
 /** The folder Playwright's webServer built (PW_OUT_DIR, else dist). */
@@ -31,23 +37,26 @@ export interface StaticServer {
 /** Port 0 picks a free one. */
 export async function serveBuiltApp(port = 0, { under = '/', headers }: ServeOptions = {}): Promise<StaticServer> {
   const requests: StaticServer['requests'] = [];
-  const server: Server = createServer((request, response) => void (async () => {
-    const pathname = decodeURIComponent(new URL(request.url ?? '/', 'http://x').pathname);
-    const answer = (status: number, type: string, body: Buffer | string, extra: Record<string, string> = {}) => {
-      requests.push({ path: pathname, status, type });
-      response.writeHead(status, { 'content-type': type, ...extra });
-      response.end(body);
-    };
-    if (!pathname.startsWith(under)) return answer(404, 'text/plain', 'not found');
-    const path = normalize(pathname.slice(under.length)).replace(/^(\.\.[/\\])+/, '');
-    const file = path === '.' || path.endsWith('/') || path === '' ? join(path === '.' ? '' : path, 'index.html') : path;
-    try {
-      const body = await readFile(join(builtAppDir, file));
-      answer(200, TYPES[extname(file)] ?? 'application/octet-stream', body, headers?.(file) ?? {});
-    } catch {
-      answer(404, 'text/plain', 'not found');
-    }
-  })());
+  const server: Server = createServer(
+    (request, response) =>
+      void (async () => {
+        const pathname = decodeURIComponent(new URL(request.url ?? '/', 'http://x').pathname);
+        const answer = (status: number, type: string, body: Buffer | string, extra: Record<string, string> = {}) => {
+          requests.push({ path: pathname, status, type });
+          response.writeHead(status, { 'content-type': type, ...extra });
+          response.end(body);
+        };
+        if (!pathname.startsWith(under)) return answer(404, 'text/plain', 'not found');
+        const path = normalize(pathname.slice(under.length)).replace(/^(\.\.[/\\])+/, '');
+        const file = path === '.' || path.endsWith('/') || path === '' ? join(path === '.' ? '' : path, 'index.html') : path;
+        try {
+          const body = await readFile(join(builtAppDir, file));
+          answer(200, TYPES[extname(file)] ?? 'application/octet-stream', body, headers?.(file) ?? {});
+        } catch {
+          answer(404, 'text/plain', 'not found');
+        }
+      })(),
+  );
   await new Promise<void>((done) => server.listen(port, '127.0.0.1', done));
   const { port: actual } = server.address() as { port: number };
   return { origin: `http://127.0.0.1:${actual}`, requests, close: () => new Promise((done) => server.close(() => done())) };
