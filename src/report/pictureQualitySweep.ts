@@ -44,8 +44,14 @@ export const PICTURE_QUALITY_SWEEPS: Record<'tiny' | 'full', PictureQualityConfi
   },
 };
 
-/** Neighbours further apart in depth than this many pixel footprints are across an occlusion. */
-export const OCCLUSION_JUMP_PIXELS = 10;
+/**
+ * Neighbours further apart in depth than this many pixel footprints are across an occlusion,
+ * not a mesh edge: a surface has to be seen at more than atan(3) = 72 degrees from face-on
+ * before its own neighbours differ that much. At 10 footprints the dragon's thin parts, in
+ * front of one another within that depth, counted as edges (facet contrast 1.32; 0.98 at 3,
+ * 0.92 at 1, 0.92 at 0.5; the armadillo 0.91, 0.90, 0.90, 0.91).
+ */
+export const OCCLUSION_JUMP_PIXELS = 3;
 
 export type PictureEstimator = CurvatureMethod | 'analytic';
 
