@@ -14,6 +14,7 @@ import { createServer } from 'node:net';
 import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromiumPath, swiftShaderArgs } from './chromium.mjs';
+import { headlineTable, withHeadline } from './report/readmeHeadline.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const option = (name, fallback) => {
@@ -116,6 +117,10 @@ try {
     const table = `\n\nMeasured by \`${command}\` on \`${JSON.parse(files.json).renderer}\`, ${new Date().toISOString().slice(0, 10)} (${((Date.now() - started) / 1000).toFixed(0)} s for the whole run).\n\n${files.pictureMarkdown}\n`;
     writeFileSync(docs, text.slice(0, from + begin.length) + table + text.slice(to));
     console.log(`rewrote the table in ${docs}`);
+    const readme = resolve(root, 'README.md');
+    const note = `Shape-operator (the old default) → **vertex** (the default), measured by \`${command}\` on SwiftShader, ${new Date().toISOString().slice(0, 10)}, 800x600, enhanced Blinn-Phong, default camera; every estimator and the frame times are in [docs/picture-quality.md](docs/picture-quality.md).`;
+    writeFileSync(readme, withHeadline(readFileSync(readme, 'utf8'), headlineTable(files.pictureCsv, 'shape-operator', 'vertex'), note));
+    console.log(`rewrote the headline table in ${readme}`);
   }
   console.log(`report run took ${((Date.now() - started) / 1000).toFixed(0)} s`);
 } finally {

@@ -1,0 +1,40 @@
+// The README's headline table of the picture-quality sweep: for each model (the coarse
+// analytic surfaces included), the old default (shape-operator) against the new one, from
+// the sweep's picture-quality.csv. `npm run report` (full sweep) rewrites the README region.
+
+const BEGIN = '<!-- picture-quality-headline:begin (npm run report rewrites this) -->';
+const END = '<!-- picture-quality-headline:end -->';
+
+function parseCsv(csv) {
+  const [header, ...lines] = csv.trim().split('\n');
+  const names = header.split(',');
+  return lines.map((line) => Object.fromEntries(line.split(',').map((value, i) => [names[i], value])));
+}
+
+const fixed = (value, digits = 2) => (value === '' || value === undefined || !Number.isFinite(Number(value)) ? 'n/a' : Number(value).toFixed(digits));
+
+/** Markdown table: model, triangles, blockiness / facet contrast / roughness vs reference, old default -> new. */
+export function headlineTable(csv, oldDefault, newDefault) {
+  const rows = parseCsv(csv);
+  const models = [...new Set(rows.map((r) => r.model))];
+  const lines = [
+    `| model | triangles | quad blockiness (≤ 1.05) | facet contrast (≤ 1.15) | roughness / vertex-exact (≤ 1.2) |`,
+    '|---|---|---|---|---|',
+  ];
+  for (const model of models) {
+    const of = (estimator) => rows.find((r) => r.model === model && r.estimator === estimator);
+    const before = of(oldDefault);
+    const after = of(newDefault);
+    if (!before || !after) continue;
+    const pair = (key) => `${fixed(before[key])} → **${fixed(after[key])}**`;
+    lines.push(`| ${model} | ${after.triangles} | ${pair('blockiness')} | ${pair('facet_contrast')} | ${pair('roughness_over_reference')} |`);
+  }
+  return lines.join('\n');
+}
+
+/** The README text with its headline region replaced; throws when the markers are missing. */
+export function withHeadline(readme, table, note) {
+  const [from, to] = [readme.indexOf(BEGIN), readme.indexOf(END)];
+  if (from < 0 || to < from) throw new Error(`README.md lacks the markers ${BEGIN} ... ${END}`);
+  return `${readme.slice(0, from + BEGIN.length)}\n\n${note}\n\n${table}\n\n${readme.slice(to)}`;
+}
