@@ -421,8 +421,8 @@ interface HoldWindow {
 }
 
 /**
- * Test hook: the geometry Worker's "prepared" answer for a mesh over 100k triangles is kept
- * from the app until releasePrepared(), as if the Worker were still busy with it.
+ * Test hook: the geometry Worker's answers for a mesh over 100k triangles are kept from the
+ * app until releasePrepared(), as if the Worker were still busy with it.
  */
 async function holdBigPreparedAnswer(page: Page): Promise<void> {
   await page.addInitScript(() => {
@@ -441,10 +441,20 @@ async function holdBigPreparedAnswer(page: Page): Promise<void> {
         if (!String(url).includes('geometryWorker')) return;
         Object.defineProperty(this, 'onmessage', {
           set: (handler: (event: MessageEvent) => void) => {
+            // The Worker answers a prepare in two steps ('unsmoothed' with the mesh, then
+            // 'prepared' with n_s): both are kept back; its progress still reaches the app.
+            let heldJob: number | null = null;
+            const held: MessageEvent[] = [];
             setOnMessage.call(this, (event: MessageEvent) => {
-              const data = event.data as { type?: string; geometry?: { triangleCount: number } };
-              if (data.type === 'prepared' && (data.geometry?.triangleCount ?? 0) > 100_000)
-                hold.heldPrepared = () => handler.call(this, event);
+              const data = event.data as { type?: string; jobId?: number; geometry?: { triangleCount: number } };
+              if (data.type === 'unsmoothed' && (data.geometry?.triangleCount ?? 0) > 100_000) {
+                heldJob = data.jobId ?? null;
+                hold.heldPrepared = () => {
+                  heldJob = null;
+                  for (const message of held.splice(0)) handler.call(this, message);
+                };
+              }
+              if (heldJob !== null && data.jobId === heldJob && data.type !== 'progress') held.push(event);
               else handler.call(this, event);
             });
           },

@@ -77,7 +77,11 @@ test('npm run report runs the tiny sweep end to end and writes sane results', as
     expect(Number.isFinite(r.roughness), `${r.model} ${r.estimator} roughness`).toBe(true);
     if (r.estimator === 'analytic') continue;
     expect(r.frameMilliseconds).toBeGreaterThan(0);
-    for (const value of [r.blockiness, r.facetContrast]) expect(Number.isFinite(value), `${r.model} ${r.estimator}`).toBe(true);
+    expect(Number.isFinite(r.blockiness), `${r.model} ${r.estimator} blockiness`).toBe(true);
+    // facet contrast needs triangles two pixels wide on screen: the sphere's at this size, not
+    // bumpy's 82k at 200x150, where no edge qualifies (NaN, written as null); the full sweep at
+    // 800x600 measures it everywhere
+    if (r.model.startsWith('sphere')) expect(Number.isFinite(r.facetContrast), `${r.model} ${r.estimator} facet contrast`).toBe(true);
     if (r.model.startsWith('sphere')) {
       expect(r.pictureError!.pixels).toBeGreaterThan(5_000);
       expect(Number.isFinite(r.pictureError!.mean)).toBe(true);
