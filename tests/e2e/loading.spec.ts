@@ -375,7 +375,15 @@ test.describe('progress and cancellation', () => {
     const big = { name: 'big.stl', bytes: writeStlBinary(createSphere(1, 7)) }; // 327,680 triangles
     const before = await finishedLoads(page);
     await chooseFile(page, big, false);
-    await page.waitForFunction(() => (window as unknown as HoldWindow).heldPrepared !== null, undefined, { timeout: 110_000 });
+    // the Worker has finished with the big mesh (its last stage is shown) but its answers are held
+    await page.waitForFunction(
+      () => {
+        const hold = window as unknown as HoldWindow;
+        return hold.heldPrepared !== null && hold.progressLabels.some((label) => label.includes('big.stl') && label.endsWith(': done'));
+      },
+      undefined,
+      { timeout: 110_000 },
+    );
     await chooseFile(page, { name: 'tetra.ply', bytes: writePlyAscii(createSphere(1, 1)) }, false);
     await page.waitForFunction((n) => Number((document.querySelector('.model-status') as HTMLElement).dataset.loads) >= n + 1, before);
     await page.evaluate(() => window.shading.ready());
@@ -391,7 +399,7 @@ test.describe('progress and cancellation', () => {
     expect(bigStages.slice(0, preparing), 'read and parsed first').toEqual(['Reading big.stl', 'reading binary STL', 'checking triangles']);
     // then every stage of the geometry Worker, in order, up to "done" (whose answer is held)
     const geometryStages = bigStages.slice(preparing + 1);
-    const order = ['welding', 'shading normals', 'adjacency', 'smoothed normals', 'metrics', 'done'].map((stage) =>
+    const order = ['welding', 'creases', 'shading normals', 'adjacency', 'smoothed normals', 'done'].map((stage) =>
       geometryStages.indexOf(stage),
     );
     expect(

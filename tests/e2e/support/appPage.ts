@@ -20,6 +20,8 @@ export async function openApp(page: Page, query = ''): Promise<ConsoleLog> {
   await page.goto(query ? `./?${query}` : './');
   await page.waitForFunction(() => window.shading !== undefined);
   await page.evaluate(() => window.shading.ready());
+  // the panel loads after the first picture (src/main.ts): tests that use it wait for it here
+  if (!/(^|&)embed=1/.test(query)) await page.locator('.lil-gui.lil-root').first().waitFor({ state: 'attached' });
   return log;
 }
 
