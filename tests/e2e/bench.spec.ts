@@ -4,22 +4,11 @@ import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { promisify } from 'node:util';
+import { MODE_IDS } from '../../src/settings/modes.ts';
 
 test.setTimeout(900_000);
 
-const MODES = [
-  'lambert',
-  'blinn-phong',
-  'enhanced-blinn-phong',
-  'toon',
-  'enhanced-toon',
-  'gooch',
-  'enhanced-gooch',
-  'normal',
-  'enhanced-normal',
-  'curvature',
-  'enhanced-curvature',
-];
+const MODES = MODE_IDS;
 
 interface FrameCase {
   label: string;
