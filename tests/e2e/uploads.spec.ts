@@ -1,5 +1,5 @@
 import { test, expect, type Page } from '@playwright/test';
-import { openApp } from './support/appPage.ts';
+import { openApp, waitForStillFrame } from './support/appPage.ts';
 import { countUploads, ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER, type Uploads } from '../../scripts/uploadCounter.mjs';
 
 // Issue 14, no re-uploads: a derived attribute (n_s, K(n), K(n_s)) coming and going must not
@@ -25,6 +25,9 @@ test('a probe or a mode switch uploads only the derived attributes it needs, and
   const info = (await page.evaluate(() => window.shading.modelInfo()))!;
   expect(info.triangleCount).toBeGreaterThan(90_000);
   const [V, T] = [info.vertexCount, info.triangleCount];
+  // The first still frame uploads its pass's full-screen triangle (36 bytes) once; wait for it so
+  // that it does not land, depending on timing, inside one of the windows counted below.
+  await waitForStillFrame(page);
 
   // the model itself: the index once (Uint32), position and normal once each
   const loaded = since({ calls: [], created: 0, deleted: 0 }, await uploads(page));
