@@ -10,7 +10,7 @@ import {
   computeMeanCurvatures,
   meanCurvatureOperator,
   type MeanCurvatureOperator,
-} from '../geometry/vertexCurvature.ts';
+} from '../geometry/meanCurvature.ts';
 import { creaseMeanCurvature } from '../geometry/creaseCurvature.ts';
 import type { GeometryRequest, GeometryResponse } from './geometryProtocol.ts';
 

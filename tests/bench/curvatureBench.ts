@@ -21,12 +21,8 @@ import { parseObj } from '../../src/geometry/parseObj.ts';
 import { createTorus } from '../../src/geometry/analyticSurfaces.ts';
 import { prepareMesh, recomputeSmoothedNormals } from '../../src/geometry/prepareMesh.ts';
 import { weldVertices } from '../../src/geometry/weldVertices.ts';
-import {
-  applyMeanCurvatureOperator,
-  computeMeanCurvatures,
-  computeVertexCurvature,
-  meanCurvatureOperator,
-} from '../../src/geometry/vertexCurvature.ts';
+import { applyMeanCurvatureOperator, computeMeanCurvatures, meanCurvatureOperator } from '../../src/geometry/meanCurvature.ts';
+import { computeVertexCurvature } from '../../src/geometry/vertexCurvature.ts';
 import { referenceVertexCurvature } from '../unit/referenceVertexCurvature.ts';
 import { peerCurvature } from './peerCurvature.ts';
 

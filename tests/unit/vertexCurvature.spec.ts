@@ -1,10 +1,6 @@
 import { test, expect } from '@playwright/test';
-import {
-  applyMeanCurvatureOperator,
-  computeMeanCurvatures,
-  computeVertexCurvature,
-  meanCurvatureOperator,
-} from '../../src/geometry/vertexCurvature.ts';
+import { applyMeanCurvatureOperator, computeMeanCurvatures, meanCurvatureOperator } from '../../src/geometry/meanCurvature.ts';
+import { computeVertexCurvature } from '../../src/geometry/vertexCurvature.ts';
 import { computeShadingNormals } from '../../src/geometry/vertexNormals.ts';
 import { TEST_SURFACES, TEST_SURFACE_IDS } from '../../src/geometry/curvatureTestSurfaces.ts';
 import { prepareMesh, type PreparedMesh } from '../../src/geometry/prepareMesh.ts';
