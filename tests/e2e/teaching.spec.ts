@@ -299,7 +299,10 @@ async function walkThroughStates(
   const panelTitle = frame.locator('.lil-gui.lil-root > .lil-title');
   if (await panelTitle.count()) {
     if ((await panelTitle.getAttribute('aria-expanded')) !== 'true') await panelTitle.click();
-    await frame.evaluate(() => new Promise((resolve) => setTimeout(resolve, 400))); // lil-gui's fold animation
+    // lil-gui starts its fold animation in the next animation frame and marks the root with
+    // lil-transition until the animation has ended
+    await frame.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+    await expect(frame.locator('.lil-gui.lil-root')).not.toHaveClass(/lil-transition/);
     await check('panel open');
   }
 
