@@ -9,7 +9,9 @@
 //                             (report only) with one ANALYTIC_<surface>: the closed form
 //   VERTEX_CURVATURE_EXACT    (vertex) n' has its own per-vertex tensor, not the combination
 //   SHARPENING_CURVATURE_LEFT (vertex stage) the left side's K(n_s) / K(n'_v) attribute
+//   STYLE_RADIANCE_SCALING | STYLE_SCREEN_SPACE_CAVITY  peer methods, over PASS_DEPTH_GRADIENT's buffer
 //   PASS_DEPTH_GRADIENT       pass 1 of the Hessian method: (g.xy, depth / L, 1)
+//   NORMAL_BUFFER_RADIANCE_SCALING | NORMAL_BUFFER_VIEW_NORMAL  that pass for a peer: f = 0.4 | 0
 //   USE_REFLECTANCE_SCALING   G(delta, P) on each term (Eq. 8)
 //   MEASURE_COLOR             unclamped colour, alpha 1, for float read-back (tests, reports)
 //   MEASURE_CURVATURE         (curvature, valid, 0, 1) for float read-back
@@ -29,7 +31,7 @@ in vec3 vObjectPosition;
 
 uniform float modelRadius;
 uniform vec3 lightDirection; // view space, unit, towards the light
-#ifdef PASS_DEPTH_GRADIENT
+#if defined(PASS_DEPTH_GRADIENT) && !defined(NORMAL_BUFFER_RADIANCE_SCALING) && !defined(NORMAL_BUFFER_VIEW_NORMAL)
 uniform float hessianForeshortening; // f in g = -n.xy / n.z^f
 #endif
 
@@ -50,7 +52,13 @@ void main() {
 
 #ifdef PASS_DEPTH_GRADIENT
   vec3 shadedNormal = surfaceNormals(vNormal, interpolatedSmoothNormal, facing).shadedNormal;
+#if defined(NORMAL_BUFFER_RADIANCE_SCALING)
+  vec2 depthGradient = -shadedNormal.xy / pow(max(shadedNormal.z, 0.01), 0.4); // MeshLab's
+#elif defined(NORMAL_BUFFER_VIEW_NORMAL)
+  vec2 depthGradient = -shadedNormal.xy;
+#else
   vec2 depthGradient = -shadedNormal.xy / pow(max(shadedNormal.z, 1e-3), hessianForeshortening);
+#endif
   fragColor = vec4(depthGradient, -vViewPosition.z, 1.0);
 #else
   SurfaceShading surface = shadeSurface(vNormal, interpolatedSmoothNormal, facing, vViewPosition, modelRadius, lightDirection, 0.0);

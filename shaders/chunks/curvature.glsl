@@ -30,9 +30,7 @@ float seedCurvature(vec3 normal, float linearDepth) {
 // projected normal, whose divergence is 2H exactly for any surface z(x, y). Pixels whose
 // 3x3 neighbourhood leaves the model or jumps in depth (a second difference larger than a
 // footprint) are rejected.
-uniform sampler2D depthGradientMap;
-uniform float pixelFootprintPerDepth; // 2 tan(fov / 2) / viewport height in pixels
-uniform vec2 viewportCentre;          // where the view axis meets the framebuffer, in pixels
+#include "chunks/normalBuffer.glsl"
 
 float hessianCurvature() {
   ivec2 centre = ivec2(gl_FragCoord.xy);

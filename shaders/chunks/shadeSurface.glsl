@@ -29,13 +29,19 @@
 #include "chunks/gooch.glsl"
 #elif defined(STYLE_CURVATURE_VIEW)
 #include "chunks/divergingColormap.glsl"
+#elif defined(STYLE_RADIANCE_SCALING)
+#include "chunks/blinnPhong.glsl"
+#include "chunks/radianceScalingVergne.glsl"
+#elif defined(STYLE_SCREEN_SPACE_CAVITY)
+#include "chunks/blinnPhong.glsl"
+#include "chunks/screenSpaceCavity.glsl"
 #endif
 
 struct SurfaceShading {
   vec3 normal;             // n, turned towards the viewer
   vec3 smoothedNormal;     // n_s (n without sharpening)
   vec3 shadedNormal;       // n' (n without sharpening)
-  float curvature;         // of n' (0 where the variant has no curvature)
+  float curvature;         // of n' (0 where the variant has no curvature); a peer method's own
   float curvatureOfNormal; // of n (MEASURE_PROBE only, else 0)
   float curvatureP;        // P (0 without reflectance scaling)
   vec3 color;              // unclamped
@@ -100,6 +106,12 @@ SurfaceShading shadeSurface(vec3 interpolatedNormal, vec3 interpolatedSmoothNorm
   surface.color = 0.5 * n + 0.5;
 #elif defined(STYLE_CURVATURE_VIEW)
   surface.color = divergingColor(surface.curvature / curvatureRange);
+#elif defined(STYLE_RADIANCE_SCALING)
+  surface.curvature = radianceScalingCurvature();
+  surface.color = radianceScalingShading(n, lightDir, surface.curvature);
+#elif defined(STYLE_SCREEN_SPACE_CAVITY)
+  surface.curvature = screenSpaceCavity();
+  surface.color = blinnPhongShading(n, lightDir, viewDirection) * (surface.curvature + 1.0);
 #endif
   return surface;
 }

@@ -613,11 +613,11 @@ export class ShadingApp {
 
   /**
    * The still frame: the current state drawn by draw() into a target twice the canvas's
-   * size, box-filtered onto it. Not for the seed estimator, whose picture depends on the
-   * pixel size. False when not drawn (the 1x frame then stays).
+   * size, box-filtered onto it. Not for the seed estimator and the peer methods, whose
+   * pictures depend on the pixel size. False when not drawn (the 1x frame then stays).
    */
   private drawStill(): boolean {
-    if (this.contextLost || this.shownVariants().some((v) => 'CURVATURE_METHOD_SEED' in v.defines)) return false;
+    if (this.contextLost || this.shownVariants().some((v) => v.pixelSized)) return false;
     this.supersamplePass ??= new SupersamplePass(this.renderer);
     if (!this.supersamplePass.render(() => this.draw())) return false;
     this.emit('rendered', true);

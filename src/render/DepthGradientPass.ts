@@ -1,8 +1,9 @@
 /**
- * Pass 1 of the paper's Hessian curvature: the mesh drawn with the PASS_DEPTH_GRADIENT
- * variant into a float target (half-float where float is not renderable), which pass 2
- * reads through the `depthGradientMap` uniform. It exists only while the hessian
- * estimator is in use; dispose() frees its target.
+ * Pass 1 of the paper's Hessian curvature and of the peer methods (radiance scaling, the
+ * screen-space cavity): the mesh drawn with the PASS_DEPTH_GRADIENT variant into a float
+ * target (half-float where float is not renderable), which pass 2 reads through the
+ * `depthGradientMap` uniform. It exists only while such a variant is shown; dispose()
+ * frees its target.
  */
 import * as THREE from 'three';
 import { renderInto } from './renderInto.ts';
@@ -30,6 +31,7 @@ export class DepthGradientPass {
     uniforms.depthGradientMap.value = target.texture;
     uniforms.pixelFootprintPerDepth.value = (2 * Math.tan(THREE.MathUtils.degToRad(camera.fov) / 2)) / (h * camera.zoom);
     uniforms.viewportCentre.value.set(x + w / 2, y + h / 2);
+    uniforms.pixelRatio.value = this.renderer.getPixelRatio();
   }
 
   dispose(): void {

@@ -30,6 +30,11 @@ export class ShadingMaterials {
     depthGradientMap: { value: null },
     pixelFootprintPerDepth: { value: 1 },
     viewportCentre: { value: new THREE.Vector2() },
+    pixelRatio: { value: 1 },
+    radianceEnhancement: { value: 0 },
+    radianceInvert: { value: 1 },
+    cavityRidge: { value: 0 },
+    cavityValley: { value: 0 },
     divergingColormap: { value: DIVERGING_COLORMAP.map(([r, g, b]) => new THREE.Vector3(r, g, b)) },
     ka: { value: 0 },
     kd: { value: 0 },
@@ -83,6 +88,10 @@ export class ShadingMaterials {
     u.alpha.value = settings.alpha;
     u.curvatureRange.value = settings.curvatureRange;
     u.hessianForeshortening.value = settings.hessianForeshortening;
+    u.radianceEnhancement.value = settings.radianceEnhancement;
+    u.radianceInvert.value = settings.radianceInvert ? -1 : 1;
+    u.cavityRidge.value = settings.cavityRidge;
+    u.cavityValley.value = settings.cavityValley;
     u.ka.value = settings.ka;
     u.kd.value = settings.kd;
     u.ks.value = settings.ks;

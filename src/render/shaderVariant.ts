@@ -23,8 +23,10 @@ export interface ShaderVariant {
   sharpeningCurvature: 'smoothed' | 'sharpened' | null;
   /** That curvature comes from the left side's attribute (sharpeningCurvatureLeft). */
   readsLeftSharpeningCurvature: boolean;
-  /** The depth-gradient pass must run first (hessian estimator); its variant. */
+  /** The depth-gradient pass must run first (hessian estimator, peer methods); its variant. */
   depthGradientPass: ShaderVariant | null;
+  /** Its picture depends on the pixel size (seed estimator, peer methods): no supersampled still frame. */
+  pixelSized: boolean;
 }
 
 const STYLE_DEFINES: Record<ShadingStyle, string> = {
@@ -34,6 +36,8 @@ const STYLE_DEFINES: Record<ShadingStyle, string> = {
   gooch: 'STYLE_GOOCH',
   'normal-view': 'STYLE_NORMAL_VIEW',
   'curvature-view': 'STYLE_CURVATURE_VIEW',
+  'radiance-scaling': 'STYLE_RADIANCE_SCALING',
+  'screen-space-cavity': 'STYLE_SCREEN_SPACE_CAVITY',
 };
 
 const METHOD_DEFINES: Record<CurvatureMethod, string[]> = {
@@ -93,19 +97,28 @@ export function shaderVariant(settings: VariantSettings, measurement?: Measureme
   if (measurement === 'position') names.push('MEASURE_POSITION');
   if (probe) names.push('MEASURE_PROBE');
   const hessian = methodDefines.includes('CURVATURE_METHOD_HESSIAN');
-  const depthGradientPass = hessian
-    ? variantOf(
-        ['PASS_DEPTH_GRADIENT', ...(needs.smoothedNormal ? ['USE_SHARPENING'] : []), ...(leftSmoothed ? ['SMOOTH_NORMAL_LEFT'] : [])],
-        {
-          needsSmoothedNormal: needs.smoothedNormal,
-          readsLeftSmoothedNormal: leftSmoothed,
-          needsVertexCurvature: false,
-          sharpeningCurvature: null,
-          readsLeftSharpeningCurvature: false,
-          depthGradientPass: null,
-        },
-      )
-    : null;
+  const peerBuffer =
+    style === 'radiance-scaling' ? 'NORMAL_BUFFER_RADIANCE_SCALING' : style === 'screen-space-cavity' ? 'NORMAL_BUFFER_VIEW_NORMAL' : null;
+  const depthGradientPass =
+    hessian || peerBuffer
+      ? variantOf(
+          [
+            'PASS_DEPTH_GRADIENT',
+            ...(peerBuffer ? [peerBuffer] : []),
+            ...(needs.smoothedNormal ? ['USE_SHARPENING'] : []),
+            ...(leftSmoothed ? ['SMOOTH_NORMAL_LEFT'] : []),
+          ],
+          {
+            needsSmoothedNormal: needs.smoothedNormal,
+            readsLeftSmoothedNormal: leftSmoothed,
+            needsVertexCurvature: false,
+            sharpeningCurvature: null,
+            readsLeftSharpeningCurvature: false,
+            depthGradientPass: null,
+            pixelSized: false,
+          },
+        )
+      : null;
   return variantOf(names, {
     needsSmoothedNormal: needs.smoothedNormal,
     readsLeftSmoothedNormal: leftSmoothed,
@@ -113,5 +126,6 @@ export function shaderVariant(settings: VariantSettings, measurement?: Measureme
     sharpeningCurvature,
     readsLeftSharpeningCurvature: leftSharpening,
     depthGradientPass,
+    pixelSized: methodDefines.includes('CURVATURE_METHOD_SEED') || peerBuffer !== null,
   });
 }

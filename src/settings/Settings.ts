@@ -54,6 +54,11 @@ export interface Settings {
   curvatureRange: number;
   reflectanceScaling: ReflectanceScalingScope;
 
+  radianceEnhancement: number;
+  radianceInvert: boolean;
+  cavityRidge: number;
+  cavityValley: number;
+
   ka: number;
   kd: number;
   ks: number;
@@ -104,6 +109,10 @@ export const SIDE_PARAMETER_KEYS = [
   'hessianForeshortening',
   'curvatureRange',
   'reflectanceScaling',
+  'radianceEnhancement',
+  'radianceInvert',
+  'cavityRidge',
+  'cavityValley',
   'ka',
   'kd',
   'ks',
@@ -139,7 +148,7 @@ interface ParamBase {
   label: string;
   /** What it does, in the method's terms: tooltips and README. */
   help: string;
-  folder: 'Model' | 'Compare' | 'Enhancement' | 'Blinn-Phong' | 'Toon' | 'Gooch' | 'Light & view';
+  folder: 'Model' | 'Compare' | 'Enhancement' | 'Peer methods' | 'Blinn-Phong' | 'Toon' | 'Gooch' | 'Light & view';
 }
 export interface NumberParam extends ParamBase {
   kind: 'number';
@@ -171,7 +180,7 @@ const num = (folder: ParamBase['folder'], label: string, min: number, max: numbe
 const color = (folder: ParamBase['folder'], label: string, help: string): ColorParam => ({ kind: 'color', folder, label, help });
 
 export const SETTINGS_SCHEMA: { readonly [K in ParameterKey]: ParamSpec } = {
-  mode: { kind: 'enum', folder: 'Model', label: 'mode', options: MODE_IDS, help: 'Shading style or diagnostic view (keys 0-9 and L).' },
+  mode: { kind: 'enum', folder: 'Model', label: 'mode', options: MODE_IDS, help: 'Shading style or diagnostic view (keys 0-9 and L; R and C for the peer methods).' },
   model: {
     kind: 'enum',
     folder: 'Model',
@@ -310,6 +319,37 @@ export const SETTINGS_SCHEMA: { readonly [K in ParameterKey]: ParamSpec } = {
     options: REFLECTANCE_SCALING_SCOPES,
     help: 'Which enhanced styles apply the reflectance scaling G. The seed applied it in Blinn-Phong only.',
   },
+
+  radianceEnhancement: num(
+    'Peer methods',
+    'radiance enhancement',
+    0,
+    1,
+    0.01,
+    'Radiance scaling (Vergne et al. 2010, as MeshLab ships it): the curvature -(h_xx + h_yy)/2 of the gradient buffer g = -n.xy / n.z^0.4 is compressed to tanh(15 e k / 3.116); 0 = plain Lambert. MeshLab: 0.5.',
+  ),
+  radianceInvert: {
+    kind: 'boolean',
+    folder: 'Peer methods',
+    label: 'radiance invert',
+    help: 'Radiance scaling with the curvature negated: concave regions are brightened instead of convex ones.',
+  },
+  cavityRidge: num(
+    'Peer methods',
+    'cavity ridge',
+    0,
+    2,
+    0.01,
+    "Screen-space cavity (Blender's Workbench curvature): how much ridges brighten; enters as 0.5 / ridge^2, the soft clamp of the 4-tap normal difference. 0 = none.",
+  ),
+  cavityValley: num(
+    'Peer methods',
+    'cavity valley',
+    0,
+    2,
+    0.01,
+    'Screen-space cavity: how much valleys darken; enters as 0.7 / valley^2. 0 = none.',
+  ),
 
   ka: num(
     'Blinn-Phong',

@@ -47,16 +47,22 @@ function actsOnSide(key: ParameterKey, side: Settings): Applicability {
       return shown(curvature && side.curvatureMethod === 'hessian');
     case 'curvatureRange':
       return shown(style === 'curvature-view');
+    case 'radianceEnhancement':
+    case 'radianceInvert':
+      return shown(style === 'radiance-scaling');
+    case 'cavityRidge':
+    case 'cavityValley':
+      return shown(style === 'screen-space-cavity');
     case 'ka':
     case 'kd':
     case 'ambientColor':
     case 'diffuseColor':
-      return shown(style === 'lambert' || style === 'blinn-phong');
+      return shown(style === 'lambert' || style === 'blinn-phong' || needs.normalBuffer);
     case 'ks':
     case 'specularColor':
-      return shown(style === 'blinn-phong' || style === 'gooch');
+      return shown(style === 'blinn-phong' || style === 'gooch' || style === 'screen-space-cavity');
     case 'shininess':
-      return shown(style === 'blinn-phong' || style === 'gooch' || style === 'toon');
+      return shown(style === 'blinn-phong' || style === 'gooch' || style === 'toon' || style === 'screen-space-cavity');
     case 'lightAzimuth':
     case 'lightElevation':
     case 'lightFollowsCamera':

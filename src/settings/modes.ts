@@ -1,6 +1,7 @@
 /**
- * The eleven display modes, in the seed's order. The ids are a public contract:
- * URLs, tests and embedders use them.
+ * The display modes: the paper's eleven in the seed's order, then the peer methods users
+ * compare it with (docs/methods-compared.md). The ids are a public contract: URLs, tests
+ * and embedders use them.
  */
 
 export const MODE_IDS = [
@@ -15,11 +16,21 @@ export const MODE_IDS = [
   'enhanced-normal',
   'curvature',
   'enhanced-curvature',
+  'radiance-scaling',
+  'screen-space-cavity',
 ] as const;
 
 export type ModeId = (typeof MODE_IDS)[number];
 
-export type ShadingStyle = 'lambert' | 'blinn-phong' | 'toon' | 'gooch' | 'normal-view' | 'curvature-view';
+export type ShadingStyle =
+  | 'lambert'
+  | 'blinn-phong'
+  | 'toon'
+  | 'gooch'
+  | 'normal-view'
+  | 'curvature-view'
+  | 'radiance-scaling'
+  | 'screen-space-cavity';
 
 export interface ModeInfo {
   id: ModeId;
@@ -43,6 +54,9 @@ export const MODES: readonly ModeInfo[] = [
   { id: 'enhanced-normal', label: 'Enhanced normals', key: '9', style: 'normal-view', enhanced: true },
   { id: 'curvature', label: 'Curvature', key: '6', style: 'curvature-view', enhanced: false },
   { id: 'enhanced-curvature', label: 'Enhanced curvature', key: '7', style: 'curvature-view', enhanced: true },
+  // Peer methods: they shade n itself; their buffers come from a screen-space pre-pass.
+  { id: 'radiance-scaling', label: 'Radiance scaling (Vergne 2010)', key: 'r', style: 'radiance-scaling', enhanced: false },
+  { id: 'screen-space-cavity', label: 'Screen-space cavity (Blender)', key: 'c', style: 'screen-space-cavity', enhanced: false },
 ];
 
 export function modeInfo(id: ModeId): ModeInfo {
@@ -62,12 +76,25 @@ export function scalesReflectance(id: ModeId, scope: 'all-styles' | 'blinn-phong
   return modeNeeds(id).reflectanceScaling && (scope === 'all-styles' || modeInfo(id).style === 'blinn-phong');
 }
 
-export function modeNeeds(id: ModeId): { smoothedNormal: boolean; curvature: boolean; reflectanceScaling: boolean } {
+export function modeNeeds(id: ModeId): {
+  smoothedNormal: boolean;
+  curvature: boolean;
+  reflectanceScaling: boolean;
+  /** A screen-space pre-pass of the view normal and depth (the peer methods). */
+  normalBuffer: boolean;
+} {
   const { style, enhanced } = modeInfo(id);
   const shades = style !== 'normal-view' && style !== 'curvature-view';
   return {
     smoothedNormal: enhanced,
     curvature: style === 'curvature-view' || (enhanced && shades),
     reflectanceScaling: enhanced && shades,
+    normalBuffer: isPeerMethod(id),
   };
+}
+
+/** A method from another paper or tool, not the paper's (no n', no G). */
+export function isPeerMethod(id: ModeId): boolean {
+  const { style } = modeInfo(id);
+  return style === 'radiance-scaling' || style === 'screen-space-cavity';
 }

@@ -51,6 +51,11 @@ export const DEFAULT_SETTINGS: Readonly<Settings> = Object.freeze({
   hessianForeshortening: 0,
   curvatureRange: 10,
   reflectanceScaling: 'all-styles',
+  // MeshLab's radiance-scaling default; Blender's Workbench curvature defaults
+  radianceEnhancement: 0.5,
+  radianceInvert: false,
+  cavityRidge: 1,
+  cavityValley: 1,
   ...seedColors,
   // Light from the seed's point light at (5, 10, 10), as a direction relative to the view.
   lightAzimuth: 27,

@@ -177,6 +177,90 @@ export function equationsFor(all: Settings, side: CompareSide = 'right'): Equati
         `colour = diverging(k / ${v('curvatureRange')}): blue concave ${MINUS}${v('curvatureRange')}, red convex +${v('curvatureRange')}`,
       ]);
       break;
+    case 'radiance-scaling': {
+      const invert = settings.radianceInvert ? `${MINUS}` : '';
+      lines.push(
+        [`pass 1: g = ${MINUS}n.xy / max(n.z, 0.01)`, sup('0.4'), ', log depth'],
+        [
+          `c = ${invert}tanh(15·${v('radianceEnhancement')}·(${MINUS}(h`,
+          sub('xx'),
+          ' + h',
+          sub('yy'),
+          ')/2) / 3.116)·max(w ',
+          MINUS,
+          ' 0.5, 0)',
+        ],
+        [
+          'h',
+          sub('xx'),
+          ' = g.x(x+1) ',
+          MINUS,
+          ' g.x(x',
+          MINUS,
+          '1), h',
+          sub('yy'),
+          ' likewise; w = silhouette weight of the 8 neighbours',
+        ],
+        [
+          'σ(ρ,c) = (a·e',
+          sup(`${MINUS}c`),
+          ' + ρ(1 ',
+          MINUS,
+          ' a ',
+          MINUS,
+          ' a·e',
+          sup(`${MINUS}c`),
+          ')) / (a + ρ(e',
+          sup(`${MINUS}c`),
+          ` ${MINUS} a ${MINUS} a·e`,
+          sup(`${MINUS}c`),
+          ')), a = 0.1',
+        ],
+        rhoD,
+        ['I = ', v('ka'), '·L', sub('a'), ' + ', v('kd'), '·', ...rho('d'), '·σ(', ...rho('d'), ',c)·L', sub('d')],
+      );
+      notes.push('Vergne et al. 2010, Lambertian, as MeshLab ships it; c is in pixel units, so features keep their width in pixels.');
+      break;
+    }
+    case 'screen-space-cavity':
+      lines.push(
+        ['d = (n.y(y+s) ', MINUS, ' n.y(y', MINUS, 's)) + (n.x(x+s) ', MINUS, ' n.x(x', MINUS, 's)), s = 1 px × pixel ratio'],
+        [
+          `c = 2·clamp`,
+          sub('soft'),
+          `(d, 0.5/${v('cavityRidge')}`,
+          sup('2'),
+          `) for d > 0, ${MINUS}2·clamp`,
+          sub('soft'),
+          `(${MINUS}d, 0.7/${v('cavityValley')}`,
+          sup('2'),
+          ') for d < 0',
+        ],
+        ['clamp', sub('soft'), '(d, k) = d(1 ', MINUS, ' d·k) below d = 0.5/k, then 0.25/k'],
+        rhoD,
+        rhoS,
+        [
+          'I = (',
+          v('ka'),
+          '·L',
+          sub('a'),
+          ' + ',
+          v('kd'),
+          '·',
+          ...rho('d'),
+          '·L',
+          sub('d'),
+          ' + ',
+          v('ks'),
+          '·',
+          ...rho('s'),
+          '·L',
+          sub('s'),
+          ')·(c + 1)',
+        ],
+      );
+      notes.push("Blender's Workbench viewport curvature (and Babylon's ScreenSpaceCurvature); 0 where a tap leaves the model.");
+      break;
   }
 
   if (needs.reflectanceScaling && !scaled)

@@ -19,6 +19,8 @@ const DELTA_NAMES = {
   gooch: 't = (1 + n·l)/2',
   'normal-view': 'ρ_d = n·l',
   'curvature-view': 'ρ_d = n·l',
+  'radiance-scaling': 'ρ_d = n·l',
+  'screen-space-cavity': 'ρ_d = n·l',
 } as const;
 
 /** `settings` are the app's; a reading from the left side is labelled with that side's own values. */

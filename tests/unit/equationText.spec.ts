@@ -27,6 +27,8 @@ test('every mode: its own formula; the enhanced ones add the sharpening with lam
     'enhanced-normal': /RGB = 0\.5·n' \+ 0\.5/,
     curvature: /colour = diverging\(k \//,
     'enhanced-curvature': /colour = diverging\(k \//,
+    'radiance-scaling': /I = 0\.\d\d·L_a \+ 0\.\d\d·ρ_d·σ\(ρ_d,c\)·L_d/,
+    'screen-space-cavity': /I = \(.*ρ_s·L_s\)·\(c \+ 1\)/,
   };
   const titles = new Set<string>();
   const problems: string[] = [];
