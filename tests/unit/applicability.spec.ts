@@ -49,13 +49,23 @@ test('for every mode, the enhancement controls shown are exactly what its shader
       expect(shown('sigma'), label).toBe(variant.needsSmoothedNormal);
       expect(shown('lambdaSharp'), label).toBe(variant.needsSmoothedNormal);
       expect(shown('curvatureMethod'), label).toBe(defines.includes('USE_CURVATURE'));
-      expect(shown('hessianForeshortening'), label).toBe(variant.depthGradientPass !== null);
+      // the peer methods' pre-pass has its f fixed (NORMAL_BUFFER_*); only the hessian's reads the setting
+      const prePass = variant.depthGradientPass ? Object.keys(variant.depthGradientPass.defines) : [];
+      expect(shown('hessianForeshortening'), label).toBe(prePass.length > 0 && !prePass.some((name) => name.startsWith('NORMAL_BUFFER_')));
+      expect(shown('radianceEnhancement'), label).toBe(defines.includes('STYLE_RADIANCE_SCALING'));
+      expect(shown('radianceInvert'), label).toBe(defines.includes('STYLE_RADIANCE_SCALING'));
+      expect(shown('cavityRidge'), label).toBe(defines.includes('STYLE_SCREEN_SPACE_CAVITY'));
+      expect(shown('cavityValley'), label).toBe(defines.includes('STYLE_SCREEN_SPACE_CAVITY'));
       expect(shown('alpha'), label).toBe(defines.includes('USE_REFLECTANCE_SCALING'));
       expect(shown('lambdaCurv'), label).toBe(defines.includes('USE_REFLECTANCE_SCALING'));
       expect(shown('curvatureRange'), label).toBe(defines.includes('STYLE_CURVATURE_VIEW'));
       expect(shown('toonQ'), label).toBe(defines.includes('STYLE_TOON'));
       expect(shown('goochA'), label).toBe(defines.includes('STYLE_GOOCH'));
-      expect(shown('ka'), label).toBe(defines.includes('STYLE_BLINN_PHONG') || defines.includes('STYLE_LAMBERT'));
+      expect(shown('ka'), label).toBe(
+        ['STYLE_BLINN_PHONG', 'STYLE_LAMBERT', 'STYLE_RADIANCE_SCALING', 'STYLE_SCREEN_SPACE_CAVITY'].some((name) =>
+          defines.includes(name),
+        ),
+      );
       expect(shown('lightAzimuth'), label).toBe(!defines.includes('STYLE_NORMAL_VIEW') && !defines.includes('STYLE_CURVATURE_VIEW'));
     }
   }
