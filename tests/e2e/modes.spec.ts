@@ -3,7 +3,7 @@ import { MODE_IDS } from '../../src/settings/modes.ts';
 import { openApp, snapshotPixels, compareImages, expectCleanConsole, type Pixels } from './support/appPage.ts';
 
 for (const model of ['sphere', 'bumpy'] as const) {
-  test(`all eleven modes render on the ${model} without console errors, and differ from each other`, async ({ page }) => {
+  test(`all modes render on the ${model} without console errors, and differ from each other`, async ({ page }) => {
     const log = await openApp(page, `model=${model}`);
     const pictures = new Map<string, Pixels>();
     for (const mode of MODE_IDS) {
@@ -22,7 +22,10 @@ for (const model of ['sphere', 'bumpy'] as const) {
       'normal|enhanced-normal',
       'curvature|enhanced-curvature',
     ];
-    const expectedAlike = new Set(model === 'sphere' ? enhancementPairs : []);
+    // The peer methods' screen-space curvature is that of the picture: over a smooth sphere a
+    // few pixels wide per degree it is small, so they look like their base shading there too.
+    const peerPairs = ['lambert|radiance-scaling', 'blinn-phong|screen-space-cavity', 'enhanced-blinn-phong|screen-space-cavity'];
+    const expectedAlike = new Set(model === 'sphere' ? [...enhancementPairs, ...peerPairs] : []);
     for (let i = 0; i < MODE_IDS.length; i++) {
       for (let j = i + 1; j < MODE_IDS.length; j++) {
         const pair = `${MODE_IDS[i]}|${MODE_IDS[j]}`;

@@ -349,7 +349,12 @@ test.describe('normals, sharpening, light and view through the real style chunks
       kd = u.kd as number,
       ks = u.ks as number;
     if (mode === 'lambert') return ka * max('ambientColor') + kd * max('diffuseColor');
+    // the scaling function is at most exp(c) for |c| <= 0.5 (tanh times max(w - 0.5, 0))
+    if (mode === 'radiance-scaling') return ka * max('ambientColor') + kd * max('diffuseColor') * Math.exp(0.5);
     if (mode.endsWith('blinn-phong')) return ka * max('ambientColor') + kd * max('diffuseColor') + ks * max('specularColor');
+    // Blinn-Phong times c + 1, c at most 2 * 0.25 / (0.5 / ridge^2) = ridge^2
+    if (mode === 'screen-space-cavity')
+      return (ka * max('ambientColor') + kd * max('diffuseColor') + ks * max('specularColor')) * (1 + (u.cavityRidge as number) ** 2);
     if (mode.endsWith('toon')) return Math.max(max('toonColor1'), max('toonColor2'), max('toonColor3'), max('toonColor4'));
     if (mode.endsWith('gooch')) {
       const tones = [0, 1, 2].flatMap((c) => [
