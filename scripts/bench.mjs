@@ -22,6 +22,7 @@ import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
 import { cpus } from 'node:os';
 import { chromiumPath, swiftShaderArgs } from './chromium.mjs';
+import { MODE_IDS } from './modeIds.mjs';
 import { measureStartup, printStartup, startupTargets } from './benchStartup.mjs';
 import { measureUploads, printUploads, uploadTargets } from './benchUploads.mjs';
 
@@ -65,19 +66,7 @@ const P = quick
     };
 const FILL_SCENE = { model: 'sphere', tessellation: 10_000 };
 const KB = 1000; // kB as Vite prints them
-const MODES = [
-  'lambert',
-  'blinn-phong',
-  'enhanced-blinn-phong',
-  'toon',
-  'enhanced-toon',
-  'gooch',
-  'enhanced-gooch',
-  'normal',
-  'enhanced-normal',
-  'curvature',
-  'enhanced-curvature',
-];
+const MODES = MODE_IDS;
 // the first is the default (src/settings/presets.ts): the modes are timed with it
 const ESTIMATORS = ['vertex', 'shape-operator', 'hessian', 'vertex-exact', 'seed'];
 

@@ -2,25 +2,14 @@
 // Usage: node scripts/mode-gallery.mjs <base-url> <query> <out.png>
 import { chromium } from '@playwright/test';
 import { chromiumPath, swiftShaderArgs } from './chromium.mjs';
+import { MODE_IDS } from './modeIds.mjs';
 import { mkdtempSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import { join } from 'node:path';
 import { tmpdir } from 'node:os';
 
 const [base, query, out] = process.argv.slice(2);
-const modes = [
-  'lambert',
-  'blinn-phong',
-  'enhanced-blinn-phong',
-  'toon',
-  'enhanced-toon',
-  'gooch',
-  'enhanced-gooch',
-  'normal',
-  'enhanced-normal',
-  'curvature',
-  'enhanced-curvature',
-];
+const modes = MODE_IDS;
 const browser = await chromium.launch({ executablePath: chromiumPath, args: swiftShaderArgs });
 const page = await browser.newPage({ viewport: { width: 480, height: 400 } });
 page.on('console', (m) => {

@@ -84,7 +84,19 @@ export const SEED_PRESET: Partial<Settings> = {
   background: '#4275fa',
 };
 
-export const PRESETS = { default: DEFAULT_SETTINGS as Partial<Settings>, seed: SEED_PRESET } as const;
+/** A teaching view: the paper's enhanced Blinn-Phong (right) beside radiance scaling (left) on the bunny. */
+export const COMPARE_METHODS_PRESET: Partial<Settings> = {
+  model: 'bunny',
+  mode: 'enhanced-blinn-phong',
+  compare: 'side-by-side',
+  compareLeftMode: 'radiance-scaling',
+};
+
+export const PRESETS = {
+  default: DEFAULT_SETTINGS as Partial<Settings>,
+  seed: SEED_PRESET,
+  'compare-methods': COMPARE_METHODS_PRESET,
+} as const;
 export type PresetId = keyof typeof PRESETS;
 
 /**

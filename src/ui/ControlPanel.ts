@@ -98,11 +98,14 @@ export class ControlPanel {
     const presetActions = {
       default: () => this.onChange(PRESETS.default),
       seed: () => this.onChange(PRESETS.seed),
+      compareMethods: () => this.onChange(PRESETS['compare-methods']),
     };
     presets.add(presetActions, 'default').name('default look').domElement.title =
       'The project defaults: sigma 2, separate lambdas, G in every style.';
     presets.add(presetActions, 'seed').name('seed-compatible').domElement.title =
       "The student's choices: one lambda (1.1) for both uses, G in Blinn-Phong only, his curvature, weights and colours.";
+    presets.add(presetActions, 'compareMethods').name('compare methods').domElement.title =
+      "The paper's enhanced Blinn-Phong (right) beside radiance scaling (Vergne 2010, left) on the bunny, side by side.";
     if (actions.copyLink) {
       const share = { 'copy link': actions.copyLink };
       this.gui.add(share, 'copy link').domElement.title =

@@ -20,7 +20,12 @@ const hexChannel = (hex: string, c: number) => Number.parseInt(hex.slice(1 + 2 *
 
 function colourBound(mode: ModeId, s: Settings): number {
   if (mode === 'lambert') return s.ka * hexMax(s.ambientColor) + s.kd * hexMax(s.diffuseColor);
-  if (mode.endsWith('blinn-phong')) return s.ka * hexMax(s.ambientColor) + s.kd * hexMax(s.diffuseColor) + s.ks * hexMax(s.specularColor);
+  // the scaling function is at most exp(|c|), |c| <= 0.5 (tanh times max(w - 0.5, 0))
+  if (mode === 'radiance-scaling') return s.ka * hexMax(s.ambientColor) + s.kd * hexMax(s.diffuseColor) * Math.exp(0.5);
+  const blinnPhong = s.ka * hexMax(s.ambientColor) + s.kd * hexMax(s.diffuseColor) + s.ks * hexMax(s.specularColor);
+  if (mode.endsWith('blinn-phong')) return blinnPhong;
+  // times c + 1, c at most 2 * 0.25 / (0.5 / ridge^2) = ridge^2
+  if (mode === 'screen-space-cavity') return blinnPhong * (1 + s.cavityRidge ** 2);
   if (mode.endsWith('toon')) return Math.max(...[s.toonColor1, s.toonColor2, s.toonColor3, s.toonColor4].map(hexMax));
   if (mode.endsWith('gooch')) {
     const tones = [0, 1, 2].flatMap((c) => [
@@ -52,6 +57,7 @@ const EXTREMES: Array<[string, Partial<Settings>]> = [
   ['hessian f = 1, grazing', { curvatureMethod: 'hessian', hessianForeshortening: 1, cameraElevation: 89, lambdaCurv: 4 }],
   ['vertex estimator, lambdaCurv 4', { curvatureMethod: 'vertex', lambdaCurv: 4 }],
   ['seed estimator, lambdaCurv 4', { curvatureMethod: 'seed', lambdaCurv: 4 }],
+  ['peer methods at their strongest', { radianceEnhancement: 1, radianceInvert: true, cavityRidge: 2, cavityValley: 2 }],
   [
     'all at once',
     {
@@ -66,6 +72,9 @@ const EXTREMES: Array<[string, Partial<Settings>]> = [
       cameraDistance: 1.05,
       lightAzimuth: 180,
       lightElevation: 0,
+      radianceEnhancement: 1,
+      cavityRidge: 2,
+      cavityValley: 2,
     },
   ],
 ];
