@@ -1,15 +1,19 @@
 import { test, expect } from '@playwright/test';
-import { openApp } from './support/appPage.ts';
+import { openApp, waitForStillFrame } from './support/appPage.ts';
 
 type Resources = { geometries: number; textures: number; programs: number; attributes: string[]; depthGradientPass: boolean };
 
 test('data exist only while a mode needs them: smoothed normals, vertex curvature, the Hessian target', async ({ page }) => {
   await openApp(page, 'model=sphere&tessellation=10000&mode=blinn-phong');
-  const at = async (patch: Record<string, unknown>): Promise<Resources> =>
-    page.evaluate(async (p) => {
-      await window.shading.set(p);
-      return window.shading.resources();
-    }, patch);
+  // The first still frame allocates its target (a texture) and compiles its filter once;
+  // counted from after it, so that it cannot fall between two readings depending on timing.
+  await waitForStillFrame(page);
+  // each reading after the state's still frame, whose target and triangle then exist
+  const at = async (patch: Record<string, unknown>): Promise<Resources> => {
+    await page.evaluate((p) => window.shading.set(p), patch);
+    await waitForStillFrame(page);
+    return page.evaluate(() => window.shading.resources());
+  };
 
   const plain = await at({});
   expect(plain.attributes).toEqual(['normal', 'position']);
@@ -38,17 +42,24 @@ test('data exist only while a mode needs them: smoothed normals, vertex curvatur
   const backToPlain = await at({ mode: 'lambert' });
   expect(backToPlain.attributes).toEqual(['normal', 'position']);
   expect(backToPlain.textures).toBe(plain.textures);
-  // one geometry on the GPU at a time: replaced ones are disposed
-  expect(backToPlain.geometries).toBe(1);
+  // the mesh's replaced geometries are disposed: the mesh and the still frame's triangle remain
+  expect(plain.geometries).toBe(2);
+  expect(backToPlain.geometries).toBe(plain.geometries);
 });
 
 test('programs are cached per variant: returning to a mode compiles nothing new', async ({ page }) => {
-  await openApp(page, 'model=sphere&tessellation=10000');
-  const programs = async (mode: string) =>
-    page.evaluate(async (m) => {
-      await window.shading.set({ mode: m as never });
-      return window.shading.resources().programs;
-    }, mode);
+  // With the vertex estimator a revisit draws the shape-operator fallback while K(n) is being
+  // recomputed, or not, depending on how fast the Worker answers: a program more or less.
+  // The screen-space estimator has no such fallback, so the count is the cache's alone.
+  await openApp(page, 'model=sphere&tessellation=10000&curvatureMethod=shape-operator');
+  await waitForStillFrame(page); // its filter program is compiled once, at the first still frame
+  // three links a ShaderMaterial once for the canvas and once for a render target (the still
+  // frame's; the output colour space differs), so each reading comes after the still frame
+  const programs = async (mode: string) => {
+    await page.evaluate((m) => window.shading.set({ mode: m as never }), mode);
+    await waitForStillFrame(page);
+    return page.evaluate(() => window.shading.resources().programs);
+  };
   const modes = ['lambert', 'enhanced-gooch', 'curvature', 'normal'];
   for (const mode of modes) await programs(mode);
   const afterFirstVisit = await programs('lambert');
