@@ -7,7 +7,8 @@
 //   sizes and the default scene's initial JS against three.js alone; smoothed-normal
 //   throughput against three's computeVertexNormals (Node); the per-vertex curvature
 //   precompute against the algorithm of three's webgl_materials_curvature example, and the
-//   Worker time per sigma change (Node, issue 11); idle cost of render-on-demand.
+//   Worker time per sigma change (Node, issue 11); idle cost of render-on-demand; a 2M-triangle
+//   binary PLY from file to drawn model against three's own path, and its peak memory (issue 14).
 // Writes OUT/results.json (OUT defaults to bench-results/). Without --base-url it builds
 // the app and serves it with vite preview on a free port. --dist names the built folder
 // the server serves (for bundle sizes); without it the app is built into a cache folder.
@@ -24,6 +25,7 @@ import { cpus } from 'node:os';
 import { chromiumPath, swiftShaderArgs } from './chromium.mjs';
 import { measureStartup, printStartup, startupTargets } from './benchStartup.mjs';
 import { measureUploads, printUploads, uploadTargets } from './benchUploads.mjs';
+import { measureBigMesh, printBigMesh, bigMeshTargets } from './benchBigMesh.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const argv = process.argv.slice(2);
@@ -398,6 +400,13 @@ try {
     tessellation: quick ? 100_000 : 1_000_000,
     onPageError: (message) => pageErrors.push(message),
   });
+  // a 2M-triangle binary PLY against three's PLYLoader + mergeVertices + computeVertexNormals (scripts/benchBigMesh.mjs)
+  note('big mesh against three.js');
+  results.bigMesh = await measureBigMesh(browser, baseUrl, {
+    runs: quick ? 1 : 3,
+    segments: quick ? 500 : 1000,
+    onPageError: (message) => pageErrors.push(message),
+  });
   const timeToReady = (page) =>
     page
       .waitForFunction(() => window.shading !== undefined, null, { polling: 5, timeout: 120_000 })
@@ -562,7 +571,7 @@ results.targets = [
     pass: idleFrames === 0,
   },
 ];
-results.targets.push(...startupTargets(results.startup), ...uploadTargets(results.uploads));
+results.targets.push(...startupTargets(results.startup), ...uploadTargets(results.uploads), ...bigMeshTargets(results.bigMesh));
 results.seconds = (performance.now() - startedAt) / 1000;
 
 // ---------- print ----------
@@ -603,6 +612,7 @@ for (const v of [...results.variants].sort((a, b) => a.name.localeCompare(b.name
 
 printStartup(results.startup, log);
 printUploads(results.uploads, log);
+printBigMesh(results.bigMesh, log);
 
 log(`\n## Bundle (${results.bundle.dist}), gzip -9`);
 log('chunk                                              raw kB   gzip kB');

@@ -1,5 +1,5 @@
 /**
- * A reader of the PLY header only, to check a file before three's PLYLoader reads it:
+ * A reader of the PLY header only, to check a file before its body is read:
  * which elements it has, whether the body can hold what the header declares.
  */
 import { ModelLoadProblem } from './ModelLoadProblem.ts';
