@@ -230,7 +230,10 @@ export function printBigMesh(result, log = console.log) {
       const times = list.map((s) => s.stages.filter(([n]) => n === name).reduce((sum, [, ms]) => sum + ms, 0));
       log(`  ${name.padEnd(40)} median ${f(median(times)).padStart(6)} ms  [${times.map((t) => f(t)).join(', ')}]`);
     }
-    if (which === 'app') log(`  ${'(change event to the first stage shown)'.padEnd(40)} median ${f(median(list.map((s) => s.untilFirstStageMs))).padStart(6)} ms`);
+    if (which === 'app')
+      log(
+        `  ${'(change event to the first stage shown)'.padEnd(40)} median ${f(median(list.map((s) => s.untilFirstStageMs))).padStart(6)} ms`,
+      );
   }
   log(
     `app / three: ${result.ratio.toFixed(2)}x (paired per run: ${result.ratios.map((r) => r.toFixed(2)).join(', ')}); app peak / mesh arrays: ${f(result.memoryRatio, 2)}x (${result.memoryRatios.map((r) => f(r, 2)).join(', ')}); three's path: ${f(result.threeMemoryRatio, 2)}x`,
@@ -301,7 +304,8 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
       onPageError: (m) => errors.push(m),
     });
     printBigMesh(result);
-    for (const t of bigMeshTargets(result)) console.log(`| ${t.name} | ${t.measured} | ${t.pass === null ? 'not evaluated' : t.pass ? 'pass' : 'FAIL'} |`);
+    for (const t of bigMeshTargets(result))
+      console.log(`| ${t.name} | ${t.measured} | ${t.pass === null ? 'not evaluated' : t.pass ? 'pass' : 'FAIL'} |`);
     if (errors.length) console.log(`page errors: ${errors.join(' | ')}`);
   } finally {
     await browser.close();

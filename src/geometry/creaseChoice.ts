@@ -13,7 +13,7 @@
  */
 
 import type { IndexedMesh } from './IndexedMesh.ts';
-import { surveyEdgeAngles } from './dihedralAngles.ts';
+import { countEdgesAbove } from './dihedralAngles.ts';
 import { CREASES_OFF } from './splitCreases.ts';
 
 export const CREASE_MODES = ['auto', 'on', 'off'] as const;
@@ -40,13 +40,7 @@ export function chooseCreaseAngle(mesh: IndexedMesh, setting: CreaseSetting): Cr
   const { mode, angleDegrees } = setting;
   if (mode === 'off' || angleDegrees <= 0 || angleDegrees >= 180) return { angleDegrees: CREASES_OFF, sharperEdges: NaN, bandEdges: NaN };
   if (mode === 'on') return { angleDegrees, sharperEdges: NaN, bandEdges: NaN };
-  const { angles } = surveyEdgeAngles(mesh);
-  let sharperEdges = 0,
-    bandEdges = 0;
-  for (const angle of angles) {
-    if (angle > angleDegrees) sharperEdges++;
-    else if (angle > angleDegrees / 2) bandEdges++;
-  }
+  const { sharper: sharperEdges, band: bandEdges } = countEdgesAbove(mesh, angleDegrees, angleDegrees / 2);
   const creased = sharperEdges > 0 && sharperEdges >= AUTO_MARGIN * bandEdges;
   return { angleDegrees: creased ? angleDegrees : CREASES_OFF, sharperEdges, bandEdges };
 }

@@ -126,15 +126,17 @@ export interface EdgeAngleSurvey {
   nonManifoldEdges: number;
 }
 
-/** The dihedral angle of every interior edge, each edge once. */
-export function surveyEdgeAngles(mesh: IndexedMesh): EdgeAngleSurvey {
+/**
+ * Calls `onEdge(t1, t2, v, w)` for every edge (v, w) shared by exactly two triangles, each
+ * edge once, and counts the others.
+ */
+function walkEdges(
+  mesh: IndexedMesh,
+  onEdge: (t1: number, t2: number, v: number, w: number) => void,
+): { boundaryEdges: number; nonManifoldEdges: number } {
   const { indices } = mesh;
   const { offsets, triangles } = buildVertexTriangles(mesh);
-  const faceNormals = computeFaceNormals(mesh);
   const vertexCount = offsets.length - 1;
-  // Each edge is found from its smaller vertex, so there are at most as many as corners.
-  const angles = new Float64Array(indices.length);
-  let angleCount = 0;
   let boundaryEdges = 0,
     nonManifoldEdges = 0;
   // Per vertex v, the triangles of each edge (v, w > v): counted through a "last seen by v" stamp.
@@ -167,8 +169,42 @@ export function surveyEdgeAngles(mesh: IndexedMesh): EdgeAngleSurvey {
       const w = touched[i];
       if (triangleCount[w] === 1) boundaryEdges++;
       else if (triangleCount[w] > 2) nonManifoldEdges++;
-      else angles[angleCount++] = dihedralAngleDegrees(indices, faceNormals, firstTriangle[w], secondTriangle[w], v, w);
+      else onEdge(firstTriangle[w], secondTriangle[w], v, w);
     }
   }
+  return { boundaryEdges, nonManifoldEdges };
+}
+
+/** The dihedral angle of every interior edge, each edge once. */
+export function surveyEdgeAngles(mesh: IndexedMesh): EdgeAngleSurvey {
+  const { indices } = mesh;
+  const faceNormals = computeFaceNormals(mesh);
+  // Each edge is found from its smaller vertex, so there are at most as many as corners.
+  const angles = new Float64Array(indices.length);
+  let angleCount = 0;
+  const { boundaryEdges, nonManifoldEdges } = walkEdges(mesh, (t1, t2, v, w) => {
+    angles[angleCount++] = dihedralAngleDegrees(indices, faceNormals, t1, t2, v, w);
+  });
   return { angles: angles.slice(0, angleCount), boundaryEdges, nonManifoldEdges };
+}
+
+/**
+ * How many interior edges have a dihedral angle above `sharperDegrees`, and how many one in
+ * (bandDegrees, sharperDegrees]; edges next to a zero-area triangle count in neither. The
+ * same counts surveyEdgeAngles gives, from cosines (no angle array, no atan2): what the
+ * automatic crease choice needs on every model the app loads.
+ */
+export function countEdgesAbove(mesh: IndexedMesh, sharperDegrees: number, bandDegrees: number): { sharper: number; band: number } {
+  const { indices } = mesh;
+  const faceNormals = computeFaceNormals(mesh);
+  const cosSharper = Math.cos((sharperDegrees * Math.PI) / 180);
+  const cosBand = Math.cos((bandDegrees * Math.PI) / 180);
+  let sharper = 0,
+    band = 0;
+  walkEdges(mesh, (t1, t2, v, w) => {
+    const cosine = dihedralCosine(indices, faceNormals, t1, t2, v, w);
+    if (cosine < cosSharper) sharper++;
+    else if (cosine < cosBand) band++;
+  });
+  return { sharper, band };
 }

@@ -3,11 +3,14 @@
  * triangle soup (or a mesh with seams split for UVs or flat normals) becomes one connected
  * surface whose vertex neighbourhoods the normal smoothing can walk.
  *
- * Method: a spatial hash grid of cell size 2 × tolerance over the bounding box. A point
- * whose neighbours within the tolerance can lie in at most two cells per axis (its own and
- * the one on the nearer side), so 8 cells are searched instead of the 27 a grid with cell
- * size = tolerance needs. Cells are hashed to integers (no string keys); each bucket holds
- * a chain of representative vertices, linked through typed arrays.
+ * Method: a spatial hash grid over the bounding box with cells much larger than the
+ * tolerance (at least 2 × tolerance, and at least 2^-14 of the diagonal: still far below the
+ * vertex spacing of any mesh the app can hold). A point's neighbours within the tolerance
+ * lie in its own cell, and in the next cell along an axis only when the point is within the
+ * tolerance of that side, so nearly every point searches one cell (at most 8). Cells are
+ * hashed to integers (no string keys); each bucket holds a chain of representative
+ * vertices, linked through typed arrays. When nothing merges and no triangle degenerates
+ * (an already welded mesh, the usual PLY), the input arrays are returned as they are.
  *
  * Merging is greedy in input order: a vertex joins the first representative found within
  * the tolerance (its own cell is searched first), and a representative keeps its own
@@ -55,11 +58,30 @@ export function weldVertices(positions: Float32Array, indices: Uint32Array | nul
   const toleranceSquared = tolerance * tolerance;
   // With tolerance 0 only exact duplicates merge, and any cell size finds them; a size
   // relative to the model keeps cells small enough that chains stay short.
-  const cellSize = tolerance > 0 ? 2 * tolerance : diagonal > 0 ? diagonal * 1e-6 : 1;
-  const inverseCellSize = 1 / cellSize;
+  const cellSize = Math.max(2 * tolerance, diagonal * CELL_SHARE_OF_DIAGONAL) || 1;
 
-  const representativeOf = clusterVertices(positions, min, inverseCellSize, toleranceSquared);
+  const { representativeOf, mergedCount } = clusterVertices(positions, min, cellSize, tolerance);
+  if (mergedCount === 0 && alreadyWelded(cornerIndices, inputVertexCount)) return { positions, indices: cornerIndices };
   return remapTriangles(positions, cornerIndices, representativeOf);
+}
+
+/** Grid cells are at least this share of the bounding-box diagonal wide. */
+const CELL_SHARE_OF_DIAGONAL = 2 ** -14;
+
+/** True when no triangle has two equal corners and every vertex is used: welding would change nothing. */
+function alreadyWelded(cornerIndices: Uint32Array, vertexCount: number): boolean {
+  const used = new Uint8Array(vertexCount);
+  for (let t = 0; t < cornerIndices.length; t += 3) {
+    const a = cornerIndices[t],
+      b = cornerIndices[t + 1],
+      c = cornerIndices[t + 2];
+    if (a === b || b === c || c === a) return false;
+    used[a] = 1;
+    used[b] = 1;
+    used[c] = 1;
+  }
+  for (let v = 0; v < vertexCount; v++) if (used[v] === 0) return false;
+  return true;
 }
 
 /** Index buffer 0, 1, 2, … for a non-indexed soup. */
@@ -76,10 +98,14 @@ function soupIndices(vertexCount: number): Uint32Array {
 function clusterVertices(
   positions: Float32Array,
   min: [number, number, number],
-  inverseCellSize: number,
-  toleranceSquared: number,
-): Uint32Array {
+  cellSize: number,
+  tolerance: number,
+): { representativeOf: Uint32Array; mergedCount: number } {
   const vertexCount = positions.length / 3;
+  const inverseCellSize = 1 / cellSize;
+  const toleranceSquared = tolerance * tolerance;
+  // Within this share of a cell of its side, a point's neighbours may lie in the next cell.
+  const nearSide = tolerance * inverseCellSize;
   let tableSize = 16;
   while (tableSize < vertexCount * 2) tableSize *= 2;
   const bucketMask = tableSize - 1;
@@ -88,6 +114,18 @@ function clusterVertices(
   const nextInBucket = new Int32Array(vertexCount);
   const representativeOf = new Uint32Array(vertexCount);
   const [minX, minY, minZ] = min;
+  let mergedCount = 0;
+
+  /** The first representative within the tolerance in cell (x, y, z), or -1. */
+  const searchCell = (cellX: number, cellY: number, cellZ: number, x: number, y: number, z: number): number => {
+    for (let rep = bucketHead[hashCell(cellX, cellY, cellZ) & bucketMask]; rep >= 0; rep = nextInBucket[rep]) {
+      const dx = positions[rep * 3] - x;
+      const dy = positions[rep * 3 + 1] - y;
+      const dz = positions[rep * 3 + 2] - z;
+      if (dx * dx + dy * dy + dz * dz <= toleranceSquared) return rep;
+    }
+    return -1;
+  };
 
   for (let v = 0; v < vertexCount; v++) {
     const x = positions[v * 3],
@@ -99,28 +137,32 @@ function clusterVertices(
     const cellX = Math.floor(gridX),
       cellY = Math.floor(gridY),
       cellZ = Math.floor(gridZ);
-    // The second cell per axis to search: the one on the side the point is nearer to.
-    const sideX = gridX - cellX < 0.5 ? -1 : 1;
-    const sideY = gridY - cellY < 0.5 ? -1 : 1;
-    const sideZ = gridZ - cellZ < 0.5 ? -1 : 1;
+    // Per axis, the other cell to search (0: none): the side the point is within the tolerance of.
+    const fracX = gridX - cellX,
+      fracY = gridY - cellY,
+      fracZ = gridZ - cellZ;
+    const sideX = fracX <= nearSide ? -1 : 1 - fracX <= nearSide ? 1 : 0;
+    const sideY = fracY <= nearSide ? -1 : 1 - fracY <= nearSide ? 1 : 0;
+    const sideZ = fracZ <= nearSide ? -1 : 1 - fracZ <= nearSide ? 1 : 0;
 
-    let found = -1;
-    for (let corner = 0; corner < 8 && found < 0; corner++) {
-      const bucket =
-        hashCell(corner & 1 ? cellX + sideX : cellX, corner & 2 ? cellY + sideY : cellY, corner & 4 ? cellZ + sideZ : cellZ) & bucketMask;
-      for (let rep = bucketHead[bucket]; rep >= 0; rep = nextInBucket[rep]) {
-        const dx = positions[rep * 3] - x;
-        const dy = positions[rep * 3 + 1] - y;
-        const dz = positions[rep * 3 + 2] - z;
-        if (dx * dx + dy * dy + dz * dz <= toleranceSquared) {
-          found = rep;
-          break;
-        }
+    let found = searchCell(cellX, cellY, cellZ, x, y, z);
+    if (found < 0 && (sideX | sideY | sideZ) !== 0) {
+      for (let corner = 1; corner < 8 && found < 0; corner++) {
+        if ((corner & 1 && sideX === 0) || (corner & 2 && sideY === 0) || (corner & 4 && sideZ === 0)) continue;
+        found = searchCell(
+          corner & 1 ? cellX + sideX : cellX,
+          corner & 2 ? cellY + sideY : cellY,
+          corner & 4 ? cellZ + sideZ : cellZ,
+          x,
+          y,
+          z,
+        );
       }
     }
 
     if (found >= 0) {
       representativeOf[v] = found;
+      mergedCount++;
     } else {
       representativeOf[v] = v;
       const bucket = hashCell(cellX, cellY, cellZ) & bucketMask;
@@ -128,7 +170,7 @@ function clusterVertices(
       bucketHead[bucket] = v;
     }
   }
-  return representativeOf;
+  return { representativeOf, mergedCount };
 }
 
 /** Integer hash of a grid cell (Teschner et al. 2003 primes). `| 0` wraps huge cells harmlessly: only speed depends on the hash. */

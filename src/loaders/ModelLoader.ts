@@ -60,10 +60,8 @@ export class ModelLoader {
     return this.run(file.name, async (generation) => {
       const problem = fileSizeProblem(file.size);
       if (problem) throw new UserProblem(problem);
-      this.events.progress(`Reading ${file.name}`, 0);
-      const bytes = await file.arrayBuffer();
-      this.check(generation);
-      return { bytes, source: 'file' as const, url: null, downloadMilliseconds: 0, siblings };
+      // The File itself goes to the loader Worker, which reads it: its bytes never pass through this thread.
+      return { bytes: file, source: 'file' as const, url: null, downloadMilliseconds: 0, siblings };
     });
   }
 
@@ -101,7 +99,7 @@ export class ModelLoader {
       generation: number,
       name: string,
     ) => Promise<{
-      bytes: ArrayBuffer;
+      bytes: ArrayBuffer | Blob;
       source: LoadedModel['source'];
       url: string | null;
       downloadMilliseconds: number;
@@ -113,7 +111,7 @@ export class ModelLoader {
     this.events.busy(name);
     try {
       const { bytes, source, url, downloadMilliseconds, siblings = [] } = await obtain(generation, name);
-      const byteLength = bytes.byteLength;
+      const byteLength = bytes instanceof Blob ? bytes.size : bytes.byteLength;
       this.events.progress(`Reading ${name}`, 0);
       const parsed = await this.parse(bytes, name, url, siblings, generation);
       this.check(generation);
@@ -163,7 +161,7 @@ export class ModelLoader {
   }
 
   private parse(
-    bytes: ArrayBuffer,
+    bytes: ArrayBuffer | Blob,
     fileName: string,
     baseUrl: string | null,
     siblings: readonly File[],
@@ -213,7 +211,7 @@ export class ModelLoader {
         ...(baseUrl ? { baseUrl } : {}),
         ...(siblings.length ? { siblings: [...siblings] } : {}),
       };
-      worker.postMessage(request, [bytes]);
+      worker.postMessage(request, bytes instanceof Blob ? [] : [bytes]);
     });
   }
 

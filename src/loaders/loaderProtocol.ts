@@ -2,7 +2,8 @@
 export interface ParseRequest {
   jobId: number;
   fileName: string;
-  bytes: ArrayBuffer;
+  /** A URL load's bytes (transferred), or a picked or dropped File, which the Worker reads itself. */
+  bytes: ArrayBuffer | Blob;
   baseUrl?: string;
   /** The other files given with it (a .gltf's .bin); cloned, not read, until a URI names one. */
   siblings?: File[];

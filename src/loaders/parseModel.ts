@@ -99,4 +99,3 @@ export async function parseModel(buffer: ArrayBuffer, fileName: string, options:
     notes,
   };
 }
-

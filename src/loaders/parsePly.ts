@@ -69,7 +69,9 @@ export function parsePly(buffer: ArrayBuffer, bytes: Uint8Array, notes: string[]
     }
   }
   if (indices.length === 0)
-    throw new ModelLoadProblem(`none of its ${formatCount(face.count)} PLY faces is a triangle or a quad (faces with 3 or 4 corners are read)`);
+    throw new ModelLoadProblem(
+      `none of its ${formatCount(face.count)} PLY faces is a triangle or a quad (faces with 3 or 4 corners are read)`,
+    );
   if (skippedFaces > 0) notes.push(`${formatCount(skippedFaces)} PLY faces that are neither triangles nor quads were skipped`);
   return { positions, indices, meshCount: 1 };
 }

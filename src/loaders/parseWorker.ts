@@ -17,13 +17,17 @@ self.onmessage = async (event: MessageEvent<ParseRequest>) => {
   const { jobId, fileName, bytes, baseUrl, siblings } = event.data;
   const start = performance.now();
   try {
-    const parsed = await parseModel(bytes, fileName, {
+    const buffer = bytes instanceof Blob ? await bytes.arrayBuffer() : bytes;
+    const parsed = await parseModel(buffer, fileName, {
       baseUrl,
       siblings,
       draco: true,
       onStage: (stage) => reply({ type: 'stage', jobId, stage }),
     });
     const { positions, indices } = parsed;
+    // The file's bytes are not needed any more, and no reader returns a view of them: free
+    // them now rather than at the next garbage collection, while the geometry Worker works.
+    (buffer as ArrayBuffer & { transfer?: (length: number) => ArrayBuffer }).transfer?.(0);
     reply(
       {
         type: 'parsed',

@@ -128,11 +128,12 @@ export function readBinaryPly(bytes: Uint8Array, header: PlyHeader): BinaryPlyMe
         const axisOffsets = axes.map((i) => layout.properties.slice(0, i).reduce((sum, p) => sum + CODE_SIZES[p.code], 0));
         const axisCodes = axes.map((i) => layout.properties[i].code);
         const [ox, oy, oz] = axisOffsets;
+        const xyz = positions;
         if (axisCodes.every((code) => code === FLOAT32)) {
           for (let v = 0, o = offset; v < element.count; v++, o += stride) {
-            positions[3 * v] = view.getFloat32(o + ox, little);
-            positions[3 * v + 1] = view.getFloat32(o + oy, little);
-            positions[3 * v + 2] = view.getFloat32(o + oz, little);
+            xyz[3 * v] = view.getFloat32(o + ox, little);
+            xyz[3 * v + 1] = view.getFloat32(o + oy, little);
+            xyz[3 * v + 2] = view.getFloat32(o + oz, little);
           }
         } else {
           for (let v = 0, o = offset; v < element.count; v++, o += stride) {
@@ -156,7 +157,7 @@ export function readBinaryPly(bytes: Uint8Array, header: PlyHeader): BinaryPlyMe
         }
       }
     } else if (element.name === 'face' && indices === null) {
-      let out = new Uint32Array(element.count * 3);
+      let out: Uint32Array = new Uint32Array(element.count * 3);
       let length = 0;
       const grow = () => {
         const bigger = new Uint32Array(out.length * 2);
@@ -166,33 +167,11 @@ export function readBinaryPly(bytes: Uint8Array, header: PlyHeader): BinaryPlyMe
       const only = layout.properties.length === 1 ? layout.properties[0] : null;
       if (only && only.list && (only.name === 'vertex_indices' || only.name === 'vertex_index') && only.countCode === UINT8) {
         // The usual layout ("property list uchar int|uint vertex_indices" alone): no per-property loop.
-        const itemSize = CODE_SIZES[only.itemCode];
-        const itemCode = only.itemCode;
-        const fast32 = itemCode === INT32 || itemCode === UINT32;
-        for (let f = 0; f < element.count; f++) {
-          need(1);
-          const count = bytes[offset];
-          need(1 + count * itemSize);
-          const o = offset + 1;
-          offset = o + count * itemSize;
-          if (count !== 3 && count !== 4) {
-            skippedFaces++;
-            continue;
-          }
-          if (length + 6 > out.length) grow();
-          const a = fast32 ? view.getUint32(o, little) : read(view, o, itemCode, little);
-          const b = fast32 ? view.getUint32(o + 4, little) : read(view, o + itemSize, itemCode, little);
-          const c = fast32 ? view.getUint32(o + 8, little) : read(view, o + 2 * itemSize, itemCode, little);
-          out[length++] = a;
-          out[length++] = b;
-          out[length++] = c;
-          if (count === 4) {
-            const d = fast32 ? view.getUint32(o + 12, little) : read(view, o + 3 * itemSize, itemCode, little);
-            out[length++] = a;
-            out[length++] = c;
-            out[length++] = d;
-          }
-        }
+        const list = readTriangleList(bytes, view, offset, element.count, only.itemCode, little, out);
+        out = list.out;
+        length = list.length;
+        skippedFaces += list.skippedFaces;
+        offset = list.offset;
       } else {
         const corners: number[] = [];
         for (let f = 0; f < element.count; f++) {
@@ -227,4 +206,70 @@ export function readBinaryPly(bytes: Uint8Array, header: PlyHeader): BinaryPlyMe
   }
   if (!positions || !indices) throw new PlyBodyTruncated('the header declares no vertex or no face element');
   return { positions, indices, skippedFaces };
+}
+
+/**
+ * Faces of the usual layout (a uchar count, then the corners), from `offset`: triangles
+ * appended to `out` (grown when quads need more room). A function of its own, with no
+ * shared variables, so that the loop over millions of faces keeps everything in registers.
+ */
+function readTriangleList(
+  bytes: Uint8Array,
+  view: DataView,
+  offset: number,
+  faceCount: number,
+  itemCode: number,
+  little: boolean,
+  out: Uint32Array,
+): { out: Uint32Array; length: number; offset: number; skippedFaces: number } {
+  const itemSize = CODE_SIZES[itemCode];
+  const fast32 = itemCode === INT32 || itemCode === UINT32;
+  const end = bytes.length;
+  let cursor = offset;
+  let length = 0;
+  let skippedFaces = 0;
+  for (let f = 0; f < faceCount; f++) {
+    if (cursor >= end) throw new PlyBodyTruncated(`the data ends in face ${f}`);
+    const count = bytes[cursor];
+    const o = cursor + 1;
+    cursor = o + count * itemSize;
+    if (cursor > end) throw new PlyBodyTruncated(`the data ends in face ${f}`);
+    if (count !== 3 && count !== 4) {
+      skippedFaces++;
+      continue;
+    }
+    if (length + 6 > out.length) {
+      const bigger = new Uint32Array(out.length * 2 + 6);
+      bigger.set(out);
+      out = bigger;
+    }
+    if (fast32) {
+      const a = view.getUint32(o, little);
+      const c = view.getUint32(o + 8, little);
+      out[length] = a;
+      out[length + 1] = view.getUint32(o + 4, little);
+      out[length + 2] = c;
+      length += 3;
+      if (count === 4) {
+        out[length] = a;
+        out[length + 1] = c;
+        out[length + 2] = view.getUint32(o + 12, little);
+        length += 3;
+      }
+    } else {
+      const a = read(view, o, itemCode, little);
+      const c = read(view, o + 2 * itemSize, itemCode, little);
+      out[length] = a;
+      out[length + 1] = read(view, o + itemSize, itemCode, little);
+      out[length + 2] = c;
+      length += 3;
+      if (count === 4) {
+        out[length] = a;
+        out[length + 1] = c;
+        out[length + 2] = read(view, o + 3 * itemSize, itemCode, little);
+        length += 3;
+      }
+    }
+  }
+  return { out, length, offset: cursor, skippedFaces };
 }
