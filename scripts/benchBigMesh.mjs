@@ -117,7 +117,7 @@ async function oneLoad(browser, baseUrl, which, file, onPageError) {
           capture: true,
         });
         const label = document.querySelector('.status-progress span');
-        new MutationObserver(() => {
+        new window.MutationObserver(() => {
           const text = label.textContent ?? '';
           const last = w.bigMeshStages[w.bigMeshStages.length - 1];
           // The stage names without the file name and the Worker's percentages.

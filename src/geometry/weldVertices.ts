@@ -55,7 +55,6 @@ export function weldVertices(positions: Float32Array, indices: Uint32Array | nul
   const { min, max } = boundingBox(positions);
   const diagonal = Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]);
   const tolerance = relativeTolerance * diagonal;
-  const toleranceSquared = tolerance * tolerance;
   // With tolerance 0 only exact duplicates merge, and any cell size finds them; a size
   // relative to the model keeps cells small enough that chains stay short.
   const cellSize = Math.max(2 * tolerance, diagonal * CELL_SHARE_OF_DIAGONAL) || 1;

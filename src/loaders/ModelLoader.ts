@@ -57,7 +57,7 @@ export class ModelLoader {
    * (a .gltf's .bin). Resolves when done, failed or cancelled; never rejects.
    */
   async loadFile(file: File, siblings: readonly File[] = []): Promise<LoadedModel | null> {
-    return this.run(file.name, async (generation) => {
+    return this.run(file.name, async () => {
       const problem = fileSizeProblem(file.size);
       if (problem) throw new UserProblem(problem);
       // The File itself goes to the loader Worker, which reads it: its bytes never pass through this thread.

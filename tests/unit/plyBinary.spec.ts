@@ -88,7 +88,10 @@ test('binary PLY with other vertex properties, a face property, quads, a pentago
   ]) {
     body.setUint16(o, face.length);
     o += 2;
-    for (const v of face) (body.setInt32(o, v), (o += 4));
+    for (const v of face) {
+      body.setInt32(o, v);
+      o += 4;
+    }
     body.setFloat32(o, 0.5);
     o += 4;
   }
