@@ -5,8 +5,9 @@
 //   three: bigmesh-floor.html: PLYLoader parse, BufferGeometryUtils.mergeVertices,
 //          computeVertexNormals, one draw with MeshPhongMaterial (src/bench/bigMeshFloorPage.ts);
 //   app:   index.html's model file input: the loader Worker, the geometry Worker (weld,
-//          normals, smoothed normals), the draw; done when window.shading.ready() resolves
-//          after the load, i.e. the enhanced frame of the new model is drawn.
+//          normals, smoothed normals), the draw; done when the loader counts the load
+//          (data-loads), which it does once ShadingApp.loadTriangles has awaited ready(),
+//          i.e. the enhanced frame of the new model is drawn.
 // Both times run from the input's change event. Each run is a fresh browser context (its own
 // renderer process); the pages alternate which goes first.
 // Peak memory: performance.measureUserAgentSpecificMemory needs a cross-origin isolated page,
@@ -126,6 +127,12 @@ async function oneLoad(browser, baseUrl, which, file, onPageError) {
         }).observe(label, { childList: true, characterData: true, subtree: true });
         const status = document.querySelector('.model-status');
         w.bigMeshLoads = Number(status.dataset.loads);
+        // The loader counts a load once loadTriangles has resolved, which is after ready(): the
+        // enhanced frame of the new model has been drawn.
+        new window.MutationObserver(() => (w.bigMeshDrawn ??= performance.now())).observe(status, {
+          attributes: true,
+          attributeFilter: ['data-loads'],
+        });
       });
     }
     // Every renderer process's peak is reset here; the page's own is the one whose peak then
@@ -162,11 +169,11 @@ async function oneLoad(browser, baseUrl, which, file, onPageError) {
         timeout: 300_000,
         polling: 20,
       });
-      const drawn = await page.evaluate(async () => {
-        await window.shading.ready();
-        return performance.now();
-      });
-      const { changed, stages } = await page.evaluate(() => ({ changed: window.bigMeshChanged, stages: window.bigMeshStages }));
+      const { changed, drawn, stages } = await page.evaluate(() => ({
+        changed: window.bigMeshChanged,
+        drawn: window.bigMeshDrawn,
+        stages: window.bigMeshStages,
+      }));
       const info = await page.evaluate(() => window.shading.modelInfo());
       const messages = await page.locator('.status-message').allTextContents();
       if (messages.length) throw new Error(`the app showed: ${messages.join(' | ')}`);
@@ -223,7 +230,7 @@ export function printBigMesh(result, log = console.log) {
   for (const which of ['three', 'app']) {
     const list = result.samples[which];
     log(
-      `${which === 'three' ? "three's path" : 'the app (to ready())'}: median ${f(result.medianMs[which])} ms; runs [${list.map((s) => f(s.totalMs)).join(', ')}]; peak above start MB [${list.map((s) => f((s.peakAboveStartBytes ?? NaN) / MB)).join(', ')}]`,
+      `${which === 'three' ? "three's path" : 'the app (to the drawn enhanced frame)'}: median ${f(result.medianMs[which])} ms; runs [${list.map((s) => f(s.totalMs)).join(', ')}]; peak above start MB [${list.map((s) => f((s.peakAboveStartBytes ?? NaN) / MB)).join(', ')}]`,
     );
     const stageNames = [...new Set(list.flatMap((s) => s.stages.map(([name]) => name)))];
     for (const name of stageNames) {
