@@ -150,6 +150,20 @@ test('npm run bench --quick runs end to end and writes sane results', async ({ b
   expect(Number.isFinite(c.peerToMeanCurvatures)).toBe(true);
   expect(stdout).toContain('## Per-vertex curvature precompute');
 
-  expect(r.targets).toHaveLength(11);
+  // the big binary PLY: both paths drew the whole welded mesh, every stage of ours was shown, memory was read
+  const big = r.bigMesh;
+  expect(big.file.triangleCount).toBe(500_000); // --quick: 500 x 500 quads
+  for (const which of ['three', 'app']) {
+    for (const s of big.samples[which]) {
+      expect(s.vertexCount).toBe(big.file.vertexCount);
+      expect(s.triangleCount).toBe(big.file.triangleCount);
+      expect(s.totalMs).toBeGreaterThan(0);
+    }
+  }
+  const appStages = big.samples.app[0].stages.map(([name]: [string]) => name);
+  for (const stage of ['reading PLY', 'welding', 'shading normals', 'smoothed normals']) expect(appStages).toContain(stage);
+  expect(stdout).toContain('## Big mesh');
+
+  expect(r.targets).toHaveLength(13);
   for (const t of r.targets) expect([true, false, null]).toContain(t.pass);
 });
