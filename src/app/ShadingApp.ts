@@ -18,9 +18,8 @@ import { SupersamplePass } from '../render/SupersamplePass.ts';
 import { StillFrameScheduler } from './StillFrameScheduler.ts';
 import type { ShaderVariant, VariantOptions } from '../render/shaderVariant.ts';
 import { GeometryWorkerClient, SupersededError } from './GeometryWorkerClient.ts';
-import { VertexCurvatureCache } from './VertexCurvatureCache.ts';
+import { MeshResources } from './MeshResources.ts';
 import { fitCaptureSize, type CapturedImage } from '../export/captureSize.ts';
-import type { PreparedGeometry, UnsmoothedGeometry } from '../workers/geometryProtocol.ts';
 import type { MessageTopic } from './messageTopic.ts';
 import { upAxisRotation } from '../render/upAxis.ts';
 import { renderTriangleIdImage } from '../render/triangleIdImage.ts';
@@ -30,7 +29,6 @@ import { takeEarlyPreparation, takeEarlyWorker } from './earlyStart.ts';
 import { plainCounterpart } from '../settings/modes.ts';
 
 const FIELD_OF_VIEW_DEGREES = 35;
-type GeometryAttribute = THREE.BufferGeometry['attributes'][string];
 
 export interface AppEvents {
   /** Settings changed (by any source). `fromView` is true for orbiting, which should not echo back. */
@@ -83,26 +81,18 @@ export class ShadingApp {
   };
 
   private settings: Settings;
-  /** The mesh shown; prepareMilliseconds is NaN while its smoothed normals are still coming. */
-  private geometryInfo: (UnsmoothedGeometry & { prepareMilliseconds: number }) | null = null;
   /** The built-in model shown, or null while a loaded file is shown. */
   private shownModel: Settings['model'] | null = null;
   /**
-   * Smoothed normals shown, per side. The right side's always exist; the left side has
-   * its own only while it is compared with a sigma of its own.
+   * The mesh's geometry and its derived attributes (smoothed normals per side, vertex
+   * curvatures). The right side's smoothed normals always exist; the left side has its
+   * own only while it is compared with a sigma of its own.
    */
-  private readonly smoothed: Record<CompareSide, { sigma: number; normals: Float32Array } | null> = { right: null, left: null };
-  /** The sigma being computed per side, NaN when none. */
-  private readonly smoothingFor: Record<CompareSide, number> = { right: NaN, left: NaN };
-  /** Models being prepared: they come with the current sigma's smoothing, so none is started meanwhile. */
-  private preparingModels = 0;
-  /** Per-vertex curvatures of the current mesh (vertex estimators), computed in the Worker on first need. */
-  private readonly vertexCurvatures = new VertexCurvatureCache(this.worker, {
-    arrived: () => {
-      this.applyAll();
-      this.emit('resolved', 'vertex-curvature', performance.now());
-    },
-    failed: (message) => this.emit('error', message, 'vertex-curvature'),
+  private readonly meshes = new MeshResources(this.worker, this.mesh, {
+    changed: () => this.applyAll(),
+    progress: (label, fraction) => this.emit('progress', label, fraction),
+    error: (message, topic) => this.emit('error', message, topic),
+    resolved: (topic, startedAt) => this.emit('resolved', topic, startedAt),
     track: (work) => this.track(work),
   });
   private depthGradientPass: DepthGradientPass | null = null;
@@ -307,7 +297,7 @@ export class ShadingApp {
     const size = this.renderer.getDrawingBufferSize(new THREE.Vector2());
     const [targetWidth, targetHeight] = [width ?? size.x, height ?? size.y];
     if (kind === 'triangle') {
-      const source = this.geometryInfo ?? { positions: new Float32Array(0), indices: new Uint32Array(0) };
+      const source = this.meshes.info ?? { positions: new Float32Array(0), indices: new Uint32Array(0) };
       return renderTriangleIdImage(
         this.renderer,
         this.scene,
@@ -324,14 +314,14 @@ export class ShadingApp {
       ? shaderVariant(this.settings, kind, { analyticSurface: this.shownTestSurface() })
       : await this.variantWhenReady(this.settings, kind);
     try {
-      this.syncAttributes([...this.shownVariants(), variant]);
+      this.meshes.attach([...this.shownVariants(), variant], this.settings);
       this.updateLight();
       this.renderDepthGradientPass(variant, targetWidth, targetHeight);
       this.mesh.material = this.materials.material(variant);
       return renderToFloatImage(this.renderer, this.scene, this.camera, targetWidth, targetHeight);
     } finally {
       this.mesh.material = previous;
-      this.syncAttributes(this.shownVariants());
+      this.meshes.attach(this.shownVariants(), this.settings);
     }
   }
 
@@ -343,14 +333,14 @@ export class ShadingApp {
   async probe(x: number, y: number): Promise<ProbeReading | null> {
     await this.ready();
     const css = this.renderer.getSize(new THREE.Vector2());
-    if (!(x >= 0 && x < css.x && y >= 0 && y < css.y) || !this.geometryInfo || this.contextLost) return null;
+    if (!(x >= 0 && x < css.x && y >= 0 && y < css.y) || !this.meshes.info || this.contextLost) return null;
     const sideAt = () => this.sideViews().find((v) => x >= v.x0 && x < v.x1) ?? this.sideViews()[0];
     const leftSigma = sideSettings(this.settings, 'left').sigma;
-    if (sideAt().side === 'left' && leftSigma !== this.settings.sigma && this.smoothed.left?.sigma !== leftSigma) {
+    if (sideAt().side === 'left' && leftSigma !== this.settings.sigma && this.meshes.smoothedNormals('left')?.sigma !== leftSigma) {
       // A plain left side has no buffer of its own, but its n_s is still that of its sigma.
       // The probe's own channel never cancels the left side's smoothing.
       try {
-        this.smoothed.left = { sigma: leftSigma, normals: await this.worker.smooth(leftSigma, 'probe') };
+        this.meshes.lendLeftSmoothing(leftSigma, await this.meshes.ensure({ kind: 'smoothedNormal', side: 'probe', sigma: leftSigma }));
       } catch (error) {
         if (error instanceof SupersededError) return null;
         throw error;
@@ -359,7 +349,8 @@ export class ShadingApp {
     const optionsAt = () => {
       const side = sideAt().side;
       const settings = sideSettings(this.settings, side);
-      const ownSmoothing = side === 'left' && settings.sigma !== this.settings.sigma && this.smoothed.left?.sigma === settings.sigma;
+      const ownSmoothing =
+        side === 'left' && settings.sigma !== this.settings.sigma && this.meshes.smoothedNormals('left')?.sigma === settings.sigma;
       return { settings, options: { leftSmoothedNormal: ownSmoothing, leftSide: side === 'left' } };
     };
     // the probe reads n_s, K(n) and K(n_s) even where the mode does not draw them
@@ -377,7 +368,7 @@ export class ShadingApp {
     const previous = this.mesh.material;
     let values: Float32Array[];
     try {
-      this.syncAttributes([...shown, variant]); // a plain mode has no smoothed normals on the GPU
+      this.meshes.attach([...shown, variant], this.settings); // a plain mode has no smoothed normals on the GPU
       this.materials.update(settings);
       this.useSideCamera(view);
       this.updateLight();
@@ -391,7 +382,7 @@ export class ShadingApp {
       this.materials.uniforms.probeOutput.value = 0;
       this.materials.update(this.settings);
       this.restoreCamera();
-      this.syncAttributes(shown);
+      this.meshes.attach(shown, this.settings);
       this.requestRender();
     }
     const [normal, smoothed, sharpened, shading] = values;
@@ -446,12 +437,12 @@ export class ShadingApp {
 
   /** Worker cost of the last per-vertex K(n) (vertex estimators), or NaN. */
   vertexCurvatureCost(): number {
-    return this.vertexCurvatures.shadingMilliseconds;
+    return this.meshes.shadingCurvatureMilliseconds;
   }
 
   /** Worker cost of the last per-vertex K(n_s) or K(n'_v), the work a sigma (or, for vertex-exact, lambda) change costs; or NaN. */
   sharpeningCurvatureCost(): number {
-    return this.vertexCurvatures.sharpeningMilliseconds;
+    return this.meshes.sharpeningCurvatureMilliseconds;
   }
 
   /** Draws the current state at once (for frame timing); returns after issuing the GL calls. */
@@ -469,17 +460,17 @@ export class ShadingApp {
     const startedAt = performance.now();
     const work = (async () => {
       this.emit('progress', `Preparing ${label}`, 0);
-      this.preparingModels++;
       try {
-        const geometry = await this.worker.prepareTriangles(
-          positions,
-          indices,
-          sigma,
-          this.creaseSetting(),
-          (stage, fraction) => this.emit('progress', `${label}: ${stage}`, fraction),
-          (unsmoothed) => this.useGeometry(unsmoothed, null),
+        await this.meshes.prepare(sigma, (unsmoothed) =>
+          this.worker.prepareTriangles(
+            positions,
+            indices,
+            sigma,
+            this.creaseSetting(),
+            (stage, fraction) => this.emit('progress', `${label}: ${stage}`, fraction),
+            unsmoothed,
+          ),
         );
-        this.useGeometry(geometry, sigma);
         this.emit('resolved', 'model', startedAt);
         this.shownModel = null;
       } catch (error) {
@@ -489,7 +480,7 @@ export class ShadingApp {
         throw new Error(message, { cause: error });
       } finally {
         this.emit('progress', '', null);
-        this.modelPrepared();
+        this.applyAll(); // what the shown mesh still needs (a sigma moved meanwhile) is asked for now
       }
     })();
     this.track(work.catch(() => undefined));
@@ -507,8 +498,8 @@ export class ShadingApp {
     creaseAngle: number;
     creaseEdgeCount: number;
   } | null {
-    if (!this.geometryInfo) return null;
-    const { vertexCount, triangleCount, radius, meanEdgeLength, prepareMilliseconds, creaseAngle, creaseEdgeCount } = this.geometryInfo;
+    if (!this.meshes.info) return null;
+    const { vertexCount, triangleCount, radius, meanEdgeLength, prepareMilliseconds, creaseAngle, creaseEdgeCount } = this.meshes.info;
     return { vertexCount, triangleCount, radius, meanEdgeLength, prepareMilliseconds, creaseAngle, creaseEdgeCount };
   }
 
@@ -770,10 +761,10 @@ export class ShadingApp {
   private effectiveVariant(settings: Settings, measurement?: Measurement, options?: VariantOptions): ShaderVariant {
     const wanted = shaderVariant(settings, measurement, options);
     // the first frame of a new mesh comes before its smoothed normals: plain until they arrive
-    if (wanted.needsSmoothedNormal && !this.smoothed.right && !measurement) {
+    if (wanted.needsSmoothedNormal && !this.meshes.smoothedNormals('right') && !measurement) {
       return this.effectiveVariant({ ...settings, mode: plainCounterpart(settings.mode) }, measurement, options);
     }
-    if (wanted.needsVertexCurvature && !this.vertexCurvatureData(wanted)) {
+    if (wanted.needsVertexCurvature && !this.meshes.vertexCurvatures(wanted, this.settings)) {
       return shaderVariant({ ...settings, curvatureMethod: 'shape-operator' }, measurement, options);
     }
     return wanted;
@@ -782,80 +773,12 @@ export class ShadingApp {
   /** As effectiveVariant, but waits once for the vertex curvatures a measurement needs and no shown variant asked for. */
   private async variantWhenReady(settings: Settings, measurement?: Measurement, options?: VariantOptions): Promise<ShaderVariant> {
     const wanted = shaderVariant(settings, measurement, options);
-    if (wanted.needsVertexCurvature && !this.vertexCurvatureData(wanted)) await this.ready();
+    if (wanted.needsVertexCurvature && !this.meshes.vertexCurvatures(wanted, this.settings)) await this.ready();
     return this.effectiveVariant(settings, measurement, options);
   }
 
   private shownVariants(): ShaderVariant[] {
     return this.compareVariant ? [this.variant, this.compareVariant] : [this.variant];
-  }
-
-  /**
-   * K(n) and the curvature a vertex-estimator variant needs for n' (K(n_s), or K(n'_v) for
-   * vertex-exact, of the side it draws); null while any is missing (its computation is then started).
-   */
-  private vertexCurvatureData(variant: ShaderVariant): { shading: Float32Array; sharpening: Float32Array | null } | null {
-    if (!this.geometryInfo || !variant.needsVertexCurvature) return null;
-    const shading = this.vertexCurvatures.ofShadingNormals(this.geometryInfo.shadingNormals);
-    let sharpening: Float32Array | null = null;
-    if (variant.sharpeningCurvature) {
-      const side: CompareSide = variant.readsLeftSharpeningCurvature ? 'left' : 'right';
-      const smoothed = (variant.readsLeftSmoothedNormal ? this.smoothed.left : this.smoothed.right)?.normals;
-      if (!smoothed) return null;
-      sharpening =
-        variant.sharpeningCurvature === 'smoothed'
-          ? this.vertexCurvatures.ofSmoothedNormals(side, smoothed)
-          : this.vertexCurvatures.ofSharpenedNormals(
-              side,
-              this.geometryInfo.shadingNormals,
-              smoothed,
-              sideSettings(this.settings, side).lambdaSharp,
-            );
-      if (!sharpening) return null;
-    }
-    return shading ? { shading, sharpening } : null;
-  }
-
-  /**
-   * Gives the mesh exactly the optional attributes the variants read (smoothed normals,
-   * vertex curvatures), on the one BufferGeometry the mesh keeps while it shows this model:
-   * index, position and normal are uploaded once per mesh, a derived attribute only when it
-   * is added. Two names over the same array share one BufferAttribute (one buffer).
-   */
-  private syncAttributes(variants: ShaderVariant[]): void {
-    if (!this.geometryInfo) return;
-    const vertexData = variants.map((v) => ({ variant: v, data: this.vertexCurvatureData(v) }));
-    const sharpeningFor = (left: boolean) =>
-      vertexData.find(({ variant, data }) => data?.sharpening && variant.readsLeftSharpeningCurvature === left)?.data?.sharpening ?? null;
-    const wanted: Record<string, Float32Array | null> = {
-      smoothNormal: variants.some((v) => v.needsSmoothedNormal && !v.readsLeftSmoothedNormal)
-        ? (this.smoothed.right?.normals ?? null)
-        : null,
-      smoothNormalLeft: variants.some((v) => v.readsLeftSmoothedNormal) ? (this.smoothed.left?.normals ?? null) : null,
-      vertexCurvature: vertexData.find(({ data }) => data)?.data?.shading ?? null,
-      sharpeningCurvature: sharpeningFor(false),
-      sharpeningCurvatureLeft: sharpeningFor(true),
-    };
-    const geometry = this.mesh.geometry;
-    if (!geometry.index) {
-      geometry.setIndex(new THREE.BufferAttribute(this.geometryInfo.indices, 1));
-      geometry.setAttribute('position', new THREE.BufferAttribute(this.geometryInfo.positions, 3));
-      geometry.setAttribute('normal', new THREE.BufferAttribute(this.geometryInfo.shadingNormals, 3));
-    }
-    const removed = new Set<GeometryAttribute>();
-    for (const [name, array] of Object.entries(wanted)) {
-      const present = geometry.getAttribute(name);
-      if ((present?.array ?? null) === array) continue;
-      if (present) {
-        geometry.deleteAttribute(name);
-        removed.add(present);
-      }
-      if (!array) continue;
-      const sharing = Object.values(geometry.attributes).find((attribute) => attribute.array === array);
-      geometry.setAttribute(name, sharing ?? new THREE.BufferAttribute(array, name.startsWith('smoothNormal') ? 3 : 1));
-    }
-    for (const attribute of Object.values(geometry.attributes)) removed.delete(attribute); // still read under another name
-    if (removed.size > 0) freeAttributeBuffers(geometry, [...removed]);
   }
 
   private track(work: Promise<unknown>): void {
@@ -871,22 +794,23 @@ export class ShadingApp {
     const { model, sigma, tessellation } = this.settings;
     const startedAt = performance.now();
     this.emit('progress', `Preparing ${model}`, 0);
-    this.preparingModels++;
     try {
       const progress = (stage: string, fraction: number) => this.emit('progress', `${model}: ${stage}`, fraction);
-      const unsmoothed = (geometry: UnsmoothedGeometry) => this.useGeometry(geometry, null);
       const creases = this.creaseSetting();
       // the entry module may have started this very preparation before the viewer existed
-      const geometry = await (takeEarlyPreparation(model, tessellation, sigma, creases, { progress, unsmoothed }) ??
-        this.worker.prepareBuiltin(model, tessellation, sigma, creases, progress, unsmoothed));
-      this.useGeometry(geometry, sigma);
+      await this.meshes.prepare(
+        sigma,
+        (unsmoothed) =>
+          takeEarlyPreparation(model, tessellation, sigma, creases, { progress, unsmoothed }) ??
+          this.worker.prepareBuiltin(model, tessellation, sigma, creases, progress, unsmoothed),
+      );
       this.emit('resolved', 'model', startedAt);
       this.shownModel = model;
     } catch (error) {
       if (!(error instanceof SupersededError)) this.emit('error', `Could not prepare model "${model}": ${messageOf(error)}`, 'model');
     } finally {
       this.emit('progress', '', null);
-      this.modelPrepared();
+      this.applyAll(); // what the shown mesh still needs (a sigma moved meanwhile) is asked for now
     }
   }
 
@@ -896,80 +820,31 @@ export class ShadingApp {
 
   /** The shown mesh (a loaded file too: the Worker holds it) split again at the new crease setting. */
   private async reprepareShown(): Promise<void> {
-    if (!this.geometryInfo && this.preparingModels === 0) return; // the next model gets the setting
+    if (!this.meshes.hasMesh) return; // the next model gets the setting
     const sigma = this.settings.sigma;
     const startedAt = performance.now();
     this.emit('progress', 'Preparing the hard edges', 0);
-    this.preparingModels++;
     try {
-      const geometry = await this.worker.prepareShown(sigma, this.creaseSetting(), (stage, fraction) =>
-        this.emit('progress', `hard edges: ${stage}`, fraction),
+      await this.meshes.prepare(sigma, () =>
+        this.worker.prepareShown(sigma, this.creaseSetting(), (stage, fraction) => this.emit('progress', `hard edges: ${stage}`, fraction)),
       );
-      this.useGeometry(geometry, sigma);
       this.emit('resolved', 'hard-edges', startedAt);
     } catch (error) {
       if (!(error instanceof SupersededError)) this.emit('error', `Could not prepare the hard edges: ${messageOf(error)}`, 'hard-edges');
     } finally {
       this.emit('progress', '', null);
-      this.modelPrepared();
-    }
-  }
-
-  /** The last pending model is done (or failed, keeping the old one): smooth what the shown mesh still needs. */
-  private modelPrepared(): void {
-    if (--this.preparingModels === 0) this.applyAll();
-  }
-
-  private async resmooth(side: CompareSide, sigma: number): Promise<void> {
-    this.smoothingFor[side] = sigma;
-    const startedAt = performance.now();
-    this.emit('progress', side === 'left' ? 'Smoothing normals (left side)' : 'Smoothing normals', 0);
-    try {
-      const normals = await this.worker.smooth(sigma, side);
-      this.smoothed[side] = { sigma, normals };
-      this.applyAll();
-      this.emit('resolved', 'smoothing', startedAt);
-    } catch (error) {
-      if (!(error instanceof SupersededError)) this.emit('error', `Could not smooth the normals: ${messageOf(error)}`, 'smoothing');
-    } finally {
-      if (this.smoothingFor[side] === sigma) this.smoothingFor[side] = NaN;
-      // both sides may smooth at once: the bar goes when the last one is done
-      if (Number.isNaN(this.smoothingFor.left) && Number.isNaN(this.smoothingFor.right)) this.emit('progress', '', null);
+      this.applyAll(); // what the shown mesh still needs (a sigma moved meanwhile) is asked for now
     }
   }
 
   /**
-   * Starts the smoothing each side's sigma needs. The left side gets a buffer of its own
-   * only while it is compared, reads smoothed normals, and its sigma differs.
+   * Asks for the smoothing each side's sigma needs. The left side gets a buffer of its own
+   * only while it is compared, reads smoothed normals, and its sigma differs (`leftSigma`).
    */
-  private ensureSmoothedNormals(leftNeedsOwn: boolean, leftSigma: number): void {
-    if (!this.geometryInfo) return;
-    if (!leftNeedsOwn) this.smoothed.left = null;
-    if (this.preparingModels > 0) return;
-    const wanted: [CompareSide, number][] = [['right', this.settings.sigma]];
-    if (leftNeedsOwn) wanted.push(['left', leftSigma]);
-    for (const [side, sigma] of wanted) {
-      if (this.smoothed[side]?.sigma === sigma || this.smoothingFor[side] === sigma) continue;
-      this.track(this.resmooth(side, sigma));
-    }
-  }
-
-  /**
-   * Shows a prepared mesh. First without its smoothed normals (sigma null): a plain frame
-   * is drawn at once; then the same mesh with them, which keeps its GPU buffers.
-   */
-  private useGeometry(prepared: UnsmoothedGeometry | PreparedGeometry, sigma: number | null): void {
-    if (this.geometryInfo?.positions !== prepared.positions) {
-      this.mesh.geometry.dispose();
-      this.mesh.geometry = new THREE.BufferGeometry(); // syncAttributes fills it
-      this.mesh.visible = true;
-      this.smoothed.left = null;
-      this.vertexCurvatures.reset();
-    }
-    this.geometryInfo = { ...prepared, prepareMilliseconds: 'prepareMilliseconds' in prepared ? prepared.prepareMilliseconds : NaN };
-    this.smoothed.right = sigma !== null && 'smoothedNormals' in prepared ? { sigma, normals: prepared.smoothedNormals } : null;
-    this.smoothingFor.right = this.smoothingFor.left = NaN;
-    this.applyAll(); // also re-smooths if sigma moved while the model was being prepared
+  private ensureSmoothedNormals(leftSigma: number | null): void {
+    if (leftSigma === null) this.meshes.releaseLeftSmoothing();
+    this.meshes.current({ kind: 'smoothedNormal', side: 'right', sigma: this.settings.sigma });
+    if (leftSigma !== null) this.meshes.current({ kind: 'smoothedNormal', side: 'left', sigma: leftSigma });
   }
 
   /** Pushes the whole state into three.js objects: uniforms, variant, transforms, camera. */
@@ -981,33 +856,34 @@ export class ShadingApp {
     if (s.compare !== 'off') {
       const left = sideSettings(s, 'left');
       const leftNeedsOwn = shaderVariant(left).needsSmoothedNormal && left.sigma !== s.sigma;
-      this.ensureSmoothedNormals(leftNeedsOwn, left.sigma);
+      this.ensureSmoothedNormals(leftNeedsOwn ? left.sigma : null);
       // until its own buffer arrives, the left side shows the right side's smoothing
       this.compareVariant = this.effectiveVariant(left, undefined, {
-        leftSmoothedNormal: leftNeedsOwn && this.smoothed.left !== null,
+        leftSmoothedNormal: leftNeedsOwn && this.meshes.smoothedNormals('left') !== null,
         leftSide: true,
       });
     } else {
-      this.ensureSmoothedNormals(false, NaN);
+      this.ensureSmoothedNormals(null);
     }
-    this.syncAttributes(this.shownVariants());
+    this.meshes.attach(this.shownVariants(), s);
     this.mesh.material = this.materials.material(this.variant);
     this.renderer.setClearColor(new THREE.Color().setRGB(...hexToVector(s.background).toArray(), THREE.SRGBColorSpace), 1);
-    if (this.geometryInfo) {
-      const [cx, cy, cz] = this.geometryInfo.center;
+    const shown = this.meshes.info;
+    if (shown) {
+      const [cx, cy, cz] = shown.center;
       // world = R (scale (p - centre)): the centre stays at the orbit's target whatever the up axis
       upAxisRotation(s.upAxis, this.mesh.quaternion);
       this.mesh.scale.setScalar(s.modelScale);
       this.mesh.position.set(-cx, -cy, -cz).multiplyScalar(s.modelScale).applyQuaternion(this.mesh.quaternion);
-      this.materials.uniforms.modelRadius.value = this.geometryInfo.radius * s.modelScale;
-      this.materials.uniforms.objectRadius.value = this.geometryInfo.radius;
+      this.materials.uniforms.modelRadius.value = shown.radius * s.modelScale;
+      this.materials.uniforms.objectRadius.value = shown.radius;
     }
     this.applyCamera();
     this.requestRender();
   }
 
   private worldRadius(): number {
-    return (this.geometryInfo?.radius ?? 1) * this.settings.modelScale;
+    return (this.meshes.info?.radius ?? 1) * this.settings.modelScale;
   }
 
   private applyCamera(): void {
@@ -1070,29 +946,6 @@ export class ShadingApp {
     this.camera.aspect = width / height;
     this.camera.updateProjectionMatrix();
     this.requestRender();
-  }
-}
-
-/**
- * Deletes the GPU buffers of attributes just taken off `geometry`, and only those.
- * three r187 deletes buffers only when a geometry it has drawn is disposed: the dispose
- * listener it added then (WebGLGeometries.get) removes the buffers of the index and the
- * attributes the geometry holds at that moment (destroyGeometry -> WebGLAttributes.remove),
- * and releases the geometry's vertex array objects (WebGLBindingStates
- * .releaseStatesOfGeometry). So for the length of one dispose the geometry holds only the
- * removed attributes. Its index, position and normal keep their buffers; at the next draw
- * three registers the geometry again and builds a new VAO from those cached buffers, which
- * uploads nothing (WebGLAttributes.update only uploads a new or changed attribute).
- */
-function freeAttributeBuffers(geometry: THREE.BufferGeometry, removed: GeometryAttribute[]): void {
-  const { index, attributes } = geometry;
-  geometry.index = null;
-  geometry.attributes = Object.fromEntries(removed.map((attribute, i) => [`removed${i}`, attribute]));
-  try {
-    geometry.dispose();
-  } finally {
-    geometry.index = index;
-    geometry.attributes = attributes;
   }
 }
 
