@@ -129,9 +129,12 @@ export class MeshResources {
 
   /** The pixel probe's n_s of the left side's sigma, shown by the left side until it is released. */
   lendLeftSmoothing(sigma: number, normals: Float32Array): void {
-    const entry: Entry = { generation: this.generation, params: [sigma], value: normals, promise: Promise.resolve(normals) };
-    this.slots.set('smoothedNormal:left', entry);
-    this.previous.set('smoothedNormal:left', entry);
+    this.lendSlot('smoothedNormal:left', {
+      generation: this.generation,
+      params: [sigma],
+      value: normals,
+      promise: Promise.resolve(normals),
+    });
   }
 
   /**

@@ -15,11 +15,13 @@ import { renderFloatPixel, renderToFloatImage, type FloatImage } from '../render
 import { DepthGradientPass } from '../render/DepthGradientPass.ts';
 import { DifferencePass } from '../render/DifferencePass.ts';
 import { SupersamplePass } from '../render/SupersamplePass.ts';
+import { comparisonViews, type SideView } from '../render/comparisonViews.ts';
 import { StillFrameScheduler } from './StillFrameScheduler.ts';
 import type { ShaderVariant, VariantOptions } from '../render/shaderVariant.ts';
 import { GeometryWorkerClient, SupersededError } from './GeometryWorkerClient.ts';
 import { MeshResources } from './MeshResources.ts';
-import { fitCaptureSize, type CapturedImage } from '../export/captureSize.ts';
+import type { CapturedImage } from '../export/captureSize.ts';
+import { captureDrawing } from '../export/captureDrawing.ts';
 import type { MessageTopic } from './messageTopic.ts';
 import { upAxisRotation } from '../render/upAxis.ts';
 import { renderTriangleIdImage } from '../render/triangleIdImage.ts';
@@ -535,51 +537,12 @@ export class ShadingApp {
     this.supersamplePass = null;
   }
 
-  /**
-   * The view as drawn now (comparison included) at `scale` x the canvas's CSS size,
-   * rendered at that size (not upscaled) and copied into a 2D canvas. The drawing buffer
-   * is enlarged, drawn once, copied, restored and redrawn in one task, so the page never
-   * shows the large frame. Sizes beyond the GPU's limits or the pixel budget are reduced
-   * (fitCaptureSize, which says why).
-   */
+  /** The view as drawn now (comparison included) at `scale` x the canvas's CSS size (captureDrawing). */
   async captureImage(scale: number): Promise<CapturedImage> {
     await this.ready();
     await this.drawable();
     if (this.contextLost) throw new Error('the graphics context is lost; export again once the picture is back');
-    const renderer = this.renderer;
-    const gl = renderer.getContext();
-    const css = renderer.getSize(new THREE.Vector2());
-    const ratio = renderer.getPixelRatio();
-    const viewportDims = gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array;
-    const fitted = fitCaptureSize({ width: css.x, height: css.y }, scale, {
-      maxRenderbufferSize: gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number,
-      maxTextureSize: gl.getParameter(gl.MAX_TEXTURE_SIZE) as number,
-      maxViewportDims: [viewportDims[0], viewportDims[1]],
-    });
-    const copy = document.createElement('canvas');
-    try {
-      // pixel ratio 1 over a "CSS" size of the target: draw() and drawComparison() work in those units
-      renderer.setDrawingBufferSize(fitted.width, fitted.height, 1);
-      // the browser may give a smaller drawing buffer than asked (its own canvas limit)
-      if (gl.drawingBufferWidth !== fitted.width || gl.drawingBufferHeight !== fitted.height) {
-        Object.assign(fitted, {
-          width: gl.drawingBufferWidth,
-          height: gl.drawingBufferHeight,
-          limitedBy: "the browser's largest WebGL canvas",
-        });
-        renderer.setDrawingBufferSize(fitted.width, fitted.height, 1);
-      }
-      copy.width = fitted.width;
-      copy.height = fitted.height;
-      this.draw();
-      const context = copy.getContext('2d');
-      if (!context) throw new Error('this browser could not create a 2D canvas for the export');
-      context.drawImage(this.canvas, 0, 0);
-    } finally {
-      renderer.setDrawingBufferSize(css.x, css.y, ratio);
-      this.draw();
-    }
-    return { ...fitted, base: { width: css.x, height: css.y }, canvas: copy };
+    return captureDrawing(this.renderer, scale, () => this.draw());
   }
 
   /** The canvas's size in CSS pixels (what an export's scale multiplies). */
@@ -700,20 +663,10 @@ export class ShadingApp {
     }
   }
 
-  /**
-   * Where each side is drawn, in CSS pixels: the columns it covers and its viewport (the
-   * whole canvas in the split and difference views, its own half side by side).
-   */
-  private sideViews(): { side: CompareSide; x0: number; x1: number; viewport: [number, number, number, number] }[] {
+  /** Where each side is drawn, in CSS pixels (comparisonViews). */
+  private sideViews(): SideView[] {
     const css = this.renderer.getSize(new THREE.Vector2());
-    const layout = this.settings.compare;
-    if (layout === 'off' || layout === 'difference') return [{ side: 'right', x0: 0, x1: css.x, viewport: [0, 0, css.x, css.y] }];
-    const split = layout === 'split';
-    const divider = Math.round(css.x * (split ? this.settings.splitPosition : 0.5));
-    return [
-      { side: 'left', x0: 0, x1: divider, viewport: split ? [0, 0, css.x, css.y] : [0, 0, divider, css.y] },
-      { side: 'right', x0: divider, x1: css.x, viewport: split ? [0, 0, css.x, css.y] : [divider, 0, css.x - divider, css.y] },
-    ];
+    return comparisonViews(this.settings, css.x, css.y);
   }
 
   private useSideCamera(view: { viewport: [number, number, number, number] }): void {
