@@ -1,4 +1,4 @@
-// npm run bench [-- --quick] [--base-url URL] [--dist DIR] [--out DIR]
+// npm run bench [-- --quick] [--frames-only] [--base-url URL] [--dist DIR] [--out DIR]
 // Leave-out-what-a-scene-does-not-need benchmark (issue 7, section 5), all measured in this
 // run and printed side by side:
 //   frame time per mode and per curvature estimator, as ratios to a flat-colour floor and to
@@ -8,6 +8,8 @@
 //   throughput against three's computeVertexNormals (Node); the per-vertex curvature
 //   precompute against the algorithm of three's webgl_materials_curvature example, and the
 //   Worker time per sigma change (Node, issue 11); idle cost of render-on-demand.
+// --frames-only: only the fill-bound frame times of the floor, plain and enhanced Blinn-Phong
+// (default estimator and shape-operator), printed with the cost target; writes no results.json (a quick A/B).
 // Writes OUT/results.json (OUT defaults to bench-results/). Without --base-url it builds
 // the app and serves it with vite preview on a free port. --dist names the built folder
 // the server serves (for bundle sizes); without it the app is built into a cache folder.
@@ -32,6 +34,7 @@ const option = (name, fallback) => {
   return i >= 0 ? argv[i + 1] : fallback;
 };
 const quick = argv.includes('--quick');
+const framesOnly = argv.includes('--frames-only');
 const outDir = resolve(root, option('out', 'bench-results'));
 let baseUrl = option('base-url', null);
 let distDir = option('dist', null) && resolve(root, option('dist', null));
@@ -323,8 +326,9 @@ async function benchPage(context, width, height) {
 }
 function frameCases() {
   const cases = [{ label: 'flat-colour floor', floor: true }];
-  for (const mode of MODES) cases.push({ label: mode, patch: { mode, curvatureMethod: ESTIMATORS[0] } });
-  for (const method of ESTIMATORS.slice(1))
+  for (const mode of framesOnly ? ['blinn-phong', 'enhanced-blinn-phong'] : MODES)
+    cases.push({ label: mode, patch: { mode, curvatureMethod: ESTIMATORS[0] } });
+  for (const method of framesOnly ? ['shape-operator'] : ESTIMATORS.slice(1))
     cases.push({ label: `enhanced-blinn-phong/${method}`, patch: { mode: 'enhanced-blinn-phong', curvatureMethod: method } });
   return cases;
 }
@@ -366,6 +370,18 @@ try {
     timing: fillRun.method,
     cases: summarise(fillRun),
   };
+  if (framesOnly) {
+    await browser.close();
+    preview?.kill();
+    printFrames(
+      `fill-bound, --frames-only: ${FILL_SCENE.model} ${FILL_SCENE.tessellation}, ${setup.drawingBuffer.join('x')}`,
+      results.fill,
+    );
+    const target = costTarget();
+    log(`\n${target.pass ? 'PASS' : 'FAIL'}  ${target.name}: ${target.measured}`);
+    if (pageErrors.length) log(`page errors: ${pageErrors.join('; ')}`);
+    process.exit(pageErrors.length ? 1 : 0);
+  }
 
   // shader variants: every program the runs above compiled, source length and compile time
   note('shader variants: source length and compile time');
@@ -520,7 +536,18 @@ results.initialJs = {
 };
 
 // ---------- targets ----------
-const fillCase = (label) => results.fill.cases.find((c) => c.label === label);
+function fillCase(label) {
+  return results.fill.cases.find((c) => c.label === label);
+}
+// issue 11, point 6: the default enhanced mode (vertex estimator) within 1.2x of plain
+function costTarget() {
+  const enhanced = fillCase('enhanced-blinn-phong');
+  return {
+    name: 'enhanced Blinn-Phong <= 1.2x plain Blinn-Phong, fill-bound',
+    measured: `${enhanced.toBlinnPhong.toFixed(2)}x at ${P.fill.width}x${P.fill.height} (${results.fill.timing}; wall clock ${enhanced.wallClockToBlinnPhong.toFixed(2)}x)`,
+    pass: enhanced.toBlinnPhong <= 1.2,
+  };
+}
 const n = results.normals;
 const c = results.curvature;
 const fullSize = n.triangles >= 1_000_000;
@@ -531,11 +558,7 @@ const idleFrames =
   results.idle.app[2].rafCallbacks +
   results.idle.rendererInfo[2].rendererFrames;
 results.targets = [
-  {
-    name: 'enhanced Blinn-Phong <= 1.5x plain Blinn-Phong, fill-bound',
-    measured: `${fillCase('enhanced-blinn-phong').toBlinnPhong.toFixed(2)}x at ${P.fill.width}x${P.fill.height} (${results.fill.timing}; wall clock ${fillCase('enhanced-blinn-phong').wallClockToBlinnPhong.toFixed(2)}x)`,
-    pass: fillCase('enhanced-blinn-phong').toBlinnPhong <= 1.5,
-  },
+  costTarget(),
   {
     name: 'smoothed normals sigma 0 at least as fast as three computeVertexNormals',
     measured: `${sigma0Ratio.toFixed(2)}x its time (${n.medianMs.sigma0.toFixed(0)} vs ${n.medianMs.three.toFixed(0)} ms, ${n.triangles.toLocaleString('en')} tris)`,

@@ -13,7 +13,14 @@ out vec3 vObjectPosition;
 
 #ifdef CURVATURE_METHOD_VERTEX
 in float vertexCurvature; // K(n): mean curvature x model radius, from the Worker's tensor
+#if defined(USE_SHARPENING) && !defined(MEASURE_PROBE)
+// K(n') is combined here, once per vertex, into one varying (see chunks/curvature.glsl)
+#define SHARPENED_CURVATURE_PER_VERTEX
+uniform float lambdaSharp;
+out float vSharpenedCurvature;
+#else
 out float vVertexCurvature;
+#endif
 #ifdef USE_SHARPENING
 // K(n_s), or K(n'_v) for vertex-exact; the left side of a comparison has its own.
 #ifdef SHARPENING_CURVATURE_LEFT
@@ -23,7 +30,9 @@ in float sharpeningCurvatureLeft;
 in float sharpeningCurvature;
 #define SHARPENING_CURVATURE sharpeningCurvature
 #endif
+#ifndef SHARPENED_CURVATURE_PER_VERTEX
 out float vSharpeningCurvature;
+#endif
 #endif
 #endif
 
@@ -49,7 +58,11 @@ void main() {
 #if defined(MEASURE_POSITION) || defined(CURVATURE_METHOD_ANALYTIC)
   vObjectPosition = position;
 #endif
-#ifdef CURVATURE_METHOD_VERTEX
+#if defined(SHARPENED_CURVATURE_PER_VERTEX) && defined(VERTEX_CURVATURE_EXACT)
+  vSharpenedCurvature = lambdaSharp == 0.0 ? vertexCurvature : SHARPENING_CURVATURE;
+#elif defined(SHARPENED_CURVATURE_PER_VERTEX)
+  vSharpenedCurvature = (1.0 + lambdaSharp) * vertexCurvature - lambdaSharp * SHARPENING_CURVATURE;
+#elif defined(CURVATURE_METHOD_VERTEX)
   vVertexCurvature = vertexCurvature;
 #ifdef USE_SHARPENING
   vSharpeningCurvature = SHARPENING_CURVATURE;

@@ -24,8 +24,8 @@ float blinnPhongSpecular(vec3 normal, vec3 lightDirection, vec3 viewDirection) {
 }
 
 vec3 blinnPhongShading(vec3 normal, vec3 lightDirection, vec3 viewDirection) {
-  float rhoA = 1.0;
+  // rho_a = 1 and G(1, P) = 1 exactly (reflectanceScaling.glsl), so the ambient term skips G.
   float rhoD = max(dot(normal, lightDirection), 0.0);
   float rhoS = blinnPhongSpecular(normal, lightDirection, viewDirection);
-  return ka * SCALED(rhoA) * ambientColor + kd * SCALED(rhoD) * diffuseColor + ks * SCALED(rhoS) * specularColor;
+  return ka * ambientColor + kd * SCALED(rhoD) * diffuseColor + ks * SCALED(rhoS) * specularColor;
 }

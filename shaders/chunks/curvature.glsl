@@ -67,13 +67,22 @@ float hessianCurvature() {
 // Per-vertex tensors, interpolated: no 2x2-quad or per-triangle steps. The tensor fit is
 // linear in the normal field, so unsharp masking of n carries over to its curvature:
 // K(n + lambda (n - n_s)) = (1 + lambda) K(n) - lambda K(n_s), up to the normalisation.
+// That combination is linear too, so unless the probe needs K(n) apart, the vertex stage
+// forms it per vertex (lambda = lambdaSharp) and one varying carries K(n') itself.
+#if defined(USE_SHARPENING) && !defined(MEASURE_PROBE)
+in float vSharpenedCurvature; // K(n'), sharpened with lambdaSharp (shading.vert.glsl)
+#else
 in float vVertexCurvature; // K(n)
 #ifdef USE_SHARPENING
 in float vSharpeningCurvature; // K(n_s); with VERTEX_CURVATURE_EXACT, K(n'_v) itself
 #endif
+#endif
 
+// sharpening is lambdaSharp for n', 0 for n (the probe only)
 float vertexCurvatureOf(float sharpening) {
-#if defined(USE_SHARPENING) && defined(VERTEX_CURVATURE_EXACT)
+#if defined(USE_SHARPENING) && !defined(MEASURE_PROBE)
+  return vSharpenedCurvature;
+#elif defined(USE_SHARPENING) && defined(VERTEX_CURVATURE_EXACT)
   return sharpening == 0.0 ? vVertexCurvature : vSharpeningCurvature;
 #elif defined(USE_SHARPENING)
   return (1.0 + sharpening) * vVertexCurvature - sharpening * vSharpeningCurvature;

@@ -21,7 +21,11 @@ float expOfCurvatureMapping(float P) {
 
 float curvatureMapping(float curvature) {
   float scaled = lambdaCurv * abs(curvature);
-  return scaled > 0.0 ? pow(scaled, alpha) : 0.0;
+  if (!(scaled > 0.0)) return 0.0;
+  // alpha 2 (the default) and 1 by product: pow is exp2(alpha log2 x), dear on a CPU rasteriser
+  if (alpha == 2.0) return scaled * scaled;
+  if (alpha == 1.0) return scaled;
+  return pow(scaled, alpha);
 }
 
 // G from exp(P) already computed (expOfCurvatureMapping).

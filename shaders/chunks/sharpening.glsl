@@ -14,7 +14,11 @@ vec3 sharpenNormal(vec3 normal, vec3 smoothedNormal, float lambda) {
   vec3 termMagnitude = abs(normal) + abs(lambda * highFrequency);
   float sumSize = max(max(sumMagnitude.x, sumMagnitude.y), sumMagnitude.z);
   float termSize = max(max(termMagnitude.x, termMagnitude.y), termMagnitude.z);
-  // false also for NaN (lambda NaN or infinite times 0)
+  // false also for NaN (lambda NaN or infinite times 0) and for an infinite sum (its terms are too)
   if (!(sumSize > 1e-5 * termSize)) return normal;
-  return safeNormalize(sum, normal);
+  // safeNormalize(sum, normal) from here: sumSize is its largest |component|, finite and > 0
+  vec3 scaled = sum / sumSize;
+  float lengthSquared = dot(scaled, scaled);
+  if (!(lengthSquared >= 1.0)) return normal; // a NaN component
+  return scaled * inversesqrt(lengthSquared);
 }
