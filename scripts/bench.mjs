@@ -1,4 +1,4 @@
-// npm run bench [-- --quick] [--frames-only] [--base-url URL] [--dist DIR] [--out DIR]
+// npm run bench [-- --quick] [--frames-only] [--repetitions N] [--base-url URL] [--dist DIR] [--out DIR]
 // Leave-out-what-a-scene-does-not-need benchmark (issue 7, section 5), all measured in this
 // run and printed side by side:
 //   frame time per mode and per curvature estimator, as ratios to a flat-colour floor and to
@@ -41,7 +41,7 @@ let distDir = option('dist', null) && resolve(root, option('dist', null));
 const modelsDir = resolve(root, process.env.MODELS_DIR ?? '../shared/models');
 const armadilloPath = join(modelsDir, 'armadillo.obj');
 
-const P = quick
+const base = quick
   ? {
       fill: { width: 960, height: 540 },
       vertex: { width: 800, height: 600 },
@@ -66,6 +66,8 @@ const P = quick
       normalRepetitions: 7,
       curvatureRepetitions: 7,
     };
+// --repetitions N: more interleaved repetitions of the frame-time cases (less noise on a shared machine)
+const P = { ...base, repetitions: Number(option('repetitions', base.repetitions)) };
 const FILL_SCENE = { model: 'sphere', tessellation: 10_000 };
 const KB = 1000; // kB as Vite prints them
 const MODES = [
