@@ -379,6 +379,12 @@ try {
       `fill-bound, --frames-only: ${FILL_SCENE.model} ${FILL_SCENE.tessellation}, ${setup.drawingBuffer.join('x')}`,
       results.fill,
     );
+    // on a loaded machine other work only ever adds time: the fastest repetition is the least disturbed
+    const fastest = (label) => Math.min(...fillCase(label).perRepetitionMs);
+    for (const c of results.fill.cases)
+      log(
+        `${c.label}: per repetition ${c.perRepetitionMs.map((t) => t.toFixed(1)).join(' ')} ms; fastest x b-phong ${(fastest(c.label) / fastest('blinn-phong')).toFixed(2)}`,
+      );
     const target = costTarget();
     log(`\n${target.pass ? 'PASS' : 'FAIL'}  ${target.name}: ${target.measured}`);
     if (pageErrors.length) log(`page errors: ${pageErrors.join('; ')}`);
