@@ -1,4 +1,4 @@
-// npm run bench [-- --quick] [--base-url URL] [--dist DIR] [--out DIR]
+// npm run bench [-- --quick] [--frames-only] [--repetitions N] [--base-url URL] [--dist DIR] [--out DIR]
 // Leave-out-what-a-scene-does-not-need benchmark (issue 7, section 5), all measured in this
 // run and printed side by side:
 //   frame time per mode and per curvature estimator, as ratios to a flat-colour floor and to
@@ -7,7 +7,10 @@
 //   sizes and the default scene's initial JS against three.js alone; smoothed-normal
 //   throughput against three's computeVertexNormals (Node); the per-vertex curvature
 //   precompute against the algorithm of three's webgl_materials_curvature example, and the
-//   Worker time per sigma change (Node, issue 11); idle cost of render-on-demand.
+//   Worker time per sigma change (Node, issue 11); idle cost of render-on-demand; a 2M-triangle
+//   binary PLY from file to drawn model against three's own path, and its peak memory (issue 14).
+// --frames-only: only the fill-bound frame times of the floor, plain and enhanced Blinn-Phong
+// (default estimator and shape-operator), printed with the cost target; writes no results.json (a quick A/B).
 // Writes OUT/results.json (OUT defaults to bench-results/). Without --base-url it builds
 // the app and serves it with vite preview on a free port. --dist names the built folder
 // the server serves (for bundle sizes); without it the app is built into a cache folder.
@@ -25,6 +28,7 @@ import { chromiumPath, swiftShaderArgs } from './chromium.mjs';
 import { MODE_IDS } from './modeIds.mjs';
 import { measureStartup, printStartup, startupTargets } from './benchStartup.mjs';
 import { measureUploads, printUploads, uploadTargets } from './benchUploads.mjs';
+import { measureBigMesh, printBigMesh, bigMeshTargets } from './benchBigMesh.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const argv = process.argv.slice(2);
@@ -33,13 +37,14 @@ const option = (name, fallback) => {
   return i >= 0 ? argv[i + 1] : fallback;
 };
 const quick = argv.includes('--quick');
+const framesOnly = argv.includes('--frames-only');
 const outDir = resolve(root, option('out', 'bench-results'));
 let baseUrl = option('base-url', null);
 let distDir = option('dist', null) && resolve(root, option('dist', null));
 const modelsDir = resolve(root, process.env.MODELS_DIR ?? '../shared/models');
 const armadilloPath = join(modelsDir, 'armadillo.obj');
 
-const P = quick
+const base = quick
   ? {
       fill: { width: 960, height: 540 },
       vertex: { width: 800, height: 600 },
@@ -64,6 +69,8 @@ const P = quick
       normalRepetitions: 7,
       curvatureRepetitions: 7,
     };
+// --repetitions N: more interleaved repetitions of the frame-time cases (less noise on a shared machine)
+const P = { ...base, repetitions: Number(option('repetitions', base.repetitions)) };
 const FILL_SCENE = { model: 'sphere', tessellation: 10_000 };
 const KB = 1000; // kB as Vite prints them
 const MODES = MODE_IDS;
@@ -312,8 +319,9 @@ async function benchPage(context, width, height) {
 }
 function frameCases() {
   const cases = [{ label: 'flat-colour floor', floor: true }];
-  for (const mode of MODES) cases.push({ label: mode, patch: { mode, curvatureMethod: ESTIMATORS[0] } });
-  for (const method of ESTIMATORS.slice(1))
+  for (const mode of framesOnly ? ['blinn-phong', 'enhanced-blinn-phong'] : MODES)
+    cases.push({ label: mode, patch: { mode, curvatureMethod: ESTIMATORS[0] } });
+  for (const method of framesOnly ? ['shape-operator'] : ESTIMATORS.slice(1))
     cases.push({ label: `enhanced-blinn-phong/${method}`, patch: { mode: 'enhanced-blinn-phong', curvatureMethod: method } });
   return cases;
 }
@@ -355,6 +363,24 @@ try {
     timing: fillRun.method,
     cases: summarise(fillRun),
   };
+  if (framesOnly) {
+    await browser.close();
+    preview?.kill();
+    printFrames(
+      `fill-bound, --frames-only: ${FILL_SCENE.model} ${FILL_SCENE.tessellation}, ${setup.drawingBuffer.join('x')}`,
+      results.fill,
+    );
+    // on a loaded machine other work only ever adds time: the fastest repetition is the least disturbed
+    const fastest = (label) => Math.min(...fillCase(label).perRepetitionMs);
+    for (const c of results.fill.cases)
+      log(
+        `${c.label}: per repetition ${c.perRepetitionMs.map((t) => t.toFixed(1)).join(' ')} ms; fastest x b-phong ${(fastest(c.label) / fastest('blinn-phong')).toFixed(2)}`,
+      );
+    const target = costTarget();
+    log(`\n${target.pass ? 'PASS' : 'FAIL'}  ${target.name}: ${target.measured}`);
+    if (pageErrors.length) log(`page errors: ${pageErrors.join('; ')}`);
+    process.exit(pageErrors.length ? 1 : 0);
+  }
 
   // shader variants: every program the runs above compiled, source length and compile time
   note('shader variants: source length and compile time');
@@ -385,6 +411,13 @@ try {
   note('buffer uploads');
   results.uploads = await measureUploads(browser, baseUrl, {
     tessellation: quick ? 100_000 : 1_000_000,
+    onPageError: (message) => pageErrors.push(message),
+  });
+  // a 2M-triangle binary PLY against three's PLYLoader + mergeVertices + computeVertexNormals (scripts/benchBigMesh.mjs)
+  note('big mesh against three.js');
+  results.bigMesh = await measureBigMesh(browser, baseUrl, {
+    runs: quick ? 1 : 3,
+    segments: quick ? 500 : 1000,
     onPageError: (message) => pageErrors.push(message),
   });
   const timeToReady = (page) =>
@@ -509,7 +542,18 @@ results.initialJs = {
 };
 
 // ---------- targets ----------
-const fillCase = (label) => results.fill.cases.find((c) => c.label === label);
+function fillCase(label) {
+  return results.fill.cases.find((c) => c.label === label);
+}
+// issue 11, point 6: the default enhanced mode (vertex estimator) within 1.2x of plain
+function costTarget() {
+  const enhanced = fillCase('enhanced-blinn-phong');
+  return {
+    name: 'enhanced Blinn-Phong <= 1.2x plain Blinn-Phong, fill-bound',
+    measured: `${enhanced.toBlinnPhong.toFixed(2)}x at ${P.fill.width}x${P.fill.height} (${results.fill.timing}; wall clock ${enhanced.wallClockToBlinnPhong.toFixed(2)}x)`,
+    pass: enhanced.toBlinnPhong <= 1.2,
+  };
+}
 const n = results.normals;
 const c = results.curvature;
 const fullSize = n.triangles >= 1_000_000;
@@ -520,11 +564,7 @@ const idleFrames =
   results.idle.app[2].rafCallbacks +
   results.idle.rendererInfo[2].rendererFrames;
 results.targets = [
-  {
-    name: 'enhanced Blinn-Phong <= 1.5x plain Blinn-Phong, fill-bound',
-    measured: `${fillCase('enhanced-blinn-phong').toBlinnPhong.toFixed(2)}x at ${P.fill.width}x${P.fill.height} (${results.fill.timing}; wall clock ${fillCase('enhanced-blinn-phong').wallClockToBlinnPhong.toFixed(2)}x)`,
-    pass: fillCase('enhanced-blinn-phong').toBlinnPhong <= 1.5,
-  },
+  costTarget(),
   {
     name: 'smoothed normals sigma 0 at least as fast as three computeVertexNormals',
     measured: `${sigma0Ratio.toFixed(2)}x its time (${n.medianMs.sigma0.toFixed(0)} vs ${n.medianMs.three.toFixed(0)} ms, ${n.triangles.toLocaleString('en')} tris)`,
@@ -551,7 +591,7 @@ results.targets = [
     pass: idleFrames === 0,
   },
 ];
-results.targets.push(...startupTargets(results.startup), ...uploadTargets(results.uploads));
+results.targets.push(...startupTargets(results.startup), ...uploadTargets(results.uploads), ...bigMeshTargets(results.bigMesh));
 results.seconds = (performance.now() - startedAt) / 1000;
 
 // ---------- print ----------
@@ -592,6 +632,7 @@ for (const v of [...results.variants].sort((a, b) => a.name.localeCompare(b.name
 
 printStartup(results.startup, log);
 printUploads(results.uploads, log);
+printBigMesh(results.bigMesh, log);
 
 log(`\n## Bundle (${results.bundle.dist}), gzip -9`);
 log('chunk                                              raw kB   gzip kB');
