@@ -180,7 +180,13 @@ const num = (folder: ParamBase['folder'], label: string, min: number, max: numbe
 const color = (folder: ParamBase['folder'], label: string, help: string): ColorParam => ({ kind: 'color', folder, label, help });
 
 export const SETTINGS_SCHEMA: { readonly [K in ParameterKey]: ParamSpec } = {
-  mode: { kind: 'enum', folder: 'Model', label: 'mode', options: MODE_IDS, help: 'Shading style or diagnostic view (keys 0-9 and L; R and C for the peer methods).' },
+  mode: {
+    kind: 'enum',
+    folder: 'Model',
+    label: 'mode',
+    options: MODE_IDS,
+    help: 'Shading style or diagnostic view (keys 0-9 and L; R and C for the peer methods).',
+  },
   model: {
     kind: 'enum',
     folder: 'Model',

@@ -23,14 +23,7 @@ export const MODE_IDS = [
 export type ModeId = (typeof MODE_IDS)[number];
 
 export type ShadingStyle =
-  | 'lambert'
-  | 'blinn-phong'
-  | 'toon'
-  | 'gooch'
-  | 'normal-view'
-  | 'curvature-view'
-  | 'radiance-scaling'
-  | 'screen-space-cavity';
+  'lambert' | 'blinn-phong' | 'toon' | 'gooch' | 'normal-view' | 'curvature-view' | 'radiance-scaling' | 'screen-space-cavity';
 
 export interface ModeInfo {
   id: ModeId;
