@@ -64,7 +64,7 @@ void main() {
   SurfaceShading surface = shadeSurface(vNormal, interpolatedSmoothNormal, facing, vViewPosition, modelRadius, lightDirection, 0.0);
 
 #if defined(MEASURE_PROBE)
-  fragColor = probeValues(surface.normal, surface.smoothedNormal, surface.shadedNormal, surface.curvatureOfNormal, surface.curvature, surface.curvatureP);
+  fragColor = probeValues(surface.normal, surface.smoothedNormal, surface.shadedNormal, surface.curvatureOfNormal, surface.curvature, surface.curvatureP, surface.peerCurvature, surface.peerFactor);
 #elif defined(MEASURE_CURVATURE) && defined(USE_CURVATURE)
   fragColor = vec4(surface.curvature, curvatureValid, 0.0, 1.0);
 #elif defined(MEASURE_POSITION)

@@ -4,6 +4,7 @@
 // quantised delta_d, Gooch the blend weight t).
 //   0: (n, 1)            1: (n_s, k of n)        2: (n', k of n')
 //   3: (delta of n, delta of n', P, G(delta of n', P))
+//   4: (a peer method's c, its factor, 0, 1)
 
 uniform int probeOutput;
 
@@ -18,8 +19,9 @@ float probeDelta(vec3 normal) {
 #endif
 }
 
-vec4 probeValues(vec3 normal, vec3 smoothedNormal, vec3 sharpenedNormal, float curvatureOfNormal, float curvatureOfSharpened, float P) {
+vec4 probeValues(vec3 normal, vec3 smoothedNormal, vec3 sharpenedNormal, float curvatureOfNormal, float curvatureOfSharpened, float P, float peerCurvature, float peerFactor) {
   if (probeOutput == 0) return vec4(normal, 1.0);
+  if (probeOutput == 4) return vec4(peerCurvature, peerFactor, 0.0, 1.0);
   if (probeOutput == 1) return vec4(smoothedNormal, curvatureOfNormal);
   if (probeOutput == 2) return vec4(sharpenedNormal, curvatureOfSharpened);
   float delta = probeDelta(sharpenedNormal);

@@ -41,9 +41,11 @@ struct SurfaceShading {
   vec3 normal;             // n, turned towards the viewer
   vec3 smoothedNormal;     // n_s (n without sharpening)
   vec3 shadedNormal;       // n' (n without sharpening)
-  float curvature;         // of n' (0 where the variant has no curvature); a peer method's own
+  float curvature;         // of n' (0 where the variant has no curvature)
   float curvatureOfNormal; // of n (MEASURE_PROBE only, else 0)
   float curvatureP;        // P (0 without reflectance scaling)
+  float peerCurvature;     // a peer method's own screen-space curvature c (0 in the paper's modes)
+  float peerFactor;        // what it scales by: radiance scaling's warp, the cavity's c + 1 (else 1)
   vec3 color;              // unclamped
 };
 
@@ -62,6 +64,8 @@ SurfaceShading surfaceNormals(vec3 interpolatedNormal, vec3 interpolatedSmoothNo
   surface.curvature = 0.0;
   surface.curvatureOfNormal = 0.0;
   surface.curvatureP = 0.0;
+  surface.peerCurvature = 0.0;
+  surface.peerFactor = 1.0;
   surface.color = vec3(0.0);
   return surface;
 }
@@ -107,11 +111,14 @@ SurfaceShading shadeSurface(vec3 interpolatedNormal, vec3 interpolatedSmoothNorm
 #elif defined(STYLE_CURVATURE_VIEW)
   surface.color = divergingColor(surface.curvature / curvatureRange);
 #elif defined(STYLE_RADIANCE_SCALING)
-  surface.curvature = radianceScalingCurvature();
-  surface.color = radianceScalingShading(n, lightDir, surface.curvature);
+  surface.peerCurvature = radianceScalingCurvature();
+  surface.peerFactor = radianceWarp(max(dot(n, lightDir), 0.0), surface.peerCurvature);
+  surface.color = radianceScalingShading(n, lightDir, surface.peerCurvature);
 #elif defined(STYLE_SCREEN_SPACE_CAVITY)
-  surface.curvature = screenSpaceCavity();
-  surface.color = blinnPhongShading(n, lightDir, viewDirection) * (surface.curvature + 1.0);
+  surface.peerCurvature = screenSpaceCavity();
+  // valleys above 1.19 make c < -1; Blender's framebuffer then clamps the colour to 0, so do we
+  surface.peerFactor = max(surface.peerCurvature + 1.0, 0.0);
+  surface.color = blinnPhongShading(n, lightDir, viewDirection) * surface.peerFactor;
 #endif
   return surface;
 }

@@ -62,6 +62,9 @@ export interface ProbeReading {
   curvatureMapping: number;
   /** G(delta of n', P) */
   reflectanceScale: number;
+  /** A peer method's own screen-space curvature c, and what it scales by (0 and 1 in the paper's modes). */
+  peerCurvature: number;
+  peerFactor: number;
 }
 
 type Listeners = { [K in keyof AppEvents]: Set<AppEvents[K]> };
@@ -376,7 +379,7 @@ export class ShadingApp {
       this.updateLight();
       this.renderDepthGradientPass(variant, size.x, size.y, viewport);
       this.mesh.material = this.materials.material(variant);
-      values = renderFloatPixel(this.renderer, this.scene, this.camera, { width: size.x, height: size.y, viewport }, pixel, 4, (index) => {
+      values = renderFloatPixel(this.renderer, this.scene, this.camera, { width: size.x, height: size.y, viewport }, pixel, 5, (index) => {
         this.materials.uniforms.probeOutput.value = index;
       });
     } finally {
@@ -387,7 +390,7 @@ export class ShadingApp {
       this.meshes.attach(shown, this.settings);
       this.requestRender();
     }
-    const [normal, smoothed, sharpened, shading] = values;
+    const [normal, smoothed, sharpened, shading, peer] = values;
     const triple = (v: Float32Array): [number, number, number] => [v[0], v[1], v[2]];
     return {
       side: this.settings.compare === 'off' ? null : view.side,
@@ -402,6 +405,8 @@ export class ShadingApp {
       deltaOfSharpened: shading[1],
       curvatureMapping: shading[2],
       reflectanceScale: shading[3],
+      peerCurvature: peer[0],
+      peerFactor: peer[1],
     };
   }
 

@@ -4,7 +4,7 @@
  */
 import type { ProbeReading } from '../app/ShadingApp.ts';
 import type { Settings } from '../settings/Settings.ts';
-import { modeInfo, scalesReflectance } from '../settings/modes.ts';
+import { isPeerMethod, modeInfo, scalesReflectance } from '../settings/modes.ts';
 import { sideSettings } from '../settings/compareSides.ts';
 
 export interface ProbeLine {
@@ -49,11 +49,24 @@ export function probeLines(reading: ProbeReading, appSettings: Settings): ProbeL
     { label: `P = (${number(lambdaCurv)} |k(n′)|)^${number(settings.alpha)}`, value: number(reading.curvatureMapping) },
     { label: 'G(δ(n′), P)', value: number(reading.reflectanceScale) },
   ];
+  if (info.style === 'radiance-scaling') {
+    lines.push(
+      { label: 'c, radiance-scaling curvature', value: number(reading.peerCurvature) },
+      { label: 'σ(ρ_d, c), its scaling of ρ_d', value: number(reading.peerFactor) },
+    );
+  } else if (info.style === 'screen-space-cavity') {
+    lines.push(
+      { label: 'c, cavity curvature', value: number(reading.peerCurvature) },
+      { label: 'c + 1, its factor on the colour', value: number(reading.peerFactor) },
+    );
+  }
   lines.push({
     label: 'this mode uses',
-    value: info.enhanced
-      ? `n′${info.style === 'curvature-view' ? ', k(n′)' : ''}${gUsed ? ' and G' : info.style === 'normal-view' || info.style === 'curvature-view' ? '' : ', not G (G applies to Blinn-Phong only)'}`
-      : `n${info.style === 'curvature-view' ? ' and k(n)' : ' and δ(n)'}; the enhanced values show its enhanced form`,
+    value: isPeerMethod(reading.mode)
+      ? "n and its own screen-space c; n_s, n', k, P and G above are the paper's at this pixel, for comparison"
+      : info.enhanced
+        ? `n′${info.style === 'curvature-view' ? ', k(n′)' : ''}${gUsed ? ' and G' : info.style === 'normal-view' || info.style === 'curvature-view' ? '' : ', not G (G applies to Blinn-Phong only)'}`
+        : `n${info.style === 'curvature-view' ? ' and k(n)' : ' and δ(n)'}; the enhanced values show its enhanced form`,
   });
   return lines;
 }

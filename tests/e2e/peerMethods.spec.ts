@@ -214,3 +214,25 @@ test('?preset=compare-methods opens the paper side by side with radiance scaling
   expect(largest(preset.left, cavityLeft.left)).toBeGreaterThan(20);
   expect(log.errors).toEqual([]);
 });
+
+test("the pixel probe shows a peer method's own c and factor, beside the paper's values", async ({ page }) => {
+  const log = await openApp(page, 'model=sphere&mode=screen-space-cavity');
+  const cavity = (await page.evaluate(() => window.shading.probe(400, 300)))!;
+  expect(cavity.covered).toBe(true);
+  expect(cavity.peerCurvature).toBeGreaterThan(0); // the sphere is convex
+  expect(cavity.peerFactor).toBeCloseTo(1 + cavity.peerCurvature, 6);
+  await expect(page.locator('.pixel-probe')).toContainText('c, cavity curvature');
+
+  await page.evaluate(() => window.shading.set({ mode: 'radiance-scaling' }));
+  const radiance = (await page.evaluate(() => window.shading.probe(400, 300)))!;
+  expect(radiance.peerCurvature).toBeGreaterThan(0);
+  // lit (rho_d above a = 0.1) and convex: the scaling function brightens
+  expect(radiance.deltaOfNormal).toBeGreaterThan(0.1);
+  expect(radiance.peerFactor).toBeGreaterThan(1);
+  await expect(page.locator('.pixel-probe')).toContainText('radiance-scaling curvature');
+
+  await page.evaluate(() => window.shading.set({ mode: 'blinn-phong' }));
+  const paper = (await page.evaluate(() => window.shading.probe(400, 300)))!;
+  expect([paper.peerCurvature, paper.peerFactor]).toEqual([0, 1]);
+  expect(log.errors).toEqual([]);
+});

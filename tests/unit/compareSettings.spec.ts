@@ -70,6 +70,8 @@ const READING: ProbeReading = {
   deltaOfSharpened: 0.6,
   curvatureMapping: 0.0144,
   reflectanceScale: 0.59,
+  peerCurvature: 0,
+  peerFactor: 1,
 };
 
 test('the probe readout names each quantity with the live parameters of the probed side', () => {
