@@ -6,6 +6,10 @@
 import { MODE_IDS, type ModeId } from './modes.ts';
 import { TEST_SURFACE_IDS } from '../geometry/curvatureTestSurfaces.ts';
 import { CREASE_MODES, type CreaseMode } from '../geometry/creaseChoice.ts';
+import { color, num, type ParamSpec } from './parameterSpec.ts';
+import type { SideOverrides } from './sideParameters.ts';
+
+export type { ParamSpec } from './parameterSpec.ts';
 
 export const MODEL_IDS = ['bumpy', 'bunny', ...TEST_SURFACE_IDS] as const;
 export type ModelId = (typeof MODEL_IDS)[number];
@@ -95,89 +99,10 @@ export interface Settings {
   background: HexColor;
 }
 
-/**
- * What each side of a comparison may set for itself: every shading parameter. The model,
- * camera, light and background are shared, so that both sides show the same view.
- */
-export const SIDE_PARAMETER_KEYS = [
-  'sigma',
-  'lambdaSharp',
-  'lambdaCurv',
-  'linkLambdas',
-  'alpha',
-  'curvatureMethod',
-  'hessianForeshortening',
-  'curvatureRange',
-  'reflectanceScaling',
-  'radianceEnhancement',
-  'radianceInvert',
-  'cavityRidge',
-  'cavityValley',
-  'ka',
-  'kd',
-  'ks',
-  'shininess',
-  'ambientColor',
-  'diffuseColor',
-  'specularColor',
-  'toonQ',
-  'toonR',
-  'toonAmbientWeight',
-  'toonDiffuseWeight',
-  'toonBand1',
-  'toonBand2',
-  'toonBand3',
-  'toonColor1',
-  'toonColor2',
-  'toonColor3',
-  'toonColor4',
-  'goochSurface',
-  'goochWarm',
-  'goochCool',
-  'goochA',
-  'goochB',
-  'goochWarmOnLit',
-] as const satisfies readonly (keyof Settings)[];
-export type SideParameterKey = (typeof SIDE_PARAMETER_KEYS)[number];
-export type SideOverrides = Partial<Pick<Settings, SideParameterKey>>;
+export { SIDE_PARAMETER_KEYS, type SideParameterKey, type SideOverrides } from './sideParameters.ts';
 
 /** The settings that are single parameters (everything but the left side's overrides). */
 export type ParameterKey = Exclude<keyof Settings, 'left'>;
-
-interface ParamBase {
-  label: string;
-  /** What it does, in the method's terms: tooltips and README. */
-  help: string;
-  folder: 'Model' | 'Compare' | 'Enhancement' | 'Peer methods' | 'Blinn-Phong' | 'Toon' | 'Gooch' | 'Light & view';
-}
-export interface NumberParam extends ParamBase {
-  kind: 'number';
-  min: number;
-  max: number;
-  step: number;
-}
-export interface EnumParam extends ParamBase {
-  kind: 'enum';
-  options: readonly string[];
-}
-export interface BooleanParam extends ParamBase {
-  kind: 'boolean';
-}
-export interface ColorParam extends ParamBase {
-  kind: 'color';
-}
-export type ParamSpec = NumberParam | EnumParam | BooleanParam | ColorParam;
-
-const num = (folder: ParamBase['folder'], label: string, min: number, max: number, step: number, help: string): NumberParam => ({
-  kind: 'number',
-  folder,
-  label,
-  min,
-  max,
-  step,
-  help,
-});
-const color = (folder: ParamBase['folder'], label: string, help: string): ColorParam => ({ kind: 'color', folder, label, help });
 
 export const SETTINGS_SCHEMA: { readonly [K in ParameterKey]: ParamSpec } = {
   mode: {
