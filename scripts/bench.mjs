@@ -26,6 +26,7 @@ import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
 import { cpus } from 'node:os';
 import { chromiumPath, swiftShaderArgs } from './chromium.mjs';
+import { installSettledEvaluate } from './settledEvaluate.mjs';
 import { MODE_IDS } from './modeIds.mjs';
 import { INITIAL_JS_BUDGET_GZIP, measureStartup, printStartup, startupTargets } from './benchStartup.mjs';
 import { measureUploads, printUploads, uploadTargets } from './benchUploads.mjs';
@@ -312,6 +313,7 @@ results.curvature = {
 
 // ---------- browser ----------
 const browser = await chromium.launch({ executablePath: chromiumPath, args: swiftShaderArgs });
+await installSettledEvaluate(browser);
 const pageErrors = [];
 async function benchPage(context, width, height) {
   const page = await context.newPage();

@@ -273,6 +273,7 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const { createServer } = await import('node:net');
   const { dirname, resolve } = await import('node:path');
   const { chromiumPath, swiftShaderArgs } = await import('./chromium.mjs');
+  const { installSettledEvaluate } = await import('./settledEvaluate.mjs');
   const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
   const argv = process.argv.slice(2);
   const option = (name, fallback) => (argv.includes(`--${name}`) ? argv[argv.indexOf(`--${name}`) + 1] : fallback);
@@ -305,6 +306,7 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
     }
   }
   const browser = await chromium.launch({ executablePath: chromiumPath, args: swiftShaderArgs });
+  await installSettledEvaluate(browser);
   const errors = [];
   try {
     const result = await measureBigMesh(browser, baseUrl, {

@@ -231,6 +231,7 @@ if (import.meta.url === pathToFileURL(process.argv[1]).href) {
   const { createServer } = await import('node:net');
   const { dirname, resolve } = await import('node:path');
   const { chromiumPath, swiftShaderArgs } = await import('./chromium.mjs');
+  const { installSettledEvaluate } = await import('./settledEvaluate.mjs');
   const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
   const argv = process.argv.slice(2);
   const option = (name, fallback) => (argv.includes(`--${name}`) ? argv[argv.indexOf(`--${name}`) + 1] : fallback);
@@ -263,6 +264,7 @@ if (import.meta.url === pathToFileURL(process.argv[1]).href) {
     }
   }
   const browser = await chromium.launch({ executablePath: chromiumPath, args: swiftShaderArgs });
+  await installSettledEvaluate(browser);
   const errors = [];
   try {
     const stages = argv.includes('--stages');

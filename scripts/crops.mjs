@@ -13,6 +13,7 @@ import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { PNG } from 'pngjs';
 import { chromiumPath, swiftShaderArgs } from './chromium.mjs';
+import { installSettledEvaluate } from './settledEvaluate.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const i = process.argv.indexOf('--base-url');
@@ -49,6 +50,8 @@ if (!baseUrl) {
 }
 
 const browser = await chromium.launch({ executablePath: chromiumPath, args: swiftShaderArgs });
+
+await installSettledEvaluate(browser);
 
 async function picture(query) {
   const page = await browser.newPage({ viewport: { width: 800, height: 600 }, deviceScaleFactor: 1 });

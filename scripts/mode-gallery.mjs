@@ -2,6 +2,7 @@
 // Usage: node scripts/mode-gallery.mjs <base-url> <query> <out.png>
 import { chromium } from '@playwright/test';
 import { chromiumPath, swiftShaderArgs } from './chromium.mjs';
+import { installSettledEvaluate } from './settledEvaluate.mjs';
 import { MODE_IDS } from './modeIds.mjs';
 import { mkdtempSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
@@ -11,6 +12,7 @@ import { tmpdir } from 'node:os';
 const [base, query, out] = process.argv.slice(2);
 const modes = MODE_IDS;
 const browser = await chromium.launch({ executablePath: chromiumPath, args: swiftShaderArgs });
+await installSettledEvaluate(browser);
 const page = await browser.newPage({ viewport: { width: 480, height: 400 } });
 page.on('console', (m) => {
   if (m.type() === 'error' || m.type() === 'warning') console.log(`[${m.type()}] ${m.text()}`);

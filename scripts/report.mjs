@@ -14,6 +14,7 @@ import { createServer } from 'node:net';
 import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromiumPath, swiftShaderArgs } from './chromium.mjs';
+import { installSettledEvaluate } from './settledEvaluate.mjs';
 import { headlineTable, withHeadline } from './report/readmeHeadline.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
@@ -60,6 +61,8 @@ if (!baseUrl) {
 }
 
 const browser = await chromium.launch({ executablePath: chromiumPath, args: swiftShaderArgs });
+
+await installSettledEvaluate(browser);
 try {
   const context = await browser.newContext({ viewport: { width: 1000, height: 900 } });
   // the shared scans, from the models folder (never copied into the repository)

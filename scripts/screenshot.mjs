@@ -2,9 +2,11 @@
 // Usage: node scripts/screenshot.mjs <url> <out.png> [width height]
 import { chromium } from '@playwright/test';
 import { chromiumPath, swiftShaderArgs } from './chromium.mjs';
+import { installSettledEvaluate } from './settledEvaluate.mjs';
 
 const [url, out, width = '800', height = '600'] = process.argv.slice(2);
 const browser = await chromium.launch({ executablePath: chromiumPath, args: swiftShaderArgs });
+await installSettledEvaluate(browser);
 const page = await browser.newPage({ viewport: { width: Number(width), height: Number(height) } });
 page.on('console', (m) => console.log(`[${m.type()}] ${m.text()}`));
 page.on('pageerror', (e) => console.log(`[pageerror] ${e.message}`));

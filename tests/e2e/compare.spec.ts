@@ -1,4 +1,4 @@
-import { test, expect } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { openApp, snapshotPixels, columnsDifference } from './support/appPage.ts';
 
 test('split view: plain style left of the divider, enhanced right, labelled, sharing camera and light', async ({ page }) => {

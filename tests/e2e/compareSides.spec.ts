@@ -1,4 +1,4 @@
-import { test, expect } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { openApp, snapshotPixels, compareImages, expectCleanConsole, type Pixels, columnsDifference } from './support/appPage.ts';
 import { divergingColor } from '../../src/render/divergingColormap.ts';
 

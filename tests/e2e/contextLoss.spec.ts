@@ -1,4 +1,4 @@
-import { test, expect } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { openApp, snapshotPixels, compareImages } from './support/appPage.ts';
 
 test('the app survives WebGL context loss and comes back with the same state and picture', async ({ page }) => {

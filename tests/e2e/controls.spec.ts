@@ -1,4 +1,4 @@
-import { test, expect } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { openApp, snapshotPixels, compareImages, expectCleanConsole } from './support/appPage.ts';
 
 test('moving a GUI control changes the picture and the settings', async ({ page }) => {

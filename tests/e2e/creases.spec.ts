@@ -7,7 +7,8 @@
  * positions alone (measure('position')), which do not depend on the setting under test.
  * Skipped, naming the folder, where fandisk is absent.
  */
-import { test, expect, type Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
 import { dirname, resolve } from 'node:path';

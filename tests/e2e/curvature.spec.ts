@@ -1,4 +1,4 @@
-import { test, expect } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { openApp } from './support/appPage.ts';
 import { curvatureStats } from './support/curvatureSamples.ts';
 import { TORUS_MAJOR as TORUS_MAJOR_RADIUS, TORUS_MINOR as TORUS_MINOR_RADIUS } from '../../src/models/curvatureTestSurfaces.ts';

@@ -1,4 +1,5 @@
-import { test, expect, type Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { serveBuiltApp } from './support/staticServer.ts';
 
 // The host page (embed-example.html) is served from a second port, so the app in its

@@ -1,4 +1,5 @@
-import { test, expect, type Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { createServer } from 'node:http';
 import { writeFileSync } from 'node:fs';
 import { pathToFileURL } from 'node:url';

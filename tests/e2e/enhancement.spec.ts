@@ -1,4 +1,4 @@
-import { test, expect } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { openApp, snapshotPixels, compareImages } from './support/appPage.ts';
 
 const pairs = [

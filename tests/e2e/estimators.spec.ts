@@ -1,4 +1,4 @@
-import { test, expect } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { openApp } from './support/appPage.ts';
 import { ESTIMATORS } from '../../src/report/sweep.ts';
 import { TORUS_MAJOR, TORUS_MINOR } from '../../src/models/curvatureTestSurfaces.ts';

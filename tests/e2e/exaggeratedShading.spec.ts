@@ -3,7 +3,8 @@
  * pixel facts read back as floats, its per-scale attributes only while shown, the clamp of
  * the number of scales, and its probe values.
  */
-import { test, expect, type Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { openApp, canvasHalves, largestDifference } from './support/appPage.ts';
 import type { Settings } from '../../src/settings/Settings.ts';
 import { MAX_EXAGGERATED_SCALES } from '../../src/settings/modes.ts';

@@ -3,7 +3,8 @@
  * Each export is saved through the panel's Export folder and caught as a download; the
  * PNG is decoded with pngjs and its text chunks read back.
  */
-import { test, expect, type Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { PNG } from 'pngjs';
 import { readFile } from 'node:fs/promises';
 import { writeFileSync } from 'node:fs';

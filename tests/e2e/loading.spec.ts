@@ -4,7 +4,8 @@
  * previous model stays and renders, URLs (cache, 404, CORS, offline, non-http), the
  * progress bar on a slow download, and cancellation by a newer model.
  */
-import { test, expect, type Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import { openApp } from './support/appPage.ts';

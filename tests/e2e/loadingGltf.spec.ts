@@ -4,7 +4,8 @@
  * uncompressed original, with decoders that come from the app's own origin; a .gltf
  * dropped or picked together with its .bin loads, a missing .bin is named.
  */
-import { test, expect, type Page, type BrowserContext } from '@playwright/test';
+import type { Page, BrowserContext } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';

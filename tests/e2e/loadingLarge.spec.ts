@@ -4,7 +4,8 @@
  * and memory are measured and printed. Files above the limits are refused with a message
  * naming the limit, before they are read.
  */
-import { test, expect, type Browser, type Page } from '@playwright/test';
+import type { Browser, Page } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { openApp, pictureDifference } from './support/appPage.ts';
 import { finishedLoads, shownMessages, waitForNextLoad, writePlyBinary } from './support/badInputCorpus.ts';

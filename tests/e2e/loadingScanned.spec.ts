@@ -3,7 +3,7 @@
  * each loads and renders in every mode; loading the armadillo never blocks the main thread
  * for more than 100 ms (long-task timing). Skipped, naming the folder, where it is absent.
  */
-import { test, expect } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { existsSync, readFileSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';

@@ -1,4 +1,5 @@
-import { test, expect, type Page, type Frame } from '@playwright/test';
+import type { Page, Frame } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { PNG } from 'pngjs';
 import { readFileSync, readdirSync } from 'node:fs';
 import { createServer } from 'node:http';

@@ -3,7 +3,8 @@
  * triangle each pixel shows, and the report-only `analytic` estimator gives each test
  * surface's closed-form curvature per pixel (refused for any other model).
  */
-import { test, expect, type Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { openApp } from './support/appPage.ts';
 import { builtinModel } from '../../src/models/builtinModels.ts';
 import { prepareMesh } from '../../src/geometry/prepareMesh.ts';

@@ -1,4 +1,4 @@
-import { test, expect } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { MODE_IDS } from '../../src/settings/modes.ts';
 import { openApp, snapshotPixels, compareImages, expectCleanConsole, type Pixels } from './support/appPage.ts';
 

@@ -3,7 +3,8 @@
  * are) so that it stands on screen, and "frame" views it from a 3/4 angle. The test model is
  * a pedestal made here: a wide slab at z in [0, 0.3] under a tall column up to z = 2.3.
  */
-import { test, expect, type Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { openApp, expectCleanConsole } from './support/appPage.ts';
 import { dropFile, writeObj, type MeshData } from './support/badInputCorpus.ts';
 

@@ -3,7 +3,8 @@
  * in src/settings/applicability.ts, checked against the shaders in tests/unit). Here: the
  * panel's DOM as a user sees it, while the URL and the API keep accepting every key.
  */
-import { test, expect, type Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { openApp, expectCleanConsole } from './support/appPage.ts';
 import { dropFile, writeObj } from './support/badInputCorpus.ts';
 import { createSphere } from '../../src/models/analyticSurfaces.ts';

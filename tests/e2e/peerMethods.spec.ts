@@ -2,7 +2,8 @@
  * The peer methods (issue 13): radiance scaling (Vergne et al. 2010, as MeshLab ships it) and
  * Blender's screen-space cavity, as pixel facts against their base shading, read back as floats.
  */
-import { test, expect, type Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { afterRestDelay, openApp, canvasHalves, largestDifference } from './support/appPage.ts';
 import { chooseFile, writeObj, type MeshData } from './support/badInputCorpus.ts';
 import { TORUS_MAJOR, TORUS_MINOR } from '../../src/models/curvatureTestSurfaces.ts';

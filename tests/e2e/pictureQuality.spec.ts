@@ -4,7 +4,8 @@
  * <= 1.05 and facet contrast <= 1.15 (src/report/pictureQuality.ts) on bumpy and on the
  * built-in bunny. The shape-operator estimator (the default before issue 11) fails both.
  */
-import { test, expect, type Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { openApp } from './support/appPage.ts';
 import { facetContrast, quadBlockiness, type ScalarImage, type TriangleImage } from '../../src/report/pictureQuality.ts';
 import { OCCLUSION_JUMP_PIXELS } from '../../src/report/pictureQualitySweep.ts';

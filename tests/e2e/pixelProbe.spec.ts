@@ -1,4 +1,4 @@
-import { test, expect } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { openApp, expectCleanConsole } from './support/appPage.ts';
 
 test("the probe at the centre of a sphere facing the camera reads n = (0, 0, 1), k = 1 and the method's P and G", async ({ page }) => {

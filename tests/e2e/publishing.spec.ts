@@ -4,7 +4,7 @@
  * (not Vite) that sends the headers the guide recommends; the app, a permalink and an embed
  * load from there and draw what they draw on the test server's root.
  */
-import { test, expect } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { PNG } from 'pngjs';
 import { serveBuiltApp, type StaticServer } from './support/staticServer.ts';
 import { compareImages, expectCleanConsole, openApp, snapshotPixels, type Pixels } from './support/appPage.ts';

@@ -1,4 +1,4 @@
-import { test, expect } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { openApp, waitForStillFrame } from './support/appPage.ts';
 
 type Resources = { geometries: number; textures: number; programs: number; attributes: string[]; depthGradientPass: boolean };

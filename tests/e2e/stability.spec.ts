@@ -3,7 +3,8 @@
  * the real chunks (shaders/chunks/ via the kernels in shaders/tests/) on grids of extreme
  * inputs into RGBA32F targets and the tests read the floats back (NaN and Inf included).
  */
-import { test, expect, type Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { MODE_IDS, type ModeId } from '../../src/settings/modes.ts';
 import { shaderVariant } from '../../src/render/shaderVariant.ts';
 import type { KernelRequest } from '../../src/stability/gpuHarness.ts';

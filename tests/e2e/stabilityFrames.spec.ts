@@ -8,7 +8,8 @@
  * value (its term weights times the largest colour channel; > 1 is legitimate when
  * ka + kd + ks > 1 and is clipped by the display's clamp to [0, 1]).
  */
-import { test, expect, type Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { MODE_IDS, type ModeId } from '../../src/settings/modes.ts';
 import type { Settings } from '../../src/settings/Settings.ts';
 import { DEFAULT_SETTINGS } from '../../src/settings/presets.ts';

@@ -1,4 +1,5 @@
-import { test, expect, type Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { PNG } from 'pngjs';
 
 // Issue 14, progressive first frame: the plain picture as soon as positions and normals

@@ -3,7 +3,8 @@
  * then nothing while idle. Pictures are screenshots of the canvas (what the screen shows),
  * the 1x one taken while the mouse still holds the orbit, the still one after release.
  */
-import { test, expect, type Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { PNG } from 'pngjs';
 import { writeFileSync } from 'node:fs';
 import {

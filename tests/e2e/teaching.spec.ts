@@ -2,7 +2,8 @@
  * For teaching: the equations panel with the live values, touch (orbit and pinch) and a
  * layout that holds from a 320-px iframe to a 4K projector.
  */
-import { test, expect, type Frame, type Page } from '@playwright/test';
+import type { Frame, Page } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { openApp, snapshotPixels, compareImages, waitForPageUi, type Pixels } from './support/appPage.ts';
 
 const equationsBody = (page: Page) => page.locator('.equations-panel__body');

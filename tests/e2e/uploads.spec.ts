@@ -1,4 +1,5 @@
-import { test, expect, type Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { openApp, waitForStillFrame } from './support/appPage.ts';
 import { countUploads, ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER, type Uploads } from '../../scripts/uploadCounter.mjs';
 

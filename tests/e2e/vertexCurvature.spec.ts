@@ -3,7 +3,8 @@
  * fragment as (1 + lambda) K(n) - lambda K(n_s); vertex-exact, the tensor of the sharpened
  * vertex normals, is what it approximates.
  */
-import { test, expect, type Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { openApp } from './support/appPage.ts';
 import { curvatureStats } from './support/curvatureSamples.ts';
 

@@ -1,4 +1,4 @@
-import { test, expect } from '@playwright/test';
+import { test, expect } from './support/test.ts';
 import { openApp, snapshotPixels, pixelAt } from './support/appPage.ts';
 
 test('normal view: the centre of a sphere facing the camera is (0.5, 0.5, 1.0)', async ({ page }) => {
