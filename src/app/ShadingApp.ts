@@ -355,13 +355,11 @@ export class ShadingApp {
     return this.compareVariant ? [this.variant, this.compareVariant] : [this.variant];
   }
 
-  /** Pushes the whole state into three.js objects: uniforms, variant, transforms, camera. */
+  /** Pushes the whole state into three.js objects: variants, attributes, transforms, camera (each draw writes the uniforms). */
   private applyAll(): void {
     const s = this.settings;
-    this.materials.update(s);
     ({ variant: this.variant, compareVariant: this.compareVariant } = this.variants.shown(s));
     this.meshes.attach(this.shownVariants(), s);
-    if (this.materials.canMake(this.variant)) this.mesh.material = this.materials.material(this.variant); // else draw() waits for the late chunk
     this.view.place(s, this.meshes.info);
     this.cameraRig.apply(s, this.worldRadius());
     if (!this.lateChunk.modules && this.needsLate())

@@ -2,7 +2,8 @@
  * Reading the view back, drawn off screen with the variant of a measurement: a float image
  * of colour, curvature, object position or triangle ids (tests, the report, the stability
  * harness), and the pixel probe's values at one canvas point, for the comparison side that
- * point shows. The mesh's attributes and uniforms are what the shown view had afterwards.
+ * point shows. A read-back sets the mesh up as any draw does (ViewRenderer.prepareMesh), so
+ * nothing is put back after it but the attributes only it needed.
  * Part of the late chunk (lateModules.ts), as the read-backs are.
  */
 import * as THREE from 'three';
@@ -96,28 +97,25 @@ export class ViewReadback {
       const source = this.meshes.info ?? { positions: new Float32Array(0), indices: new Uint32Array(0) };
       return renderTriangleIdImage(
         this.renderer,
-        this.view.scene,
         this.camera,
         this.mesh,
         source,
-        this.materials.uniforms.modelRadius.value,
+        this.materials.shared.modelRadius.value as number,
         targetWidth,
         targetHeight,
       );
     }
-    const previous = this.mesh.material;
     const variant = options.analyticCurvature
       ? shaderVariant(this.host.settings(), kind, { analyticSurface: this.preparation.testSurface() })
       : await this.variants.whenReady(this.host.settings(), kind);
+    const [settings, shown] = [this.host.settings(), this.host.shownVariants()];
     try {
-      this.meshes.attach([...this.host.shownVariants(), variant], this.host.settings());
-      this.view.updateLight(this.host.settings());
-      this.view.renderDepthGradientPass(variant, this.host.shownVariants(), targetWidth, targetHeight);
-      this.mesh.material = this.materials.material(variant);
+      this.meshes.attach([...shown, variant], settings);
+      this.view.updateLight(settings);
+      this.view.prepareMesh('right', settings, variant, { shown, width: targetWidth, height: targetHeight });
       return renderToFloatImage(this.renderer, this.view.scene, this.camera, targetWidth, targetHeight);
     } finally {
-      this.mesh.material = previous;
-      this.meshes.attach(this.host.shownVariants(), this.host.settings());
+      this.meshes.attach(shown, settings);
     }
   }
 
@@ -162,22 +160,16 @@ export class ViewReadback {
     const size = this.renderer.getDrawingBufferSize(new THREE.Vector2());
     const viewport = view.viewport.map((v) => Math.round(v * ratio)) as [number, number, number, number];
     const pixel = { x: Math.min(size.x - 1, Math.floor(x * ratio)), y: Math.max(0, size.y - 1 - Math.floor(y * ratio)) };
-    const previous = this.mesh.material;
     let values: Float32Array[];
     try {
       this.meshes.attach([...shown, variant], this.host.settings()); // a plain mode has no smoothed normals on the GPU
-      this.materials.update(settings);
       const camera = this.view.sideCamera(view);
       this.view.updateLight(this.host.settings());
-      this.view.renderDepthGradientPass(variant, shown, size.x, size.y, viewport, camera);
-      this.mesh.material = this.materials.material(variant);
+      this.view.prepareMesh(view.side, settings, variant, { shown, width: size.x, height: size.y, viewport, camera });
       values = renderFloatPixel(this.renderer, this.view.scene, camera, { width: size.x, height: size.y, viewport }, pixel, 5, (index) => {
-        this.materials.uniforms.probeOutput.value = index;
+        this.materials.shared.probeOutput.value = index; // only the probe's variants read it
       });
     } finally {
-      this.mesh.material = previous;
-      this.materials.uniforms.probeOutput.value = 0;
-      this.materials.update(this.host.settings());
       this.meshes.attach(shown, this.host.settings());
       this.host.requestRender();
     }

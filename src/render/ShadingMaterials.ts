@@ -1,10 +1,13 @@
 /**
- * One ShaderMaterial per shader variant, created on first use and kept (three.js then
- * keeps one compiled program per variant). All variants share one uniforms object, so a
- * parameter change is written once.
+ * One ShaderMaterial per shader variant and comparison side, created on first use and kept.
+ * Each side has uniforms of its own, written from that side's settings when it is drawn, so
+ * drawing one side never has to put the other's values back. The uniforms no setting drives
+ * (model radius, light, the depth-gradient buffer) are one object shared by both sides. The
+ * two sides' materials of a variant have the same source, so three.js links one program.
  */
 import * as THREE from 'three';
 import type { Settings } from '../settings/Settings.ts';
+import type { CompareSide } from '../settings/compareSides.ts';
 import { shadingStages } from './shaderSource.ts';
 import type { ShaderVariant } from './shaderVariant.ts';
 import { DIVERGING_COLORMAP } from './divergingColormap.ts';
@@ -16,21 +19,30 @@ export function hexToVector(hex: string, target = new THREE.Vector3()): THREE.Ve
 
 type UniformMap = Record<string, THREE.IUniform>;
 
-export class ShadingMaterials {
-  readonly uniforms: UniformMap = {
+/** The uniforms no setting drives: written by the renderer and its passes, the same for both sides. */
+function sharedUniforms(): UniformMap {
+  return {
     modelRadius: { value: 1 },
     /** The model radius in object-space units (the analytic estimator's closed forms are in them). */
     objectRadius: { value: 1 },
     lightDirection: { value: new THREE.Vector3(0, 0, 1) },
+    depthGradientMap: { value: null },
+    pixelFootprintPerDepth: { value: 1 },
+    viewportCentre: { value: new THREE.Vector2() },
+    pixelRatio: { value: 1 },
+    divergingColormap: { value: DIVERGING_COLORMAP.map(([r, g, b]) => new THREE.Vector3(r, g, b)) },
+    probeOutput: { value: 0 },
+  };
+}
+
+/** The uniforms update() writes from a side's settings. */
+function settingUniforms(): UniformMap {
+  return {
     lambdaSharp: { value: 0 },
     lambdaCurv: { value: 0 },
     alpha: { value: 1 },
     curvatureRange: { value: 1 },
     hessianForeshortening: { value: 0 },
-    depthGradientMap: { value: null },
-    pixelFootprintPerDepth: { value: 1 },
-    viewportCentre: { value: new THREE.Vector2() },
-    pixelRatio: { value: 1 },
     radianceEnhancement: { value: 0 },
     radianceInvert: { value: 1 },
     radianceLitSpheres: { value: 0 },
@@ -40,7 +52,6 @@ export class ShadingMaterials {
     exaggeration: { value: 0 },
     exaggeratedContribution: { value: 0 },
     exaggeratedSigma0: { value: 0 },
-    divergingColormap: { value: DIVERGING_COLORMAP.map(([r, g, b]) => new THREE.Vector3(r, g, b)) },
     ka: { value: 0 },
     kd: { value: 0 },
     ks: { value: 0 },
@@ -63,8 +74,20 @@ export class ShadingMaterials {
     goochA: { value: 0 },
     goochB: { value: 0 },
     goochWarmOnLit: { value: true },
-    probeOutput: { value: 0 },
   };
+}
+
+export class ShadingMaterials {
+  readonly shared: UniformMap = sharedUniforms();
+  private readonly sides: Record<CompareSide, UniformMap> = {
+    right: { ...this.shared, ...settingUniforms() },
+    left: { ...this.shared, ...settingUniforms() },
+  };
+
+  /** All the uniforms a side's materials read: its own and the shared ones. */
+  uniformsOf(side: CompareSide): UniformMap {
+    return this.sides[side];
+  }
 
   private readonly materials = new Map<string, THREE.ShaderMaterial>();
 
@@ -76,7 +99,7 @@ export class ShadingMaterials {
 
   /** Whether material(variant) can be made now: its shader chunks (and pass) have loaded. */
   canMake(variant: ShaderVariant): boolean {
-    return this.materials.has(variant.key) || this.stages(variant) !== null;
+    return this.materials.has(`right ${variant.key}`) || this.stages(variant) !== null;
   }
 
   private stages(variant: ShaderVariant): { vertexShader: string; fragmentShader: string } | null {
@@ -86,27 +109,28 @@ export class ShadingMaterials {
     return this.depthGradientFragmentShader === null ? null : { ...stages, fragmentShader: this.depthGradientFragmentShader };
   }
 
-  material(variant: ShaderVariant): THREE.ShaderMaterial {
-    let material = this.materials.get(variant.key);
+  material(variant: ShaderVariant, side: CompareSide = 'right'): THREE.ShaderMaterial {
+    const key = `${side} ${variant.key}`;
+    let material = this.materials.get(key);
     if (!material) {
       const stages = this.stages(variant);
       if (stages === null) throw new Error(`shader variant ${variant.key} needs the late modules, which have not loaded`);
       material = new THREE.ShaderMaterial({
-        name: `shading[${variant.key}]`,
+        name: side === 'right' ? `shading[${variant.key}]` : `shading[${variant.key}] left`,
         glslVersion: THREE.GLSL3,
         ...stages,
         defines: variant.defines,
-        uniforms: this.uniforms,
+        uniforms: this.sides[side],
         side: THREE.DoubleSide,
       });
-      this.materials.set(variant.key, material);
+      this.materials.set(key, material);
     }
     return material;
   }
 
-  /** Writes every setting-driven uniform. Cheap: a few dozen assignments. */
-  update(settings: Settings): void {
-    const u = this.uniforms;
+  /** Writes every setting-driven uniform of a side. Cheap: a few dozen assignments, done per draw. */
+  update(settings: Settings, side: CompareSide = 'right'): void {
+    const u = this.sides[side];
     u.lambdaSharp.value = settings.lambdaSharp;
     u.lambdaCurv.value = settings.lambdaCurv;
     u.alpha.value = settings.alpha;

@@ -7,7 +7,7 @@
  */
 import * as THREE from 'three';
 import type { Settings } from '../settings/Settings.ts';
-import { sideSettings } from '../settings/compareSides.ts';
+import { sideSettings, type CompareSide } from '../settings/compareSides.ts';
 import { hexToVector, type ShadingMaterials } from './ShadingMaterials.ts';
 import type { ShaderVariant } from './shaderVariant.ts';
 import { viewSpaceLightDirection } from './lightDirection.ts';
@@ -24,6 +24,16 @@ export interface ViewRequest {
   settings: Settings;
   variant: ShaderVariant;
   compareVariant: ShaderVariant | null;
+}
+
+/** Where the depth-gradient pass of a mesh draw goes: its size, the viewport of a side, the side's camera. */
+export interface DepthPassTarget {
+  /** The variants on screen: the pass is freed once none of them reads it. */
+  shown: readonly ShaderVariant[];
+  width: number;
+  height: number;
+  viewport?: [number, number, number, number];
+  camera?: THREE.PerspectiveCamera;
 }
 
 /** What exists on the GPU now: renderer.info counts, the mesh's vertex attributes, the passes alive. */
@@ -100,8 +110,7 @@ export class ViewRenderer {
     const size = this.drawingSize();
     this.updateDifferencePass(settings.compare === 'difference');
     if (!compareVariant) {
-      this.renderDepthGradientPass(variant, [variant], size.x, size.y);
-      this.mesh.material = this.materials.material(variant);
+      this.prepareMesh('right', settings, variant, { shown: [variant], width: size.x, height: size.y });
       this.renderer.render(this.scene, this.camera);
       return;
     }
@@ -120,8 +129,8 @@ export class ViewRenderer {
     upAxisRotation(settings.upAxis, this.mesh.quaternion);
     this.mesh.scale.setScalar(settings.modelScale);
     this.mesh.position.set(-cx, -cy, -cz).multiplyScalar(settings.modelScale).applyQuaternion(this.mesh.quaternion);
-    this.materials.uniforms.modelRadius.value = shown.radius * settings.modelScale;
-    this.materials.uniforms.objectRadius.value = shown.radius;
+    this.materials.shared.modelRadius.value = shown.radius * settings.modelScale;
+    this.materials.shared.objectRadius.value = shown.radius;
   }
 
   /** Where each side is drawn, in CSS pixels (comparisonViews). */
@@ -151,37 +160,36 @@ export class ViewRenderer {
       settings.lightElevation,
       settings.lightFollowsCamera,
       this.camera,
-      this.materials.uniforms.lightDirection.value,
+      this.materials.shared.lightDirection.value,
     );
   }
 
   /**
-   * Pass 1 of the Hessian estimator (and the peers' depth gradient), only while a variant
-   * needs it: freed once none of `shown` (the variants on screen) reads it.
+   * Sets the mesh up to be drawn on `side` as `settings` shade it with `variant`: the side's
+   * uniforms, the depth-gradient pass first where the variant reads it, then its material.
+   * Every draw and read-back sets all three, so nothing is put back afterwards.
    */
-  renderDepthGradientPass(
-    variant: ShaderVariant,
-    shown: readonly ShaderVariant[],
-    width: number,
-    height: number,
-    viewport?: [number, number, number, number],
-    camera: THREE.PerspectiveCamera = this.camera,
-  ): void {
+  prepareMesh(side: CompareSide, settings: Settings, variant: ShaderVariant, pass: DepthPassTarget): void {
+    this.materials.update(settings, side);
+    this.renderDepthGradientPass(side, variant, pass);
+    this.mesh.material = this.materials.material(variant, side);
+  }
+
+  /**
+   * Pass 1 of the Hessian estimator (and the peers' depth gradient), only while a variant
+   * needs it: freed once none of the variants on screen reads it.
+   */
+  private renderDepthGradientPass(side: CompareSide, variant: ShaderVariant, pass: DepthPassTarget): void {
     if (!variant.depthGradientPass) {
-      if (shown.some((v) => v.depthGradientPass)) return; // still in use by the other side of a comparison
+      if (pass.shown.some((v) => v.depthGradientPass)) return; // still in use by the other side of a comparison
       this.depthGradientPass?.dispose();
       this.depthGradientPass = null;
-      this.materials.uniforms.depthGradientMap.value = null;
+      this.materials.shared.depthGradientMap.value = null;
       return;
     }
     this.depthGradientPass ??= new (this.late().DepthGradientPass)(this.renderer);
-    const main = this.mesh.material;
-    this.mesh.material = this.materials.material(variant.depthGradientPass);
-    try {
-      this.depthGradientPass.render(this.scene, camera, width, height, this.materials.uniforms, viewport);
-    } finally {
-      this.mesh.material = main;
-    }
+    this.mesh.material = this.materials.material(variant.depthGradientPass, side);
+    this.depthGradientPass.render(this.scene, pass.camera ?? this.camera, pass.width, pass.height, this.materials.shared, pass.viewport);
   }
 
   /** Pixels of what draw() fills: the canvas, or the still frame's larger target. */
@@ -203,18 +211,12 @@ export class ViewRenderer {
   private drawDifference(pass: DifferencePass, { settings, variant, compareVariant }: ViewRequest, size: THREE.Vector2): void {
     const background = new THREE.Color(...hexToVector(settings.background).toArray());
     const shown = [variant, compareVariant!];
-    try {
-      for (const [side, sideVariant] of [
-        ['left', compareVariant!],
-        ['right', variant],
-      ] as const) {
-        this.materials.update(sideSettings(settings, side));
-        this.renderDepthGradientPass(sideVariant, shown, size.x, size.y);
-        this.mesh.material = this.materials.material(sideVariant);
-        pass.renderSide(side, this.scene, this.camera, size.x, size.y, background);
-      }
-    } finally {
-      this.materials.update(settings);
+    for (const [side, sideVariant] of [
+      ['left', compareVariant!],
+      ['right', variant],
+    ] as const) {
+      this.prepareMesh(side, sideSettings(settings, side), sideVariant, { shown, width: size.x, height: size.y });
+      pass.renderSide(side, this.scene, this.camera, size.x, size.y, background);
     }
     pass.composite(settings.differenceGain);
   }
@@ -236,19 +238,21 @@ export class ViewRenderer {
     renderer.setScissorTest(true);
     try {
       for (const view of this.sideViews(settings)) {
-        const sideVariant = variants[view.side];
-        this.materials.update(sideSettings(settings, view.side));
         const camera = this.sideCamera(view);
         const [x, y, width, height] = view.viewport;
         renderer.setViewport(x * unit, y * unit, width * unit, height * unit);
         renderer.setScissor(view.x0 * unit, 0, (view.x1 - view.x0) * unit, css.y * unit);
         const devicePixels = view.viewport.map((v) => Math.round(v * ratio)) as [number, number, number, number];
-        this.renderDepthGradientPass(sideVariant, shown, Math.round(css.x * ratio), Math.round(css.y * ratio), devicePixels, camera);
-        this.mesh.material = this.materials.material(sideVariant);
+        this.prepareMesh(view.side, sideSettings(settings, view.side), variants[view.side], {
+          shown,
+          width: Math.round(css.x * ratio),
+          height: Math.round(css.y * ratio),
+          viewport: devicePixels,
+          camera,
+        });
         renderer.render(this.scene, camera);
       }
     } finally {
-      this.materials.update(settings);
       renderer.setScissorTest(false);
       renderer.setViewport(0, 0, css.x, css.y);
     }

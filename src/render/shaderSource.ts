@@ -32,28 +32,34 @@ addShaderChunks(INITIAL_CHUNKS);
 
 const INCLUDE = /^[ \t]*#include\s+"([^"]+)"[ \t]*$/gm;
 
-/** Resolves every include; a chunk not loaded is an error (`missing` says what stands in for it instead). */
-export function resolveIncludes(source: string, seen: readonly string[] = [], missing?: (name: string) => string): string {
+/**
+ * Resolves every include; a chunk not loaded is an error. `standIn` may give the line that
+ * replaces an include instead (null: resolve it).
+ */
+export function resolveIncludes(source: string, seen: readonly string[] = [], standIn?: (name: string) => string | null): string {
   return source.replace(INCLUDE, (line, name: string) => {
+    const replacement = standIn?.(name) ?? null;
+    if (replacement !== null) return replacement;
     const chunk = chunks.get(name);
-    if (chunk === undefined) {
-      if (missing) return missing(name);
-      throw new Error(`shader chunk "${name}" not found in shaders/ (or not loaded yet)`);
-    }
+    if (chunk === undefined) throw new Error(`shader chunk "${name}" not found in shaders/ (or not loaded yet)`);
     if (seen.includes(name)) throw new Error(`shader chunk "${name}" includes itself`);
-    return resolveIncludes(chunk, [...seen, name], missing);
+    return resolveIncludes(chunk, [...seen, name], standIn);
   });
 }
 
 /**
  * A shading stage for these defines, or null while a chunk it reaches is not loaded. An
- * include it cannot reach and not loaded becomes an #error line: in a group the
- * preprocessor skips, as includeReach.ts found, it is never read; were it read, the
- * compile error would name it.
+ * include it cannot reach becomes an #error line, loaded or not: in a group the
+ * preprocessor skips, as includeReach.ts found, it is never read (were it read, the compile
+ * error would name it). So a variant's source, and so its program, is the same whenever it
+ * is made, before the late chunks or after (three.js links one program per source).
  */
 function stageFor(source: string, defines: Record<string, string>): string | null {
-  for (const name of reachedChunks(source, defines, chunks)) if (!chunks.has(name)) return null;
-  return resolveIncludes(source, [], (name) => `#error shader chunk "${name}" is not loaded (src/render/allShaderChunks.ts)`);
+  const reached = reachedChunks(source, defines, chunks);
+  for (const name of reached) if (!chunks.has(name)) return null;
+  return resolveIncludes(source, [], (name) =>
+    reached.has(name) ? null : `#error shader chunk "${name}" is outside this variant's #if groups (src/render/includeReach.ts)`,
+  );
 }
 
 /** The shading material's two stages for a variant's defines, or null while they need chunks not loaded. */

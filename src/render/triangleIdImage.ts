@@ -1,7 +1,8 @@
 /**
  * measure('triangle'): per pixel, the id of the triangle it shows and its view depth.
- * Draws a de-indexed copy of the mesh (built for this one read-back, then disposed) in
- * place of the mesh's geometry and material, with the mesh's own transform and camera.
+ * Draws a de-indexed copy of the mesh (built for this one read-back, then disposed) in a
+ * scene of its own, with the model mesh's transform and the view's camera; the model mesh
+ * is not touched.
  */
 import * as THREE from 'three';
 import { deindexTriangles } from '../geometry/deindexTriangles.ts';
@@ -16,9 +17,9 @@ export interface TriangleIdSource {
 /** RGBA32F: (triangle id, view depth / modelRadius, 0, 1), alpha 0 where no triangle is drawn. */
 export function renderTriangleIdImage(
   renderer: THREE.WebGLRenderer,
-  scene: THREE.Scene,
   camera: THREE.Camera,
-  mesh: THREE.Mesh,
+  /** The model as drawn: its world transform places the copy. */
+  mesh: THREE.Object3D,
   source: TriangleIdSource,
   modelRadius: number,
   width: number,
@@ -36,14 +37,13 @@ export function renderTriangleIdImage(
     uniforms: { modelRadius: { value: modelRadius } },
     side: THREE.DoubleSide,
   });
-  const [previousGeometry, previousMaterial] = [mesh.geometry, mesh.material];
+  const copy = new THREE.Mesh(geometry, material);
+  mesh.updateWorldMatrix(true, false);
+  mesh.matrixWorld.decompose(copy.position, copy.quaternion, copy.scale);
+  const scene = new THREE.Scene().add(copy);
   try {
-    mesh.geometry = geometry;
-    mesh.material = material;
     return renderToFloatImage(renderer, scene, camera, width, height);
   } finally {
-    mesh.geometry = previousGeometry;
-    mesh.material = previousMaterial;
     geometry.dispose();
     material.dispose();
   }

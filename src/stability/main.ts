@@ -49,7 +49,7 @@ function uniformsFor(patch: Partial<Settings> = {}): Record<string, UniformValue
   const materials = new ShadingMaterials();
   materials.update({ ...DEFAULT_SETTINGS, ...patch });
   const plain: Record<string, UniformValue> = {};
-  for (const [name, uniform] of Object.entries(materials.uniforms)) {
+  for (const [name, uniform] of Object.entries(materials.uniformsOf('right'))) {
     const value: unknown = uniform.value;
     if (typeof value === 'number' || typeof value === 'boolean') plain[name] = value;
     else if (Array.isArray(value)) plain[name] = value.flatMap((v: { toArray(): number[] }) => v.toArray());

@@ -1,5 +1,5 @@
 import { test, expect } from './support/test.ts';
-import { openApp, waitForStillFrame } from './support/appPage.ts';
+import { openApp, waitForStillFrame, snapshotPixels, columnsDifference } from './support/appPage.ts';
 
 type Resources = { geometries: number; textures: number; programs: number; attributes: string[]; depthGradientPass: boolean };
 
@@ -64,6 +64,25 @@ test('programs are cached per variant: returning to a mode compiles nothing new'
   for (const mode of modes) await programs(mode);
   const afterFirstVisit = await programs('lambert');
   for (const mode of modes) expect(await programs(mode)).toBe(afterFirstVisit);
+});
+
+test('the two sides of a comparison have uniforms of their own but share the program of their variant', async ({ page }) => {
+  await openApp(page, 'model=sphere&tessellation=10000&curvatureMethod=shape-operator&mode=enhanced-blinn-phong');
+  await waitForStillFrame(page);
+  const alone = await page.evaluate(() => window.shading.resources().programs);
+  // the same variant on both sides, the left with another strength: a second material, not a second program
+  await page.evaluate(() =>
+    window.shading.set({ compare: 'split', compareLeftMode: 'enhanced-blinn-phong', left: { lambdaCurv: 0, lambdaSharp: 0 } }),
+  );
+  await waitForStillFrame(page);
+  expect(await page.evaluate(() => window.shading.resources().programs)).toBe(alone);
+  // and each side drew its own values: the left half is the plain style, the right is not
+  const split = await snapshotPixels(page);
+  await page.evaluate(() => window.shading.set({ compare: 'off', lambdaCurv: 0, lambdaSharp: 0 }));
+  const plain = await snapshotPixels(page);
+  const divider = Math.round(split.width / 2);
+  expect(columnsDifference(split, plain, 0, divider - 1)).toBeLessThanOrEqual(1);
+  expect(columnsDifference(split, plain, divider + 1, split.width)).toBeGreaterThan(3);
 });
 
 test('dispose() frees what the viewer made on the GPU and draws nothing after', async ({ page }) => {
