@@ -12,6 +12,7 @@
 //   STYLE_RADIANCE_SCALING | STYLE_SCREEN_SPACE_CAVITY  peer methods, over the buffer of
 //                             shaders/depthGradient.frag.glsl (the Hessian method's pass 1)
 //   USE_REFLECTANCE_SCALING   G(delta, P) on each term (Eq. 8)
+//   CURVATURE_MAPPING_SQUARE | CURVATURE_MAPPING_LINEAR  P without pow for alpha 2 or 1
 //   MEASURE_COLOR             unclamped colour, alpha 1, for float read-back (tests, reports)
 //   MEASURE_CURVATURE         (curvature, valid, 0, 1) for float read-back
 //   MEASURE_POSITION          (object-space position, 1): which surface point a pixel shows

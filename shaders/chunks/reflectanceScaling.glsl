@@ -14,13 +14,19 @@ float expOfCurvatureMapping(float P) {
   return P > 0.0 ? exp(min(P, 80.0)) : 1.0;
 }
 
+// CURVATURE_MAPPING_SQUARE (alpha 2, the default) and CURVATURE_MAPPING_LINEAR (alpha 1) are
+// variants, not branches: pow is exp2(alpha log2 x), and a CPU rasteriser (SwiftShader) runs
+// every side of a branch, so a branch on alpha would still pay for it.
 float curvatureMapping(float curvature) {
   float scaled = lambdaCurv * abs(curvature);
   if (!(scaled > 0.0)) return 0.0;
-  // alpha 2 (the default) and 1 by product: pow is exp2(alpha log2 x), dear on a CPU rasteriser
-  if (alpha == 2.0) return scaled * scaled;
-  if (alpha == 1.0) return scaled;
+#if defined(CURVATURE_MAPPING_SQUARE)
+  return scaled * scaled;
+#elif defined(CURVATURE_MAPPING_LINEAR)
+  return scaled;
+#else
   return pow(scaled, alpha);
+#endif
 }
 
 // G from exp(P) already computed (expOfCurvatureMapping): every term of a style shares one

@@ -52,7 +52,12 @@ const METHOD_DEFINES: Record<CurvatureMethod, string[]> = {
 };
 
 export type VariantSettings = Pick<Settings, 'mode' | 'curvatureMethod' | 'reflectanceScaling'> &
-  Partial<Pick<Settings, 'exaggeratedScales'>>;
+  Partial<Pick<Settings, 'exaggeratedScales' | 'alpha'>>;
+
+/** P = (lambda_c |k|)^alpha without pow where alpha is 2 (the default) or 1 (reflectanceScaling.glsl). */
+function curvatureMappingDefine(alpha: number | undefined): string[] {
+  return alpha === 2 ? ['CURVATURE_MAPPING_SQUARE'] : alpha === 1 ? ['CURVATURE_MAPPING_LINEAR'] : [];
+}
 
 /** What a float read-back measures instead of the displayed colour. */
 export type Measurement = 'color' | 'curvature' | 'position' | 'probe' | 'triangle';
@@ -101,7 +106,7 @@ export function shaderVariant(settings: VariantSettings, measurement?: Measureme
     vertexMethod && needs.smoothedNormal ? (methodDefines.includes('VERTEX_CURVATURE_EXACT') ? 'sharpened' : 'smoothed') : null;
   const leftSharpening = sharpeningCurvature !== null && options.leftSide === true;
   if (leftSharpening) names.push('SHARPENING_CURVATURE_LEFT');
-  if (scalingHere) names.push('USE_REFLECTANCE_SCALING');
+  if (scalingHere) names.push('USE_REFLECTANCE_SCALING', ...curvatureMappingDefine(settings.alpha));
   if (measurement === 'color') names.push('MEASURE_COLOR');
   if (measurement === 'curvature') names.push('MEASURE_CURVATURE');
   if (measurement === 'position') names.push('MEASURE_POSITION');

@@ -169,9 +169,20 @@ test.describe('G(delta, P) and P(k) on the GPU', () => {
 
   test('P = (lambdaCurv |k|)^alpha -> 0 as lambdaCurv |k| -> 0+, and G(delta, P(k)) -> delta', async ({ page }) => {
     const ks = [0, ...Array.from({ length: 31 }, (_, j) => 10 ** -(30 - j))]; // 0, 1e-30 .. 1
-    for (const alpha of [0.1, 0.5, 1, 2, 6]) {
+    // alpha 1 and 2 also as the app draws them: variants without pow (shaderVariant.ts)
+    const cases: [number, string[]][] = [
+      [0.1, []],
+      [0.5, []],
+      [1, []],
+      [1, ['CURVATURE_MAPPING_LINEAR']],
+      [2, []],
+      [2, ['CURVATURE_MAPPING_SQUARE']],
+      [6, []],
+    ];
+    for (const [alpha, defines] of cases) {
       const result = await evaluate(page, {
         kernel: 'curvatureMapping',
+        defines,
         inputs: [ks.flatMap((k) => [-k, 0.5, f32(1 - 1e-7), 0])], // negative: |k| is used
         uniforms: { lambdaCurv: 1, alpha },
       });
@@ -191,7 +202,7 @@ test.describe('G(delta, P) and P(k) on the GPU', () => {
         }
       });
       console.log(
-        `alpha ${alpha}: P(1e-30) = ${out(result, 1)[0].toExponential(2)}, P(1e-7) = ${out(result, 24)[0].toExponential(2)}, P(1) = ${out(result, 31)[0]}`,
+        `alpha ${alpha}${defines.length ? ` (${defines.join(' ')})` : ''}: P(1e-30) = ${out(result, 1)[0].toExponential(2)}, P(1e-7) = ${out(result, 24)[0].toExponential(2)}, P(1) = ${out(result, 31)[0]}`,
       );
     }
   });
@@ -204,14 +215,28 @@ test.describe('G(delta, P) and P(k) on the GPU', () => {
     const summary: string[] = [];
     const problems: string[] = [];
     for (const lambdaCurv of [0, 1e-30, 0.08, 4, 1e30]) {
-      for (const alpha of [0, 1e-30, 0.1, 2, 6, 100]) {
-        const result = await evaluate(page, { kernel: 'curvatureMapping', inputs: [input], uniforms: { lambdaCurv, alpha } });
+      for (const [alpha, defines] of [
+        [0],
+        [1e-30],
+        [0.1],
+        [1, 'CURVATURE_MAPPING_LINEAR'],
+        [2],
+        [2, 'CURVATURE_MAPPING_SQUARE'],
+        [6],
+        [100],
+      ] as const) {
+        const result = await evaluate(page, {
+          kernel: 'curvatureMapping',
+          defines: defines ? [defines] : [],
+          inputs: [input],
+          uniforms: { lambdaCurv, alpha },
+        });
         const Ps: number[] = [];
         for (let i = 0; i < result.count; i++) {
           const [P, G1, G2] = out(result, i);
           const k = curvatures[Math.floor(i / deltas.length)];
           const d = deltas[i % deltas.length];
-          const where = `lambdaCurv ${lambdaCurv} alpha ${alpha} k ${k} delta ${d}`;
+          const where = `lambdaCurv ${lambdaCurv} alpha ${alpha}${defines ? ` ${defines}` : ''} k ${k} delta ${d}`;
           if (Number.isNaN(P) || !(P >= 0)) problems.push(`P = ${P} at ${where}`);
           for (const G of [G1, G2]) if (!(Number.isFinite(G) && G >= 0 && G <= 1)) problems.push(`G = ${G} at ${where}`);
           // Inside the settings' ranges (lambdaCurv <= 4, alpha in [0.1, 6]) and the curvature

@@ -120,3 +120,13 @@ test('the URL and the API still accept every key, whatever applies', () => {
   });
   expect(warnings).toEqual([]);
 });
+
+test('P is built without pow where alpha is 2 or 1, and only where reflectance scaling is drawn', () => {
+  const defines = (patch: Partial<Settings>) =>
+    Object.keys(shaderVariant(at(patch)).defines).filter((name) => name.startsWith('CURVATURE_MAPPING_'));
+  expect(defines({ mode: 'enhanced-blinn-phong', alpha: 2 })).toEqual(['CURVATURE_MAPPING_SQUARE']);
+  expect(defines({ mode: 'enhanced-blinn-phong', alpha: 1 })).toEqual(['CURVATURE_MAPPING_LINEAR']);
+  expect(defines({ mode: 'enhanced-blinn-phong', alpha: 1.5 })).toEqual([]);
+  expect(defines({ mode: 'blinn-phong', alpha: 2 })).toEqual([]);
+  expect(defines({ mode: 'enhanced-curvature', alpha: 2 })).toEqual([]);
+});
