@@ -307,9 +307,13 @@ export class ShadingApp {
     this.renderer.dispose();
   }
 
-  /** The view as drawn now (comparison included) at `scale` x the canvas's CSS size (captureDrawing). */
-  captureImage(scale: number): Promise<CapturedImage> {
-    return this.readbacks().then((readback) => readback.capture(scale));
+  /**
+   * The view as drawn now (comparison included) at `scale` x the canvas's CSS size
+   * (captureDrawing); with `patch`, as those settings would draw it, which stay unchanged
+   * (ViewReadback.captureWith: a figure's cells).
+   */
+  captureImage(scale: number, patch?: Partial<Settings>): Promise<CapturedImage> {
+    return this.readbacks().then((readback) => (patch ? readback.captureWith(patch, scale) : readback.capture(scale)));
   }
 
   /** The canvas's size in CSS pixels (what an export's scale multiplies). */

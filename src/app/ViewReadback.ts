@@ -84,6 +84,33 @@ export class ViewReadback {
   }
 
   /**
+   * The view as `patch` would draw it (a figure's cell: another mode), at `scale` x the
+   * canvas's CSS size, without changing the app's settings: the camera, light and model are
+   * the view's. The data the patch's variant needs (vertex curvatures, scale normals) are made first.
+   */
+  async captureWith(patch: Partial<Settings>, scale: number): Promise<CapturedImage> {
+    await this.host.ready();
+    const settings = { ...this.host.settings(), ...patch };
+    if (settings.compare !== 'off') throw new Error('captureWith draws one view, not a comparison');
+    // the view always asks for the smoothing of its sigma (VariantChooser.shown), so after ready() n_s is here
+    const variant = await this.variants.whenReady(settings);
+    await this.context.drawable();
+    if (this.context.lost) throw new Error('the graphics context is lost; export again once the picture is back');
+    const shown = this.host.shownVariants();
+    try {
+      this.meshes.attach([...shown, variant], this.host.settings());
+      return captureDrawing(
+        this.renderer,
+        scale,
+        () => this.view.draw({ settings, variant, compareVariant: null, viewShows: shown }),
+        () => this.host.draw(),
+      );
+    } finally {
+      this.meshes.attach(shown, this.host.settings());
+    }
+  }
+
+  /**
    * Float read-back of the current view: colour, curvature, object position, or the
    * triangle each pixel shows. `analyticCurvature` (test surfaces only) shades with the
    * closed-form curvature in place of the selected estimator: the reference picture.

@@ -1,8 +1,9 @@
 /**
  * PNG exports of the view and of the figure grids, with the state in their text metadata
- * and file name. A figure is made by switching the app's mode (and, for the methods figure,
- * its built-in model), capturing each cell, and restoring the user's mode, comparison and
- * model afterwards; the camera is not touched, so all cells show the same view.
+ * and file name. A figure's cells are requests: each is the view drawn with the cell's mode
+ * (captureImage with a patch), and the app's settings never change. A cell on another
+ * built-in model (the methods figure's rows) is drawn by a viewer of its own, made for the
+ * figure and disposed after it. All cells share the view's camera and light.
  */
 import type { ShadingApp } from '../app/ShadingApp.ts';
 import type { Settings } from '../settings/Settings.ts';
@@ -19,7 +20,13 @@ import {
 } from './figureLayout.ts';
 import { insertTextChunks } from './pngText.ts';
 
-export type ExportSource = Pick<ShadingApp, 'get' | 'set' | 'captureImage' | 'canvasSize' | 'rendererName'>;
+export type ExportSource = Pick<ShadingApp, 'get' | 'captureImage' | 'canvasSize' | 'rendererName'>;
+
+/** A viewer of another built-in model for a figure's rows, with the view's settings otherwise. */
+export interface FigureViewer {
+  captureImage(scale: number, patch: Partial<Settings>): Promise<CapturedImage>;
+  dispose(): void;
+}
 
 export interface ExportContext {
   /** The query the address bar holds for these settings. */
@@ -32,8 +39,8 @@ export interface ExportContext {
   modelInLink(): boolean;
   notice(text: string): void;
   progress(label: string, fraction: number | null): void;
-  /** The figure export has put the user's mode and comparison back (listeners skipped its switches). */
-  restored(): void;
+  /** A viewer of these settings (another built-in model) at the canvas's size, ready to draw. */
+  figureViewer(settings: Settings): Promise<FigureViewer>;
 }
 
 export interface ExportResult {
@@ -52,17 +59,11 @@ export interface ExportResult {
 
 export class Exporter {
   private running = false;
-  private switching = false;
 
   constructor(
     private readonly source: ExportSource,
     private readonly context: ExportContext,
   ) {}
-
-  /** True while the figure export has the app in one of its modes (not a user change). */
-  get switchingModes(): boolean {
-    return this.switching;
-  }
 
   /** What the canvas shows, at scale x its CSS size. */
   png(scale: number): Promise<ExportResult> {
@@ -88,27 +89,28 @@ export class Exporter {
       const base = this.source.canvasSize();
       const cellScale = figureCellScale(base, scale, MAX_EXPORT_PIXELS, grid);
       const captures: CapturedImage[] = [];
-      this.switching = true;
+      // the view's camera and parameters for every cell, as they were when the export began
+      const viewers = new Map<string, Promise<FigureViewer>>();
       try {
         for (const { mode, model, label } of contents) {
           this.context.progress(`Figure: ${label}`, captures.length / contents.length);
-          await this.source.set({ mode, compare: 'off', ...(model ? { model } : {}) });
-          // a key or panel edit meanwhile would put another picture under this cell's label
-          const now = this.source.get();
-          if (now.mode !== mode || now.compare !== 'off' || (model !== undefined && now.model !== model))
-            throw new Error('the view changed while the figure was being drawn; try again');
-          captures.push(await this.source.captureImage(cellScale));
+          const patch = { mode, compare: 'off' as const };
+          if (model === undefined || (model === saved.model && this.context.modelName() === null)) {
+            captures.push(await this.source.captureImage(cellScale, { ...saved, ...patch }));
+            continue;
+          }
+          if (!viewers.has(model)) viewers.set(model, this.context.figureViewer({ ...saved, ...patch, model }));
+          captures.push(await (await viewers.get(model)!).captureImage(cellScale, patch));
         }
       } finally {
-        try {
-          await this.source.set({ mode: saved.mode, compare: saved.compare, model: saved.model });
-        } finally {
-          this.switching = false;
-          this.context.progress('', null);
-          this.context.restored();
-        }
+        for (const viewer of viewers.values())
+          void viewer.then(
+            (v) => v.dispose(),
+            () => undefined,
+          );
+        this.context.progress('', null);
       }
-      const settings = this.source.get();
+      const settings = saved;
       const cell = captures[0];
       const layout = figureLayout(cell.width, cell.height, grid);
       const asked = figureLayout(Math.round(base.width * scale), Math.round(base.height * scale), grid);

@@ -7,8 +7,11 @@
 import * as THREE from 'three';
 import { fitCaptureSize, type CapturedImage } from './captureSize.ts';
 
-/** `draw` draws the current state into the canvas at the renderer's current size. */
-export function captureDrawing(renderer: THREE.WebGLRenderer, scale: number, draw: () => void): CapturedImage {
+/**
+ * `draw` draws what is captured into the canvas at the renderer's current size; `redraw`
+ * draws the view back at the canvas's own size afterwards (by default `draw` again).
+ */
+export function captureDrawing(renderer: THREE.WebGLRenderer, scale: number, draw: () => void, redraw = draw): CapturedImage {
   const gl = renderer.getContext();
   const css = renderer.getSize(new THREE.Vector2());
   const ratio = renderer.getPixelRatio();
@@ -39,7 +42,7 @@ export function captureDrawing(renderer: THREE.WebGLRenderer, scale: number, dra
     context.drawImage(renderer.domElement, 0, 0);
   } finally {
     renderer.setDrawingBufferSize(css.x, css.y, ratio);
-    draw();
+    redraw();
   }
   return { ...fitted, base: { width: css.x, height: css.y }, canvas: copy };
 }

@@ -24,6 +24,11 @@ export interface ViewRequest {
   settings: Settings;
   variant: ShaderVariant;
   compareVariant: ShaderVariant | null;
+  /**
+   * A read-back's draw of other settings (a figure cell): the variants the view shows, whose
+   * passes it keeps. Without it the request is the view, and passes it does not use are freed.
+   */
+  viewShows?: readonly ShaderVariant[];
 }
 
 /** Where the depth-gradient pass of a mesh draw goes: its size, the viewport of a side, the side's camera. */
@@ -105,12 +110,12 @@ export class ViewRenderer {
   }
 
   draw(request: ViewRequest): void {
-    const { settings, variant, compareVariant } = request;
+    const { settings, variant, compareVariant, viewShows } = request;
     this.updateLight(settings);
     const size = this.drawingSize();
-    this.updateDifferencePass(settings.compare === 'difference');
+    if (!viewShows || settings.compare === 'difference') this.updateDifferencePass(settings.compare === 'difference');
     if (!compareVariant) {
-      this.prepareMesh('right', settings, variant, { shown: [variant], width: size.x, height: size.y });
+      this.prepareMesh('right', settings, variant, { shown: [variant, ...(viewShows ?? [])], width: size.x, height: size.y });
       this.renderer.render(this.scene, this.camera);
       return;
     }
@@ -208,9 +213,9 @@ export class ViewRenderer {
   }
 
   /** Both sides full-frame into their targets, then right minus left onto the canvas. */
-  private drawDifference(pass: DifferencePass, { settings, variant, compareVariant }: ViewRequest, size: THREE.Vector2): void {
+  private drawDifference(pass: DifferencePass, { settings, variant, compareVariant, viewShows }: ViewRequest, size: THREE.Vector2): void {
     const background = new THREE.Color(...hexToVector(settings.background).toArray());
-    const shown = [variant, compareVariant!];
+    const shown = [variant, compareVariant!, ...(viewShows ?? [])];
     for (const [side, sideVariant] of [
       ['left', compareVariant!],
       ['right', variant],
@@ -225,7 +230,7 @@ export class ViewRenderer {
    * Two sides, one camera and light. split: the full view drawn twice, each clipped to its
    * side of the divider. side-by-side: each side gets half the width and its own viewport.
    */
-  private drawComparison({ settings, variant, compareVariant }: ViewRequest): void {
+  private drawComparison({ settings, variant, compareVariant, viewShows }: ViewRequest): void {
     const renderer = this.renderer;
     const css = renderer.getSize(new THREE.Vector2());
     const target = renderer.getRenderTarget();
@@ -234,7 +239,7 @@ export class ViewRenderer {
     // three scales viewport and scissor by the pixel ratio on the canvas only; in a target they are its pixels
     const unit = target ? ratio : 1;
     const variants = { left: compareVariant!, right: variant };
-    const shown = [variant, compareVariant!];
+    const shown = [variant, compareVariant!, ...(viewShows ?? [])];
     renderer.setScissorTest(true);
     try {
       for (const view of this.sideViews(settings)) {

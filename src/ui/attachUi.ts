@@ -7,6 +7,7 @@
  */
 import { isHidden, onOpened } from './lilGuiState.ts';
 import type { ShadingApp } from '../app/ShadingApp.ts';
+import { figureViewer } from '../export/figureViewer.ts';
 import { DEFAULT_SETTINGS, FRAME_VIEW } from '../settings/presets.ts';
 import { settingsFromQuery, queryFromSettings, queryWithModelUrl, modelUrlFromQuery } from '../settings/urlState.ts';
 import { validatePatch } from '../settings/validateSettings.ts';
@@ -65,7 +66,7 @@ export function attachUi(
     modelInLink: () => modelUrl !== null,
     notice: (text) => status.showNotice(text),
     progress: (label, fraction) => status.setProgress(label, fraction),
-    restored: () => onSettingsChanged(app.get(), false),
+    figureViewer: (settings) => figureViewer(canvas, settings),
   });
   const saveExport = async (kind: 'image' | 'figure' | 'methods figure', scale: number) => {
     const startedAt = performance.now();
@@ -200,8 +201,6 @@ export function attachUi(
 
   let urlTimer = 0;
   const onSettingsChanged = (settings: Settings, fromView: boolean) => {
-    // the figure export's own mode switches are not the user's: no history, no UI echo
-    if (exporter.switchingModes && !fromView) return;
     if (settings.model !== builtinModel) {
       // A built-in model was chosen: it replaces (and cancels) any loaded one.
       builtinModel = settings.model;
@@ -234,9 +233,7 @@ export function attachUi(
     layout.stack,
   );
   sheets.add(pixelProbe);
-  app.on('settingsChanged', () => {
-    if (!exporter.switchingModes) pixelProbe.refresh(); // the figure's own mode switches are not the user's
-  });
+  app.on('settingsChanged', () => pixelProbe.refresh());
   if (!embedded) void openPanel();
   return { exporter, probe: (x, y) => pixelProbe.probeAt(x, y), dropped: (files, uriList) => modelInput?.dropped(files, uriList) };
 }

@@ -416,11 +416,16 @@ test('methods figure: plain and enhanced Blinn-Phong and the peers (columns) x b
   await page.setViewportSize({ width: 400, height: 300 });
   const log = await openApp(page, 'model=bumpy&mode=gooch&cameraAzimuth=20');
   const before = await page.evaluate(() => window.shading.get());
-  // through the API: at 400 x 300 the panel starts folded
+  // through the API: at 400 x 300 the panel starts folded. Meanwhile the page reads what the
+  // viewer shows every 5 ms: the figure's cells are requests, so it never shows another mode or model.
   const exported = await page.evaluate(async () => {
+    const shown = new Set<string>();
+    const watch = setInterval(() => shown.add(`${window.shading.get().model}/${window.shading.get().mode}`), 5);
     const result = await window.shading.exportFigure(1, 'methods');
-    return { fileName: result.fileName, dataUrl: result.dataUrl };
+    clearInterval(watch);
+    return { fileName: result.fileName, dataUrl: result.dataUrl, shown: [...shown] };
   });
+  expect(exported.shown, 'the viewer kept its model and mode all through the export').toEqual(['bumpy/gooch']);
   const bytes = Buffer.from(exported.dataUrl.replace(/^data:image\/png;base64,/, ''), 'base64');
   const png = PNG.sync.read(bytes);
   const figure = {
