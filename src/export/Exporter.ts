@@ -84,7 +84,8 @@ export class Exporter {
   figure(scale: number, kind: FigureKind = 'styles'): Promise<ExportResult> {
     return this.exclusive(scale, async () => {
       const saved = this.source.get();
-      const grid = figureGrid(kind, this.context.modelName() !== null);
+      const savedName = this.context.modelName();
+      const grid = figureGrid(kind, savedName !== null);
       const contents = grid.flat();
       const base = this.source.canvasSize();
       const cellScale = figureCellScale(base, scale, MAX_EXPORT_PIXELS, grid);
@@ -95,7 +96,11 @@ export class Exporter {
         for (const { mode, model, label } of contents) {
           this.context.progress(`Figure: ${label}`, captures.length / contents.length);
           const patch = { mode, compare: 'off' as const };
-          if (model === undefined || (model === saved.model && this.context.modelName() === null)) {
+          // the cells draw the view's mesh data: a new model or sigma meanwhile would mix two states
+          const now = this.source.get();
+          if (now.model !== saved.model || now.sigma !== saved.sigma || this.context.modelName() !== savedName)
+            throw new Error('the model or its smoothing changed while the figure was being drawn; try again');
+          if (model === undefined || (model === saved.model && savedName === null)) {
             captures.push(await this.source.captureImage(cellScale, { ...saved, ...patch }));
             continue;
           }
