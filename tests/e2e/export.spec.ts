@@ -491,6 +491,21 @@ test('methods figure: plain and enhanced Blinn-Phong and the peers (columns) x b
   expectCleanConsole(log);
 });
 
+test('a new sigma while the figure is drawn stops it with a message; the view keeps the new sigma and works on', async ({ page }) => {
+  const log = await openApp(page, 'model=bumpy&mode=gooch');
+  await page.evaluate(() => window.shading.exportPng(1)); // the export modules are loaded
+  const figure = page.evaluate(() => window.shading.exportFigure(1, 'methods').then(() => 'finished'));
+  await page.evaluate(() => window.shading.set({ sigma: 3 }));
+  await expect(figure).rejects.toThrow('the model or its smoothing changed while the figure was being drawn; try again');
+  expect(await page.evaluate(() => [window.shading.get().sigma, window.shading.get().mode])).toEqual([3, 'gooch']);
+  const after = await snapshotPixels(page);
+  expect(
+    after.data.some((v, i) => i % 4 !== 3 && v !== after.data[0]),
+    'the view still draws',
+  ).toBe(true);
+  expectCleanConsole(log);
+});
+
 test.describe('a GPU with small limits', () => {
   // as a GPU whose largest renderbuffer is 1000 px would report it
   test.beforeEach(async ({ page }) => {
