@@ -78,9 +78,13 @@ export class ViewReadback {
   /** The view as drawn now (comparison included) at `scale` x the canvas's CSS size (captureDrawing). */
   async capture(scale: number): Promise<CapturedImage> {
     await this.host.ready();
+    await this.drawableForExport();
+    return captureDrawing(this.renderer, scale, () => this.host.draw());
+  }
+
+  private async drawableForExport(): Promise<void> {
     await this.context.drawable();
     if (this.context.lost) throw new Error('the graphics context is lost; export again once the picture is back');
-    return captureDrawing(this.renderer, scale, () => this.host.draw());
   }
 
   /**
@@ -94,8 +98,7 @@ export class ViewReadback {
     if (settings.compare !== 'off') throw new Error('captureWith draws one view, not a comparison');
     // the view always asks for the smoothing of its sigma (VariantChooser.shown), so after ready() n_s is here
     const variant = await this.variants.whenReady(settings);
-    await this.context.drawable();
-    if (this.context.lost) throw new Error('the graphics context is lost; export again once the picture is back');
+    await this.drawableForExport();
     const shown = this.host.shownVariants();
     try {
       this.meshes.attach([...shown, variant], this.host.settings());

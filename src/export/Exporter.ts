@@ -115,7 +115,6 @@ export class Exporter {
           );
         this.context.progress('', null);
       }
-      const settings = saved;
       const cell = captures[0];
       const layout = figureLayout(cell.width, cell.height, grid);
       const asked = figureLayout(Math.round(base.width * scale), Math.round(base.height * scale), grid);
@@ -128,11 +127,11 @@ export class Exporter {
         layout,
         captures,
         parameterCaption(
-          settings,
+          saved,
           kind === 'methods' && this.context.modelName() === null ? METHOD_FIGURE_MODELS.join(', ') : this.context.modelName(),
         ),
       );
-      const result = await this.encode(canvas, settings, kind === 'styles' ? 'figure' : 'methods-figure', givenScale(cell, scale), size);
+      const result = await this.encode(canvas, saved, kind === 'styles' ? 'figure' : 'methods-figure', givenScale(cell, scale), size);
       return { ...result, cells: layout.cells };
     });
   }

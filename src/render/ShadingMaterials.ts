@@ -128,8 +128,13 @@ export class ShadingMaterials {
     return material;
   }
 
-  /** Writes every setting-driven uniform of a side. Cheap: a few dozen assignments, done per draw. */
+  /** The settings each side's uniforms were last written from (settings objects are replaced, never changed). */
+  private readonly written: Record<CompareSide, Settings | null> = { right: null, left: null };
+
+  /** Writes every setting-driven uniform of a side; called per draw, so the same settings again write nothing. */
   update(settings: Settings, side: CompareSide = 'right'): void {
+    if (this.written[side] === settings) return;
+    this.written[side] = settings;
     const u = this.sides[side];
     u.lambdaSharp.value = settings.lambdaSharp;
     u.lambdaCurv.value = settings.lambdaCurv;

@@ -113,7 +113,7 @@ export class ViewRenderer {
     const { settings, variant, compareVariant, viewShows } = request;
     this.updateLight(settings);
     const size = this.drawingSize();
-    if (!viewShows || settings.compare === 'difference') this.updateDifferencePass(settings.compare === 'difference');
+    if (!viewShows) this.updateDifferencePass(settings.compare === 'difference');
     if (!compareVariant) {
       this.prepareMesh('right', settings, variant, { shown: [variant, ...(viewShows ?? [])], width: size.x, height: size.y });
       this.renderer.render(this.scene, this.camera);
