@@ -105,6 +105,8 @@ export class ViewRenderer {
 
   /** `draw` into a target twice the canvas's size, box-filtered onto it; false when not drawn. */
   drawSupersampled(draw: () => void): boolean {
+    // lost before its event has arrived (the app's flag is still false): its limits would read null
+    if (this.renderer.getContext().isContextLost()) return false;
     this.supersamplePass ??= new (this.late().SupersamplePass)(this.renderer);
     return this.supersamplePass.render(draw);
   }
