@@ -23,6 +23,7 @@ import { readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { setInterval, clearInterval } from 'node:timers';
 
 const MB = 1024 * 1024;
 const VIEWPORT = { width: 1280, height: 800 };
@@ -83,7 +84,13 @@ function procStatus(pid) {
   try {
     const status = readFileSync(`/proc/${pid}/status`, 'utf8');
     const kB = (key) => Number(new RegExp(`^${key}:\\s+(\\d+)`, 'm').exec(status)?.[1] ?? NaN);
-    return { rss: kB('VmRSS') * 1024, peak: kB('VmHWM') * 1024 };
+    return {
+      rss: kB('VmRSS') * 1024,
+      peak: kB('VmHWM') * 1024,
+      shared: kB('RssShmem') * 1024,
+      file: kB('RssFile') * 1024,
+      anon: kB('RssAnon') * 1024,
+    };
   } catch {
     return null;
   }
@@ -148,51 +155,96 @@ async function oneLoad(browser, baseUrl, which, file, onPageError) {
         // not ours to reset, or gone
       }
     }
+    // RSS every 5 ms, to name the stage that holds the peak (page stage times are on its own clock).
+    const timeOrigin = await page.evaluate(() => performance.timeOrigin);
+    const timeline = [];
+    const sampler = setInterval(() => {
+      const now = Date.now() - timeOrigin;
+      for (const pid of baselines.keys()) {
+        const status = procStatus(pid);
+        if (status)
+          timeline.push({
+            pid,
+            at: now,
+            above: status.rss - baselines.get(pid),
+            shared: status.shared,
+            file: status.file,
+            anon: status.anon,
+          });
+      }
+    }, 5);
     await page.setInputFiles(which === 'three' ? '#ply-file' : 'input.model-file-input', file.path);
     let result;
-    if (which === 'three') {
-      await page.waitForFunction(() => window.bigMeshFloor !== undefined, null, { timeout: 300_000, polling: 20 });
-      const t = await page.evaluate(() => window.bigMeshFloor);
-      if (t.error) throw new Error(`three's path failed: ${t.error}`);
-      result = {
-        totalMs: t.drawn - t.changed,
-        stages: [
-          ['read the file', t.read - t.changed],
-          ['PLYLoader.parse', t.parsed - t.read],
-          ['mergeVertices', t.merged - t.parsed],
-          ['computeVertexNormals', t.normals - t.merged],
-          ['draw (MeshPhongMaterial)', t.drawn - t.normals],
-        ],
-        vertexCount: t.vertexCount,
-        triangleCount: t.triangleCount,
-      };
-    } else {
-      await page.waitForFunction(() => Number(document.querySelector('.model-status').dataset.loads) > window.bigMeshLoads, null, {
-        timeout: 300_000,
-        polling: 20,
-      });
-      const { changed, drawn, stages } = await page.evaluate(() => ({
-        changed: window.bigMeshChanged,
-        drawn: window.bigMeshDrawn,
-        stages: window.bigMeshStages,
-      }));
-      const info = await page.evaluate(() => window.shading.modelInfo());
-      const messages = await page.locator('.status-message').allTextContents();
-      if (messages.length) throw new Error(`the app showed: ${messages.join(' | ')}`);
-      result = {
-        totalMs: drawn - changed,
-        stages: stages.map((s, i) => [s.stage, (stages[i + 1]?.at ?? drawn) - s.at]),
-        untilFirstStageMs: stages.length ? stages[0].at - changed : null,
-        vertexCount: info.vertexCount,
-        triangleCount: info.triangleCount,
-      };
+    try {
+      if (which === 'three') {
+        await page.waitForFunction(() => window.bigMeshFloor !== undefined, null, { timeout: 300_000, polling: 20 });
+        const t = await page.evaluate(() => window.bigMeshFloor);
+        if (t.error) throw new Error(`three's path failed: ${t.error}`);
+        result = {
+          totalMs: t.drawn - t.changed,
+          stages: [
+            ['read the file', t.read - t.changed],
+            ['PLYLoader.parse', t.parsed - t.read],
+            ['mergeVertices', t.merged - t.parsed],
+            ['computeVertexNormals', t.normals - t.merged],
+            ['draw (MeshPhongMaterial)', t.drawn - t.normals],
+          ],
+          stageStarts: [
+            ['read the file', t.changed],
+            ['PLYLoader.parse', t.read],
+            ['mergeVertices', t.parsed],
+            ['computeVertexNormals', t.merged],
+            ['draw (MeshPhongMaterial)', t.normals],
+            ['(drawn)', t.drawn],
+          ],
+          vertexCount: t.vertexCount,
+          triangleCount: t.triangleCount,
+        };
+      } else {
+        await page.waitForFunction(() => Number(document.querySelector('.model-status').dataset.loads) > window.bigMeshLoads, null, {
+          timeout: 300_000,
+          polling: 20,
+        });
+        const { changed, drawn, stages } = await page.evaluate(() => ({
+          changed: window.bigMeshChanged,
+          drawn: window.bigMeshDrawn,
+          stages: window.bigMeshStages,
+        }));
+        const info = await page.evaluate(() => window.shading.modelInfo());
+        const messages = await page.locator('.status-message').allTextContents();
+        if (messages.length) throw new Error(`the app showed: ${messages.join(' | ')}`);
+        result = {
+          totalMs: drawn - changed,
+          stages: stages.map((s, i) => [s.stage, (stages[i + 1]?.at ?? drawn) - s.at]),
+          stageStarts: [['(change event)', changed], ...stages.map((s) => [s.stage, s.at]), ['(drawn)', drawn]],
+          untilFirstStageMs: stages.length ? stages[0].at - changed : null,
+          vertexCount: info.vertexCount,
+          triangleCount: info.triangleCount,
+        };
+      }
+    } finally {
+      clearInterval(sampler);
     }
+    result.peakStage = peakStageOf(timeline, result.stageStarts ?? []);
+    if (process.env.BIGMESH_TIMELINE)
+      writeFileSync(`${process.env.BIGMESH_TIMELINE}-${which}.json`, JSON.stringify({ timeline, stageStarts: result.stageStarts }));
     const rises = [...baselines].map(([pid, rss]) => (procStatus(pid)?.peak ?? NaN) - rss).filter((x) => !Number.isNaN(x));
     result.peakAboveStartBytes = rises.length ? Math.max(...rises) : null;
     return result;
   } finally {
     await context.close();
   }
+}
+
+/** The stage during which the page's process was largest, and by how much it had grown then. */
+function peakStageOf(timeline, stageStarts) {
+  let peak = null;
+  for (const sample of timeline) if (!peak || sample.above > peak.above) peak = sample;
+  if (!peak) return null;
+  let stage = '(before the change event)';
+  for (const [name, at] of stageStarts) if (at <= peak.at) stage = name;
+  const start = stageStarts[0]?.[1] ?? peak.at;
+  return { stage, atMs: peak.at - start, aboveBytes: peak.above };
 }
 
 export async function measureBigMesh(browser, baseUrl, { runs = 3, segments = 1000, onPageError = () => {} } = {}) {
@@ -239,6 +291,9 @@ export function printBigMesh(result, log = console.log) {
       const times = list.map((s) => s.stages.filter(([n]) => n === name).reduce((sum, [, ms]) => sum + ms, 0));
       log(`  ${name.padEnd(40)} median ${f(median(times)).padStart(6)} ms  [${times.map((t) => f(t)).join(', ')}]`);
     }
+    log(
+      `  ${'(largest RSS sampled, every 5 ms: in stage)'.padEnd(40)} ${list.map((s) => (s.peakStage ? `${s.peakStage.stage} at ${f(s.peakStage.atMs)} ms, ${f(s.peakStage.aboveBytes / MB)} MB` : 'n/a')).join('; ')}`,
+    );
     if (which === 'app')
       log(
         `  ${'(change event to the first stage shown)'.padEnd(40)} median ${f(median(list.map((s) => s.untilFirstStageMs))).padStart(6)} ms`,

@@ -200,17 +200,37 @@ export function surveyEdgeAngles(mesh: IndexedMesh): EdgeAngleSurvey {
  * automatic crease choice needs on every model the app loads.
  */
 export function countEdgesAbove(mesh: IndexedMesh, sharperDegrees: number, bandDegrees: number): { sharper: number; band: number } {
-  const { indices } = mesh;
-  const faceNormals = computeFaceNormals(mesh);
+  const { positions, indices } = mesh;
   const cosSharper = Math.cos((sharperDegrees * Math.PI) / 180);
   const cosBand = Math.cos((bandDegrees * Math.PI) / 180);
   let sharper = 0,
     band = 0;
+  // Face normals are formed per edge, not stored: a 2M-triangle mesh's would be 48 MB (issue 14).
+  const normalOf = (t: number, out: Float64Array) => {
+    const a = indices[t * 3] * 3,
+      b = indices[t * 3 + 1] * 3,
+      c = indices[t * 3 + 2] * 3;
+    const abX = positions[b] - positions[a],
+      abY = positions[b + 1] - positions[a + 1],
+      abZ = positions[b + 2] - positions[a + 2];
+    const acX = positions[c] - positions[a],
+      acY = positions[c + 1] - positions[a + 1],
+      acZ = positions[c + 2] - positions[a + 2];
+    out[0] = abY * acZ - abZ * acY;
+    out[1] = abZ * acX - abX * acZ;
+    out[2] = abX * acY - abY * acX;
+    return out[0] * out[0] + out[1] * out[1] + out[2] * out[2];
+  };
+  const first = new Float64Array(3),
+    second = new Float64Array(3);
   walkEdges(mesh, (t1, t2, v, w) => {
-    const cosine = dihedralCosine(indices, faceNormals, t1, t2, v, w);
+    const squared1 = normalOf(t1, first),
+      squared2 = normalOf(t2, second);
+    if (!(squared1 > 0) || !(squared2 > 0) || !Number.isFinite(squared1 * squared2)) return; // no angle next to a zero-area triangle
+    const dot = (first[0] * second[0] + first[1] * second[1] + first[2] * second[2]) / Math.sqrt(squared1 * squared2);
+    const cosine = runsFromTo(indices, t1, v, w) === runsFromTo(indices, t2, v, w) ? -dot : dot;
     if (cosine < cosSharper) sharper++;
     else if (cosine < cosBand) band++;
   });
-  releaseBuffers(faceNormals);
   return { sharper, band };
 }

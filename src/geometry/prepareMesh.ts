@@ -151,6 +151,25 @@ function hasNonZeroArea(mesh: IndexedMesh): boolean {
   return false;
 }
 
+/** False once the mesh's arrays were transferred away (a detached array reads as empty). */
+export function holdsMeshArrays(prepared: PreparedMesh): boolean {
+  return prepared.indices.length > 0 && prepared.positions.length > 0 && prepared.shadingNormals.length > 0;
+}
+
+/**
+ * Puts copies of the arrays back into a prepared mesh whose own were transferred away. The
+ * object stays the same, so whatever is cached on it stays; so does its smoothing cache.
+ */
+export function restoreMeshArrays(prepared: PreparedMesh, arrays: Pick<PreparedMesh, 'positions' | 'indices' | 'shadingNormals'>): void {
+  if (arrays.positions.length !== prepared.vertexCount * 3 || arrays.indices.length !== prepared.triangleCount * 3)
+    throw new Error('the arrays brought back belong to another mesh');
+  const cached = smoothingCache.get(prepared.indices);
+  prepared.positions = arrays.positions;
+  prepared.indices = arrays.indices;
+  prepared.shadingNormals = arrays.shadingNormals;
+  if (cached) smoothingCache.set(prepared.indices, { ...cached, positions: prepared.positions });
+}
+
 /** New smoothed normals for another sigma, reusing the welded mesh (and cached adjacency). */
 export function recomputeSmoothedNormals(prepared: PreparedMesh, sigma: number): Float32Array {
   let inputs = smoothingCache.get(prepared.indices);

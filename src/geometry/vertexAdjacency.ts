@@ -20,40 +20,51 @@ export function buildVertexAdjacency(mesh: IndexedMesh): VertexAdjacency {
   const { indices } = mesh;
   const cornerCount = indices.length - (indices.length % 3);
 
-  // Pass 1: every triangle corner contributes its two other corners (with repeats).
-  const rawOffsets = new Uint32Array(vertexCount + 1);
-  for (let c = 0; c < cornerCount; c++) rawOffsets[indices[c] + 1] += 2;
-  for (let v = 0; v < vertexCount; v++) rawOffsets[v + 1] += rawOffsets[v];
-  const rawNeighbours = new Uint32Array(rawOffsets[vertexCount]);
-  const fill = rawOffsets.slice(0, vertexCount);
-  for (let t = 0; t < cornerCount; t += 3) {
-    const a = indices[t],
-      b = indices[t + 1],
-      c = indices[t + 2];
-    rawNeighbours[fill[a]++] = b;
-    rawNeighbours[fill[a]++] = c;
-    rawNeighbours[fill[b]++] = c;
-    rawNeighbours[fill[b]++] = a;
-    rawNeighbours[fill[c]++] = a;
-    rawNeighbours[fill[c]++] = b;
-  }
+  // The corners at each vertex (CSR), in corner order: one entry per corner, where a list of
+  // both other corners per corner would be twice that (48 MB on 2M triangles, issue 14).
+  const cornerOffsets = new Uint32Array(vertexCount + 1);
+  for (let c = 0; c < cornerCount; c++) cornerOffsets[indices[c] + 1]++;
+  for (let v = 0; v < vertexCount; v++) cornerOffsets[v + 1] += cornerOffsets[v];
+  const corners = new Uint32Array(cornerCount);
+  const fill = cornerOffsets.slice(0, vertexCount);
+  for (let c = 0; c < cornerCount; c++) corners[fill[indices[c]]++] = c;
+  releaseBuffers(fill);
 
-  // Pass 2: deduplicate each list in place with a "last seen by vertex" marker, which
-  // avoids sorting; compaction only moves entries leftwards, so it is safe in place.
+  // Each corner's two others, the next then the previous, first appearance kept; a "last
+  // seen by vertex" marker dedupes without sorting. A closed manifold has exactly one
+  // neighbour per corner, so that is the first capacity; borders need a little more.
   const lastSeenBy = new Int32Array(vertexCount).fill(-1);
   const offsets = new Uint32Array(vertexCount + 1);
+  let neighbours = new Uint32Array(Math.max(cornerCount, 16));
   let write = 0;
   for (let v = 0; v < vertexCount; v++) {
     offsets[v] = write;
-    for (let r = rawOffsets[v]; r < rawOffsets[v + 1]; r++) {
-      const neighbour = rawNeighbours[r];
-      if (neighbour === v || lastSeenBy[neighbour] === v) continue;
-      lastSeenBy[neighbour] = v;
-      rawNeighbours[write++] = neighbour;
+    const end = cornerOffsets[v + 1];
+    for (let r = cornerOffsets[v]; r < end; r++) {
+      const c = corners[r];
+      const k = c % 3;
+      const next = indices[k === 2 ? c - 2 : c + 1],
+        previous = indices[k === 0 ? c + 2 : c - 1];
+      if (next !== v && lastSeenBy[next] !== v) {
+        lastSeenBy[next] = v;
+        if (write === neighbours.length) neighbours = grown(neighbours);
+        neighbours[write++] = next;
+      }
+      if (previous !== v && lastSeenBy[previous] !== v) {
+        lastSeenBy[previous] = v;
+        if (write === neighbours.length) neighbours = grown(neighbours);
+        neighbours[write++] = previous;
+      }
     }
   }
   offsets[vertexCount] = write;
-  const neighbours = rawNeighbours.slice(0, write);
-  releaseBuffers(rawOffsets, rawNeighbours, fill, lastSeenBy);
-  return { offsets, neighbours };
+  releaseBuffers(cornerOffsets, corners, lastSeenBy);
+  return { offsets, neighbours: write === neighbours.length ? neighbours : neighbours.subarray(0, write) };
+}
+
+function grown(array: Uint32Array<ArrayBuffer>): Uint32Array<ArrayBuffer> {
+  const larger = new Uint32Array(Math.ceil(array.length * 1.25));
+  larger.set(array);
+  releaseBuffers(array);
+  return larger;
 }

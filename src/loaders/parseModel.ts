@@ -61,7 +61,7 @@ export async function parseModel(buffer: ArrayBuffer, fileName: string, options:
   let mesh: RawMesh;
   switch (format) {
     case 'ply':
-      mesh = (await import('./parsePly.ts')).parsePly(buffer, bytes, notes);
+      mesh = await (await import('./parsePly.ts')).parsePly(buffer, bytes, notes);
       break;
     case 'stl-binary':
       mesh = (await import('./parseStl.ts')).parseBinaryStl(buffer, notes);

@@ -1,17 +1,15 @@
 /**
  * PLY after checks of our own (elements, properties, counts against the body's size). Binary
  * files are read by readBinaryPly straight into the mesh's typed arrays; ASCII ones through
- * three's PLYLoader. See parseModel.ts.
+ * three's PLYLoader (plyAscii.ts). See parseModel.ts.
  */
-import type { BufferGeometry } from 'three';
-import { PLYLoader } from 'three/addons/loaders/PLYLoader.js';
 import { ModelLoadProblem } from './ModelLoadProblem.ts';
 import { readPlyHeader, minimumBinarySize } from './plyHeader.ts';
 import { formatBytes, formatCount, triangleCountProblem } from './limits.ts';
 import { PlyBodyTruncated, readBinaryPly } from './plyBinary.ts';
-import { messageOf, toFloat32, toUint32, type RawMesh } from './rawMesh.ts';
+import type { RawMesh } from './rawMesh.ts';
 
-export function parsePly(buffer: ArrayBuffer, bytes: Uint8Array, notes: string[]): RawMesh {
+export async function parsePly(buffer: ArrayBuffer, bytes: Uint8Array, notes: string[]): Promise<RawMesh> {
   const header = readPlyHeader(bytes);
   const vertex = header.elements.find((e) => e.name === 'vertex');
   const face = header.elements.find((e) => e.name === 'face');
@@ -59,8 +57,11 @@ export function parsePly(buffer: ArrayBuffer, bytes: Uint8Array, notes: string[]
   let positions: Float32Array;
   let indices: Uint32Array;
   let skippedFaces: number;
-  if (header.format === 'ascii') ({ positions, indices, skippedFaces } = readAsciiPly(buffer, declared, vertex.count, face.count));
-  else {
+  if (header.format === 'ascii') {
+    // three's reader (and three with it) loads only for ASCII files: a binary load's Worker stays small
+    const { readAsciiPly } = await import('./plyAscii.ts');
+    ({ positions, indices, skippedFaces } = readAsciiPly(buffer, declared, vertex.count, face.count));
+  } else {
     try {
       ({ positions, indices, skippedFaces } = readBinaryPly(bytes, header));
     } catch (error) {
@@ -74,32 +75,6 @@ export function parsePly(buffer: ArrayBuffer, bytes: Uint8Array, notes: string[]
     );
   if (skippedFaces > 0) notes.push(`${formatCount(skippedFaces)} PLY faces that are neither triangles nor quads were skipped`);
   return { positions, indices, meshCount: 1 };
-}
-
-/** An ASCII body through three's PLYLoader (its text parsing; the files are small enough for it). */
-function readAsciiPly(
-  buffer: ArrayBuffer,
-  declared: string,
-  vertexCount: number,
-  faceCount: number,
-): { positions: Float32Array; indices: Uint32Array; skippedFaces: number } {
-  let geometry: BufferGeometry;
-  try {
-    geometry = new PLYLoader().parse(buffer);
-  } catch (error) {
-    throw new ModelLoadProblem(`${declared}, but reading them failed (${messageOf(error)}): the file is truncated or corrupt`);
-  }
-  const position = geometry.getAttribute('position');
-  if (!position || position.count !== vertexCount) {
-    throw new ModelLoadProblem(
-      `${declared}, but ${formatCount(position?.count ?? 0)} vertices could be read: the file is truncated or corrupt`,
-    );
-  }
-  const index = geometry.getIndex();
-  const triangles = index ? index.count / 3 : 0;
-  // PLYLoader does not say which faces it skipped; fewer triangles than faces means some were.
-  const skippedFaces = triangles > 0 && triangles < faceCount ? faceCount - triangles : 0;
-  return { positions: toFloat32(position.array), indices: index ? toUint32(index.array) : new Uint32Array(0), skippedFaces };
 }
 
 /** Whether the last line of an ASCII PLY whose last element is `face` has all its values. */

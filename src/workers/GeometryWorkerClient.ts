@@ -8,7 +8,14 @@
  */
 import type { ModelId } from '../settings/Settings.ts';
 import type { CreaseSetting } from '../geometry/creaseChoice.ts';
-import type { CurvatureJobs, GeometryRequest, GeometryResponse, PreparedGeometry, UnsmoothedGeometry } from './geometryProtocol.ts';
+import type {
+  CurvatureJobs,
+  GeometryRequest,
+  GeometryResponse,
+  MeshArrays,
+  PreparedGeometry,
+  UnsmoothedGeometry,
+} from './geometryProtocol.ts';
 
 /**
  * Test hook (tests/e2e/startup.spec.ts): while globalThis.__shadingTestHooks.smoothingReply
@@ -55,6 +62,12 @@ export class GeometryWorkerClient {
   private preparingModel = 0;
   private lastPrepared: PreparedGeometry | null = null;
   /**
+   * Whether the Worker will hold the shown mesh's arrays when it reaches the next request.
+   * A prepare gives them to the app (unless it answers curvatures at once); a job that needs
+   * them then brings copies of lastPrepared's, which the Worker keeps.
+   */
+  private workerHoldsMesh = false;
+  /**
    * The K(n) and K(n_s) the newest prepare answers unasked (prepare's `curvatures`), handed
    * to the first vertexCurvature() that asks for them; `smoothedNormals` is the n_s the
    * app got, by which it asks for K(n_s).
@@ -91,8 +104,20 @@ export class GeometryWorkerClient {
     this.pending.clear();
     this.preparing = this.preparingModel = 0;
     this.worker = this.spawn();
-    if (this.lastPrepared)
+    this.workerHoldsMesh = false;
+    if (this.lastPrepared) {
       this.worker.postMessage({ type: 'adopt', jobId: this.nextJobId++, geometry: this.lastPrepared } satisfies GeometryRequest);
+      this.workerHoldsMesh = true; // structured clone: the Worker has copies
+    }
+  }
+
+  /** Copies of the shown mesh's arrays for a job, when the Worker gave its own away; else undefined. */
+  private meshForJob(): { mesh?: MeshArrays; transfer: Transferable[] } {
+    const shown = this.lastPrepared;
+    if (this.workerHoldsMesh || !shown) return { transfer: [] };
+    this.workerHoldsMesh = true;
+    const mesh = { positions: shown.positions.slice(), indices: shown.indices.slice(), shadingNormals: shown.shadingNormals.slice() };
+    return { mesh, transfer: [mesh.positions.buffer, mesh.indices.buffer, mesh.shadingNormals.buffer] };
   }
 
   /**
@@ -129,6 +154,11 @@ export class GeometryWorkerClient {
     return this.prepare({ kind: 'shown' }, sigma, creases, onProgress);
   }
 
+  /** Whether the Worker holds copies of the shown mesh's arrays now (tests: none after a plain prepare). */
+  get holdsMeshCopy(): boolean {
+    return this.workerHoldsMesh;
+  }
+
   /**
    * Mean curvature x model radius per vertex of the last prepared mesh, and its CPU cost:
    * of its shading normals, or of `normals` (sent as a copy). A newer request on the same
@@ -141,12 +171,22 @@ export class GeometryWorkerClient {
     const jobId = eager?.jobId ?? this.nextJobId++;
     this.latestSmooth.set(key, jobId);
     const copy = eager ? undefined : normals?.slice();
-    const response = await (eager?.response ??
-      this.request(
-        copy ? { type: 'curvatureOfNormals', jobId, normals: copy } : { type: 'vertexCurvature', jobId },
-        copy ? [copy.buffer] : [],
-      ));
-    if (jobId !== this.latestSmooth.get(key) || preparedWith !== this.latestPrepare) throw new SupersededError();
+    const superseded = () => jobId !== this.latestSmooth.get(key) || preparedWith !== this.latestPrepare;
+    let response: GeometryResponse;
+    try {
+      if (eager) response = await eager.response;
+      else {
+        const { mesh, transfer } = this.meshForJob();
+        response = await this.request(
+          copy ? { type: 'curvatureOfNormals', jobId, normals: copy, mesh } : { type: 'vertexCurvature', jobId, mesh },
+          copy ? [copy.buffer, ...transfer] : transfer,
+        );
+      }
+    } catch (error) {
+      // asked of a mesh a newer prepare replaced (whose arrays the Worker may not hold)
+      throw superseded() ? new SupersededError() : error;
+    }
+    if (superseded()) throw new SupersededError();
     if (response.type !== 'vertexCurvature') throw new Error('unexpected worker reply');
     return { curvature: response.curvature, milliseconds: response.milliseconds };
   }
@@ -224,7 +264,12 @@ export class GeometryWorkerClient {
     this.eager = shading || smoothed ? { prepareJob: jobId, shading, smoothed, smoothedNormals: null } : null;
     const curvatureJobs: CurvatureJobs = { shading: shading?.jobId, smoothed: smoothed?.jobId };
     if (source.kind !== 'shown') this.preparingModel = jobId;
-    const transfer = source.kind === 'triangles' ? [source.positions.buffer, ...(source.indices ? [source.indices.buffer] : [])] : [];
+    const shownMesh = source.kind === 'shown' ? this.meshForJob() : { transfer: [] };
+    if (source.kind === 'shown' && shownMesh.mesh) source = { kind: 'shown', mesh: shownMesh.mesh };
+    const transfer =
+      source.kind === 'triangles' ? [source.positions.buffer, ...(source.indices ? [source.indices.buffer] : [])] : shownMesh.transfer;
+    // the Worker gives the new mesh's arrays to the app, unless it answers curvatures at once
+    this.workerHoldsMesh = shading !== null || smoothed !== null;
     let unsmoothed: UnsmoothedGeometry | null = null;
     const received = (geometry: UnsmoothedGeometry) => {
       unsmoothed = geometry;
@@ -244,6 +289,9 @@ export class GeometryWorkerClient {
       );
       const hold = testHooks()?.smoothingReply;
       if (hold) await hold;
+    } catch (error) {
+      this.workerHoldsMesh = false; // whatever it kept: copies brought again are harmless
+      throw error;
     } finally {
       if (this.preparing === jobId) this.preparing = 0;
       if (this.preparingModel === jobId) this.preparingModel = 0;

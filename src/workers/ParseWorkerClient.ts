@@ -11,6 +11,13 @@ export type Parsed = Extract<ParseResponse, { type: 'parsed' }>;
 /** What is wrong with the file (or that the Worker stopped), for the user. */
 export class ParseFailed extends Error {}
 
+/**
+ * A Worker that has read a file this large is let go once it answers: its heap grew with
+ * the file and would stay that large while the geometry Worker works (issue 14). A fresh
+ * one starts in tens of ms, which a file this size does not notice.
+ */
+export const RETIRE_AFTER_BYTES = 16 * 1024 * 1024;
+
 export class ParseWorkerClient {
   private worker: Worker | null = null;
   private busy = false;
@@ -31,11 +38,18 @@ export class ParseWorkerClient {
     this.worker ??= new Worker(new URL('./parseWorker.ts', import.meta.url), { type: 'module' });
     const worker = this.worker;
     this.busy = true;
+    const size = request.bytes instanceof Blob ? request.bytes.size : request.bytes.byteLength;
     return new Promise<Parsed>((resolve, reject) => {
       const done = () => {
         worker.removeEventListener('message', onMessage);
         worker.removeEventListener('error', onError);
-        if (this.worker === worker) this.busy = false;
+        if (this.worker === worker) {
+          this.busy = false;
+          if (size >= RETIRE_AFTER_BYTES) {
+            worker.terminate();
+            this.worker = null;
+          }
+        }
         if (this.abandon === abandon) this.abandon = null;
       };
       // a terminated Worker answers nothing: without this the parse would wait forever

@@ -1,9 +1,18 @@
 /**
  * The geometry Worker: welding, normals and smoothed normals off the main thread. It keeps
- * the last prepared mesh so that a new sigma only recomputes the smoothed normals.
+ * the last prepared mesh so that a new sigma only recomputes the smoothed normals. Its
+ * arrays go to the app without a copy (a 2M-triangle mesh is 46 MB, issue 14): what
+ * re-smoothing reads stays here, and a job that needs the arrays brings them back.
  */
 /// <reference lib="webworker" />
-import { prepareMesh, recomputeMultiScaleNormals, recomputeSmoothedNormals, type PreparedMesh } from '../geometry/prepareMesh.ts';
+import {
+  holdsMeshArrays,
+  prepareMesh,
+  recomputeMultiScaleNormals,
+  recomputeSmoothedNormals,
+  restoreMeshArrays,
+  type PreparedMesh,
+} from '../geometry/prepareMesh.ts';
 import { builtinModel } from '../models/builtinModels.ts';
 import {
   applyMeanCurvatureOperator,
@@ -12,11 +21,19 @@ import {
   type MeanCurvatureOperator,
 } from '../geometry/meanCurvature.ts';
 import { creaseMeanCurvature } from '../geometry/creaseCurvature.ts';
-import type { GeometryRequest, GeometryResponse } from './geometryProtocol.ts';
+import type { GeometryRequest, GeometryResponse, MeshArrays } from './geometryProtocol.ts';
 
 declare const self: DedicatedWorkerGlobalScope;
 
 let current: PreparedMesh | null = null;
+
+/** The shown mesh, with its arrays: those the app brought back, or the Worker's own. */
+function shownMesh(brought: MeshArrays | undefined): PreparedMesh {
+  if (!current) throw new Error('no mesh prepared yet');
+  if (brought) restoreMeshArrays(current, brought);
+  if (!holdsMeshArrays(current)) throw new Error('the shown mesh was given to the app, and this job did not bring it back');
+  return current;
+}
 
 function reply(message: GeometryResponse, transfer: Transferable[] = []): void {
   self.postMessage(message, transfer);
@@ -71,9 +88,15 @@ async function handle(request: GeometryRequest): Promise<void> {
     if (request.type === 'prepare') {
       const start = performance.now();
       const { source } = request;
-      if (source.kind === 'shown' && !current) throw new Error('no mesh prepared yet');
       const raw =
-        source.kind === 'builtin' ? await builtinModel(source.id, source.tessellation) : source.kind === 'shown' ? current! : source;
+        source.kind === 'builtin'
+          ? await builtinModel(source.id, source.tessellation)
+          : source.kind === 'shown'
+            ? shownMesh(source.mesh)
+            : source;
+      const jobs = request.curvatureJobs ?? {};
+      // The curvatures answered right after need the arrays here: then the app gets copies.
+      const keepArrays = jobs.shading !== undefined || jobs.smoothed !== undefined;
       const prepared = prepareMesh(
         raw.positions,
         raw.indices,
@@ -81,14 +104,16 @@ async function handle(request: GeometryRequest): Promise<void> {
         (fraction, stage) => reply({ type: 'progress', jobId, stage, fraction }),
         request.creases,
         (unsmoothed) => {
-          // Copies go to the app; the Worker keeps its own for the smoothing and later re-smoothing.
-          const geometry = {
-            ...unsmoothed,
-            positions: unsmoothed.positions.slice(),
-            indices: unsmoothed.indices.slice(),
-            shadingNormals: unsmoothed.shadingNormals.slice(),
-          };
-          reply({ type: 'unsmoothed', jobId, geometry }, [
+          // The smoothing reads only the adjacency and one-ring normals, which stay here.
+          const geometry = keepArrays
+            ? {
+                ...unsmoothed,
+                positions: unsmoothed.positions.slice(),
+                indices: unsmoothed.indices.slice(),
+                shadingNormals: unsmoothed.shadingNormals.slice(),
+              }
+            : unsmoothed;
+          reply({ type: 'unsmoothed', jobId, geometry, meshGiven: !keepArrays }, [
             geometry.positions.buffer,
             geometry.indices.buffer,
             geometry.shadingNormals.buffer,
@@ -97,7 +122,6 @@ async function handle(request: GeometryRequest): Promise<void> {
         source.kind === 'triangles', // transferred here: ours to free once welded
       );
       current = prepared; // its smoothedNormals go to the app: re-smoothing never reads them
-      const jobs = request.curvatureJobs ?? {};
       const smoothedCopy = jobs.smoothed ? prepared.smoothedNormals.slice() : null;
       reply({ type: 'prepared', jobId, smoothedNormals: prepared.smoothedNormals, prepareMilliseconds: performance.now() - start }, [
         prepared.smoothedNormals.buffer,
@@ -105,10 +129,10 @@ async function handle(request: GeometryRequest): Promise<void> {
       if (jobs.shading) replyCurvature(jobs.shading, prepared, prepared.shadingNormals);
       if (jobs.smoothed && smoothedCopy) replyCurvature(jobs.smoothed, prepared, smoothedCopy);
     } else if (request.type === 'vertexCurvature' || request.type === 'curvatureOfNormals') {
-      if (!current) throw new Error('no mesh prepared yet');
-      const normals = request.type === 'curvatureOfNormals' ? request.normals : current.shadingNormals;
-      if (normals.length !== current.positions.length) throw new Error('the normals belong to another mesh');
-      replyCurvature(jobId, current, normals);
+      const mesh = shownMesh(request.mesh);
+      const normals = request.type === 'curvatureOfNormals' ? request.normals : mesh.shadingNormals;
+      if (normals.length !== mesh.positions.length) throw new Error('the normals belong to another mesh');
+      replyCurvature(jobId, mesh, normals);
     } else if (request.type === 'scaleNormals') {
       if (!current) throw new Error('no mesh prepared yet');
       const start = performance.now();

@@ -1,7 +1,7 @@
 /** The whole pipeline: welding, normals, metrics, errors, progress and sigma recomputation. */
 
 import { test, expect } from '@playwright/test';
-import { prepareMesh, recomputeSmoothedNormals } from '../../src/geometry/prepareMesh.ts';
+import { holdsMeshArrays, prepareMesh, recomputeSmoothedNormals, restoreMeshArrays } from '../../src/geometry/prepareMesh.ts';
 import { computeSmoothedNormals } from '../../src/geometry/smoothedNormals.ts';
 import { computeShadingNormals } from '../../src/geometry/vertexNormals.ts';
 import { createSphere } from '../../src/models/analyticSurfaces.ts';
@@ -69,4 +69,26 @@ test('empty input and meshes with nothing left after welding throw clear errors'
   expect(() => prepareMesh(new Float32Array(6), null, 2)).toThrow(/no triangles/);
   // A triangle whose corners all coincide: degenerate after welding.
   expect(() => prepareMesh(new Float32Array([1, 1, 1, 1, 1, 1, 1, 1, 1]), null, 2)).toThrow(/after welding/);
+});
+
+test('a mesh whose arrays were given away still re-smooths from its cache, and takes copies back', () => {
+  const sphere = createSphere(1, 3);
+  const prepared = prepareMesh(sphere.positions, sphere.indices, 2);
+  const kept = {
+    positions: prepared.positions.slice(),
+    indices: prepared.indices.slice(),
+    shadingNormals: prepared.shadingNormals.slice(),
+  };
+  const before = recomputeSmoothedNormals(prepared, 1.5);
+  // what the Worker does when it posts them to the app
+  structuredClone([prepared.positions, prepared.indices, prepared.shadingNormals], {
+    transfer: [prepared.positions.buffer, prepared.indices.buffer, prepared.shadingNormals.buffer],
+  });
+  expect(holdsMeshArrays(prepared)).toBe(false);
+  expect(Array.from(recomputeSmoothedNormals(prepared, 1.5))).toEqual(Array.from(before));
+  expect(() => restoreMeshArrays(prepared, { ...kept, indices: kept.indices.subarray(3) })).toThrow(/another mesh/);
+  restoreMeshArrays(prepared, kept);
+  expect(holdsMeshArrays(prepared)).toBe(true);
+  expect(prepared.positions).toBe(kept.positions);
+  expect(Array.from(recomputeSmoothedNormals(prepared, 1.5))).toEqual(Array.from(before));
 });

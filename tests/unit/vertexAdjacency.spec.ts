@@ -53,3 +53,26 @@ test('vertices without triangles have empty rings', () => {
   expect(offsets[4] - offsets[3]).toBe(0);
   expect(offsets[3]).toBe(6);
 });
+
+test('a strip with open borders needs more neighbours than corners: each list is every other corner of the vertex, first seen first', () => {
+  // n quads in a row, each split by a diagonal: 2n triangles (6n corners), 4n + 1 edges, so 8n + 2 neighbour entries.
+  const n = 40;
+  const positions = new Float32Array(2 * (n + 1) * 3);
+  for (let i = 0; i <= n; i++) positions.set([i, 0, 0, i, 1, 0], 6 * i);
+  const indices: number[] = [];
+  for (let i = 0; i < n; i++) indices.push(2 * i, 2 * i + 2, 2 * i + 1, 2 * i + 1, 2 * i + 2, 2 * i + 3);
+  const mesh = { positions, indices: new Uint32Array(indices) };
+  const { offsets, neighbours } = buildVertexAdjacency(mesh);
+  expect(neighbours.length).toBe(8 * n + 2);
+  // The lists a plain reading of the definition gives: per corner of v, the next corner, then the previous.
+  for (let v = 0; v < 2 * (n + 1); v++) {
+    const expected: number[] = [];
+    for (let c = 0; c < indices.length; c++) {
+      if (indices[c] !== v) continue;
+      const t = c - (c % 3);
+      for (const other of [indices[t + ((c - t + 1) % 3)], indices[t + ((c - t + 2) % 3)]])
+        if (other !== v && !expected.includes(other)) expected.push(other);
+    }
+    expect(Array.from(neighbours.subarray(offsets[v], offsets[v + 1])), `vertex ${v}`).toEqual(expected);
+  }
+});
