@@ -1,4 +1,4 @@
-// npm run bench [-- --quick] [--frames-only] [--repetitions N] [--base-url URL] [--dist DIR] [--out DIR]
+// npm run bench [-- --quick] [--frames-only] [--repetitions N] [--base-url URL] [--dist DIR] [--out DIR] [--no-readme]
 // Leave-out-what-a-scene-does-not-need benchmark (issue 7, section 5), all measured in this
 // run and printed side by side:
 //   frame time per mode and per curvature estimator, as ratios to a flat-colour floor and to
@@ -12,7 +12,8 @@
 // --frames-only: only the fill-bound frame times of the floor, plain and enhanced Blinn-Phong
 // (default estimator and shape-operator), printed with the cost target; writes no results.json (a quick A/B).
 // --modes a,b adds those modes' rows to --frames-only.
-// Writes OUT/results.json (OUT defaults to bench-results/). Without --base-url it builds
+// Writes OUT/results.json (OUT defaults to bench-results/); a full run (not --quick, not
+// --no-readme) also rewrites the README's measured speed and size (scripts/benchHeadline.mjs). Without --base-url it builds
 // the app and serves it with vite preview on a free port. --dist names the built folder
 // the server serves (for bundle sizes); without it the app is built into a cache folder.
 // Scanned model: $MODELS_DIR/armadillo.obj, else ../shared/models/armadillo.obj.
@@ -31,6 +32,7 @@ import { MODE_IDS } from './modeIds.mjs';
 import { INITIAL_JS_BUDGET_GZIP, measureStartup, printStartup, startupTargets } from './benchStartup.mjs';
 import { measureUploads, printUploads, uploadTargets } from './benchUploads.mjs';
 import { measureBigMesh, printBigMesh, bigMeshTargets } from './benchBigMesh.mjs';
+import { withBenchHeadline } from './benchHeadline.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const argv = process.argv.slice(2);
@@ -718,3 +720,9 @@ log(`\n${results.seconds.toFixed(0)} s in all`);
 mkdirSync(outDir, { recursive: true });
 writeFileSync(join(outDir, 'results.json'), JSON.stringify(results, null, 1));
 log(`wrote ${join(outDir, 'results.json')}`);
+// the README's numbers are this run's (--quick measures smaller sizes than the targets name)
+if (!quick && !argv.includes('--no-readme')) {
+  const readme = join(root, 'README.md');
+  writeFileSync(readme, withBenchHeadline(readFileSync(readme, 'utf8'), results));
+  log(`rewrote the measured speed and size in ${readme}`);
+}

@@ -17,8 +17,9 @@
 // and its dedicated Workers, so Worker memory is counted; the GPU process (SwiftShader's copy
 // of the buffers) is not. Compared with the mesh's own typed arrays: positions and normals
 // (Float32 xyz per vertex) and the index (Uint32 per corner).
-// Used by scripts/bench.mjs; `node scripts/benchBigMesh.mjs [--runs N] [--segments N] [--base-url URL]`
-// runs this section alone (building and serving the app itself without --base-url).
+// Used by scripts/bench.mjs; `node scripts/benchBigMesh.mjs [--runs N] [--segments N] [--base-url URL] [--app-query '&k=v']`
+// runs this section alone (building and serving the app itself without --base-url); --app-query
+// adds settings to the app's address (e.g. '&curvatureMethod=shape-operator').
 import { readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -105,7 +106,7 @@ async function rendererPids(browser) {
 }
 
 /** One load of the torus in `which` page of a fresh context: stage times and the renderer's peak memory. */
-async function oneLoad(browser, baseUrl, which, file, onPageError) {
+async function oneLoad(browser, baseUrl, which, file, onPageError, appQuery) {
   const context = await browser.newContext({ viewport: VIEWPORT });
   const page = await context.newPage();
   page.on('pageerror', (error) => onPageError(`${which}: ${error.message}`));
@@ -115,7 +116,7 @@ async function oneLoad(browser, baseUrl, which, file, onPageError) {
       await page.waitForFunction(() => document.getElementById('ply-file') !== null);
     } else {
       // A small built-in model first, so the load replaces it as a user's would.
-      await page.goto(new URL('./?model=sphere&tessellation=2000', baseUrl).href);
+      await page.goto(new URL(`./?model=sphere&tessellation=2000${appQuery}`, baseUrl).href);
       await page.waitForFunction(() => window.shading !== undefined, null, { timeout: 120_000 });
       await page.evaluate(() => window.shading.ready());
       // the model input comes with the rest of the UI, after the first frame
@@ -247,14 +248,14 @@ function peakStageOf(timeline, stageStarts) {
   return { stage, atMs: peak.at - start, aboveBytes: peak.above };
 }
 
-export async function measureBigMesh(browser, baseUrl, { runs = 3, segments = 1000, onPageError = () => {} } = {}) {
+export async function measureBigMesh(browser, baseUrl, { runs = 3, segments = 1000, onPageError = () => {}, appQuery = '' } = {}) {
   const path = join(tmpdir(), `geometry-shading-bench-torus-${segments}.ply`);
   const file = writeTorusPly(segments, path);
   const meshBytes = file.vertexCount * 12 * 2 + file.triangleCount * 3 * 4;
   const samples = { three: [], app: [] };
   for (let run = 0; run < runs; run++) {
     for (const which of run % 2 === 0 ? ['three', 'app'] : ['app', 'three']) {
-      samples[which].push(await oneLoad(browser, baseUrl, which, file, onPageError));
+      samples[which].push(await oneLoad(browser, baseUrl, which, file, onPageError, appQuery));
     }
   }
   const ratios = samples.app.map((a, i) => a.totalMs / samples.three[i].totalMs);
@@ -368,6 +369,7 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
       runs: Number(option('runs', 3)),
       segments: Number(option('segments', 1000)),
       onPageError: (m) => errors.push(m),
+      appQuery: option('app-query', ''),
     });
     printBigMesh(result);
     for (const t of bigMeshTargets(result))

@@ -2,6 +2,8 @@
 // analytic surfaces included), the old default (shape-operator) against the new one, from
 // the sweep's picture-quality.csv. `npm run report` (full sweep) rewrites the README region.
 
+import { replaceRegion } from '../readmeRegion.mjs';
+
 const BEGIN = '<!-- picture-quality-headline:begin (npm run report rewrites this) -->';
 const END = '<!-- picture-quality-headline:end -->';
 
@@ -34,7 +36,5 @@ export function headlineTable(csv, oldDefault, newDefault) {
 
 /** The README text with its headline region replaced; throws when the markers are missing. */
 export function withHeadline(readme, table, note) {
-  const [from, to] = [readme.indexOf(BEGIN), readme.indexOf(END)];
-  if (from < 0 || to < from) throw new Error(`README.md lacks the markers ${BEGIN} ... ${END}`);
-  return `${readme.slice(0, from + BEGIN.length)}\n\n${note}\n\n${table}\n\n${readme.slice(to)}`;
+  return replaceRegion(readme, BEGIN, END, `${note}\n\n${table}`);
 }

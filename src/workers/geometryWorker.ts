@@ -20,7 +20,6 @@ import {
   meanCurvatureOperator,
   type MeanCurvatureOperator,
 } from '../geometry/meanCurvature.ts';
-import { creaseMeanCurvature } from '../geometry/creaseCurvature.ts';
 import type { GeometryRequest, GeometryResponse, MeshArrays } from './geometryProtocol.ts';
 
 declare const self: DedicatedWorkerGlobalScope;
@@ -59,18 +58,22 @@ function meanCurvatureOf(mesh: PreparedMesh, normals: Float32Array): Float32Arra
 
 // The bend of the hard edges, which the split mesh's tensors cannot see; once per mesh.
 const creaseCurvatures = new WeakMap<PreparedMesh, Float32Array | null>();
-function creaseCurvatureOf(mesh: PreparedMesh): Float32Array | null {
+// Its code loads with the first mesh that has hard edges: the default scene has none.
+async function creaseCurvatureOf(mesh: PreparedMesh): Promise<Float32Array | null> {
   if (mesh.creaseEdgeCount === 0) return null;
-  if (!creaseCurvatures.has(mesh)) creaseCurvatures.set(mesh, creaseMeanCurvature(mesh));
+  if (!creaseCurvatures.has(mesh)) {
+    const { creaseMeanCurvature } = await import('../geometry/creaseCurvature.ts');
+    creaseCurvatures.set(mesh, creaseMeanCurvature(mesh));
+  }
   return creaseCurvatures.get(mesh) ?? null;
 }
 
 /** K of `normals` on `mesh` (mean curvature x model radius, the creases' bend added), as a 'vertexCurvature' reply. */
-function replyCurvature(jobId: number, mesh: PreparedMesh, normals: Float32Array): void {
+async function replyCurvature(jobId: number, mesh: PreparedMesh, normals: Float32Array): Promise<void> {
   try {
     const start = performance.now();
     const meanCurvature = meanCurvatureOf(mesh, normals);
-    const creases = creaseCurvatureOf(mesh);
+    const creases = await creaseCurvatureOf(mesh);
     for (let i = 0; i < meanCurvature.length; i++) meanCurvature[i] = (meanCurvature[i] + (creases ? creases[i] : 0)) * mesh.radius;
     reply({ type: 'vertexCurvature', jobId, curvature: meanCurvature, milliseconds: performance.now() - start }, [meanCurvature.buffer]);
   } catch (error) {
@@ -126,13 +129,13 @@ async function handle(request: GeometryRequest): Promise<void> {
       reply({ type: 'prepared', jobId, smoothedNormals: prepared.smoothedNormals, prepareMilliseconds: performance.now() - start }, [
         prepared.smoothedNormals.buffer,
       ]);
-      if (jobs.shading) replyCurvature(jobs.shading, prepared, prepared.shadingNormals);
-      if (jobs.smoothed && smoothedCopy) replyCurvature(jobs.smoothed, prepared, smoothedCopy);
+      if (jobs.shading) await replyCurvature(jobs.shading, prepared, prepared.shadingNormals);
+      if (jobs.smoothed && smoothedCopy) await replyCurvature(jobs.smoothed, prepared, smoothedCopy);
     } else if (request.type === 'vertexCurvature' || request.type === 'curvatureOfNormals') {
       const mesh = shownMesh(request.mesh);
       const normals = request.type === 'curvatureOfNormals' ? request.normals : mesh.shadingNormals;
       if (normals.length !== mesh.positions.length) throw new Error('the normals belong to another mesh');
-      replyCurvature(jobId, mesh, normals);
+      await replyCurvature(jobId, mesh, normals);
     } else if (request.type === 'scaleNormals') {
       if (!current) throw new Error('no mesh prepared yet');
       const start = performance.now();
