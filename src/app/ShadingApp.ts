@@ -14,7 +14,7 @@ import type { FloatImage } from '../render/FloatReadback.ts';
 import { ViewRenderer, type GpuResources } from '../render/ViewRenderer.ts';
 import { ContextKeeper } from './ContextKeeper.ts';
 import { CameraRig } from './CameraRig.ts';
-import { compileEarly, firstFrameVariants } from '../render/compileEarly.ts';
+import { compileEarly, firstFrameVariants, type EarlyPrograms } from '../render/compileEarly.ts';
 import { StillFrameScheduler } from './StillFrameScheduler.ts';
 import { GeometryWorkerClient } from '../workers/GeometryWorkerClient.ts';
 import { MeshResources, type ModelInfo } from './MeshResources.ts';
@@ -99,6 +99,7 @@ export class ShadingApp {
       (!this.lateChunk.modules && this.needsLate()),
     draw: () => {
       const start = performance.now();
+      this.earlyPrograms?.drawPending();
       this.draw();
       this.startupMarks.frameDrawn(start, this.lateChunk.modules !== null, this.variant.key, this.mesh.visible);
       this.stillFrame.frameDrawn();
@@ -106,6 +107,7 @@ export class ShadingApp {
     drawn: () => this.events.emit('rendered', false),
   });
   private readonly startupMarks = new StartupMarks();
+  private earlyPrograms: EarlyPrograms | null = null;
   /** Whether the context draws in software (see standIn.ts). */
   private readonly softwareRasteriser: boolean;
 
@@ -150,7 +152,14 @@ export class ShadingApp {
     this.resize();
     this.applyAll();
     this.work.track(this.preparation.builtin());
-    compileEarly(this.renderer, this.camera, this.materials, firstFrameVariants(this.settings), () => this.context.lost);
+    this.earlyPrograms = compileEarly(
+      this.renderer,
+      this.camera,
+      this.materials,
+      firstFrameVariants(this.settings),
+      () => this.context.lost,
+      () => this.requestRender(),
+    );
     // what the first requested frame did not need comes once it is drawn
     void this.ready().then(() => window.setTimeout(() => void this.lateChunk.load().catch(() => undefined), 0));
   }

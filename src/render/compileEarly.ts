@@ -2,8 +2,11 @@
  * Links the programs of the first frames while the Worker prepares the model:
  * renderer.compileAsync where the context has KHR_parallel_shader_compile (the driver
  * links in parallel). Without it (SwiftShader) compileAsync only warns and links anyway, so
- * the programs are linked in the next task instead. Nothing waits on it; a failure shows
- * at the first draw.
+ * the programs are linked in the next task instead, and the requested one is then drawn
+ * into one pixel at the start of the next frame (which covers it): SwiftShader builds a
+ * program's machine code at its first draw, which otherwise held the final frame back by
+ * 100-300 ms (`node scripts/benchStartup.mjs --stages`). The plain program's first draw is
+ * the first picture itself. Nothing waits on it; a failure shows at the first draw.
  */
 import * as THREE from 'three';
 import type { ShadingMaterials } from './ShadingMaterials.ts';
@@ -20,20 +23,30 @@ export function firstFrameVariants(settings: Settings): ShaderVariant[] {
   ];
 }
 
+export interface EarlyPrograms {
+  /** At the start of a frame: the first draw of the programs linked early, if not yet done. */
+  drawPending(): void;
+}
+
 export function compileEarly(
   renderer: THREE.WebGLRenderer,
   camera: THREE.Camera,
   materials: ShadingMaterials,
   variants: readonly ShaderVariant[],
   contextLost: () => boolean,
-): void {
+  requestFrame: () => void,
+): EarlyPrograms {
   const scene = new THREE.Scene();
-  // never drawn; three's program key reads which of position and normal a geometry has
+  const firstDraws = new THREE.Scene();
+  // three's program key reads which of position and normal a geometry has; one triangle for the first draw
   const geometry = new THREE.BufferGeometry();
-  geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3), 3));
-  geometry.setAttribute('normal', new THREE.BufferAttribute(new Float32Array(3), 3));
+  geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array([-1, -1, 0, 1, -1, 0, 0, 1, 0]), 3));
+  geometry.setAttribute('normal', new THREE.BufferAttribute(new Float32Array([0, 0, 1, 0, 0, 1, 0, 0, 1]), 3));
   for (const variant of new Map(variants.map((v) => [v.key, v])).values())
     if (materials.canMake(variant)) scene.add(new THREE.Mesh(geometry, materials.material(variant))); // else it comes with the late chunk
+  const requested = variants[variants.length - 1];
+  if (materials.canMake(requested)) firstDraws.add(new THREE.Mesh(geometry, materials.material(requested)));
+  let firstDrawPending = false;
   if (renderer.extensions.has('KHR_parallel_shader_compile'))
     renderer.compileAsync(scene, camera).then(
       () => performance.mark('shading: programs compiled'),
@@ -44,5 +57,20 @@ export function compileEarly(
       if (contextLost()) return;
       renderer.compile(scene, camera);
       performance.mark('shading: programs compiled');
+      firstDrawPending = true;
+      requestFrame();
     }, 0);
+  return {
+    drawPending() {
+      if (!firstDrawPending) return;
+      firstDrawPending = false;
+      if (contextLost()) return;
+      renderer.setScissorTest(true);
+      renderer.setScissor(0, 0, 1, 1);
+      renderer.render(firstDraws, camera);
+      renderer.setScissorTest(false);
+      geometry.dispose(); // its buffers; the programs stay with their materials
+      performance.mark('shading: programs drawn');
+    },
+  };
 }

@@ -128,3 +128,36 @@ test('a drag begun before the orbit controls have loaded still orbits the camera
   expect((await page.evaluate(() => window.shading.get())).cameraAzimuth).toBe(cameraAzimuth);
   expect(errors).toEqual([]);
 });
+
+// SwiftShader builds a program's machine code at its first draw; the requested program is
+// drawn into one pixel at the start of a frame while the Worker prepares the model
+// (render/compileEarly.ts). That frame then covers the pixel: nothing of it may show.
+test('the early first draw of the requested program leaves no pixel on screen', async ({ page }) => {
+  await page.addInitScript(() => {
+    window.__shadingTestHooks = { smoothingReply: new Promise<void>((release) => (window.__releaseSmoothing = release)) };
+  });
+  await page.goto('./');
+  await page.waitForFunction(() => window.shading !== undefined && performance.getEntriesByName('first-model-frame').length > 0);
+  const parallel = await page.evaluate(() => {
+    const gl = document.createElement('canvas').getContext('webgl2');
+    return gl?.getExtension('KHR_parallel_shader_compile') != null;
+  });
+  test.skip(parallel, 'with KHR_parallel_shader_compile the driver links in parallel and no early draw is made');
+  await page.waitForFunction(() => performance.getEntriesByName('shading: programs drawn').length > 0);
+  // drawn inside a frame (whose own drawing then covers the pixel), never between frames
+  const inFrame = await page.evaluate(() => {
+    const at = performance.getEntriesByName('shading: programs drawn')[0].startTime;
+    return performance
+      .getEntriesByType('measure')
+      .some((frame) => frame.name.startsWith('shading: frame') && frame.startTime <= at && at <= frame.startTime + frame.duration);
+  });
+  expect(inFrame).toBe(true);
+  const box = (await page.locator('#viewport').boundingBox())!;
+  const corner = PNG.sync.read(await page.screenshot({ clip: { x: box.x, y: box.y + box.height - 4, width: 4, height: 4 } }));
+  const hex = await page.evaluate(() => window.shading.get().background);
+  const expected = [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
+  for (let p = 0; p < 16; p++)
+    for (let c = 0; c < 3; c++) expect(Math.abs(corner.data[4 * p + c] - expected[c]), `pixel ${p} channel ${c}`).toBeLessThanOrEqual(2);
+  await page.evaluate(() => window.__releaseSmoothing!());
+  await page.evaluate(() => window.shading.ready());
+});
