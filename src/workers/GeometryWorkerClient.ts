@@ -12,7 +12,7 @@ import type {
   CurvatureJobs,
   GeometryRequest,
   GeometryResponse,
-  MeshArrays,
+  MeshReply,
   PreparedGeometry,
   UnsmoothedGeometry,
 } from './geometryProtocol.ts';
@@ -62,11 +62,11 @@ export class GeometryWorkerClient {
   private preparingModel = 0;
   private lastPrepared: PreparedGeometry | null = null;
   /**
-   * Whether the Worker will hold the shown mesh's arrays when it reaches the next request.
-   * A prepare gives them to the app (unless it answers curvatures at once); a job that needs
-   * them then brings copies of lastPrepared's, which the Worker keeps.
+   * The arrays the newest 'unsmoothed' reply gave the app, by prepare job, even when a newer
+   * request superseded that job: a re-preparation queued behind it applies to that mesh. The
+   * Worker asks for copies of them when a job needs arrays it gave away ('needMesh').
    */
-  private workerHoldsMesh = false;
+  private givenMesh: { meshJob: number; geometry: UnsmoothedGeometry } | null = null;
   /**
    * The K(n) and K(n_s) the newest prepare answers unasked (prepare's `curvatures`), handed
    * to the first vertexCurvature() that asks for them; `smoothedNormals` is the n_s the
@@ -104,20 +104,25 @@ export class GeometryWorkerClient {
     this.pending.clear();
     this.preparing = this.preparingModel = 0;
     this.worker = this.spawn();
-    this.workerHoldsMesh = false;
     if (this.lastPrepared) {
-      this.worker.postMessage({ type: 'adopt', jobId: this.nextJobId++, geometry: this.lastPrepared } satisfies GeometryRequest);
-      this.workerHoldsMesh = true; // structured clone: the Worker has copies
+      // structured clone: the new Worker holds copies, and never asks for them
+      const meshJob = this.nextJobId++;
+      this.worker.postMessage({ type: 'adopt', jobId: meshJob, meshJob, geometry: this.lastPrepared } satisfies GeometryRequest);
     }
   }
 
-  /** Copies of the shown mesh's arrays for a job, when the Worker gave its own away; else undefined. */
-  private meshForJob(): { mesh?: MeshArrays; transfer: Transferable[] } {
-    const shown = this.lastPrepared;
-    if (this.workerHoldsMesh || !shown) return { transfer: [] };
-    this.workerHoldsMesh = true;
-    const mesh = { positions: shown.positions.slice(), indices: shown.indices.slice(), shadingNormals: shown.shadingNormals.slice() };
-    return { mesh, transfer: [mesh.positions.buffer, mesh.indices.buffer, mesh.shadingNormals.buffer] };
+  /** Copies of the arrays prepare job `meshJob` gave the app, for the Worker that asked. */
+  private answerNeedMesh(meshJob: number): void {
+    const given = this.givenMesh?.meshJob === meshJob ? this.givenMesh.geometry : null;
+    const mesh = given && {
+      positions: given.positions.slice(),
+      indices: given.indices.slice(),
+      shadingNormals: given.shadingNormals.slice(),
+    };
+    this.worker.postMessage(
+      { type: 'mesh', meshJob, mesh } satisfies MeshReply,
+      mesh ? [mesh.positions.buffer, mesh.indices.buffer, mesh.shadingNormals.buffer] : [],
+    );
   }
 
   /**
@@ -154,11 +159,6 @@ export class GeometryWorkerClient {
     return this.prepare({ kind: 'shown' }, sigma, creases, onProgress);
   }
 
-  /** Whether the Worker holds copies of the shown mesh's arrays now (tests: none after a plain prepare). */
-  get holdsMeshCopy(): boolean {
-    return this.workerHoldsMesh;
-  }
-
   /**
    * Mean curvature x model radius per vertex of the last prepared mesh, and its CPU cost:
    * of its shading normals, or of `normals` (sent as a copy). A newer request on the same
@@ -174,16 +174,13 @@ export class GeometryWorkerClient {
     const superseded = () => jobId !== this.latestSmooth.get(key) || preparedWith !== this.latestPrepare;
     let response: GeometryResponse;
     try {
-      if (eager) response = await eager.response;
-      else {
-        const { mesh, transfer } = this.meshForJob();
-        response = await this.request(
-          copy ? { type: 'curvatureOfNormals', jobId, normals: copy, mesh } : { type: 'vertexCurvature', jobId, mesh },
-          copy ? [copy.buffer, ...transfer] : transfer,
-        );
-      }
+      response = await (eager?.response ??
+        this.request(
+          copy ? { type: 'curvatureOfNormals', jobId, normals: copy } : { type: 'vertexCurvature', jobId },
+          copy ? [copy.buffer] : [],
+        ));
     } catch (error) {
-      // asked of a mesh a newer prepare replaced (whose arrays the Worker may not hold)
+      // asked of a mesh a newer prepare replaced (whose arrays the app may no longer have)
       throw superseded() ? new SupersededError() : error;
     }
     if (superseded()) throw new SupersededError();
@@ -264,15 +261,11 @@ export class GeometryWorkerClient {
     this.eager = shading || smoothed ? { prepareJob: jobId, shading, smoothed, smoothedNormals: null } : null;
     const curvatureJobs: CurvatureJobs = { shading: shading?.jobId, smoothed: smoothed?.jobId };
     if (source.kind !== 'shown') this.preparingModel = jobId;
-    const shownMesh = source.kind === 'shown' ? this.meshForJob() : { transfer: [] };
-    if (source.kind === 'shown' && shownMesh.mesh) source = { kind: 'shown', mesh: shownMesh.mesh };
-    const transfer =
-      source.kind === 'triangles' ? [source.positions.buffer, ...(source.indices ? [source.indices.buffer] : [])] : shownMesh.transfer;
-    // the Worker gives the new mesh's arrays to the app, unless it answers curvatures at once
-    this.workerHoldsMesh = shading !== null || smoothed !== null;
+    const transfer = source.kind === 'triangles' ? [source.positions.buffer, ...(source.indices ? [source.indices.buffer] : [])] : [];
     let unsmoothed: UnsmoothedGeometry | null = null;
     const received = (geometry: UnsmoothedGeometry) => {
       unsmoothed = geometry;
+      this.givenMesh = { meshJob: jobId, geometry };
       if (jobId !== this.latestPrepare || !onUnsmoothed) return;
       // the app may show this mesh from now on: a restarted Worker must smooth this one
       // (its smoothedNormals are never read there; the shading normals stand in)
@@ -289,9 +282,6 @@ export class GeometryWorkerClient {
       );
       const hold = testHooks()?.smoothingReply;
       if (hold) await hold;
-    } catch (error) {
-      this.workerHoldsMesh = false; // whatever it kept: copies brought again are harmless
-      throw error;
     } finally {
       if (this.preparing === jobId) this.preparing = 0;
       if (this.preparingModel === jobId) this.preparingModel = 0;
@@ -325,6 +315,10 @@ export class GeometryWorkerClient {
     if (!markedAnswers.has(response.type)) {
       markedAnswers.add(response.type);
       performance.mark(`shading: worker ${response.type}`);
+    }
+    if (response.type === 'needMesh') {
+      this.answerNeedMesh(response.meshJob);
+      return;
     }
     const job = this.pending.get(response.jobId);
     if (!job) return;

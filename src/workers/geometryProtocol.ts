@@ -30,27 +30,27 @@ export type GeometryRequest =
       curvatureJobs?: CurvatureJobs;
     }
   /** The mesh the Worker holds, prepared again (new crease setting): welding joins its split copies back first. */
-  | {
-      type: 'prepare';
-      jobId: number;
-      source: { kind: 'shown'; mesh?: MeshArrays };
-      sigma: number;
-      creases: CreaseSetting;
-      curvatureJobs?: CurvatureJobs;
-    }
+  | { type: 'prepare'; jobId: number; source: { kind: 'shown' }; sigma: number; creases: CreaseSetting; curvatureJobs?: CurvatureJobs }
   | { type: 'smooth'; jobId: number; sigma: number }
   /** Exaggerated shading's normals at each sigma, concatenated (multiScaleNormals.ts). */
   | { type: 'scaleNormals'; jobId: number; sigmas: number[] }
-  | { type: 'vertexCurvature'; jobId: number; mesh?: MeshArrays }
+  | { type: 'vertexCurvature'; jobId: number }
   /** Mean curvature of another normal field on the same mesh (n_s, or the sharpened vertex normals). */
-  | { type: 'curvatureOfNormals'; jobId: number; normals: Float32Array; mesh?: MeshArrays }
-  /** A fresh Worker (after a cancel) takes over the mesh the app shows, for later re-smoothing. No reply. */
-  | { type: 'adopt'; jobId: number; geometry: PreparedGeometry };
+  | { type: 'curvatureOfNormals'; jobId: number; normals: Float32Array }
+  /** A fresh Worker (after a cancel) takes over the mesh the app shows (prepared by job `meshJob`), for later re-smoothing. No reply. */
+  | { type: 'adopt'; jobId: number; meshJob: number; geometry: PreparedGeometry };
+
+/** The app's answer to 'needMesh': copies of the arrays it got from prepare job `meshJob`, or null when it no longer has them. */
+export interface MeshReply {
+  type: 'mesh';
+  meshJob: number;
+  mesh: MeshArrays | null;
+}
 
 /**
  * The shown mesh's arrays. A prepare gives them to the app (transferred, not copied) and
- * keeps only what re-smoothing reads; a later job that needs them brings copies back
- * (`mesh`), which the Worker then keeps. See `meshGiven`.
+ * keeps only what re-smoothing reads; a later job that needs them asks the app for copies
+ * ('needMesh'), which the Worker then keeps.
  */
 export interface MeshArrays {
   positions: Float32Array;
@@ -79,13 +79,9 @@ export type UnsmoothedGeometry = Omit<PreparedGeometry, 'smoothedNormals' | 'pre
 export type GeometryResponse =
   | { type: 'progress'; jobId: number; stage: string; fraction: number }
   /** A prepare's first answer, before the smoothing: the app draws a plain frame with it. */
-  | {
-      type: 'unsmoothed';
-      jobId: number;
-      geometry: UnsmoothedGeometry;
-      /** The Worker gave its own arrays (it keeps no copy): jobs that need them must bring them. */
-      meshGiven: boolean;
-    }
+  | { type: 'unsmoothed'; jobId: number; geometry: UnsmoothedGeometry }
+  /** Job `jobId` needs the arrays the Worker gave the app with prepare job `meshJob`'s 'unsmoothed'. */
+  | { type: 'needMesh'; jobId: number; meshJob: number }
   /** Its last: the smoothed normals of the mesh sent as 'unsmoothed'. */
   | { type: 'prepared'; jobId: number; smoothedNormals: Float32Array; prepareMilliseconds: number }
   | { type: 'smoothed'; jobId: number; sigma: number; smoothedNormals: Float32Array; milliseconds: number }

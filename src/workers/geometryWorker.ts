@@ -2,7 +2,7 @@
  * The geometry Worker: welding, normals and smoothed normals off the main thread. It keeps
  * the last prepared mesh so that a new sigma only recomputes the smoothed normals. Its
  * arrays go to the app without a copy (a 2M-triangle mesh is 46 MB, issue 14): what
- * re-smoothing reads stays here, and a job that needs the arrays brings them back.
+ * re-smoothing reads stays here, and a job that needs the arrays asks the app for copies.
  */
 /// <reference lib="webworker" />
 import {
@@ -20,18 +20,30 @@ import {
   meanCurvatureOperator,
   type MeanCurvatureOperator,
 } from '../geometry/meanCurvature.ts';
-import type { GeometryRequest, GeometryResponse, MeshArrays } from './geometryProtocol.ts';
+import type { GeometryRequest, GeometryResponse, MeshReply } from './geometryProtocol.ts';
 
 declare const self: DedicatedWorkerGlobalScope;
 
 let current: PreparedMesh | null = null;
+/** The prepare job whose 'unsmoothed' reply gave `current`'s arrays to the app. */
+let currentJob = 0;
 
-/** The shown mesh, with its arrays: those the app brought back, or the Worker's own. */
-function shownMesh(brought: MeshArrays | undefined): PreparedMesh {
+/** Copies asked of the app, by prepare job: settled when its 'mesh' reply comes. */
+const awaitedMeshes = new Map<number, (reply: MeshReply) => void>();
+
+/** The shown mesh with its arrays: the Worker's own, or copies asked of the app. */
+async function shownMesh(jobId: number): Promise<PreparedMesh> {
   if (!current) throw new Error('no mesh prepared yet');
-  if (brought) restoreMeshArrays(current, brought);
-  if (!holdsMeshArrays(current)) throw new Error('the shown mesh was given to the app, and this job did not bring it back');
-  return current;
+  const mesh = current;
+  if (holdsMeshArrays(mesh)) return mesh;
+  const meshJob = currentJob;
+  const answer = await new Promise<MeshReply>((resolve) => {
+    awaitedMeshes.set(meshJob, resolve);
+    reply({ type: 'needMesh', jobId, meshJob });
+  });
+  if (!answer.mesh) throw new Error('the mesh is no longer shown');
+  restoreMeshArrays(mesh, answer.mesh);
+  return mesh;
 }
 
 function reply(message: GeometryResponse, transfer: Transferable[] = []): void {
@@ -40,8 +52,14 @@ function reply(message: GeometryResponse, transfer: Transferable[] = []): void {
 
 // Requests are handled one at a time, in order, even where one awaits (the bunny's data).
 let queue: Promise<void> = Promise.resolve();
-self.onmessage = (event: MessageEvent<GeometryRequest>) => {
-  queue = queue.then(() => handle(event.data));
+self.onmessage = (event: MessageEvent<GeometryRequest | MeshReply>) => {
+  const message = event.data;
+  // a job waits for this one inside the queue: it cannot queue behind it
+  if (message.type === 'mesh') {
+    const resolve = awaitedMeshes.get(message.meshJob);
+    awaitedMeshes.delete(message.meshJob);
+    resolve?.(message);
+  } else queue = queue.then(() => handle(message));
 };
 
 // The face geometry of the tensor fit, kept per mesh: a new sigma (or lambda, for
@@ -85,6 +103,7 @@ async function handle(request: GeometryRequest): Promise<void> {
   const { jobId } = request;
   if (request.type === 'adopt') {
     current = request.geometry;
+    currentJob = request.meshJob;
     return;
   }
   try {
@@ -95,7 +114,7 @@ async function handle(request: GeometryRequest): Promise<void> {
         source.kind === 'builtin'
           ? await builtinModel(source.id, source.tessellation)
           : source.kind === 'shown'
-            ? shownMesh(source.mesh)
+            ? await shownMesh(jobId)
             : source;
       const jobs = request.curvatureJobs ?? {};
       // The curvatures answered right after need the arrays here: then the app gets copies.
@@ -116,7 +135,7 @@ async function handle(request: GeometryRequest): Promise<void> {
                 shadingNormals: unsmoothed.shadingNormals.slice(),
               }
             : unsmoothed;
-          reply({ type: 'unsmoothed', jobId, geometry, meshGiven: !keepArrays }, [
+          reply({ type: 'unsmoothed', jobId, geometry }, [
             geometry.positions.buffer,
             geometry.indices.buffer,
             geometry.shadingNormals.buffer,
@@ -125,6 +144,7 @@ async function handle(request: GeometryRequest): Promise<void> {
         source.kind === 'triangles', // transferred here: ours to free once welded
       );
       current = prepared; // its smoothedNormals go to the app: re-smoothing never reads them
+      currentJob = jobId;
       const smoothedCopy = jobs.smoothed ? prepared.smoothedNormals.slice() : null;
       reply({ type: 'prepared', jobId, smoothedNormals: prepared.smoothedNormals, prepareMilliseconds: performance.now() - start }, [
         prepared.smoothedNormals.buffer,
@@ -132,7 +152,7 @@ async function handle(request: GeometryRequest): Promise<void> {
       if (jobs.shading) await replyCurvature(jobs.shading, prepared, prepared.shadingNormals);
       if (jobs.smoothed && smoothedCopy) await replyCurvature(jobs.smoothed, prepared, smoothedCopy);
     } else if (request.type === 'vertexCurvature' || request.type === 'curvatureOfNormals') {
-      const mesh = shownMesh(request.mesh);
+      const mesh = await shownMesh(jobId);
       const normals = request.type === 'curvatureOfNormals' ? request.normals : mesh.shadingNormals;
       if (normals.length !== mesh.positions.length) throw new Error('the normals belong to another mesh');
       await replyCurvature(jobId, mesh, normals);

@@ -241,34 +241,40 @@ test("fandisk: hard edges keep each face's flat normal up to the crease, and the
   expect(errors).toEqual([]);
 });
 
-test('the crease setting comes from the URL, and a change while a new model is being prepared applies to that model', async ({ page }) => {
-  // A 200-triangle capsule: 100 edges above 30 degrees, none above 60 (npm run measure:creases).
-  await openApp(page, 'model=capsule&tessellation=200&creases=on&creaseAngle=30');
-  expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({
-    triangleCount: 180,
-    vertexCount: 92 + 110,
-    creaseAngle: 30,
-    creaseEdgeCount: 100,
-  });
-  await page.evaluate(() => window.shading.set({ creases: 'off' }));
-  expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({ vertexCount: 92, creaseAngle: 0, creaseEdgeCount: 0 });
+// With the vertex estimator the Worker keeps the mesh's arrays for the curvatures it answers
+// at once; with a screen-space one it gives them to the app, and the new crease setting must
+// bring back those of the model being prepared, not of the one shown when it was asked.
+for (const estimator of ['vertex', 'shape-operator'])
+  test(`the crease setting comes from the URL, and a change while a new model is being prepared applies to that model (${estimator})`, async ({
+    page,
+  }) => {
+    // A 200-triangle capsule: 100 edges above 30 degrees, none above 60 (npm run measure:creases).
+    await openApp(page, `model=capsule&tessellation=200&creases=on&creaseAngle=30&curvatureMethod=${estimator}`);
+    expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({
+      triangleCount: 180,
+      vertexCount: 92 + 110,
+      creaseAngle: 30,
+      creaseEdgeCount: 100,
+    });
+    await page.evaluate(() => window.shading.set({ creases: 'off' }));
+    expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({ vertexCount: 92, creaseAngle: 0, creaseEdgeCount: 0 });
 
-  // The model's preparation is still running when the crease setting changes: it must not be cancelled.
-  await page.evaluate(async () => {
-    const modelChange = window.shading.set({ model: 'bumpy' });
-    const creaseChange = window.shading.set({ model: 'capsule', creases: 'on', creaseAngle: 30 });
-    await Promise.all([modelChange, creaseChange]);
+    // The model's preparation is still running when the crease setting changes: it must not be cancelled.
+    await page.evaluate(async () => {
+      const modelChange = window.shading.set({ model: 'bumpy' });
+      const creaseChange = window.shading.set({ model: 'capsule', creases: 'on', creaseAngle: 30 });
+      await Promise.all([modelChange, creaseChange]);
+    });
+    expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({ triangleCount: 180, creaseEdgeCount: 100 });
+    await page.evaluate(async () => {
+      const modelChange = window.shading.set({ model: 'bumpy' });
+      const creaseChange = window.shading.set({ creases: 'off' });
+      await Promise.all([modelChange, creaseChange]);
+    });
+    expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({
+      triangleCount: 81_920,
+      vertexCount: 40_962,
+      creaseEdgeCount: 0,
+    });
+    expect(await shownMessages(page)).toEqual([]);
   });
-  expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({ triangleCount: 180, creaseEdgeCount: 100 });
-  await page.evaluate(async () => {
-    const modelChange = window.shading.set({ model: 'bumpy' });
-    const creaseChange = window.shading.set({ creases: 'off' });
-    await Promise.all([modelChange, creaseChange]);
-  });
-  expect(await page.evaluate(() => window.shading.modelInfo())).toMatchObject({
-    triangleCount: 81_920,
-    vertexCount: 40_962,
-    creaseEdgeCount: 0,
-  });
-  expect(await shownMessages(page)).toEqual([]);
-});
