@@ -19,7 +19,6 @@ import type { Settings } from '../settings/Settings.ts';
 import { sideSettings, type CompareSide } from '../settings/compareSides.ts';
 import type { ShaderVariant } from '../render/shaderVariant.ts';
 import type { PreparedGeometry, UnsmoothedGeometry } from '../workers/geometryProtocol.ts';
-import { sharpenedVertexNormals } from '../geometry/sharpenedVertexNormals.ts';
 import { exaggeratedShadingSigmas } from '../geometry/multiScaleNormals.ts';
 import type { MessageTopic } from './messageTopic.ts';
 import { GeometryWorkerClient, SupersededError } from '../workers/GeometryWorkerClient.ts';
@@ -361,14 +360,14 @@ export class MeshResources {
       return normals;
     }
     const shadingNormals = this.shown?.shadingNormals ?? new Float32Array(0);
+    // vertex-exact's normals: its code loads on first use (the default scene has none)
+    const sharpened = async (smoothedNormals: Float32Array, lambda: number) =>
+      (await import('../geometry/sharpenedVertexNormals.ts')).sharpenedVertexNormals(shadingNormals, smoothedNormals, lambda);
     const { curvature, milliseconds } = await (request.kind === 'shadingCurvature'
       ? this.worker.vertexCurvature()
       : request.kind === 'smoothedCurvature'
         ? this.worker.vertexCurvature(request.smoothedNormals, `smoothed-${request.side}`)
-        : this.worker.vertexCurvature(
-            sharpenedVertexNormals(shadingNormals, request.smoothedNormals, request.lambda),
-            `sharpened-${request.side}`,
-          ));
+        : this.worker.vertexCurvature(await sharpened(request.smoothedNormals, request.lambda), `sharpened-${request.side}`));
     if (request.kind === 'shadingCurvature') this.shadingCurvatureMilliseconds = milliseconds;
     else this.sharpeningCurvatureMilliseconds = milliseconds;
     return curvature;
