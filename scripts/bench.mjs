@@ -13,7 +13,8 @@
 // (default estimator and shape-operator), printed with the cost target; writes no results.json (a quick A/B).
 // --modes a,b adds those modes' rows to --frames-only.
 // Writes OUT/results.json (OUT defaults to bench-results/); a full run (not --quick, not
-// --no-readme) also rewrites the README's measured speed and size (scripts/benchHeadline.mjs). Without --base-url it builds
+// --no-readme) also rewrites the measured speed and size in the README and docs/benchmarks.md
+// (scripts/benchHeadline.mjs). Without --base-url it builds
 // the app and serves it with vite preview on a free port. --dist names the built folder
 // the server serves (for bundle sizes); without it the app is built into a cache folder.
 // Scanned model: $MODELS_DIR/armadillo.obj, else ../shared/models/armadillo.obj.
@@ -32,7 +33,7 @@ import { MODE_IDS } from './modeIds.mjs';
 import { INITIAL_JS_BUDGET_GZIP, measureStartup, printStartup, startupTargets } from './benchStartup.mjs';
 import { measureUploads, printUploads, uploadTargets } from './benchUploads.mjs';
 import { measureBigMesh, printBigMesh, bigMeshTargets } from './benchBigMesh.mjs';
-import { withBenchHeadline } from './benchHeadline.mjs';
+import { withBenchHeadline, withBenchTargets } from './benchHeadline.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const argv = process.argv.slice(2);
@@ -723,6 +724,8 @@ log(`wrote ${join(outDir, 'results.json')}`);
 // the README's numbers are this run's (--quick measures smaller sizes than the targets name)
 if (!quick && !argv.includes('--no-readme')) {
   const readme = join(root, 'README.md');
+  const targetsDoc = join(root, 'docs/benchmarks.md');
   writeFileSync(readme, withBenchHeadline(readFileSync(readme, 'utf8'), results));
-  log(`rewrote the measured speed and size in ${readme}`);
+  writeFileSync(targetsDoc, withBenchTargets(readFileSync(targetsDoc, 'utf8'), results));
+  log(`rewrote the measured speed and size in ${readme} and ${targetsDoc}`);
 }
