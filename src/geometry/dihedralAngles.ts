@@ -12,6 +12,7 @@
 
 import type { IndexedMesh } from './IndexedMesh.ts';
 import { releaseBuffers } from './releaseBuffers.ts';
+import { faceCross } from './faceCross.ts';
 
 /** The triangles around each vertex, in compressed sparse row form. */
 export interface VertexTriangles {
@@ -36,27 +37,15 @@ export function buildVertexTriangles(mesh: IndexedMesh): VertexTriangles {
 
 /** Unit face normals as xyz triples; (0, 0, 0) for a zero-area triangle. */
 export function computeFaceNormals(mesh: IndexedMesh): Float64Array {
-  const { positions, indices } = mesh;
-  const triangleCount = Math.floor(indices.length / 3);
+  const triangleCount = Math.floor(mesh.indices.length / 3);
   const normals = new Float64Array(triangleCount * 3);
+  const cross = new Float64Array(3);
   for (let t = 0; t < triangleCount; t++) {
-    const a = indices[t * 3] * 3,
-      b = indices[t * 3 + 1] * 3,
-      c = indices[t * 3 + 2] * 3;
-    const abX = positions[b] - positions[a],
-      abY = positions[b + 1] - positions[a + 1],
-      abZ = positions[b + 2] - positions[a + 2];
-    const acX = positions[c] - positions[a],
-      acY = positions[c + 1] - positions[a + 1],
-      acZ = positions[c + 2] - positions[a + 2];
-    const x = abY * acZ - abZ * acY,
-      y = abZ * acX - abX * acZ,
-      z = abX * acY - abY * acX;
-    const length = Math.sqrt(x * x + y * y + z * z);
+    const length = Math.sqrt(faceCross(mesh, t, cross));
     if (!(length > 0)) continue;
-    normals[t * 3] = x / length;
-    normals[t * 3 + 1] = y / length;
-    normals[t * 3 + 2] = z / length;
+    normals[t * 3] = cross[0] / length;
+    normals[t * 3 + 1] = cross[1] / length;
+    normals[t * 3 + 2] = cross[2] / length;
   }
   return normals;
 }
@@ -200,34 +189,20 @@ export function surveyEdgeAngles(mesh: IndexedMesh): EdgeAngleSurvey {
  * automatic crease choice needs on every model the app loads.
  */
 export function countEdgesAbove(mesh: IndexedMesh, sharperDegrees: number, bandDegrees: number): { sharper: number; band: number } {
-  const { positions, indices } = mesh;
+  const { indices } = mesh;
   const cosSharper = Math.cos((sharperDegrees * Math.PI) / 180);
   const cosBand = Math.cos((bandDegrees * Math.PI) / 180);
   let sharper = 0,
     band = 0;
   // Face normals are formed per edge, not stored: a 2M-triangle mesh's would be 48 MB (issue 14).
-  const normalOf = (t: number, out: Float64Array) => {
-    const a = indices[t * 3] * 3,
-      b = indices[t * 3 + 1] * 3,
-      c = indices[t * 3 + 2] * 3;
-    const abX = positions[b] - positions[a],
-      abY = positions[b + 1] - positions[a + 1],
-      abZ = positions[b + 2] - positions[a + 2];
-    const acX = positions[c] - positions[a],
-      acY = positions[c + 1] - positions[a + 1],
-      acZ = positions[c + 2] - positions[a + 2];
-    out[0] = abY * acZ - abZ * acY;
-    out[1] = abZ * acX - abX * acZ;
-    out[2] = abX * acY - abY * acX;
-    return out[0] * out[0] + out[1] * out[1] + out[2] * out[2];
-  };
   const first = new Float64Array(3),
     second = new Float64Array(3);
   walkEdges(mesh, (t1, t2, v, w) => {
-    const squared1 = normalOf(t1, first),
-      squared2 = normalOf(t2, second);
-    if (!(squared1 > 0) || !(squared2 > 0) || !Number.isFinite(squared1 * squared2)) return; // no angle next to a zero-area triangle
-    const dot = (first[0] * second[0] + first[1] * second[1] + first[2] * second[2]) / Math.sqrt(squared1 * squared2);
+    const squared1 = faceCross(mesh, t1, first),
+      squared2 = faceCross(mesh, t2, second);
+    if (!(squared1 > 0) || !(squared2 > 0)) return; // no angle next to a zero-area triangle
+    // two square roots: their product stays finite for any float32 positions, the squares' need not
+    const dot = (first[0] * second[0] + first[1] * second[1] + first[2] * second[2]) / (Math.sqrt(squared1) * Math.sqrt(squared2));
     const cosine = runsFromTo(indices, t1, v, w) === runsFromTo(indices, t2, v, w) ? -dot : dot;
     if (cosine < cosSharper) sharper++;
     else if (cosine < cosBand) band++;

@@ -18,6 +18,7 @@ import { meanEdgeLength, modelCenter, modelRadius } from './meshMetrics.ts';
 import { splitCreases } from './splitCreases.ts';
 import { chooseCreaseAngle, type CreaseSetting } from './creaseChoice.ts';
 import { releaseBuffers } from './releaseBuffers.ts';
+import { faceCross } from './faceCross.ts';
 
 /** What prepareMesh does without a crease setting: no splitting (the mesh as welded). */
 export const NO_CREASES: CreaseSetting = { mode: 'off', angleDegrees: 0 };
@@ -132,22 +133,8 @@ export function prepareMesh(
 
 /** True when at least one triangle has a non-zero (finite) cross product of its edges. */
 function hasNonZeroArea(mesh: IndexedMesh): boolean {
-  const { positions, indices } = mesh;
-  for (let t = 0; t < indices.length; t += 3) {
-    const a = indices[t] * 3,
-      b = indices[t + 1] * 3,
-      c = indices[t + 2] * 3;
-    const abX = positions[b] - positions[a],
-      abY = positions[b + 1] - positions[a + 1],
-      abZ = positions[b + 2] - positions[a + 2];
-    const acX = positions[c] - positions[a],
-      acY = positions[c + 1] - positions[a + 1],
-      acZ = positions[c + 2] - positions[a + 2];
-    const x = abY * acZ - abZ * acY,
-      y = abZ * acX - abX * acZ,
-      z = abX * acY - abY * acX;
-    if (x !== 0 || y !== 0 || z !== 0) return true;
-  }
+  const cross = new Float64Array(3);
+  for (let t = 0; t < mesh.indices.length / 3; t++) if (faceCross(mesh, t, cross) > 0) return true;
   return false;
 }
 
