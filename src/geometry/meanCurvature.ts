@@ -154,10 +154,11 @@ export function computeMeanCurvatures(mesh: IndexedMesh, normalFields: Float32Ar
 
 /**
  * The face geometry of computeMeanCurvatures kept for later fields of the same mesh (a
- * new n_s for every sigma): 9 doubles per face (72 bytes; 7 MB for 100k triangles).
+ * new n_s for every sigma): 9 doubles per face (72 bytes; 7 MB for 100k triangles). It
+ * keeps no index array: the mesh's may be given away and come back as another one.
  */
 export interface MeanCurvatureOperator {
-  readonly indices: Uint32Array;
+  readonly faceCount: number;
   readonly vertexCount: number;
   /** G_0, G_1, G_2 per face (see faceMeanCurvatureGradients); zero for skipped faces. */
   readonly cornerGradients: Float64Array;
@@ -179,12 +180,18 @@ export function meanCurvatureOperator(mesh: IndexedMesh): MeanCurvatureOperator 
     weight[indices[t + 2]] += cornerWeight;
   }
   for (let i = 0; i < vertexCount; i++) weight[i] = weight[i] > 0 ? 1 / weight[i] : 0;
-  return { indices, vertexCount, cornerGradients, inverseWeight: weight };
+  return { faceCount, vertexCount, cornerGradients, inverseWeight: weight };
 }
 
-/** The mean curvature per vertex of one normal field, from a kept operator. */
-export function applyMeanCurvatureOperator(operator: MeanCurvatureOperator, normals: Float32Array): Float32Array {
-  const { indices, vertexCount, cornerGradients: g, inverseWeight } = operator;
+/** The mean curvature per vertex of one normal field on `mesh`, from the operator kept for it. */
+export function applyMeanCurvatureOperator(operator: MeanCurvatureOperator, mesh: IndexedMesh, normals: Float32Array): Float32Array {
+  const { faceCount, vertexCount, cornerGradients: g, inverseWeight } = operator;
+  const { indices } = mesh;
+  if (Math.floor(indices.length / 3) !== faceCount || mesh.positions.length !== 3 * vertexCount) {
+    throw new RangeError(
+      `applyMeanCurvatureOperator: the operator was made for ${faceCount} faces and ${vertexCount} vertices, the mesh has ${Math.floor(indices.length / 3)} and ${mesh.positions.length / 3}`,
+    );
+  }
   if (normals.length !== 3 * vertexCount) {
     throw new RangeError(
       `applyMeanCurvatureOperator: the normal field has ${normals.length} values, the mesh has ${3 * vertexCount} position values (one xyz normal per vertex is needed)`,

@@ -71,7 +71,7 @@ function meanCurvatureOf(mesh: PreparedMesh, normals: Float32Array): Float32Arra
   if (mesh.triangleCount > KEPT_OPERATOR_FACES) return computeMeanCurvatures(mesh, [normals])[0];
   let operator = curvatureOperators.get(mesh);
   if (!operator) curvatureOperators.set(mesh, (operator = meanCurvatureOperator(mesh)));
-  return applyMeanCurvatureOperator(operator, normals);
+  return applyMeanCurvatureOperator(operator, mesh, normals);
 }
 
 // The bend of the hard edges, which the split mesh's tensors cannot see; once per mesh.

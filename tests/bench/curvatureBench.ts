@@ -69,7 +69,7 @@ const sigmaChange = (sigma: number) => () => {
   const middle = performance.now();
   computeMeanCurvatures(prepared, [normals]);
   const end = performance.now();
-  applyMeanCurvatureOperator(operator, normals);
+  applyMeanCurvatureOperator(operator, prepared, normals);
   if (record) {
     parts[`smoothing${sigma}`].push(middle - start);
     parts[`curvature${sigma}`].push(end - middle);
@@ -83,7 +83,7 @@ const cases: Record<string, () => number> = {
   meanCurvatures: timed(() => computeMeanCurvatures(prepared, [shadingNormals, smoothedNormals])),
   operatorAtLoad: timed(() => {
     const kept = meanCurvatureOperator(prepared);
-    return [applyMeanCurvatureOperator(kept, shadingNormals), applyMeanCurvatureOperator(kept, smoothedNormals)];
+    return [applyMeanCurvatureOperator(kept, prepared, shadingNormals), applyMeanCurvatureOperator(kept, prepared, smoothedNormals)];
   }),
   vertexCurvature: timed(() => computeVertexCurvature(prepared, shadingNormals)),
   vertexCurvatureBefore: timed(() => referenceVertexCurvature(prepared, shadingNormals)),

@@ -4,6 +4,7 @@ import { computeVertexCurvature } from '../../src/geometry/vertexCurvature.ts';
 import { computeShadingNormals } from '../../src/geometry/vertexNormals.ts';
 import { TEST_SURFACES, TEST_SURFACE_IDS } from '../../src/models/curvatureTestSurfaces.ts';
 import { prepareMesh, type PreparedMesh } from '../../src/geometry/prepareMesh.ts';
+import { createSphere } from '../../src/models/analyticSurfaces.ts';
 import { builtinModel } from '../../src/models/builtinModels.ts';
 import { MODEL_IDS, type ModelId } from '../../src/settings/Settings.ts';
 import { DEFAULT_SETTINGS } from '../../src/settings/presets.ts';
@@ -151,7 +152,7 @@ for (const { name, file } of AGREEMENT_MODELS) {
       expect(shared.worst, 'computeMeanCurvatures, float32 normals').toBeLessThanOrEqual(1);
       expect(exact.worst, 'computeMeanCurvatures, unit normals').toBeLessThanOrEqual(1);
       // the kept operator (for later sigma changes) gives what computeMeanCurvatures gives
-      const kept = worstDeviation(applyMeanCurvatureOperator(operator, normals), means[k], 1e-9 * scale);
+      const kept = worstDeviation(applyMeanCurvatureOperator(operator, mesh, normals), means[k], 1e-9 * scale);
       expect(kept.worst, 'applyMeanCurvatureOperator').toBeLessThanOrEqual(1);
     }
   });
@@ -178,5 +179,22 @@ test('a normal field of the wrong length is refused with a message naming both l
   const short = new Float32Array(sphere.positions.length - 3);
   expect(() => computeVertexCurvature(sphere, short)).toThrow(/normal field has \d+ values, the mesh has \d+/);
   expect(() => computeMeanCurvatures(sphere, [computeShadingNormals(sphere), short])).toThrow(RangeError);
-  expect(() => applyMeanCurvatureOperator(meanCurvatureOperator(sphere), short)).toThrow(/normal field has \d+ values, the mesh has \d+/);
+  expect(() => applyMeanCurvatureOperator(meanCurvatureOperator(sphere), sphere, short)).toThrow(
+    /normal field has \d+ values, the mesh has \d+/,
+  );
+});
+
+// The geometry Worker gives a mesh's arrays away after building its operator and gets copies
+// back later: the operator must read the mesh it is applied to, not the arrays it was made from.
+test('a kept operator reads the index array it is applied with, and refuses another mesh', () => {
+  const sphere = createSphere(1, 3);
+  const normals = computeShadingNormals(sphere);
+  const operator = meanCurvatureOperator(sphere);
+  const expected = applyMeanCurvatureOperator(operator, sphere, normals);
+  const copies = { positions: sphere.positions.slice(), indices: sphere.indices.slice() };
+  structuredClone(sphere.indices, { transfer: [sphere.indices.buffer] }); // given away: detached
+  expect(Array.from(applyMeanCurvatureOperator(operator, copies, normals))).toEqual(Array.from(expected));
+  expect(() => applyMeanCurvatureOperator(operator, { ...copies, indices: copies.indices.subarray(3) }, normals)).toThrow(
+    /made for \d+ faces/,
+  );
 });
