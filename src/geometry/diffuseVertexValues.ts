@@ -24,8 +24,10 @@ export function diffusionStepsForSigma(sigmaInEdgeLengths: number): number {
 
 /**
  * Diffuses `values` (itemSize components per vertex) by `steps` steps (may be fractional).
- * Returns a new array; the input is not modified. Vertices without neighbours keep their
- * value. Calls onProgress(done / total) after each step.
+ * Returns a new array and leaves the input alone, unless `consumeInput`: then the input is
+ * one half of the double buffer (one array fewer: 12 MB on a 1M-vertex mesh) and may be
+ * what is returned. Vertices without neighbours keep their value. Calls
+ * onProgress(done / total) after each step.
  */
 export function diffuseVertexValues(
   values: Float32Array,
@@ -33,6 +35,7 @@ export function diffuseVertexValues(
   adjacency: VertexAdjacency,
   steps: number,
   onProgress?: (fraction: number) => void,
+  consumeInput = false,
 ): Float32Array {
   if (!Number.isInteger(itemSize) || itemSize < 1) {
     throw new RangeError(`diffuseVertexValues: itemSize must be a positive integer, got ${itemSize}`);
@@ -51,8 +54,8 @@ export function diffuseVertexValues(
   if (partialWeight > 0) stepWeights.push(partialWeight);
 
   // Double buffering: each step reads only the previous step's values.
-  let current = values.slice();
-  let next = new Float32Array(values.length);
+  let current: Float32Array = consumeInput ? values : values.slice();
+  let next: Float32Array = new Float32Array(stepWeights.length > 0 ? values.length : 0);
   for (let s = 0; s < stepWeights.length; s++) {
     if (itemSize === 3) diffuseStepVec3(current, next, adjacency, stepWeights[s]);
     else diffuseStep(current, next, itemSize, adjacency, stepWeights[s]);
@@ -62,7 +65,7 @@ export function diffuseVertexValues(
     onProgress?.((s + 1) / stepWeights.length);
   }
   if (stepWeights.length === 0) onProgress?.(1);
-  releaseBuffers(next); // the other half of the double buffer, never the input
+  releaseBuffers(next); // the other half of the double buffer: never an input the caller keeps
   return current;
 }
 

@@ -65,6 +65,9 @@ const smoothingCache = new WeakMap<Uint32Array, SmoothingInputs>();
  *   frame can be drawn while n_s is computed.
  * @param releaseInput the caller gives `positions` and `indices` up: those the welded mesh
  *   does not reuse are freed right after welding (a soup's are 3x the welded mesh).
+ * @param keepSmoothingInputsBelow a mesh of this many triangles or more keeps no adjacency
+ *   and one-ring normals for a later sigma: its diffusion overwrites the one-ring normals and
+ *   the adjacency is freed at once (40 MB on 2M triangles, issue 14). A recompute rebuilds them.
  */
 export function prepareMesh(
   positions: Float32Array,
@@ -74,6 +77,7 @@ export function prepareMesh(
   creases: CreaseSetting = NO_CREASES,
   onUnsmoothed?: (mesh: UnsmoothedMesh) => void,
   releaseInput = false,
+  keepSmoothingInputsBelow = Infinity,
 ): PreparedMesh {
   if (positions.length === 0) throw new Error('prepareMesh: the mesh has no vertices');
   if (indices !== null && indices.length === 0) throw new Error('prepareMesh: the mesh has no triangles');
@@ -104,7 +108,8 @@ export function prepareMesh(
   onProgress?.(0.4, 'adjacency');
   const adjacency = buildVertexAdjacency(mesh);
   const oneRingNormals = computeOneRingNormals(mesh);
-  smoothingCache.set(mesh.indices, { positions: mesh.positions, adjacency, oneRingNormals });
+  const keepSmoothingInputs = triangleCount < keepSmoothingInputsBelow;
+  if (keepSmoothingInputs) smoothingCache.set(mesh.indices, { positions: mesh.positions, adjacency, oneRingNormals });
   const unsmoothed: UnsmoothedMesh = {
     positions: mesh.positions,
     indices: mesh.indices,
@@ -124,7 +129,9 @@ export function prepareMesh(
     adjacency,
     oneRingNormals,
     onProgress: (fraction) => onProgress?.(SMOOTHING_START * (1 - fraction) + SMOOTHING_END * fraction, 'smoothed normals'),
+    ...(keepSmoothingInputs ? {} : { consumeOneRingNormals: { fallbackNormals: shadingNormals } }),
   });
+  if (!keepSmoothingInputs) releaseBuffers(adjacency.offsets, adjacency.neighbours);
 
   const prepared: PreparedMesh = { ...unsmoothed, smoothedNormals };
   onProgress?.(1, 'done');
@@ -136,6 +143,11 @@ function hasNonZeroArea(mesh: IndexedMesh): boolean {
   const cross = new Float64Array(3);
   for (let t = 0; t < mesh.indices.length / 3; t++) if (faceCross(mesh, t, cross) > 0) return true;
   return false;
+}
+
+/** Whether a new sigma can be smoothed without the mesh's arrays (its adjacency and one-ring normals are kept). */
+export function holdsSmoothingInputs(prepared: PreparedMesh): boolean {
+  return smoothingCache.has(prepared.indices);
 }
 
 /** False once the mesh's arrays were transferred away (a detached array reads as empty). */

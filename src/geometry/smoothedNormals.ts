@@ -27,6 +27,11 @@ export interface SmoothedNormalOptions {
   oneRingNormals?: Float32Array;
   /** Called after each diffusion step with the fraction done (ends with 1). */
   onProgress?: (fraction: number) => void;
+  /**
+   * The diffusion may overwrite `oneRingNormals` (one array fewer); a vertex whose sum
+   * cancels then falls back to its normal in `fallbackNormals` instead of its one-ring normal.
+   */
+  consumeOneRingNormals?: { fallbackNormals: Float32Array };
 }
 
 export function computeSmoothedNormals(mesh: IndexedMesh, sigmaInEdgeLengths: number, options: SmoothedNormalOptions = {}): Float32Array {
@@ -34,13 +39,15 @@ export function computeSmoothedNormals(mesh: IndexedMesh, sigmaInEdgeLengths: nu
     throw new RangeError(`computeSmoothedNormals: sigma must be a finite number >= 0, got ${sigmaInEdgeLengths}`);
   }
   const oneRingNormals = options.oneRingNormals ?? computeOneRingNormals(mesh);
+  const consumed = options.consumeOneRingNormals;
   const steps = diffusionStepsForSigma(sigmaInEdgeLengths);
   if (steps === 0) {
     options.onProgress?.(1);
-    return oneRingNormals.slice();
+    return consumed ? oneRingNormals : oneRingNormals.slice();
   }
   const adjacency = options.adjacency ?? buildVertexAdjacency(mesh);
-  const diffused = diffuseVertexValues(oneRingNormals, 3, adjacency, steps, options.onProgress);
+  const diffused = diffuseVertexValues(oneRingNormals, 3, adjacency, steps, options.onProgress, consumed !== undefined);
+  const fallback = consumed ? consumed.fallbackNormals : oneRingNormals;
 
   for (let v = 0; v < diffused.length; v += 3) {
     const x = diffused[v],
@@ -52,9 +59,9 @@ export function computeSmoothedNormals(mesh: IndexedMesh, sigmaInEdgeLengths: nu
       diffused[v + 1] = y / length;
       diffused[v + 2] = z / length;
     } else {
-      diffused[v] = oneRingNormals[v];
-      diffused[v + 1] = oneRingNormals[v + 1];
-      diffused[v + 2] = oneRingNormals[v + 2];
+      diffused[v] = fallback[v];
+      diffused[v + 1] = fallback[v + 1];
+      diffused[v + 2] = fallback[v + 2];
     }
   }
   return diffused;

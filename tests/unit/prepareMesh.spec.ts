@@ -1,7 +1,13 @@
 /** The whole pipeline: welding, normals, metrics, errors, progress and sigma recomputation. */
 
 import { test, expect } from '@playwright/test';
-import { holdsMeshArrays, prepareMesh, recomputeSmoothedNormals, restoreMeshArrays } from '../../src/geometry/prepareMesh.ts';
+import {
+  holdsMeshArrays,
+  holdsSmoothingInputs,
+  prepareMesh,
+  recomputeSmoothedNormals,
+  restoreMeshArrays,
+} from '../../src/geometry/prepareMesh.ts';
 import { computeSmoothedNormals } from '../../src/geometry/smoothedNormals.ts';
 import { computeShadingNormals } from '../../src/geometry/vertexNormals.ts';
 import { createSphere } from '../../src/models/analyticSurfaces.ts';
@@ -91,4 +97,28 @@ test('a mesh whose arrays were given away still re-smooths from its cache, and t
   expect(holdsMeshArrays(prepared)).toBe(true);
   expect(prepared.positions).toBe(kept.positions);
   expect(Array.from(recomputeSmoothedNormals(prepared, 1.5))).toEqual(Array.from(before));
+});
+
+// Issue 14: a big mesh keeps no adjacency and one-ring normals (its diffusion overwrites the
+// one-ring normals); the smoothing is the same, and a later sigma rebuilds what it reads.
+test('a big mesh keeps no smoothing inputs, smooths the same, and a new sigma rebuilds them from its arrays', () => {
+  const sphere = createSphere(1, 4);
+  const triangles = sphere.indices.length / 3;
+  const kept = prepareMesh(sphere.positions.slice(), sphere.indices.slice(), 2);
+  const big = prepareMesh(sphere.positions.slice(), sphere.indices.slice(), 2, undefined, undefined, undefined, false, triangles);
+  expect(holdsSmoothingInputs(kept)).toBe(true);
+  expect(holdsSmoothingInputs(big)).toBe(false);
+  expect(Array.from(big.smoothedNormals)).toEqual(Array.from(kept.smoothedNormals));
+  expect(Array.from(big.shadingNormals)).toEqual(Array.from(kept.shadingNormals));
+  // one more triangle than the mesh has: kept
+  const under = prepareMesh(sphere.positions.slice(), sphere.indices.slice(), 2, undefined, undefined, undefined, false, triangles + 1);
+  expect(holdsSmoothingInputs(under)).toBe(true);
+  // a big mesh's next sigma needs its arrays: without them there is nothing to rebuild from
+  const arrays = { positions: big.positions.slice(), indices: big.indices.slice(), shadingNormals: big.shadingNormals.slice() };
+  structuredClone([big.positions, big.indices, big.shadingNormals], {
+    transfer: [big.positions.buffer, big.indices.buffer, big.shadingNormals.buffer],
+  });
+  restoreMeshArrays(big, arrays);
+  expect(Array.from(recomputeSmoothedNormals(big, 3))).toEqual(Array.from(recomputeSmoothedNormals(kept, 3)));
+  expect(holdsSmoothingInputs(big)).toBe(true);
 });

@@ -267,3 +267,36 @@ test('diffusion with several components treats each independently and leaves the
     expect(diffusedPairs[v * 2 + 1]).toBeCloseTo(diffusedSecond[v], 6);
   }
 });
+
+// Issue 14: a big mesh's diffusion may overwrite its input (one 12 MB array fewer on 1M vertices).
+test('a diffusion allowed to overwrite its input gives the same values, for any number of steps', () => {
+  const sphere = createSphere(1, 3);
+  const adjacency = buildVertexAdjacency(sphere);
+  const oneRing = computeOneRingNormals(sphere);
+  for (const steps of [0, 0.4, 1, 2, 3.3, 8]) {
+    const untouched = diffuseVertexValues(oneRing, 3, adjacency, steps);
+    const input = oneRing.slice();
+    const overwritten = diffuseVertexValues(input, 3, adjacency, steps, undefined, true);
+    expect(Array.from(overwritten), `${steps} steps`).toEqual(Array.from(untouched));
+  }
+  expect(
+    Array.from(computeSmoothedNormals(sphere, 2, { oneRingNormals: oneRing.slice(), consumeOneRingNormals: { fallbackNormals: oneRing } })),
+  ).toEqual(Array.from(computeSmoothedNormals(sphere, 2)));
+});
+
+test('a sum that cancels falls back to the one-ring normal, or to the given fallback when the one-ring normals were overwritten', () => {
+  // two vertices whose only neighbours point opposite ways: after one full step each sum cancels
+  const mesh: IndexedMesh = { positions: new Float32Array(9), indices: new Uint32Array([0, 1, 2]) };
+  const oneRing = new Float32Array([0, 0, 1, 1, 0, 0, 0, 0, -1]);
+  const fallback = new Float32Array([0, 1, 0, 0, 1, 0, 0, 1, 0]);
+  const adjacency = { offsets: new Uint32Array([0, 2, 4, 6]), neighbours: new Uint32Array([1, 2, 0, 2, 0, 1]) };
+  // vertex 1's neighbours 0 and 2 cancel: (0,0,1) + (0,0,-1)
+  const kept = computeSmoothedNormals(mesh, Math.sqrt(0.5), { adjacency, oneRingNormals: oneRing });
+  expect(Array.from(kept.subarray(3, 6))).toEqual([1, 0, 0]);
+  const overwritten = computeSmoothedNormals(mesh, Math.sqrt(0.5), {
+    adjacency,
+    oneRingNormals: oneRing.slice(),
+    consumeOneRingNormals: { fallbackNormals: fallback },
+  });
+  expect(Array.from(overwritten.subarray(3, 6))).toEqual([0, 1, 0]);
+});
