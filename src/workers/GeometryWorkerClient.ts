@@ -24,10 +24,20 @@ import type {
  */
 interface TestHooks {
   smoothingReply?: Promise<unknown>;
+  /** Stands in for BIG_MESH_TRIANGLES (tests/e2e/loadingLarge.spec.ts). */
+  bigMeshTriangles?: number;
 }
 const testHooks = () => (globalThis as { __shadingTestHooks?: TestHooks }).__shadingTestHooks;
 
 const markedAnswers = new Set<string>();
+
+/**
+ * From this many triangles on, a mesh is big: a new sigma rebuilds its smoothing inputs
+ * (40 MB on 2M triangles) rather than keeping them, and when its first frame needs K(n) and
+ * K(n_s) it is handed over only with them, without a plain frame first: the app and the
+ * Worker would otherwise both hold its arrays while the Worker computes them (46 MB, issue 14).
+ */
+export const BIG_MESH_TRIANGLES = 1_000_000;
 
 /** Which curvatures a prepare goes on to compute unasked: K(n), and K(n_s) of the sigma it smooths at. */
 export interface Curvatures {
@@ -275,7 +285,15 @@ export class GeometryWorkerClient {
     let response: GeometryResponse;
     try {
       response = await this.request(
-        { type: 'prepare', jobId, source, sigma, creases, curvatureJobs } as GeometryRequest,
+        {
+          type: 'prepare',
+          jobId,
+          source,
+          sigma,
+          creases,
+          curvatureJobs,
+          bigMeshTriangles: testHooks()?.bigMeshTriangles ?? BIG_MESH_TRIANGLES,
+        } as GeometryRequest,
         transfer,
         onProgress,
         received,

@@ -12,25 +12,25 @@ export interface CurvatureJobs {
   smoothed?: number;
 }
 
+/** What every prepare request carries besides its source. */
+interface PrepareOptions {
+  jobId: number;
+  sigma: number;
+  creases: CreaseSetting;
+  curvatureJobs?: CurvatureJobs;
+  /**
+   * From this many triangles on, a mesh is big (issue 14): the Worker keeps no smoothing
+   * inputs for it, and a prepare with curvature jobs sends no plain frame: the mesh goes to
+   * the app once its curvatures are done, so that the two sides never both hold its arrays.
+   */
+  bigMeshTriangles?: number;
+}
+
 export type GeometryRequest =
-  | {
-      type: 'prepare';
-      jobId: number;
-      source: { kind: 'builtin'; id: ModelId; tessellation: number };
-      sigma: number;
-      creases: CreaseSetting;
-      curvatureJobs?: CurvatureJobs;
-    }
-  | {
-      type: 'prepare';
-      jobId: number;
-      source: { kind: 'triangles'; positions: Float32Array; indices: Uint32Array | null };
-      sigma: number;
-      creases: CreaseSetting;
-      curvatureJobs?: CurvatureJobs;
-    }
+  | (PrepareOptions & { type: 'prepare'; source: { kind: 'builtin'; id: ModelId; tessellation: number } })
+  | (PrepareOptions & { type: 'prepare'; source: { kind: 'triangles'; positions: Float32Array; indices: Uint32Array | null } })
   /** The mesh the Worker holds, prepared again (new crease setting): welding joins its split copies back first. */
-  | { type: 'prepare'; jobId: number; source: { kind: 'shown' }; sigma: number; creases: CreaseSetting; curvatureJobs?: CurvatureJobs }
+  | (PrepareOptions & { type: 'prepare'; source: { kind: 'shown' } })
   | { type: 'smooth'; jobId: number; sigma: number }
   /** Exaggerated shading's normals at each sigma, concatenated (multiScaleNormals.ts). */
   | { type: 'scaleNormals'; jobId: number; sigmas: number[] }

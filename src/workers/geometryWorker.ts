@@ -2,16 +2,19 @@
  * The geometry Worker: welding, normals and smoothed normals off the main thread. It keeps
  * the last prepared mesh so that a new sigma only recomputes the smoothed normals. Its
  * arrays go to the app without a copy (a 2M-triangle mesh is 46 MB, issue 14): what
- * re-smoothing reads stays here, and a job that needs the arrays asks the app for copies.
+ * re-smoothing reads stays here (not for a big mesh, whose first new sigma rebuilds it), and
+ * a job that needs the arrays asks the app for copies.
  */
 /// <reference lib="webworker" />
 import {
   holdsMeshArrays,
+  holdsSmoothingInputs,
   prepareMesh,
   recomputeMultiScaleNormals,
   recomputeSmoothedNormals,
   restoreMeshArrays,
   type PreparedMesh,
+  type UnsmoothedMesh,
 } from '../geometry/prepareMesh.ts';
 import { builtinModel } from '../models/builtinModels.ts';
 import {
@@ -44,6 +47,12 @@ async function shownMesh(jobId: number): Promise<PreparedMesh> {
   if (!answer.mesh) throw new Error('the mesh is no longer shown');
   restoreMeshArrays(mesh, answer.mesh);
   return mesh;
+}
+
+/** The shown mesh, with what smoothing reads: its kept inputs, else its arrays (a big mesh keeps none). */
+async function smoothableMesh(jobId: number): Promise<PreparedMesh> {
+  if (!current) throw new Error('no mesh prepared yet');
+  return holdsSmoothingInputs(current) ? current : shownMesh(jobId);
 }
 
 function reply(message: GeometryResponse, transfer: Transferable[] = []): void {
@@ -117,8 +126,18 @@ async function handle(request: GeometryRequest): Promise<void> {
             ? await shownMesh(jobId)
             : source;
       const jobs = request.curvatureJobs ?? {};
-      // The curvatures answered right after need the arrays here: then the app gets copies.
-      const keepArrays = jobs.shading !== undefined || jobs.smoothed !== undefined;
+      const wantsCurvatures = jobs.shading !== undefined || jobs.smoothed !== undefined;
+      // The curvatures answered right after need the arrays here. A big mesh stays here until
+      // they are done and then goes over whole (no plain frame first), so that it is never
+      // held twice; a smaller one goes over at once, as copies.
+      const bigMeshTriangles = request.bigMeshTriangles ?? Infinity;
+      let heldBack: UnsmoothedMesh | null = null;
+      const handOver = (geometry: UnsmoothedMesh) =>
+        reply({ type: 'unsmoothed', jobId, geometry }, [
+          geometry.positions.buffer,
+          geometry.indices.buffer,
+          geometry.shadingNormals.buffer,
+        ]);
       const prepared = prepareMesh(
         raw.positions,
         raw.indices,
@@ -126,31 +145,42 @@ async function handle(request: GeometryRequest): Promise<void> {
         (fraction, stage) => reply({ type: 'progress', jobId, stage, fraction }),
         request.creases,
         (unsmoothed) => {
+          if (wantsCurvatures && unsmoothed.triangleCount >= bigMeshTriangles) heldBack = unsmoothed;
           // The smoothing reads only the adjacency and one-ring normals, which stay here.
-          const geometry = keepArrays
-            ? {
-                ...unsmoothed,
-                positions: unsmoothed.positions.slice(),
-                indices: unsmoothed.indices.slice(),
-                shadingNormals: unsmoothed.shadingNormals.slice(),
-              }
-            : unsmoothed;
-          reply({ type: 'unsmoothed', jobId, geometry }, [
-            geometry.positions.buffer,
-            geometry.indices.buffer,
-            geometry.shadingNormals.buffer,
-          ]);
+          else
+            handOver(
+              wantsCurvatures
+                ? {
+                    ...unsmoothed,
+                    positions: unsmoothed.positions.slice(),
+                    indices: unsmoothed.indices.slice(),
+                    shadingNormals: unsmoothed.shadingNormals.slice(),
+                  }
+                : unsmoothed,
+            );
         },
         source.kind === 'triangles', // transferred here: ours to free once welded
+        bigMeshTriangles,
       );
       current = prepared; // its smoothedNormals go to the app: re-smoothing never reads them
       currentJob = jobId;
-      const smoothedCopy = jobs.smoothed ? prepared.smoothedNormals.slice() : null;
-      reply({ type: 'prepared', jobId, smoothedNormals: prepared.smoothedNormals, prepareMilliseconds: performance.now() - start }, [
-        prepared.smoothedNormals.buffer,
-      ]);
-      if (jobs.shading) await replyCurvature(jobs.shading, prepared, prepared.shadingNormals);
-      if (jobs.smoothed && smoothedCopy) await replyCurvature(jobs.smoothed, prepared, smoothedCopy);
+      const prepareMilliseconds = performance.now() - start;
+      if (heldBack) {
+        reply({ type: 'progress', jobId, stage: 'vertex curvature', fraction: 1 });
+        if (jobs.shading) await replyCurvature(jobs.shading, prepared, prepared.shadingNormals);
+        if (jobs.smoothed) await replyCurvature(jobs.smoothed, prepared, prepared.smoothedNormals);
+        handOver(heldBack);
+        reply({ type: 'prepared', jobId, smoothedNormals: prepared.smoothedNormals, prepareMilliseconds }, [
+          prepared.smoothedNormals.buffer,
+        ]);
+      } else {
+        const smoothedCopy = jobs.smoothed ? prepared.smoothedNormals.slice() : null;
+        reply({ type: 'prepared', jobId, smoothedNormals: prepared.smoothedNormals, prepareMilliseconds }, [
+          prepared.smoothedNormals.buffer,
+        ]);
+        if (jobs.shading) await replyCurvature(jobs.shading, prepared, prepared.shadingNormals);
+        if (jobs.smoothed && smoothedCopy) await replyCurvature(jobs.smoothed, prepared, smoothedCopy);
+      }
     } else if (request.type === 'vertexCurvature' || request.type === 'curvatureOfNormals') {
       const mesh = await shownMesh(jobId);
       const normals = request.type === 'curvatureOfNormals' ? request.normals : mesh.shadingNormals;
@@ -159,12 +189,12 @@ async function handle(request: GeometryRequest): Promise<void> {
     } else if (request.type === 'scaleNormals') {
       if (!current) throw new Error('no mesh prepared yet');
       const start = performance.now();
-      const normals = await recomputeMultiScaleNormals(current, request.sigmas);
+      const normals = await recomputeMultiScaleNormals(await smoothableMesh(jobId), request.sigmas);
       reply({ type: 'scaleNormals', jobId, normals, milliseconds: performance.now() - start }, [normals.buffer]);
     } else {
       if (!current) throw new Error('no mesh prepared yet');
       const start = performance.now();
-      const smoothedNormals = recomputeSmoothedNormals(current, request.sigma);
+      const smoothedNormals = recomputeSmoothedNormals(await smoothableMesh(jobId), request.sigma);
       reply({ type: 'smoothed', jobId, sigma: request.sigma, smoothedNormals, milliseconds: performance.now() - start }, [
         smoothedNormals.buffer,
       ]);
