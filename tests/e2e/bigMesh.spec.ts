@@ -8,22 +8,12 @@
 import type { Page } from '@playwright/test';
 import { test, expect } from './support/test.ts';
 import { openApp } from './support/appPage.ts';
+import { curvatureValues } from './support/curvatureSamples.ts';
 
 declare global {
   interface Window {
     __shadingTestHooks?: { smoothingReply?: Promise<unknown> };
   }
-}
-
-/** Enhanced-curvature read-back of the covered pixels (NaN where the background shows), in one fixed pixel order. */
-async function curvatureValues(page: Page, patch: Record<string, unknown>): Promise<number[]> {
-  return page.evaluate(async (p) => {
-    await window.shading.set(p);
-    const { data } = await window.shading.measure('curvature');
-    const values: number[] = [];
-    for (let i = 0; i < data.length; i += 4) values.push(data[i + 1] > 0.5 ? data[i] : NaN);
-    return values;
-  }, patch);
 }
 
 /** Over the pixels both cover: the largest difference and the mean |value|; `coverageDiffers` counts pixels one covers and the other not. */

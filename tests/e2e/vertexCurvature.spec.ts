@@ -3,21 +3,9 @@
  * fragment as (1 + lambda) K(n) - lambda K(n_s); vertex-exact, the tensor of the sharpened
  * vertex normals, is what it approximates.
  */
-import type { Page } from '@playwright/test';
 import { test, expect } from './support/test.ts';
 import { openApp } from './support/appPage.ts';
-import { curvatureStats } from './support/curvatureSamples.ts';
-
-/** Curvature read-back of the covered pixels, in one fixed pixel order. */
-async function curvatureValues(page: Page, patch: Record<string, unknown>): Promise<number[]> {
-  return page.evaluate(async (p) => {
-    await window.shading.set(p);
-    const { data } = await window.shading.measure('curvature');
-    const values: number[] = [];
-    for (let i = 0; i < data.length; i += 4) values.push(data[i + 1] > 0.5 ? data[i] : NaN);
-    return values;
-  }, patch);
-}
+import { curvatureStats, curvatureValues } from './support/curvatureSamples.ts';
 
 const meanAbs = (values: number[]) =>
   values.filter(Number.isFinite).reduce((sum, v) => sum + Math.abs(v), 0) / values.filter(Number.isFinite).length;

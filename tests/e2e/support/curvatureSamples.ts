@@ -64,3 +64,14 @@ export async function curvatureStats(page: Page, region: SurfaceRegion): Promise
     };
   }, region);
 }
+
+/** The curvature read-back after `patch`: one value per pixel in a fixed order, NaN where the background shows. */
+export async function curvatureValues(page: Page, patch: Record<string, unknown>): Promise<number[]> {
+  return page.evaluate(async (p) => {
+    await window.shading.set(p);
+    const { data } = await window.shading.measure('curvature');
+    const values: number[] = [];
+    for (let i = 0; i < data.length; i += 4) values.push(data[i + 1] > 0.5 ? data[i] : NaN);
+    return values;
+  }, patch);
+}
