@@ -13,7 +13,8 @@
 // Peak memory: performance.measureUserAgentSpecificMemory needs a cross-origin isolated page,
 // which vite preview does not serve, so the page's renderer process is read from Linux /proc:
 // its peak resident set (VmHWM, reset through /proc/PID/clear_refs just before the file is
-// chosen) above its resident set at that moment. That process holds the page's main thread
+// chosen, or the largest RSS sampled every 5 ms, which is larger when VmHWM missed a peak)
+// above its resident set at that moment. That process holds the page's main thread
 // and its dedicated Workers, so Worker memory is counted; the GPU process (SwiftShader's copy
 // of the buffers) is not. Compared with the mesh's own typed arrays: positions and normals
 // (Float32 xyz per vertex) and the index (Uint32 per corner).
@@ -104,6 +105,8 @@ async function rendererPids(browser) {
   await session.detach();
   return processInfo.filter((p) => p.type === 'renderer').map((p) => p.id);
 }
+
+let timelinesWritten = 0;
 
 /** One load of the torus in `which` page of a fresh context: stage times and the renderer's peak memory. */
 async function oneLoad(browser, baseUrl, which, file, onPageError, appQuery) {
@@ -228,9 +231,12 @@ async function oneLoad(browser, baseUrl, which, file, onPageError, appQuery) {
     }
     result.peakStage = peakStageOf(timeline, result.stageStarts ?? []);
     if (process.env.BIGMESH_TIMELINE)
-      writeFileSync(`${process.env.BIGMESH_TIMELINE}-${which}.json`, JSON.stringify({ timeline, stageStarts: result.stageStarts }));
+      writeFileSync(`${process.env.BIGMESH_TIMELINE}-${which}-${++timelinesWritten}.json`, JSON.stringify({ timeline, stageStarts: result.stageStarts }));
+    // VmHWM can miss a peak: the kernel records it when memory is unmapped, not when it is
+    // given back with madvise (as allocators free large blocks), so the 5 ms samples count too.
     const rises = [...baselines].map(([pid, rss]) => (procStatus(pid)?.peak ?? NaN) - rss).filter((x) => !Number.isNaN(x));
-    result.peakAboveStartBytes = rises.length ? Math.max(...rises) : null;
+    const sampled = timeline.map((sample) => sample.above);
+    result.peakAboveStartBytes = rises.length ? Math.max(...rises, ...sampled) : null;
     return result;
   } finally {
     await context.close();
@@ -272,7 +278,7 @@ export async function measureBigMesh(browser, baseUrl, { runs = 3, segments = 10
     memoryRatios,
     threeMemoryRatio: median(samples.three.map((s) => (s.peakAboveStartBytes ?? NaN) / meshBytes)),
     memoryMethod:
-      'renderer process peak RSS (/proc VmHWM, reset at the file choice) above its RSS then; includes the Workers, not the GPU process',
+      'renderer process peak RSS (the larger of /proc VmHWM, reset at the file choice, and RSS sampled every 5 ms) above its RSS then; includes the Workers, not the GPU process',
   };
 }
 

@@ -105,9 +105,11 @@ export function prepareMesh(
 
   onProgress?.(0.25, 'shading normals');
   const shadingNormals = computeShadingNormals(mesh);
+  // The one-ring normals before the adjacency: their float64 sums (24 MB on 1M vertices) are
+  // freed before the adjacency's temporaries are made, so the two peaks do not add up.
+  const oneRingNormals = computeOneRingNormals(mesh);
   onProgress?.(0.4, 'adjacency');
   const adjacency = buildVertexAdjacency(mesh);
-  const oneRingNormals = computeOneRingNormals(mesh);
   const keepSmoothingInputs = triangleCount < keepSmoothingInputsBelow;
   if (keepSmoothingInputs) smoothingCache.set(mesh.indices, { positions: mesh.positions, adjacency, oneRingNormals });
   const unsmoothed: UnsmoothedMesh = {

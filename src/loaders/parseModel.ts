@@ -7,6 +7,7 @@
  * buffers come from the files given with it (a drop or pick of several files) or, for a URL,
  * from beside it on the server. Runs in the loader
  * Worker (src/workers/parseWorker.ts) and in Node (unit tests, benchmark).
+ * A File is read by parseModel itself: a big binary PLY then never sits whole in memory.
  */
 import { detectFormat, FORMAT_NAMES, type ModelFormat } from './detectFormat.ts';
 import { ModelLoadProblem } from './ModelLoadProblem.ts';
@@ -50,9 +51,33 @@ export interface ParseOptions {
   fetchBuffer?: (url: string, name: string) => Promise<ArrayBuffer>;
 }
 
-export async function parseModel(buffer: ArrayBuffer, fileName: string, options: ParseOptions = {}): Promise<ParsedModel> {
-  const sizeProblem = fileSizeProblem(buffer.byteLength);
+/** Bytes read first from a File: its format, and a PLY's whole header (readPlyHeader reads up to 64 KiB). */
+const HEAD_BYTES = 1 << 16;
+
+/**
+ * @param source the file's bytes, or a File (a Blob), which is read here: a binary PLY in
+ *   pieces (parsePlyPieces), anything else whole, its bytes freed once read.
+ */
+export async function parseModel(source: ArrayBuffer | Blob, fileName: string, options: ParseOptions = {}): Promise<ParsedModel> {
+  const sizeProblem = fileSizeProblem(source instanceof Blob ? source.size : source.byteLength);
   if (sizeProblem) throw new ModelLoadProblem(sizeProblem);
+  if (!(source instanceof Blob)) return parseBytes(source, fileName, options);
+  const head = new Uint8Array(await source.slice(0, HEAD_BYTES).arrayBuffer());
+  if (head.length > 4 && head[0] === 0x70 && head[1] === 0x6c && head[2] === 0x79 && (head[3] === 10 || head[3] === 13)) {
+    const { format, note } = detectFormat(head, fileName);
+    const notes = note ? [note] : [];
+    options.onStage?.(`reading ${FORMAT_NAMES[format]}`);
+    const mesh = await (await import('./parsePly.ts')).parsePlyPieces(source, head, notes);
+    if (mesh) return checkedModel(mesh, format, notes, options);
+  }
+  const buffer = await source.arrayBuffer();
+  const parsed = await parseBytes(buffer, fileName, options);
+  // No reader returns a view of the file's bytes: free them now rather than at some later GC.
+  (buffer as ArrayBuffer & { transfer?: (length: number) => ArrayBuffer }).transfer?.(0);
+  return parsed;
+}
+
+async function parseBytes(buffer: ArrayBuffer, fileName: string, options: ParseOptions): Promise<ParsedModel> {
   const bytes = new Uint8Array(buffer);
   const { format, note } = detectFormat(bytes, fileName);
   const notes = note ? [note] : [];
@@ -77,6 +102,17 @@ export async function parseModel(buffer: ArrayBuffer, fileName: string, options:
       mesh = await (await import('./parseGltf.ts')).parseGltf(buffer, bytes, format, fileName, notes, options);
       break;
   }
+  return checkedModel(mesh, format, notes, options, bytes);
+}
+
+/** The checks every format's mesh goes through, then the model. `bytes` is the whole file, when it was read whole. */
+async function checkedModel(
+  mesh: RawMesh,
+  format: ModelFormat,
+  notes: string[],
+  options: ParseOptions,
+  bytes?: Uint8Array,
+): Promise<ParsedModel> {
   const unused = (options.siblings ?? []).filter((file) => !mesh.usedSiblings?.has(file));
   if (unused.length > 0)
     notes.push(
@@ -88,7 +124,7 @@ export async function parseModel(buffer: ArrayBuffer, fileName: string, options:
   const check = validateTriangles(mesh.positions, mesh.indices);
   if (check.problem) {
     // three's OBJLoader turns a bad index into NaN coordinates; our own reader names the line.
-    if (format === 'obj') throw new ModelLoadProblem((await import('./parseObjModel.ts')).objDiagnosis(bytes) ?? check.problem);
+    if (format === 'obj' && bytes) throw new ModelLoadProblem((await import('./parseObjModel.ts')).objDiagnosis(bytes) ?? check.problem);
     throw new ModelLoadProblem(check.problem);
   }
   if (check.degenerateCount > 0) notes.push(`${formatCount(check.degenerateCount)} degenerate faces (zero area) are dropped`);

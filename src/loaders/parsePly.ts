@@ -1,16 +1,51 @@
 /**
  * PLY after checks of our own (elements, properties, counts against the body's size). Binary
- * files are read by readBinaryPly straight into the mesh's typed arrays; ASCII ones through
- * three's PLYLoader (plyAscii.ts). See parseModel.ts.
+ * files are read by readBinaryPly straight into the mesh's typed arrays (a File's in pieces:
+ * plyBinaryStream.ts); ASCII ones through three's PLYLoader (plyAscii.ts). See parseModel.ts.
  */
 import { ModelLoadProblem } from './ModelLoadProblem.ts';
-import { readPlyHeader, minimumBinarySize } from './plyHeader.ts';
+import { readPlyHeader, minimumBinarySize, type PlyElement, type PlyHeader } from './plyHeader.ts';
 import { formatBytes, formatCount, triangleCountProblem } from './limits.ts';
-import { PlyBodyTruncated, readBinaryPly } from './plyBinary.ts';
+import { PlyBodyTruncated, readBinaryPly, type BinaryPlyMesh } from './plyBinary.ts';
+import { readBinaryPlyPieces } from './plyBinaryStream.ts';
 import type { RawMesh } from './rawMesh.ts';
 
 export async function parsePly(buffer: ArrayBuffer, bytes: Uint8Array, notes: string[]): Promise<RawMesh> {
   const header = readPlyHeader(bytes);
+  const { declared, face } = checkPlyHeader(header, bytes.length - header.headerLength);
+  if (header.format === 'ascii') {
+    const needed = header.elements.reduce((sum, e) => sum + e.count, 0);
+    const lines = countContentLines(bytes, header.headerLength);
+    if (lines < needed) throw new ModelLoadProblem(`${declared}, but only ${formatCount(lines)} data lines follow: the file is truncated`);
+    if (header.elements[header.elements.length - 1] === face && !lastFaceLineComplete(bytes, face.properties)) {
+      throw new ModelLoadProblem(`${declared}, but the last face line is incomplete: the file is truncated`);
+    }
+    // three's reader (and three with it) loads only for ASCII files: a binary load's Worker stays small
+    const { readAsciiPly } = await import('./plyAscii.ts');
+    return meshOf(readAsciiPly(buffer, declared, header.elements.find((e) => e.name === 'vertex')!.count, face.count), face.count, notes);
+  }
+  return meshOf(
+    readBody(() => readBinaryPly(bytes, header), declared),
+    face.count,
+    notes,
+  );
+}
+
+/**
+ * A PLY from a File whose first bytes (`head`) hold its header: a binary body of a layout
+ * plyBinaryStream.ts reads is read in pieces, never whole; otherwise null, and the caller
+ * reads the whole file for parsePly.
+ */
+export async function parsePlyPieces(blob: Blob, head: Uint8Array, notes: string[]): Promise<RawMesh | null> {
+  const header = readPlyHeader(head);
+  if (header.format === 'ascii') return null;
+  const { declared, face } = checkPlyHeader(header, blob.size - header.headerLength);
+  const body = await readBodyAsync(() => readBinaryPlyPieces(blob, header), declared);
+  return body && meshOf(body, face.count, notes);
+}
+
+/** The checks a header allows before the body is read; `declared` opens the messages about the body. */
+function checkPlyHeader(header: PlyHeader, bodyLength: number): { declared: string; face: PlyElement } {
   const vertex = header.elements.find((e) => e.name === 'vertex');
   const face = header.elements.find((e) => e.name === 'face');
   if (!vertex) throw new ModelLoadProblem('its PLY header declares no "vertex" element');
@@ -37,41 +72,42 @@ export async function parsePly(buffer: ArrayBuffer, bytes: Uint8Array, notes: st
   if (limit) throw new ModelLoadProblem(limit);
   if (vertex.count === 0) throw new ModelLoadProblem('it has no vertices: its PLY header declares 0 vertices');
 
-  const body = bytes.length - header.headerLength;
   const declared = `its PLY header declares ${formatCount(vertex.count)} vertices and ${formatCount(face.count)} faces`;
-  if (header.format === 'ascii') {
-    const needed = header.elements.reduce((sum, e) => sum + e.count, 0);
-    const lines = countContentLines(bytes, header.headerLength);
-    if (lines < needed) throw new ModelLoadProblem(`${declared}, but only ${formatCount(lines)} data lines follow: the file is truncated`);
-    if (header.elements[header.elements.length - 1] === face && !lastFaceLineComplete(bytes, face.properties)) {
-      throw new ModelLoadProblem(`${declared}, but the last face line is incomplete: the file is truncated`);
-    }
-  } else {
+  if (header.format !== 'ascii') {
     const needed = header.elements.reduce((sum, e) => sum + minimumBinarySize(e), 0);
-    if (body < needed)
+    if (bodyLength < needed)
       throw new ModelLoadProblem(
-        `${declared}, which need at least ${formatBytes(needed)} of data, but only ${formatBytes(body)} follow the header: the file is truncated`,
+        `${declared}, which need at least ${formatBytes(needed)} of data, but only ${formatBytes(bodyLength)} follow the header: the file is truncated`,
       );
   }
+  return { declared, face };
+}
 
-  let positions: Float32Array;
-  let indices: Uint32Array;
-  let skippedFaces: number;
-  if (header.format === 'ascii') {
-    // three's reader (and three with it) loads only for ASCII files: a binary load's Worker stays small
-    const { readAsciiPly } = await import('./plyAscii.ts');
-    ({ positions, indices, skippedFaces } = readAsciiPly(buffer, declared, vertex.count, face.count));
-  } else {
-    try {
-      ({ positions, indices, skippedFaces } = readBinaryPly(bytes, header));
-    } catch (error) {
-      if (!(error instanceof PlyBodyTruncated)) throw error;
-      throw new ModelLoadProblem(`${declared}, but reading them failed (${error.message}): the file is truncated or corrupt`);
-    }
+function truncatedProblem(error: unknown, declared: string): unknown {
+  if (!(error instanceof PlyBodyTruncated)) return error;
+  return new ModelLoadProblem(`${declared}, but reading them failed (${error.message}): the file is truncated or corrupt`);
+}
+
+function readBody(read: () => BinaryPlyMesh, declared: string): BinaryPlyMesh {
+  try {
+    return read();
+  } catch (error) {
+    throw truncatedProblem(error, declared);
   }
+}
+
+async function readBodyAsync(read: () => Promise<BinaryPlyMesh | null>, declared: string): Promise<BinaryPlyMesh | null> {
+  try {
+    return await read();
+  } catch (error) {
+    throw truncatedProblem(error, declared);
+  }
+}
+
+function meshOf({ positions, indices, skippedFaces }: BinaryPlyMesh, faceCount: number, notes: string[]): RawMesh {
   if (indices.length === 0)
     throw new ModelLoadProblem(
-      `none of its ${formatCount(face.count)} PLY faces is a triangle or a quad (faces with 3 or 4 corners are read)`,
+      `none of its ${formatCount(faceCount)} PLY faces is a triangle or a quad (faces with 3 or 4 corners are read)`,
     );
   if (skippedFaces > 0) notes.push(`${formatCount(skippedFaces)} PLY faces that are neither triangles nor quads were skipped`);
   return { positions, indices, meshCount: 1 };

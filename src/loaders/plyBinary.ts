@@ -67,14 +67,14 @@ function read(view: DataView, offset: number, code: number, little: boolean): nu
   }
 }
 
-interface Layout {
+export interface Layout {
   /** Per property: scalar type code, or for a list its count's code and its items'. */
   properties: { name: string; code: number; countCode: number; itemCode: number; list: boolean }[];
   /** Bytes per record when the element has no list, else null. */
   fixedSize: number | null;
 }
 
-function layoutOf(element: PlyElement): Layout {
+export function layoutOf(element: PlyElement): Layout {
   const properties = element.properties.map((p) => ({
     name: p.name,
     list: p.type === 'list',
@@ -120,29 +120,14 @@ export function readBinaryPly(bytes: Uint8Array, header: PlyHeader): BinaryPlyMe
     const layout = layoutOf(element);
     if (element.name === 'vertex' && positions === null) {
       positions = new Float32Array(element.count * 3);
-      const axes = ['x', 'y', 'z'].map((axis) => layout.properties.findIndex((p) => p.name === axis && !p.list));
       if (layout.fixedSize !== null) {
         // One bounds check for the whole element, then fixed offsets into each record.
         need(layout.fixedSize * element.count);
-        const stride = layout.fixedSize;
-        const axisOffsets = axes.map((i) => layout.properties.slice(0, i).reduce((sum, p) => sum + CODE_SIZES[p.code], 0));
-        const axisCodes = axes.map((i) => layout.properties[i].code);
-        const [ox, oy, oz] = axisOffsets;
-        const xyz = positions;
-        if (axisCodes.every((code) => code === FLOAT32)) {
-          for (let v = 0, o = offset; v < element.count; v++, o += stride) {
-            xyz[3 * v] = view.getFloat32(o + ox, little);
-            xyz[3 * v + 1] = view.getFloat32(o + oy, little);
-            xyz[3 * v + 2] = view.getFloat32(o + oz, little);
-          }
-        } else {
-          for (let v = 0, o = offset; v < element.count; v++, o += stride) {
-            for (let k = 0; k < 3; k++) positions[3 * v + k] = read(view, o + axisOffsets[k], axisCodes[k], little);
-          }
-        }
-        offset += stride * element.count;
+        readVertexRecords(view, offset, element.count, vertexRecordOf(layout), little, positions, 0);
+        offset += layout.fixedSize * element.count;
       } else {
         // Vertices with a list property (rare): walked property by property.
+        const axes = axisIndices(layout);
         for (let v = 0; v < element.count; v++) {
           layout.properties.forEach((p, i) => {
             if (p.list) {
@@ -164,10 +149,10 @@ export function readBinaryPly(bytes: Uint8Array, header: PlyHeader): BinaryPlyMe
         bigger.set(out);
         out = bigger;
       };
-      const only = layout.properties.length === 1 ? layout.properties[0] : null;
-      if (only && only.list && (only.name === 'vertex_indices' || only.name === 'vertex_index') && only.countCode === UINT8) {
+      if (isUsualFaceLayout(layout)) {
         // The usual layout ("property list uchar int|uint vertex_indices" alone): no per-property loop.
-        const list = readTriangleList(bytes, view, offset, element.count, only.itemCode, little, out);
+        const list = readTriangleList(bytes, view, offset, element.count, layout.properties[0].itemCode, little, out, 0);
+        if (list.facesRead < element.count) throw new PlyBodyTruncated(`the data ends in face ${list.facesRead}`);
         out = list.out;
         length = list.length;
         skippedFaces += list.skippedFaces;
@@ -208,12 +193,65 @@ export function readBinaryPly(bytes: Uint8Array, header: PlyHeader): BinaryPlyMe
   return { positions, indices, skippedFaces };
 }
 
+/** The axes' property indices in a vertex layout. */
+function axisIndices(layout: Layout): number[] {
+  return ['x', 'y', 'z'].map((axis) => layout.properties.findIndex((p) => p.name === axis && !p.list));
+}
+
+/** Where x, y and z sit in a fixed-size vertex record. */
+export interface VertexRecord {
+  stride: number;
+  axisOffsets: number[];
+  axisCodes: number[];
+}
+
+export function vertexRecordOf(layout: Layout): VertexRecord {
+  const axes = axisIndices(layout);
+  return {
+    stride: layout.fixedSize!,
+    axisOffsets: axes.map((i) => layout.properties.slice(0, i).reduce((sum, p) => sum + CODE_SIZES[p.code], 0)),
+    axisCodes: axes.map((i) => layout.properties[i].code),
+  };
+}
+
+/** `count` fixed-size vertex records from `offset` into positions, from vertex `first` on (the caller checked the bounds). */
+export function readVertexRecords(
+  view: DataView,
+  offset: number,
+  count: number,
+  record: VertexRecord,
+  little: boolean,
+  positions: Float32Array,
+  first: number,
+): void {
+  const { stride, axisOffsets, axisCodes } = record;
+  const [ox, oy, oz] = axisOffsets;
+  if (axisCodes.every((code) => code === FLOAT32)) {
+    for (let v = first, o = offset; v < first + count; v++, o += stride) {
+      positions[3 * v] = view.getFloat32(o + ox, little);
+      positions[3 * v + 1] = view.getFloat32(o + oy, little);
+      positions[3 * v + 2] = view.getFloat32(o + oz, little);
+    }
+  } else {
+    for (let v = first, o = offset; v < first + count; v++, o += stride) {
+      for (let k = 0; k < 3; k++) positions[3 * v + k] = read(view, o + axisOffsets[k], axisCodes[k], little);
+    }
+  }
+}
+
+/** "property list uchar <int type> vertex_indices" as the face's only property. */
+export function isUsualFaceLayout(layout: Layout): boolean {
+  const only = layout.properties.length === 1 ? layout.properties[0] : null;
+  return only !== null && only.list && (only.name === 'vertex_indices' || only.name === 'vertex_index') && only.countCode === UINT8;
+}
+
 /**
- * Faces of the usual layout (a uchar count, then the corners), from `offset`: triangles
- * appended to `out` (grown when quads need more room). A function of its own, with no
- * shared variables, so that the loop over millions of faces keeps everything in registers.
+ * Faces of the usual layout (a uchar count, then the corners), from `offset`, up to
+ * `faceCount` of them or the first record that the bytes end in: triangles appended to `out`
+ * from `length` (grown when quads need more room). A function of its own, with no shared
+ * variables, so that the loop over millions of faces keeps everything in registers.
  */
-function readTriangleList(
+export function readTriangleList(
   bytes: Uint8Array,
   view: DataView,
   offset: number,
@@ -221,24 +259,27 @@ function readTriangleList(
   itemCode: number,
   little: boolean,
   out: Uint32Array,
-): { out: Uint32Array; length: number; offset: number; skippedFaces: number } {
+  length: number,
+): { out: Uint32Array; length: number; offset: number; facesRead: number; skippedFaces: number } {
   const itemSize = CODE_SIZES[itemCode];
   const fast32 = itemCode === INT32 || itemCode === UINT32;
   const end = bytes.length;
   let cursor = offset;
-  let length = 0;
   let skippedFaces = 0;
-  for (let f = 0; f < faceCount; f++) {
-    if (cursor >= end) throw new PlyBodyTruncated(`the data ends in face ${f}`);
+  let f = 0;
+  for (; f < faceCount; f++) {
+    if (cursor >= end) break;
     const count = bytes[cursor];
     const o = cursor + 1;
+    if (o + count * itemSize > end) break;
     cursor = o + count * itemSize;
-    if (cursor > end) throw new PlyBodyTruncated(`the data ends in face ${f}`);
     if (count !== 3 && count !== 4) {
       skippedFaces++;
       continue;
     }
-    if (length + 6 > out.length) {
+    // Room for this face only: a quad check on every face would grow (and then copy) the
+    // exact-size array of an all-triangle file at its last face (48 + 24 MB on 2M triangles).
+    if (length + (count === 4 ? 6 : 3) > out.length) {
       const bigger = new Uint32Array(out.length * 2 + 6);
       bigger.set(out);
       out = bigger;
@@ -271,5 +312,5 @@ function readTriangleList(
       }
     }
   }
-  return { out, length, offset: cursor, skippedFaces };
+  return { out, length, offset: cursor, facesRead: f, skippedFaces };
 }

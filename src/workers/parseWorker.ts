@@ -40,8 +40,7 @@ async function parse(request: ParseRequest): Promise<void> {
   const { jobId, fileName, bytes, baseUrl, siblings } = request;
   const start = performance.now();
   try {
-    const buffer = bytes instanceof Blob ? await bytes.arrayBuffer() : bytes;
-    const parsed = await parseModel(buffer, fileName, {
+    const parsed = await parseModel(bytes, fileName, {
       baseUrl,
       siblings,
       draco: true,
@@ -49,9 +48,9 @@ async function parse(request: ParseRequest): Promise<void> {
       fetchBuffer: (url, name) => bufferFrom(jobId, url, name),
     });
     const { positions, indices } = parsed;
-    // The file's bytes are not needed any more, and no reader returns a view of them: free
+    // A URL load's bytes are not needed any more, and no reader returns a view of them: free
     // them now rather than at the next garbage collection, while the geometry Worker works.
-    (buffer as ArrayBuffer & { transfer?: (length: number) => ArrayBuffer }).transfer?.(0);
+    if (bytes instanceof ArrayBuffer) (bytes as ArrayBuffer & { transfer?: (length: number) => ArrayBuffer }).transfer?.(0);
     reply(
       {
         type: 'parsed',

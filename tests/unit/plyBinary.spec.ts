@@ -1,10 +1,12 @@
 /**
  * The big-mesh load path (issue 14): our binary PLY reader against three's PLYLoader on the
- * same mesh written as ASCII, the layouts the fast path does not take, the welding shortcut
+ * same mesh written as ASCII, a File read in pieces against the whole file, the layouts the fast path does not take, the welding shortcut
  * for an already welded mesh, and the crease choice's edge counts against the full survey.
  */
 import { test, expect } from '@playwright/test';
 import { parseModel } from '../../src/loaders/parseModel.ts';
+import { readPlyHeader } from '../../src/loaders/plyHeader.ts';
+import { readBinaryPlyPieces } from '../../src/loaders/plyBinaryStream.ts';
 import { weldVertices } from '../../src/geometry/weldVertices.ts';
 import { countEdgesAbove, surveyEdgeAngles } from '../../src/geometry/dihedralAngles.ts';
 import { createBumpyShape } from '../../src/models/bumpyShape.ts';
@@ -13,6 +15,8 @@ import { writePlyAscii, writePlyBinary } from '../e2e/support/badInputCorpus.ts'
 
 const arrayBufferOf = (bytes: Uint8Array) => bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer;
 const encode = (text: string) => new TextEncoder().encode(text);
+/** A File's stand-in in Node. */
+const fileOf = (bytes: Uint8Array) => new Blob([arrayBufferOf(bytes)]);
 const concat = (...parts: Uint8Array[]) => {
   const out = new Uint8Array(parts.reduce((sum, p) => sum + p.length, 0));
   let o = 0;
@@ -110,6 +114,100 @@ test('a binary PLY cut inside its faces is refused as truncated, naming what the
   cut[cut.length - 13] = 4;
   await expect(parseModel(arrayBufferOf(cut), 'cut.ply')).rejects.toThrow(
     /100 vertices and 200 faces, but reading them failed .*truncated or corrupt/,
+  );
+});
+
+/** A PLY of mixed faces (triangles, quads, a pentagon), a skipped "edge" element between, of float or double vertices. */
+function mixedFacePly(littleEndian: boolean, double: boolean): Uint8Array {
+  const torus = createTorus(1, 0.6, 12, 8);
+  const vertexCount = torus.positions.length / 3;
+  const header = encode(
+    [
+      'ply',
+      `format binary_${littleEndian ? 'little' : 'big'}_endian 1.0`,
+      `element vertex ${vertexCount}`,
+      ...['x', 'y', 'z'].map((axis) => `property ${double ? 'double' : 'float'} ${axis}`),
+      'property uchar red',
+      'element edge 3',
+      'property int vertex1',
+      'property int vertex2',
+      `element face ${torus.indices.length / 3 - 1}`,
+      'property list uchar int vertex_indices',
+      'end_header',
+      '',
+    ].join('\n'),
+  );
+  const body = new DataView(new ArrayBuffer(1 << 16));
+  let o = 0;
+  for (let v = 0; v < vertexCount; v++) {
+    for (let k = 0; k < 3; k++) {
+      if (double) body.setFloat64(o, torus.positions[3 * v + k], littleEndian);
+      else body.setFloat32(o, torus.positions[3 * v + k], littleEndian);
+      o += double ? 8 : 4;
+    }
+    body.setUint8(o++, v % 256);
+  }
+  o += 3 * 8;
+  const triangles = torus.indices.length / 3;
+  for (let t = 0; t < triangles - 1; t++) {
+    // every fifth face a quad (a triangle and the next one's last corner), every seventh a pentagon
+    const corners = Array.from(torus.indices.subarray(3 * t, 3 * t + 3));
+    if (t % 5 === 0) corners.push(torus.indices[3 * t + 5]);
+    if (t % 7 === 3) corners.push(torus.indices[3 * t + 4], torus.indices[3 * t + 5]);
+    body.setUint8(o++, corners.length);
+    for (const v of corners) {
+      body.setInt32(o, v, littleEndian);
+      o += 4;
+    }
+  }
+  return concat(header, new Uint8Array(body.buffer, 0, o));
+}
+
+test('a File (Blob) of binary PLY read in pieces gives the arrays and notes of the whole file, whatever the piece size', async () => {
+  for (const [littleEndian, double] of [
+    [true, false],
+    [false, true],
+  ]) {
+    const bytes = mixedFacePly(littleEndian, double);
+    const whole = await parseModel(arrayBufferOf(bytes), 'mixed.ply');
+    expect(whole.notes).toEqual([expect.stringMatching(/PLY faces that are neither triangles nor quads were skipped/)]);
+    const fromFile = await parseModel(fileOf(bytes), 'mixed.ply');
+    expect(Array.from(fromFile.positions)).toEqual(Array.from(whole.positions));
+    expect(Array.from(fromFile.indices!)).toEqual(Array.from(whole.indices!));
+    expect(fromFile.notes).toEqual(whole.notes);
+    // Pieces that cut records everywhere: 29 to 64 bytes (a pentagon's record is 21 bytes, a vertex 13 or 25).
+    const header = readPlyHeader(bytes);
+    for (const pieceBytes of [29, 30, 31, 47, 64]) {
+      const pieces = await readBinaryPlyPieces(fileOf(bytes), header, pieceBytes);
+      expect(pieces, `piece of ${pieceBytes} bytes`).not.toBeNull();
+      expect(Array.from(pieces!.positions)).toEqual(Array.from(whole.positions));
+      expect(Array.from(pieces!.indices)).toEqual(Array.from(whole.indices!));
+    }
+  }
+});
+
+test('a File whose PLY layout the pieces cannot take (a list among the vertices) or in ASCII is read whole, to the same mesh', async () => {
+  const torus = createTorus(1, 0.6, 10, 6);
+  const ascii = writePlyAscii(torus);
+  expect(await readBinaryPlyPieces(fileOf(ascii), readPlyHeader(ascii))).toBeNull();
+  const fromFile = await parseModel(fileOf(ascii), 'torus.ply');
+  expect(Array.from(fromFile.indices!)).toEqual(Array.from(torus.indices));
+  const listAmongVertices = encode(
+    'ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nproperty list uchar int tags\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n',
+  );
+  expect(await readBinaryPlyPieces(fileOf(listAmongVertices), readPlyHeader(listAmongVertices))).toBeNull();
+});
+
+test('a File of binary PLY cut inside its faces, or shorter than its header needs, is refused as truncated, as the whole file is', async () => {
+  const bytes = writePlyBinary(createTorus(1, 0.6, 10, 10));
+  const lastFaceClaimsFour = bytes.slice();
+  lastFaceClaimsFour[lastFaceClaimsFour.length - 13] = 4;
+  await expect(parseModel(fileOf(lastFaceClaimsFour), 'cut.ply')).rejects.toThrow(
+    /100 vertices and 200 faces, but reading them failed \(the data ends in face 199\).*truncated or corrupt/,
+  );
+  // fewer bytes than the header's minimum: refused before any piece is read
+  await expect(parseModel(fileOf(bytes.subarray(0, bytes.length - 40)), 'short.ply')).rejects.toThrow(
+    /need at least .* follow the header: the file is truncated/,
   );
 });
 

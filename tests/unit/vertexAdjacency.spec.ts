@@ -54,7 +54,7 @@ test('vertices without triangles have empty rings', () => {
   expect(offsets[3]).toBe(6);
 });
 
-test('a strip with open borders needs more neighbours than corners: each list is every other corner of the vertex, first seen first', () => {
+test('a strip with open borders needs more neighbours than corners: each list holds every other corner of the vertex, once', () => {
   // n quads in a row, each split by a diagonal: 2n triangles (6n corners), 4n + 1 edges, so 8n + 2 neighbour entries.
   const n = 40;
   const positions = new Float32Array(2 * (n + 1) * 3);
@@ -64,7 +64,7 @@ test('a strip with open borders needs more neighbours than corners: each list is
   const mesh = { positions, indices: new Uint32Array(indices) };
   const { offsets, neighbours } = buildVertexAdjacency(mesh);
   expect(neighbours.length).toBe(8 * n + 2);
-  // The lists a plain reading of the definition gives: per corner of v, the next corner, then the previous.
+  // The sets a plain reading of the definition gives: per corner of v, the next corner and the previous.
   for (let v = 0; v < 2 * (n + 1); v++) {
     const expected: number[] = [];
     for (let c = 0; c < indices.length; c++) {
@@ -73,6 +73,49 @@ test('a strip with open borders needs more neighbours than corners: each list is
       for (const other of [indices[t + ((c - t + 1) % 3)], indices[t + ((c - t + 2) % 3)]])
         if (other !== v && !expected.includes(other)) expected.push(other);
     }
-    expect(Array.from(neighbours.subarray(offsets[v], offsets[v + 1])), `vertex ${v}`).toEqual(expected);
+    const ring = Array.from(neighbours.subarray(offsets[v], offsets[v + 1]));
+    expect(ring.length, `vertex ${v}`).toBe(expected.length);
+    expect(
+      ring.sort((a, b) => a - b),
+      `vertex ${v}`,
+    ).toEqual(expected.sort((a, b) => a - b));
+  }
+});
+
+/** Each vertex's neighbours as the definition reads: the other corners of its triangles, sorted. */
+function definitionRings(indices: number[], vertexCount: number): number[][] {
+  const rings = Array.from({ length: vertexCount }, () => new Set<number>());
+  for (let t = 0; t < indices.length; t += 3)
+    for (let k = 0; k < 3; k++)
+      for (let j = 0; j < 3; j++) if (indices[t + k] !== indices[t + j]) rings[indices[t + k]].add(indices[t + j]);
+  return rings.map((ring) => [...ring].sort((a, b) => a - b));
+}
+
+test('rings match the definition on a fan of 40 (a sorted long ring), a bowtie (two border fans at one vertex), flipped and repeated faces', () => {
+  const fan = (centre: number, first: number, count: number, closed: boolean) =>
+    Array.from({ length: closed ? count : count - 1 }, (_, i) => [centre, first + i, first + ((i + 1) % count)]).flat();
+  const cases: Record<string, number[]> = {
+    'open fan of 40': fan(0, 1, 41, false),
+    'closed fan of 40': fan(0, 1, 40, true),
+    bowtie: [0, 1, 2, 0, 2, 3, 0, 4, 5, 0, 5, 6],
+    'flipped face': [0, 1, 2, 0, 2, 3, 0, 4, 3, 0, 1, 4],
+    'repeated and degenerate faces': [0, 1, 2, 0, 1, 2, 2, 1, 3, 3, 3, 1, 0, 2, 4],
+  };
+  for (const [name, indices] of Object.entries(cases)) {
+    const vertexCount = Math.max(...indices) + 1;
+    const { offsets, neighbours } = buildVertexAdjacency({
+      positions: new Float32Array(3 * vertexCount),
+      indices: new Uint32Array(indices),
+    });
+    const rings = Array.from({ length: vertexCount }, (_, v) => Array.from(neighbours.subarray(offsets[v], offsets[v + 1])));
+    expect(
+      rings.map((ring) => ring.length),
+      name,
+    ).toEqual(rings.map((ring) => new Set(ring).size));
+    expect(
+      rings.map((ring) => [...ring].sort((a, b) => a - b)),
+      name,
+    ).toEqual(definitionRings(indices, vertexCount));
+    expect(offsets[vertexCount], name).toBe(neighbours.length);
   }
 });
