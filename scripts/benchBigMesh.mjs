@@ -231,7 +231,10 @@ async function oneLoad(browser, baseUrl, which, file, onPageError, appQuery) {
     }
     result.peakStage = peakStageOf(timeline, result.stageStarts ?? []);
     if (process.env.BIGMESH_TIMELINE)
-      writeFileSync(`${process.env.BIGMESH_TIMELINE}-${which}-${++timelinesWritten}.json`, JSON.stringify({ timeline, stageStarts: result.stageStarts }));
+      writeFileSync(
+        `${process.env.BIGMESH_TIMELINE}-${which}-${++timelinesWritten}.json`,
+        JSON.stringify({ timeline, stageStarts: result.stageStarts }),
+      );
     // VmHWM can miss a peak: the kernel records it when memory is unmapped, not when it is
     // given back with madvise (as allocators free large blocks), so the 5 ms samples count too.
     const rises = [...baselines].map(([pid, rss]) => (procStatus(pid)?.peak ?? NaN) - rss).filter((x) => !Number.isNaN(x));

@@ -43,7 +43,7 @@ export function diffuseVertexValues(
   if (!(steps >= 0) || !Number.isFinite(steps)) {
     throw new RangeError(`diffuseVertexValues: steps must be a finite number >= 0, got ${steps}`);
   }
-  const vertexCount = adjacency.offsets.length - 1;
+  const vertexCount = adjacency.degree.length;
   if (values.length !== vertexCount * itemSize) {
     throw new Error(`diffuseVertexValues: ${values.length} values for ${vertexCount} vertices × ${itemSize}`);
   }
@@ -69,50 +69,78 @@ export function diffuseVertexValues(
   return current;
 }
 
-/** One step for xyz vectors, unrolled because this is the hot loop of normal smoothing. */
+/**
+ * One step for xyz vectors, unrolled because this is the hot loop of normal smoothing. The
+ * neighbour sums are gathered into `target` by walking the triangles (each corner's link to
+ * the next corner, without a branch: a degenerate face's link to itself is one of the
+ * `repeated` taken off after), corrected, then turned into the step's values in place.
+ */
 function diffuseStepVec3(source: Float32Array, target: Float32Array, adjacency: VertexAdjacency, weight: number): void {
-  const { offsets, neighbours } = adjacency;
-  const vertexCount = offsets.length - 1;
+  const { indices, degree, added, repeated } = adjacency;
+  target.fill(0);
+  for (let c = 0; c < indices.length; c += 3) {
+    const a = indices[c],
+      b = indices[c + 1],
+      d = indices[c + 2];
+    const a3 = 3 * a,
+      b3 = 3 * b,
+      d3 = 3 * d;
+    target[a3] += source[b3];
+    target[a3 + 1] += source[b3 + 1];
+    target[a3 + 2] += source[b3 + 2];
+    target[b3] += source[d3];
+    target[b3 + 1] += source[d3 + 1];
+    target[b3 + 2] += source[d3 + 2];
+    target[d3] += source[a3];
+    target[d3 + 1] += source[a3 + 1];
+    target[d3 + 2] += source[a3 + 2];
+  }
+  for (let p = 0; p < added.length; p += 2) {
+    const v3 = 3 * added[p],
+      w3 = 3 * added[p + 1];
+    target[v3] += source[w3];
+    target[v3 + 1] += source[w3 + 1];
+    target[v3 + 2] += source[w3 + 2];
+  }
+  for (let p = 0; p < repeated.length; p += 2) {
+    const v3 = 3 * repeated[p],
+      w3 = 3 * repeated[p + 1];
+    target[v3] -= source[w3];
+    target[v3 + 1] -= source[w3 + 1];
+    target[v3 + 2] -= source[w3 + 2];
+  }
   const keep = 1 - weight;
-  for (let v = 0; v < vertexCount; v++) {
-    const begin = offsets[v],
-      end = offsets[v + 1];
-    const o = v * 3;
-    if (end === begin) {
+  for (let v = 0; v < degree.length; v++) {
+    const o = 3 * v;
+    if (degree[v] === 0) {
       target[o] = source[o];
       target[o + 1] = source[o + 1];
       target[o + 2] = source[o + 2];
       continue;
     }
-    let x = 0,
-      y = 0,
-      z = 0;
-    for (let r = begin; r < end; r++) {
-      const n = neighbours[r] * 3;
-      x += source[n];
-      y += source[n + 1];
-      z += source[n + 2];
-    }
-    const neighbourWeight = weight / (end - begin);
-    target[o] = keep * source[o] + neighbourWeight * x;
-    target[o + 1] = keep * source[o + 1] + neighbourWeight * y;
-    target[o + 2] = keep * source[o + 2] + neighbourWeight * z;
+    const neighbourWeight = weight / degree[v];
+    target[o] = keep * source[o] + neighbourWeight * target[o];
+    target[o + 1] = keep * source[o + 1] + neighbourWeight * target[o + 1];
+    target[o + 2] = keep * source[o + 2] + neighbourWeight * target[o + 2];
   }
 }
 
 function diffuseStep(source: Float32Array, target: Float32Array, itemSize: number, adjacency: VertexAdjacency, weight: number): void {
-  const { offsets, neighbours } = adjacency;
-  const vertexCount = offsets.length - 1;
+  const { indices, degree, added, repeated } = adjacency;
+  target.fill(0);
+  const link = (v: number, w: number, sign: number) => {
+    for (let k = 0; k < itemSize; k++) target[v * itemSize + k] += sign * source[w * itemSize + k];
+  };
+  for (let c = 0; c < indices.length; c++) link(indices[c], indices[c % 3 === 2 ? c - 2 : c + 1], 1);
+  for (let p = 0; p < added.length; p += 2) link(added[p], added[p + 1], 1);
+  for (let p = 0; p < repeated.length; p += 2) link(repeated[p], repeated[p + 1], -1);
   const keep = 1 - weight;
-  for (let v = 0; v < vertexCount; v++) {
-    const begin = offsets[v],
-      end = offsets[v + 1];
-    const neighbourWeight = end > begin ? weight / (end - begin) : 0;
-    const ownWeight = end > begin ? keep : 1;
-    for (let c = 0; c < itemSize; c++) {
-      let sum = 0;
-      for (let r = begin; r < end; r++) sum += source[neighbours[r] * itemSize + c];
-      target[v * itemSize + c] = ownWeight * source[v * itemSize + c] + neighbourWeight * sum;
+  for (let v = 0; v < degree.length; v++) {
+    const neighbourWeight = degree[v] > 0 ? weight / degree[v] : 0;
+    const ownWeight = degree[v] > 0 ? keep : 1;
+    for (let k = 0; k < itemSize; k++) {
+      const o = v * itemSize + k;
+      target[o] = ownWeight * source[o] + neighbourWeight * target[o];
     }
   }
 }

@@ -3,7 +3,7 @@
  * weld → split creases → shading normals n → smoothed normals n_s → metrics. Positions are not recentred:
  * the app frames the model with `center` and `radius`.
  *
- * The one-ring adjacency and one-ring normals are cached per prepared mesh (keyed on its
+ * The one-ring adjacency (which walks the mesh's index) and one-ring normals are cached per prepared mesh (keyed on its
  * index array) so that recomputeSmoothedNormals, called while the user drags sigma, only
  * redoes the diffusion. A PreparedMesh that crossed a Worker boundary is a copy without a
  * cache entry; the first recompute then rebuilds both.
@@ -67,7 +67,7 @@ const smoothingCache = new WeakMap<Uint32Array, SmoothingInputs>();
  *   does not reuse are freed right after welding (a soup's are 3x the welded mesh).
  * @param keepSmoothingInputsBelow a mesh of this many triangles or more keeps no adjacency
  *   and one-ring normals for a later sigma: its diffusion overwrites the one-ring normals and
- *   the adjacency is freed at once (40 MB on 2M triangles, issue 14). A recompute rebuilds them.
+ *   the adjacency is freed at once (16 MB on 2M triangles, issue 14). A recompute rebuilds them.
  */
 export function prepareMesh(
   positions: Float32Array,
@@ -105,13 +105,19 @@ export function prepareMesh(
 
   onProgress?.(0.25, 'shading normals');
   const shadingNormals = computeShadingNormals(mesh);
-  // The one-ring normals before the adjacency: their float64 sums (24 MB on 1M vertices) are
-  // freed before the adjacency's temporaries are made, so the two peaks do not add up.
-  const oneRingNormals = computeOneRingNormals(mesh);
   onProgress?.(0.4, 'adjacency');
   const adjacency = buildVertexAdjacency(mesh);
+  // After the adjacency, whose temporaries are gone by then: the normals' float64 sums (24 MB
+  // on 1M vertices) and those temporaries never coexist.
+  const oneRingNormals = computeOneRingNormals(mesh);
   const keepSmoothingInputs = triangleCount < keepSmoothingInputsBelow;
-  if (keepSmoothingInputs) smoothingCache.set(mesh.indices, { positions: mesh.positions, adjacency, oneRingNormals });
+  // The cache's adjacency walks its own copy of the index: the Worker gives the mesh's away.
+  if (keepSmoothingInputs)
+    smoothingCache.set(mesh.indices, {
+      positions: mesh.positions,
+      adjacency: { ...adjacency, indices: mesh.indices.slice() },
+      oneRingNormals,
+    });
   const unsmoothed: UnsmoothedMesh = {
     positions: mesh.positions,
     indices: mesh.indices,
@@ -133,7 +139,7 @@ export function prepareMesh(
     onProgress: (fraction) => onProgress?.(SMOOTHING_START * (1 - fraction) + SMOOTHING_END * fraction, 'smoothed normals'),
     ...(keepSmoothingInputs ? {} : { consumeOneRingNormals: { fallbackNormals: shadingNormals } }),
   });
-  if (!keepSmoothingInputs) releaseBuffers(adjacency.offsets, adjacency.neighbours);
+  if (!keepSmoothingInputs) releaseBuffers(adjacency.degree, adjacency.added, adjacency.repeated); // its indices are the mesh's
 
   const prepared: PreparedMesh = { ...unsmoothed, smoothedNormals };
   onProgress?.(1, 'done');
@@ -149,7 +155,7 @@ function hasNonZeroArea(mesh: IndexedMesh): boolean {
 
 /** Whether a new sigma can be smoothed without the mesh's arrays (its adjacency and one-ring normals are kept). */
 export function holdsSmoothingInputs(prepared: PreparedMesh): boolean {
-  return smoothingCache.has(prepared.indices);
+  return (smoothingCache.get(prepared.indices)?.adjacency.indices.length ?? 0) > 0; // a detached index reads as empty
 }
 
 /** False once the mesh's arrays were transferred away (a detached array reads as empty). */
@@ -168,13 +174,17 @@ export function restoreMeshArrays(prepared: PreparedMesh, arrays: Pick<PreparedM
   prepared.positions = arrays.positions;
   prepared.indices = arrays.indices;
   prepared.shadingNormals = arrays.shadingNormals;
-  if (cached) smoothingCache.set(prepared.indices, { ...cached, positions: prepared.positions });
+  if (cached) {
+    // an adjacency rebuilt from the given-away arrays walked their index: now the copy's
+    const adjacency = cached.adjacency.indices.length > 0 ? cached.adjacency : { ...cached.adjacency, indices: prepared.indices };
+    smoothingCache.set(prepared.indices, { ...cached, positions: prepared.positions, adjacency });
+  }
 }
 
 /** New smoothed normals for another sigma, reusing the welded mesh (and cached adjacency). */
 export function recomputeSmoothedNormals(prepared: PreparedMesh, sigma: number): Float32Array {
   let inputs = smoothingCache.get(prepared.indices);
-  if (inputs === undefined || inputs.positions !== prepared.positions) {
+  if (inputs === undefined || inputs.positions !== prepared.positions || inputs.adjacency.indices.length === 0) {
     const mesh: IndexedMesh = { positions: prepared.positions, indices: prepared.indices };
     inputs = {
       positions: prepared.positions,

@@ -3,7 +3,6 @@
 import { test, expect } from '@playwright/test';
 import { createSphere, createTorus, torusMeanCurvature } from '../../src/models/analyticSurfaces.ts';
 import { weldVertices } from '../../src/geometry/weldVertices.ts';
-import { buildVertexAdjacency } from '../../src/geometry/vertexAdjacency.ts';
 import type { IndexedMesh } from '../../src/geometry/IndexedMesh.ts';
 
 /** Every edge is shared by exactly two triangles, used once in each direction. */
@@ -27,15 +26,18 @@ function isClosedManifold(mesh: IndexedMesh): boolean {
 
 /** Number of vertices reachable from vertex 0 over edges. */
 function connectedVertexCount(mesh: IndexedMesh): number {
-  const { offsets, neighbours } = buildVertexAdjacency(mesh);
-  const seen = new Uint8Array(offsets.length - 1);
+  const rings = Array.from({ length: mesh.positions.length / 3 }, () => [] as number[]);
+  for (let c = 0; c < mesh.indices.length; c++) {
+    const t = c - (c % 3);
+    for (let k = 0; k < 3; k++) if (t + k !== c) rings[mesh.indices[c]].push(mesh.indices[t + k]);
+  }
+  const seen = new Uint8Array(rings.length);
   const stack = [0];
   seen[0] = 1;
   let count = 1;
   while (stack.length > 0) {
     const v = stack.pop()!;
-    for (let r = offsets[v]; r < offsets[v + 1]; r++) {
-      const n = neighbours[r];
+    for (const n of rings[v]) {
       if (!seen[n]) {
         seen[n] = 1;
         count++;

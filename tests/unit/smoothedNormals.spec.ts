@@ -8,7 +8,7 @@ import { test, expect } from '@playwright/test';
 import { computeSmoothedNormals } from '../../src/geometry/smoothedNormals.ts';
 import { diffuseVertexValues, diffusionStepsForSigma } from '../../src/geometry/diffuseVertexValues.ts';
 import { computeOneRingNormals, computeShadingNormals } from '../../src/geometry/vertexNormals.ts';
-import { buildVertexAdjacency } from '../../src/geometry/vertexAdjacency.ts';
+import { buildVertexAdjacency, ringOf } from '../../src/geometry/vertexAdjacency.ts';
 import { createSphere } from '../../src/models/analyticSurfaces.ts';
 import { createBumpyShape } from '../../src/models/bumpyShape.ts';
 import { weldVertices } from '../../src/geometry/weldVertices.ts';
@@ -162,9 +162,9 @@ test('diffusing a delta on a regular triangulation gives per-axis variance sigma
   const adjacency = buildVertexAdjacency(mesh);
   const centre = indexOf(40, 40);
   // The construction really is the regular triangulation: interior valence 6, edges of 1.
-  expect(adjacency.offsets[centre + 1] - adjacency.offsets[centre]).toBe(6);
-  for (let r = adjacency.offsets[centre]; r < adjacency.offsets[centre + 1]; r++) {
-    const n = adjacency.neighbours[r];
+  expect(adjacency.degree[centre]).toBe(6);
+  expect(ringOf(adjacency, centre).length).toBe(6);
+  for (const n of ringOf(adjacency, centre)) {
     expect(
       Math.hypot(mesh.positions[n * 3] - mesh.positions[centre * 3], mesh.positions[n * 3 + 1] - mesh.positions[centre * 3 + 1]),
     ).toBeCloseTo(1, 5);
@@ -289,7 +289,7 @@ test('a sum that cancels falls back to the one-ring normal, or to the given fall
   const mesh: IndexedMesh = { positions: new Float32Array(9), indices: new Uint32Array([0, 1, 2]) };
   const oneRing = new Float32Array([0, 0, 1, 1, 0, 0, 0, 0, -1]);
   const fallback = new Float32Array([0, 1, 0, 0, 1, 0, 0, 1, 0]);
-  const adjacency = { offsets: new Uint32Array([0, 2, 4, 6]), neighbours: new Uint32Array([1, 2, 0, 2, 0, 1]) };
+  const adjacency = buildVertexAdjacency(mesh);
   // vertex 1's neighbours 0 and 2 cancel: (0,0,1) + (0,0,-1)
   const kept = computeSmoothedNormals(mesh, Math.sqrt(0.5), { adjacency, oneRingNormals: oneRing });
   expect(Array.from(kept.subarray(3, 6))).toEqual([1, 0, 0]);
