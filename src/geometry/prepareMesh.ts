@@ -62,7 +62,9 @@ const smoothingCache = new WeakMap<Uint32Array, SmoothingInputs>();
  * @param creases which edges are hard (creaseChoice.ts); their vertices are split after
  *   welding, so that neither n nor n_s is averaged across them.
  * @param onUnsmoothed called before the smoothing with everything else, so that a plain
- *   frame can be drawn while n_s is computed.
+ *   frame can be drawn while n_s is computed. It may take (transfer) the mesh's arrays when
+ *   the mesh keeps its smoothing inputs (below keepSmoothingInputsBelow): the smoothing then
+ *   walks the kept copy of the index. A bigger mesh's smoothing reads the mesh's own.
  * @param releaseInput the caller gives `positions` and `indices` up: those the welded mesh
  *   does not reuse are freed right after welding (a soup's are 3x the welded mesh).
  * @param keepSmoothingInputsBelow a mesh of this many triangles or more keeps no adjacency
@@ -134,7 +136,7 @@ export function prepareMesh(
 
   onProgress?.(SMOOTHING_START, 'smoothed normals');
   const smoothedNormals = computeSmoothedNormals(mesh, sigmaInEdgeLengths, {
-    adjacency,
+    adjacency: keepSmoothingInputs ? smoothingCache.get(mesh.indices)!.adjacency : adjacency,
     oneRingNormals,
     onProgress: (fraction) => onProgress?.(SMOOTHING_START * (1 - fraction) + SMOOTHING_END * fraction, 'smoothed normals'),
     ...(keepSmoothingInputs ? {} : { consumeOneRingNormals: { fallbackNormals: shadingNormals } }),

@@ -127,9 +127,11 @@ async function handle(request: GeometryRequest): Promise<void> {
             : source;
       const jobs = request.curvatureJobs ?? {};
       const wantsCurvatures = jobs.shading !== undefined || jobs.smoothed !== undefined;
-      // The curvatures answered right after need the arrays here. A big mesh stays here until
-      // they are done and then goes over whole (no plain frame first), so that it is never
-      // held twice; a smaller one goes over at once, as copies.
+      // A big mesh stays here until its smoothing (which walks its index) and the curvatures
+      // asked with it are done, and then goes over whole (no plain frame first), so that it is
+      // never held twice. A smaller one goes over at once: as copies when the curvatures
+      // answered right after need the arrays here, else as they are (its smoothing walks
+      // the copy of the index kept with its smoothing inputs: prepareMesh).
       const bigMeshTriangles = request.bigMeshTriangles ?? Infinity;
       let heldBack: UnsmoothedMesh | null = null;
       const handOver = (geometry: UnsmoothedMesh) =>
@@ -145,8 +147,7 @@ async function handle(request: GeometryRequest): Promise<void> {
         (fraction, stage) => reply({ type: 'progress', jobId, stage, fraction }),
         request.creases,
         (unsmoothed) => {
-          if (wantsCurvatures && unsmoothed.triangleCount >= bigMeshTriangles) heldBack = unsmoothed;
-          // The smoothing reads only the adjacency and one-ring normals, which stay here.
+          if (unsmoothed.triangleCount >= bigMeshTriangles) heldBack = unsmoothed;
           else
             handOver(
               wantsCurvatures
@@ -166,7 +167,7 @@ async function handle(request: GeometryRequest): Promise<void> {
       currentJob = jobId;
       const prepareMilliseconds = performance.now() - start;
       if (heldBack) {
-        reply({ type: 'progress', jobId, stage: 'vertex curvature', fraction: 1 });
+        if (wantsCurvatures) reply({ type: 'progress', jobId, stage: 'vertex curvature', fraction: 1 });
         if (jobs.shading) await replyCurvature(jobs.shading, prepared, prepared.shadingNormals);
         if (jobs.smoothed) await replyCurvature(jobs.smoothed, prepared, prepared.smoothedNormals);
         handOver(heldBack);

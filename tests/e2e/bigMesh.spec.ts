@@ -7,7 +7,7 @@
  */
 import type { Page } from '@playwright/test';
 import { test, expect } from './support/test.ts';
-import { openApp } from './support/appPage.ts';
+import { compareImages, openApp, snapshotPixels } from './support/appPage.ts';
 import { curvatureValues } from './support/curvatureSamples.ts';
 
 declare global {
@@ -65,6 +65,28 @@ test('a mesh on the big-mesh path reads back the same enhanced curvature as on t
   };
   expect(await facts(big)).toEqual(await facts(page));
   expect(await big.locator('.status-message').allTextContents()).toEqual([]);
+  expect(usualLog.errors).toEqual([]);
+  expect(bigLog.errors).toEqual([]);
+});
+
+test('a mode without curvatures on the big-mesh path shows the same enhanced normals as on the usual one, not the plain normals', async ({
+  page,
+  context,
+}) => {
+  const query = 'model=bumpy&mode=enhanced-normal';
+  const usualLog = await openApp(page, query);
+  const usual = await snapshotPixels(page);
+  const big = await context.newPage();
+  await big.addInitScript(() => ((window as { __shadingTestHooks?: object }).__shadingTestHooks = { bigMeshTriangles: 1 }));
+  const bigLog = await openApp(big, query);
+  const handedOver = await snapshotPixels(big);
+  const same = compareImages(usual, handedOver, 2);
+  console.log(JSON.stringify(same));
+  expect(same.differingFraction).toBeLessThan(0.001);
+  // n_s really took part: the plain normals look otherwise
+  await big.evaluate(() => window.shading.set({ mode: 'normal' }));
+  await big.evaluate(() => window.shading.ready());
+  expect(compareImages(handedOver, await snapshotPixels(big), 2).differingFraction).toBeGreaterThan(0.05);
   expect(usualLog.errors).toEqual([]);
   expect(bigLog.errors).toEqual([]);
 });

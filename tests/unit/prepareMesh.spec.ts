@@ -122,3 +122,22 @@ test('a big mesh keeps no smoothing inputs, smooths the same, and a new sigma re
   expect(Array.from(recomputeSmoothedNormals(big, 3))).toEqual(Array.from(recomputeSmoothedNormals(kept, 3)));
   expect(holdsSmoothingInputs(big)).toBe(true);
 });
+
+// The Worker transfers a smaller mesh's arrays to the app in onUnsmoothed, before the smoothing runs.
+test('a mesh whose arrays are taken before its smoothing smooths as one whose arrays stay', () => {
+  const sphere = createSphere(1, 4);
+  const stays = prepareMesh(sphere.positions.slice(), sphere.indices.slice(), 2);
+  let taken = 0;
+  const given = prepareMesh(sphere.positions.slice(), sphere.indices.slice(), 2, undefined, undefined, (unsmoothed) => {
+    structuredClone([unsmoothed.positions, unsmoothed.indices, unsmoothed.shadingNormals], {
+      transfer: [unsmoothed.positions.buffer, unsmoothed.indices.buffer, unsmoothed.shadingNormals.buffer],
+    });
+    taken = unsmoothed.indices.length === 0 ? 1 : 0;
+  });
+  expect(taken).toBe(1);
+  expect(holdsMeshArrays(given)).toBe(false);
+  expect(Array.from(given.smoothedNormals)).toEqual(Array.from(stays.smoothedNormals));
+  // and a later sigma still smooths from what it kept
+  expect(holdsSmoothingInputs(given)).toBe(true);
+  expect(Array.from(recomputeSmoothedNormals(given, 3))).toEqual(Array.from(recomputeSmoothedNormals(stays, 3)));
+});
