@@ -23,7 +23,8 @@ export function diffusionStepsForSigma(sigmaInEdgeLengths: number): number {
 }
 
 /**
- * Diffuses `values` (itemSize components per vertex) by `steps` steps (may be fractional).
+ * Diffuses `values` (xyz per vertex: the app diffuses normals only, and one loop for three
+ * components keeps the Worker's code small) by `steps` steps (may be fractional).
  * Returns a new array and leaves the input alone, unless `consumeInput`: then the input is
  * one half of the double buffer (one array fewer: 12 MB on a 1M-vertex mesh) and may be
  * what is returned. Vertices without neighbours keep their value. Calls
@@ -31,21 +32,17 @@ export function diffusionStepsForSigma(sigmaInEdgeLengths: number): number {
  */
 export function diffuseVertexValues(
   values: Float32Array,
-  itemSize: number,
   adjacency: VertexAdjacency,
   steps: number,
   onProgress?: (fraction: number) => void,
   consumeInput = false,
 ): Float32Array {
-  if (!Number.isInteger(itemSize) || itemSize < 1) {
-    throw new RangeError(`diffuseVertexValues: itemSize must be a positive integer, got ${itemSize}`);
-  }
   if (!(steps >= 0) || !Number.isFinite(steps)) {
     throw new RangeError(`diffuseVertexValues: steps must be a finite number >= 0, got ${steps}`);
   }
   const vertexCount = adjacency.degree.length;
-  if (values.length !== vertexCount * itemSize) {
-    throw new Error(`diffuseVertexValues: ${values.length} values for ${vertexCount} vertices × ${itemSize}`);
+  if (values.length !== vertexCount * 3) {
+    throw new Error(`diffuseVertexValues: ${values.length} values for ${vertexCount} vertices × 3`);
   }
 
   const fullSteps = Math.floor(steps);
@@ -57,8 +54,7 @@ export function diffuseVertexValues(
   let current: Float32Array = consumeInput ? values : values.slice();
   let next: Float32Array = new Float32Array(stepWeights.length > 0 ? values.length : 0);
   for (let s = 0; s < stepWeights.length; s++) {
-    if (itemSize === 3) diffuseStepVec3(current, next, adjacency, stepWeights[s]);
-    else diffuseStep(current, next, itemSize, adjacency, stepWeights[s]);
+    diffuseStep(current, next, adjacency, stepWeights[s]);
     const previous = current;
     current = next;
     next = previous;
@@ -70,12 +66,12 @@ export function diffuseVertexValues(
 }
 
 /**
- * One step for xyz vectors, unrolled because this is the hot loop of normal smoothing. The
+ * One step, unrolled because this is the hot loop of normal smoothing. The
  * neighbour sums are gathered into `target` by walking the triangles (each corner's link to
  * the next corner, without a branch: a degenerate face's link to itself is one of the
  * `repeated` taken off after), corrected, then turned into the step's values in place.
  */
-function diffuseStepVec3(source: Float32Array, target: Float32Array, adjacency: VertexAdjacency, weight: number): void {
+function diffuseStep(source: Float32Array, target: Float32Array, adjacency: VertexAdjacency, weight: number): void {
   const { indices, degree, added, repeated } = adjacency;
   target.fill(0);
   for (let c = 0; c < indices.length; c += 3) {
@@ -122,25 +118,5 @@ function diffuseStepVec3(source: Float32Array, target: Float32Array, adjacency: 
     target[o] = keep * source[o] + neighbourWeight * target[o];
     target[o + 1] = keep * source[o + 1] + neighbourWeight * target[o + 1];
     target[o + 2] = keep * source[o + 2] + neighbourWeight * target[o + 2];
-  }
-}
-
-function diffuseStep(source: Float32Array, target: Float32Array, itemSize: number, adjacency: VertexAdjacency, weight: number): void {
-  const { indices, degree, added, repeated } = adjacency;
-  target.fill(0);
-  const link = (v: number, w: number, sign: number) => {
-    for (let k = 0; k < itemSize; k++) target[v * itemSize + k] += sign * source[w * itemSize + k];
-  };
-  for (let c = 0; c < indices.length; c++) link(indices[c], indices[c % 3 === 2 ? c - 2 : c + 1], 1);
-  for (let p = 0; p < added.length; p += 2) link(added[p], added[p + 1], 1);
-  for (let p = 0; p < repeated.length; p += 2) link(repeated[p], repeated[p + 1], -1);
-  const keep = 1 - weight;
-  for (let v = 0; v < degree.length; v++) {
-    const neighbourWeight = degree[v] > 0 ? weight / degree[v] : 0;
-    const ownWeight = degree[v] > 0 ? keep : 1;
-    for (let k = 0; k < itemSize; k++) {
-      const o = v * itemSize + k;
-      target[o] = ownWeight * source[o] + neighbourWeight * target[o];
-    }
   }
 }

@@ -44,7 +44,7 @@ export function computeMultiScaleNormals(mesh: IndexedMesh, sigmas: readonly num
     const steps = diffusionStepsForSigma(sigma) - stepsDone;
     if (steps > 0) {
       const before = stepsDone;
-      state = diffuseVertexValues(state, 3, adjacency, steps, (fraction) =>
+      state = diffuseVertexValues(state, adjacency, steps, (fraction) =>
         options.onProgress?.(totalSteps > 0 ? (before + fraction * steps) / totalSteps : 1),
       );
       stepsDone += steps;

@@ -46,7 +46,7 @@ export function computeSmoothedNormals(mesh: IndexedMesh, sigmaInEdgeLengths: nu
     return consumed ? oneRingNormals : oneRingNormals.slice();
   }
   const adjacency = options.adjacency ?? buildVertexAdjacency(mesh);
-  const diffused = diffuseVertexValues(oneRingNormals, 3, adjacency, steps, options.onProgress, consumed !== undefined);
+  const diffused = diffuseVertexValues(oneRingNormals, adjacency, steps, options.onProgress, consumed !== undefined);
   const fallback = consumed ? consumed.fallbackNormals : oneRingNormals;
 
   for (let v = 0; v < diffused.length; v += 3) {

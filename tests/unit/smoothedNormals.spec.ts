@@ -8,13 +8,21 @@ import { test, expect } from '@playwright/test';
 import { computeSmoothedNormals } from '../../src/geometry/smoothedNormals.ts';
 import { diffuseVertexValues, diffusionStepsForSigma } from '../../src/geometry/diffuseVertexValues.ts';
 import { computeOneRingNormals, computeShadingNormals } from '../../src/geometry/vertexNormals.ts';
-import { buildVertexAdjacency, ringOf } from '../../src/geometry/vertexAdjacency.ts';
+import { buildVertexAdjacency, ringOf, type VertexAdjacency } from '../../src/geometry/vertexAdjacency.ts';
 import { createSphere } from '../../src/models/analyticSurfaces.ts';
 import { createBumpyShape } from '../../src/models/bumpyShape.ts';
 import { weldVertices } from '../../src/geometry/weldVertices.ts';
 import { meanEdgeLength } from '../../src/geometry/meshMetrics.ts';
 import type { IndexedMesh } from '../../src/geometry/IndexedMesh.ts';
 import { allUnitAndFinite, angleStatsDegrees, loadObj, meanDifferenceLength, missingModelMessage, modelPath } from './support.ts';
+
+/** A scalar per vertex, diffused as the x of xyz vectors whose y and z are 0. */
+function diffuseScalars(values: Float32Array, adjacency: VertexAdjacency, steps: number): Float32Array {
+  const vectors = new Float32Array(values.length * 3);
+  values.forEach((value, v) => (vectors[3 * v] = value));
+  const diffused = diffuseVertexValues(vectors, adjacency, steps);
+  return Float32Array.from({ length: values.length }, (_, v) => diffused[3 * v]);
+}
 
 const SIGMAS = [0, 1, 2, 4];
 const DEFAULT_SIGMA = 2;
@@ -175,7 +183,7 @@ test('diffusing a delta on a regular triangulation gives per-axis variance sigma
   for (const sigma of [0.5, 1, 1.5, 2, 3, 4]) {
     const delta = new Float32Array(size * size);
     delta[centre] = 1;
-    const diffused = diffuseVertexValues(delta, 1, adjacency, diffusionStepsForSigma(sigma));
+    const diffused = diffuseScalars(delta, adjacency, diffusionStepsForSigma(sigma));
     let mass = 0,
       varianceX = 0,
       varianceY = 0,
@@ -212,7 +220,7 @@ test('on an icosphere (uneven edges), the kernel width is sigma × mean edge len
   const varianceRatio = (centre: number, sigma: number): number => {
     const delta = new Float32Array(vertexCount);
     delta[centre] = 1;
-    const diffused = diffuseVertexValues(delta, 1, adjacency, diffusionStepsForSigma(sigma));
+    const diffused = diffuseScalars(delta, adjacency, diffusionStepsForSigma(sigma));
     const c = centre * 3;
     let mass = 0,
       radialMoment = 0;
@@ -246,25 +254,26 @@ test('on an icosphere (uneven edges), the kernel width is sigma × mean edge len
   }
 });
 
-test('diffusion with several components treats each independently and leaves the input untouched', () => {
+test('diffusion treats x, y and z independently and leaves the input untouched', () => {
   const sphere = createSphere(1, 2);
   const adjacency = buildVertexAdjacency(sphere);
   const vertexCount = sphere.positions.length / 3;
-  const pairs = new Float32Array(vertexCount * 2);
+  const vectors = new Float32Array(vertexCount * 3);
   const first = new Float32Array(vertexCount);
   const second = new Float32Array(vertexCount);
   for (let v = 0; v < vertexCount; v++) {
-    pairs[v * 2] = first[v] = Math.sin(v);
-    pairs[v * 2 + 1] = second[v] = Math.cos(3 * v);
+    vectors[v * 3] = first[v] = Math.sin(v);
+    vectors[v * 3 + 1] = second[v] = Math.cos(3 * v);
   }
-  const before = pairs.slice();
-  const diffusedPairs = diffuseVertexValues(pairs, 2, adjacency, 3.3);
-  const diffusedFirst = diffuseVertexValues(first, 1, adjacency, 3.3);
-  const diffusedSecond = diffuseVertexValues(second, 1, adjacency, 3.3);
-  expect(Array.from(pairs)).toEqual(Array.from(before));
+  const before = vectors.slice();
+  const diffusedVectors = diffuseVertexValues(vectors, adjacency, 3.3);
+  const diffusedFirst = diffuseScalars(first, adjacency, 3.3);
+  const diffusedSecond = diffuseScalars(second, adjacency, 3.3);
+  expect(Array.from(vectors)).toEqual(Array.from(before));
   for (let v = 0; v < vertexCount; v++) {
-    expect(diffusedPairs[v * 2]).toBeCloseTo(diffusedFirst[v], 6);
-    expect(diffusedPairs[v * 2 + 1]).toBeCloseTo(diffusedSecond[v], 6);
+    expect(diffusedVectors[v * 3]).toBeCloseTo(diffusedFirst[v], 6);
+    expect(diffusedVectors[v * 3 + 1]).toBeCloseTo(diffusedSecond[v], 6);
+    expect(diffusedVectors[v * 3 + 2]).toBe(0);
   }
 });
 
@@ -274,9 +283,9 @@ test('a diffusion allowed to overwrite its input gives the same values, for any 
   const adjacency = buildVertexAdjacency(sphere);
   const oneRing = computeOneRingNormals(sphere);
   for (const steps of [0, 0.4, 1, 2, 3.3, 8]) {
-    const untouched = diffuseVertexValues(oneRing, 3, adjacency, steps);
+    const untouched = diffuseVertexValues(oneRing, adjacency, steps);
     const input = oneRing.slice();
-    const overwritten = diffuseVertexValues(input, 3, adjacency, steps, undefined, true);
+    const overwritten = diffuseVertexValues(input, adjacency, steps, undefined, true);
     expect(Array.from(overwritten), `${steps} steps`).toEqual(Array.from(untouched));
   }
   expect(

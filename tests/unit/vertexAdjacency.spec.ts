@@ -82,14 +82,12 @@ test('a diffusion step over the adjacency equals the plain average over the defi
     const mesh = meshOf(indices, 1);
     const vertexCount = mesh.positions.length / 3;
     const adjacency = buildVertexAdjacency(mesh);
-    for (const itemSize of [1, 3]) {
-      const values = Float32Array.from({ length: vertexCount * itemSize }, (_, i) => Math.sin(1.7 * i + 0.3));
-      for (const weight of [1, 0.35]) {
-        const diffused = Array.from(diffuseVertexValues(values, itemSize, adjacency, weight));
-        const expected = plainStep(values, itemSize, definitionRings(indices, vertexCount), weight);
-        const worst = Math.max(...diffused.map((value, i) => Math.abs(value - expected[i])));
-        expect(worst, `${name}, ${itemSize} components, weight ${weight}`).toBeLessThan(1e-6);
-      }
+    const values = Float32Array.from({ length: vertexCount * 3 }, (_, i) => Math.sin(1.7 * i + 0.3));
+    for (const weight of [1, 0.35]) {
+      const diffused = Array.from(diffuseVertexValues(values, adjacency, weight));
+      const expected = plainStep(values, 3, definitionRings(indices, vertexCount), weight);
+      const worst = Math.max(...diffused.map((value, i) => Math.abs(value - expected[i])));
+      expect(worst, `${name}, weight ${weight}`).toBeLessThan(1e-6);
     }
   }
 });
