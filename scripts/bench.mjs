@@ -420,7 +420,7 @@ try {
   // buffer uploads of a probe in a plain mode (scripts/benchUploads.mjs)
   note('buffer uploads');
   results.uploads = await measureUploads(browser, baseUrl, {
-    tessellation: quick ? 100_000 : 1_000_000,
+    ...(quick ? { tessellation: 100_000 } : { plySegments: 1000 }),
     onPageError: (message) => pageErrors.push(message),
   });
   // a 2M-triangle binary PLY against three's PLYLoader + mergeVertices + computeVertexNormals (scripts/benchBigMesh.mjs)
