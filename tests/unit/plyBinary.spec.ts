@@ -241,3 +241,27 @@ test('the crease choice counts edges by cosine exactly as the full angle survey 
     }
   }
 });
+
+test('where a Blob stream has no BYOB reader, the chunks are copied in: the same bytes, in any buffer size', async () => {
+  const bytes = mixedFacePly(true, false);
+  const header = readPlyHeader(bytes);
+  const whole = await readBinaryPlyPieces(fileOf(bytes), header);
+  // a stand-in Blob whose stream is a plain (not byte) stream, in chunks of 7 bytes
+  const plainStreamBlob = {
+    size: bytes.length,
+    slice: (from: number) => ({
+      stream: () =>
+        new ReadableStream<Uint8Array>({
+          start(controller) {
+            for (let o = from; o < bytes.length; o += 7) controller.enqueue(bytes.slice(o, Math.min(bytes.length, o + 7)));
+            controller.close();
+          },
+        }),
+    }),
+  } as unknown as Blob;
+  for (const pieceBytes of [29, 64, 4096]) {
+    const copied = await readBinaryPlyPieces(plainStreamBlob, header, pieceBytes);
+    expect(Array.from(copied!.positions), `buffer of ${pieceBytes}`).toEqual(Array.from(whole!.positions));
+    expect(Array.from(copied!.indices), `buffer of ${pieceBytes}`).toEqual(Array.from(whole!.indices));
+  }
+});
