@@ -9,7 +9,7 @@ import { DEFAULT_SETTINGS } from './settings/presets.ts';
 import { settingsFromQuery, modelUrlFromQuery } from './settings/urlState.ts';
 import { StatusOverlay } from './ui/StatusOverlay.ts';
 import { createAutomationApi } from './api/automationApi.ts';
-import { checkWebGL2 } from './app/checkWebGL2.ts';
+import { openViewerContext } from './app/checkWebGL2.ts';
 import type { AttachedUi } from './ui/attachUi.ts';
 
 const warn = (message: string) => console.warn(`[shading] ${message}`);
@@ -21,15 +21,15 @@ export function start(): void {
   if (!(root instanceof HTMLElement) || !(canvas instanceof HTMLCanvasElement)) throw new Error('index.html lacks #app or #viewport');
   const status = new StatusOverlay(root);
 
-  const problem = checkWebGL2();
-  if (problem) {
+  const opened = openViewerContext(canvas);
+  if ('problem' in opened) {
     root.classList.add('unsupported');
-    status.showError(problem);
+    status.showError(opened.problem);
     return;
   }
 
   const initial = settingsFromQuery(window.location.search, { ...DEFAULT_SETTINGS }, warn);
-  const app = new ShadingApp(canvas, initial);
+  const app = new ShadingApp(canvas, initial, opened.context);
   performance.mark('shading: viewer built');
   app.on('progress', (label, fraction) => status.setProgress(label, fraction));
   app.on('error', (message, topic) => status.showError(message, topic));

@@ -114,10 +114,11 @@ export class ShadingApp {
   constructor(
     private readonly canvas: HTMLCanvasElement,
     initial: Settings,
+    context?: WebGL2RenderingContext, // the canvas's, opened and checked by the caller (openViewerContext); else three opens one
   ) {
     this.settings = { ...initial };
     this.variant = shaderVariant(this.settings);
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, powerPreference: 'high-performance' });
+    this.renderer = new THREE.WebGLRenderer({ canvas, context, antialias: true, powerPreference: 'high-performance' });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     performance.mark('shading: renderer created');
     this.softwareRasteriser = /swiftshader|llvmpipe|softpipe|software/i.test(this.rendererName());
