@@ -107,19 +107,18 @@ export function prepareMesh(
 
   onProgress?.(0.25, 'shading normals');
   const shadingNormals = computeShadingNormals(mesh);
-  onProgress?.(0.4, 'adjacency');
-  const adjacency = buildVertexAdjacency(mesh);
-  // After the adjacency, whose temporaries are gone by then: the normals' float64 sums (24 MB
-  // on 1M vertices) and those temporaries never coexist.
-  const oneRingNormals = computeOneRingNormals(mesh);
   const keepSmoothingInputs = triangleCount < keepSmoothingInputsBelow;
-  // The cache's adjacency walks its own copy of the index: the Worker gives the mesh's away.
-  if (keepSmoothingInputs)
-    smoothingCache.set(mesh.indices, {
-      positions: mesh.positions,
-      adjacency: { ...adjacency, indices: mesh.indices.slice() },
-      oneRingNormals,
-    });
+  // A mesh that keeps its smoothing inputs builds its adjacency after onUnsmoothed (the plain
+  // frame does not wait for it), on a copy of the index: the Worker gives the mesh's away.
+  // A bigger one builds it first, and its normals' float64 sums (24 MB on 1M vertices) and
+  // the adjacency's temporaries never coexist.
+  let adjacency: VertexAdjacency | null = null;
+  if (!keepSmoothingInputs) {
+    onProgress?.(0.4, 'adjacency');
+    adjacency = buildVertexAdjacency(mesh);
+  }
+  const oneRingNormals = computeOneRingNormals(mesh);
+  const keptIndices = keepSmoothingInputs ? mesh.indices.slice() : null;
   const unsmoothed: UnsmoothedMesh = {
     positions: mesh.positions,
     indices: mesh.indices,
@@ -133,15 +132,20 @@ export function prepareMesh(
     creaseEdgeCount: split.creaseEdgeCount,
   };
   onUnsmoothed?.(unsmoothed);
+  if (keptIndices) {
+    onProgress?.(0.4, 'adjacency');
+    adjacency = buildVertexAdjacency({ positions: mesh.positions, indices: keptIndices }, unsmoothed.vertexCount);
+    smoothingCache.set(mesh.indices, { positions: mesh.positions, adjacency, oneRingNormals });
+  }
 
   onProgress?.(SMOOTHING_START, 'smoothed normals');
   const smoothedNormals = computeSmoothedNormals(mesh, sigmaInEdgeLengths, {
-    adjacency: keepSmoothingInputs ? smoothingCache.get(mesh.indices)!.adjacency : adjacency,
+    adjacency: adjacency!,
     oneRingNormals,
     onProgress: (fraction) => onProgress?.(SMOOTHING_START * (1 - fraction) + SMOOTHING_END * fraction, 'smoothed normals'),
     ...(keepSmoothingInputs ? {} : { consumeOneRingNormals: { fallbackNormals: shadingNormals } }),
   });
-  if (!keepSmoothingInputs) releaseBuffers(adjacency.degree, adjacency.added, adjacency.repeated); // its indices are the mesh's
+  if (!keepSmoothingInputs) releaseBuffers(adjacency!.degree, adjacency!.added, adjacency!.repeated); // its indices are the mesh's
 
   const prepared: PreparedMesh = { ...unsmoothed, smoothedNormals };
   onProgress?.(1, 'done');

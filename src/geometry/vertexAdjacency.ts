@@ -29,8 +29,8 @@ export interface VertexAdjacency {
 /** Rings longer than this are sorted for the twin search; shorter ones are scanned. */
 const SCANNED_RING = 16;
 
-export function buildVertexAdjacency(mesh: IndexedMesh): VertexAdjacency {
-  const vertexCount = Math.floor(mesh.positions.length / 3);
+/** @param vertexCount the mesh's, given when its positions were handed away (a detached array reads as empty) */
+export function buildVertexAdjacency(mesh: IndexedMesh, vertexCount = Math.floor(mesh.positions.length / 3)): VertexAdjacency {
   const indices = mesh.indices.length % 3 === 0 ? mesh.indices : mesh.indices.subarray(0, mesh.indices.length - (mesh.indices.length % 3));
   const cornerCount = indices.length;
 

@@ -14,13 +14,13 @@ import { shaderVariant, type ShaderVariant } from './shaderVariant.ts';
 import type { Settings } from '../settings/Settings.ts';
 import { plainCounterpart } from '../settings/modes.ts';
 
-/** The programs of the first frames: plain until n_s arrives, the screen-space fallback until the vertex curvatures do, then the requested one. */
+/**
+ * The programs of the first frames: plain until n_s arrives, then the requested one (the
+ * Worker sends the vertex curvatures a mode needs before n_s, so no screen-space stand-in
+ * comes between).
+ */
 export function firstFrameVariants(settings: Settings): ShaderVariant[] {
-  return [
-    shaderVariant({ ...settings, mode: plainCounterpart(settings.mode) }),
-    shaderVariant({ ...settings, curvatureMethod: 'shape-operator' }),
-    shaderVariant(settings),
-  ];
+  return [shaderVariant({ ...settings, mode: plainCounterpart(settings.mode) }), shaderVariant(settings)];
 }
 
 export interface EarlyPrograms {

@@ -130,8 +130,8 @@ async function handle(request: GeometryRequest): Promise<void> {
       // A big mesh stays here until its smoothing (which walks its index) and the curvatures
       // asked with it are done, and then goes over whole (no plain frame first), so that it is
       // never held twice. A smaller one goes over at once: as copies when the curvatures
-      // answered right after need the arrays here, else as they are (its smoothing walks
-      // the copy of the index kept with its smoothing inputs: prepareMesh).
+      // computed after its smoothing need the arrays here, else as they are (its smoothing
+      // walks the copy of the index kept with its smoothing inputs: prepareMesh).
       const bigMeshTriangles = request.bigMeshTriangles ?? Infinity;
       let heldBack: UnsmoothedMesh | null = null;
       const handOver = (geometry: UnsmoothedMesh) =>
@@ -166,22 +166,14 @@ async function handle(request: GeometryRequest): Promise<void> {
       current = prepared; // its smoothedNormals go to the app: re-smoothing never reads them
       currentJob = jobId;
       const prepareMilliseconds = performance.now() - start;
-      if (heldBack) {
-        if (wantsCurvatures) reply({ type: 'progress', jobId, stage: 'vertex curvature', fraction: 1 });
-        if (jobs.shading) await replyCurvature(jobs.shading, prepared, prepared.shadingNormals);
-        if (jobs.smoothed) await replyCurvature(jobs.smoothed, prepared, prepared.smoothedNormals);
-        handOver(heldBack);
-        reply({ type: 'prepared', jobId, smoothedNormals: prepared.smoothedNormals, prepareMilliseconds }, [
-          prepared.smoothedNormals.buffer,
-        ]);
-      } else {
-        const smoothedCopy = jobs.smoothed ? prepared.smoothedNormals.slice() : null;
-        reply({ type: 'prepared', jobId, smoothedNormals: prepared.smoothedNormals, prepareMilliseconds }, [
-          prepared.smoothedNormals.buffer,
-        ]);
-        if (jobs.shading) await replyCurvature(jobs.shading, prepared, prepared.shadingNormals);
-        if (jobs.smoothed && smoothedCopy) await replyCurvature(jobs.smoothed, prepared, smoothedCopy);
-      }
+      // The curvatures asked with the mesh go before its n_s: the app then has them when n_s
+      // arrives and draws no stand-in between the two (the shape operator, whose first draw
+      // on a software rasteriser took 90-135 ms, longer than the curvatures: issue 14).
+      if (heldBack && wantsCurvatures) reply({ type: 'progress', jobId, stage: 'vertex curvature', fraction: 1 });
+      if (jobs.shading) await replyCurvature(jobs.shading, prepared, prepared.shadingNormals);
+      if (jobs.smoothed) await replyCurvature(jobs.smoothed, prepared, prepared.smoothedNormals);
+      if (heldBack) handOver(heldBack);
+      reply({ type: 'prepared', jobId, smoothedNormals: prepared.smoothedNormals, prepareMilliseconds }, [prepared.smoothedNormals.buffer]);
     } else if (request.type === 'vertexCurvature' || request.type === 'curvatureOfNormals') {
       const mesh = await shownMesh(jobId);
       const normals = request.type === 'curvatureOfNormals' ? request.normals : mesh.shadingNormals;
