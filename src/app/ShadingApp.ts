@@ -87,7 +87,7 @@ export class ShadingApp {
   private compareVariant: ShaderVariant | null = null;
   private readonly work = new PendingWork();
   private readonly frames = new FrameLoop({
-    // a stand-in, or a pass still loading: the data (or applyAll) ask for the frame when they arrive
+    // a stand-in, a pass loading, or an empty frame while programs link (a composite): what they wait for asks again
     held: () =>
       holdsStandIn({
         triangleCount: this.meshes.info?.triangleCount ?? null,
@@ -96,7 +96,8 @@ export class ShadingApp {
         drawnKey: this.variant.key,
         wantedKey: () => shaderVariant(this.settings).key,
       }) ||
-      (!this.lateChunk.modules && this.needsLate()),
+      (!this.lateChunk.modules && this.needsLate()) ||
+      (!this.mesh.visible && this.earlyPrograms?.linking === true),
     draw: () => {
       const start = performance.now();
       this.earlyPrograms?.drawPending();
@@ -360,8 +361,7 @@ export class ShadingApp {
   }
 
   private draw(): void {
-    // a pass still loading: the frame comes once it is here (applyAll asked for it)
-    if (this.context.lost || (!this.lateChunk.modules && this.needsLate())) return;
+    if (this.context.lost || (!this.lateChunk.modules && this.needsLate())) return; // a pass loading: applyAll asked for the frame
     this.view.draw({ settings: this.settings, variant: this.variant, compareVariant: this.compareVariant });
   }
 

@@ -4,17 +4,8 @@
  * SwiftShader, the first context creation of a page being the slow one (issue 14).
  */
 
-/** The attributes three.js's WebGLRenderer asks for with the viewer's options (antialias, high-performance). */
-const VIEWER_CONTEXT_ATTRIBUTES: WebGLContextAttributes = {
-  alpha: true,
-  depth: true,
-  stencil: false,
-  antialias: true,
-  premultipliedAlpha: true,
-  preserveDrawingBuffer: false,
-  powerPreference: 'high-performance',
-  failIfMajorPerformanceCaveat: false,
-};
+/** What three.js's WebGLRenderer asks for with the viewer's options (antialias, high-performance); the rest are WebGL's defaults, as three's. */
+const VIEWER_CONTEXT_ATTRIBUTES: WebGLContextAttributes = { antialias: true, powerPreference: 'high-performance' };
 
 /** Says in words why this context cannot run the app (null: none), or null when it can. */
 export function webGL2Problem(gl: WebGL2RenderingContext | null): string | null {

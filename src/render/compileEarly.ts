@@ -26,6 +26,8 @@ export function firstFrameVariants(settings: Settings): ShaderVariant[] {
 export interface EarlyPrograms {
   /** At the start of a frame: the first draw of the programs linked early, if not yet done. */
   drawPending(): void;
+  /** They are still being linked, in the task after compileEarly (a frame with no model can wait for them). */
+  readonly linking: boolean;
 }
 
 export function compileEarly(
@@ -47,20 +49,28 @@ export function compileEarly(
   const requested = variants[variants.length - 1];
   if (materials.canMake(requested)) firstDraws.add(new THREE.Mesh(geometry, materials.material(requested)));
   let firstDrawPending = false;
+  let linking = false;
   if (renderer.extensions.has('KHR_parallel_shader_compile'))
     renderer.compileAsync(scene, camera).then(
       () => performance.mark('shading: programs compiled'),
       () => undefined,
     );
-  else
+  else {
+    linking = true;
     setTimeout(() => {
-      if (contextLost()) return;
+      linking = false;
+      if (contextLost()) return requestFrame();
       renderer.compile(scene, camera);
+      waitForLinks(renderer);
       performance.mark('shading: programs compiled');
       firstDrawPending = true;
       requestFrame();
     }, 0);
+  }
   return {
+    get linking() {
+      return linking;
+    },
     drawPending() {
       if (!firstDrawPending) return;
       firstDrawPending = false;
@@ -73,4 +83,17 @@ export function compileEarly(
       performance.mark('shading: programs drawn');
     },
   };
+}
+
+/**
+ * Reads each linked program's uniforms and attributes now (three reads them at a program's
+ * first draw): the reads wait for the GPU process to finish linking, and they wait here,
+ * beside the Worker, instead of in a frame, where they also waited for whatever the GPU
+ * process had queued before them (20-90 ms of the first picture on SwiftShader).
+ */
+function waitForLinks(renderer: THREE.WebGLRenderer): void {
+  for (const program of (renderer.info.programs ?? []) as unknown as { getUniforms(): unknown; getAttributes(): unknown }[]) {
+    program.getUniforms();
+    program.getAttributes();
+  }
 }
