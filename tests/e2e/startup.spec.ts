@@ -161,3 +161,50 @@ test('the early first draw of the requested program leaves no pixel on screen', 
   await page.evaluate(() => window.__releaseSmoothing!());
   await page.evaluate(() => window.shading.ready());
 });
+
+// The viewer checks WebGL2 on the context it draws with: a probe context of its own cost a
+// second context creation, the slowest step of a cold start on SwiftShader (issue 14).
+test('the viewer opens one WebGL context, on its canvas', async ({ page }) => {
+  await page.addInitScript(() => {
+    const opened: string[] = [];
+    (window as unknown as { __contexts: string[] }).__contexts = opened;
+    const getContext = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, ...args: Parameters<typeof getContext>) {
+      const context = getContext.apply(this, args);
+      if (context && /webgl/.test(String(args[0]))) opened.push(`${String(args[0])} on #${this.id || '(no id)'}`);
+      return context;
+    } as typeof getContext;
+  });
+  await page.goto('./');
+  await page.waitForFunction(() => window.shading !== undefined);
+  await page.evaluate(() => window.shading.ready());
+  // every later call on the viewer's canvas returns that same context
+  const opened = await page.evaluate(() => (window as unknown as { __contexts: string[] }).__contexts);
+  expect(new Set(opened)).toEqual(new Set(['webgl2 on #viewport']));
+});
+
+// The Worker sends the vertex curvatures of the default mode before n_s, so the frames before
+// ready() show the plain picture or the requested one, never the screen-space (shape-operator)
+// stand-in between them, whose first draw cost SwiftShader 90-135 ms (issue 14).
+test('the default scene draws only its plain and its requested variant before ready()', async ({ page }) => {
+  await page.goto('./');
+  await page.waitForFunction(() => window.shading !== undefined);
+  await page.evaluate(() => window.shading.ready());
+  const frames = await page.evaluate(() =>
+    performance
+      .getEntriesByType('measure')
+      .filter((entry) => entry.name.startsWith('shading: frame '))
+      .map((entry) => entry.name.slice('shading: frame '.length)),
+  );
+  const variants = [...new Set(frames)];
+  expect(variants.length, variants.join(', ')).toBeGreaterThan(0);
+  for (const key of variants) {
+    const plain = !key.includes('USE_SHARPENING'); // the plain counterpart: no enhancement at all
+    const requested = key.includes('CURVATURE_METHOD_VERTEX') && key.includes('USE_SHARPENING') && key.includes('USE_REFLECTANCE_SCALING');
+    expect(plain || requested, `a start-up frame in ${key}`).toBe(true);
+  }
+  expect(
+    variants.some((key) => key.includes('CURVATURE_METHOD_VERTEX')),
+    'the requested variant was drawn',
+  ).toBe(true);
+});
