@@ -65,6 +65,17 @@ export function diffuseVertexValues(
   return current;
 }
 
+/** target[v] += sign * source[w] for each (v, w) pair (sign ±1: exact, as += or -=). */
+function addPairs(pairs: Uint32Array, sign: 1 | -1, source: Float32Array, target: Float32Array): void {
+  for (let p = 0; p < pairs.length; p += 2) {
+    const v3 = 3 * pairs[p],
+      w3 = 3 * pairs[p + 1];
+    target[v3] += sign * source[w3];
+    target[v3 + 1] += sign * source[w3 + 1];
+    target[v3 + 2] += sign * source[w3 + 2];
+  }
+}
+
 /**
  * One step, unrolled because this is the hot loop of normal smoothing. The
  * neighbour sums are gathered into `target` by walking the triangles (each corner's link to
@@ -91,20 +102,8 @@ function diffuseStep(source: Float32Array, target: Float32Array, adjacency: Vert
     target[d3 + 1] += source[a3 + 1];
     target[d3 + 2] += source[a3 + 2];
   }
-  for (let p = 0; p < added.length; p += 2) {
-    const v3 = 3 * added[p],
-      w3 = 3 * added[p + 1];
-    target[v3] += source[w3];
-    target[v3 + 1] += source[w3 + 1];
-    target[v3 + 2] += source[w3 + 2];
-  }
-  for (let p = 0; p < repeated.length; p += 2) {
-    const v3 = 3 * repeated[p],
-      w3 = 3 * repeated[p + 1];
-    target[v3] -= source[w3];
-    target[v3 + 1] -= source[w3 + 1];
-    target[v3 + 2] -= source[w3 + 2];
-  }
+  addPairs(added, 1, source, target);
+  addPairs(repeated, -1, source, target);
   const keep = 1 - weight;
   for (let v = 0; v < degree.length; v++) {
     const o = 3 * v;
