@@ -94,7 +94,7 @@ function plot(rows: PictureQualityRow[]): string {
 const table = (headers: string[], rows: string[][]) =>
   `<table><thead><tr>${headers.map((h) => `<th>${escapeHtml(h)}</th>`).join('')}</tr></thead><tbody>${rows.map((r) => `<tr>${r.map((c) => `<td>${escapeHtml(c)}</td>`).join('')}</tr>`).join('')}</tbody></table>`;
 
-const targetRows = (result: PictureQualityResult) => result.targets.map((t) => [t.name, fixed(t.measured, 3), fixed(t.limit), t.pass ? 'pass' : 'FAIL']);
+const targetRows = (result: PictureQualityResult) => result.targets.map((t) => [t.name, fixed(t.measured, 3), fixed(t.limit), t.pass === null ? (t.note ?? 'n/a') : t.pass ? 'pass' : 'FAIL']);
 
 export function pictureQualityHtml(result: PictureQualityResult): string {
   const c = result.config;

@@ -104,7 +104,9 @@ export interface PictureTarget {
   name: string;
   measured: number;
   limit: number;
-  pass: boolean;
+  /** null: not measurable at this sweep's size; `note` says why. */
+  pass: boolean | null;
+  note?: string;
 }
 
 export interface PictureQualityResult {
@@ -298,13 +300,19 @@ export async function runPictureQuality(host: PictureQualityHost, config: Pictur
 /** Issue 11, point 2 (every model, the default estimator) and point 5 (crawl, enhanced against plain). */
 export function checkPictureTargets(result: PictureQualityResult): void {
   const check = (name: string, measured: number, limit: number): PictureTarget => ({ name, measured, limit, pass: measured <= limit });
+  const { width, height } = result.config;
+  // NaN: no pair of pixels qualified (facet contrast needs two pixels of one triangle on each side of an edge)
+  const facet = (name: string, measured: number): PictureTarget =>
+    Number.isNaN(measured)
+      ? { name, measured, limit: 1.15, pass: null, note: `n/a: no triangle edge with 2 pixels of each triangle beside it at ${width}x${height} (the triangles are smaller than that on screen)` }
+      : check(name, measured, 1.15);
   const models = [...new Set(result.rows.map((r) => r.model))];
   for (const model of models) {
     const row = (estimator: PictureEstimator) => result.rows.find((r) => r.model === model && r.estimator === estimator);
     const chosen = row(result.defaultEstimator);
     if (!chosen) continue;
     result.targets.push(check(`${model}, ${result.defaultEstimator} (default): quad blockiness`, chosen.blockiness, 1.05));
-    result.targets.push(check(`${model}, ${result.defaultEstimator} (default): facet contrast`, chosen.facetContrast, 1.15));
+    result.targets.push(facet(`${model}, ${result.defaultEstimator} (default): facet contrast`, chosen.facetContrast));
     const reference = result.referenceEstimator ? row(result.referenceEstimator) : undefined;
     if (reference) result.targets.push(check(`${model}, ${result.defaultEstimator} (default): roughness / ${result.referenceEstimator}'s`, chosen.roughness / reference.roughness, 1.2));
   }
