@@ -1,4 +1,4 @@
-// npm run report [-- --sweep tiny|full] [--base-url URL] [--out DIR] [--picture-only]
+// npm run report [-- --sweep tiny|full] [--base-url URL] [--out DIR] [--picture-only] [--scale-only]
 // Runs the curvature and picture-quality sweeps (report.html?autorun=<sweep>) in
 // software-rendered Chromium and writes DIR/results.json, results.csv, picture-quality.csv,
 // index.html and summary.md (DIR defaults to report/). The full sweep also rewrites the
@@ -6,7 +6,8 @@
 // /work/shared/models) and served to the page at shared-models/<file>; absent ones are
 // skipped with a message naming the folder. --picture-only leaves the analytic surfaces
 // out of the curvature sweep (a quicker picture-quality run; the docs table is still
-// rewritten). Without --base-url it builds the app and serves it with vite preview.
+// rewritten). --scale-only runs only the scale section (issue 24; docs/scale.md) and rewrites
+// no docs. Without --base-url it builds the app and serves it with vite preview.
 import { chromium } from '@playwright/test';
 import { spawn, execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -27,6 +28,7 @@ const outDir = resolve(root, option('out', 'report'));
 let baseUrl = option('base-url', null);
 if (!['tiny', 'full'].includes(sweep)) throw new Error(`--sweep must be tiny or full, not ${sweep}`);
 const pictureOnly = process.argv.includes('--picture-only');
+const scaleOnly = process.argv.includes('--scale-only');
 const modelsDir = resolve(process.env.MODELS_DIR ?? '/work/shared/models');
 const started = Date.now();
 
@@ -79,7 +81,7 @@ try {
   page.on('pageerror', (error) => console.error(`[page error] ${error.message}`));
   let lastStatus = '';
   const url = new URL(
-    `report.html?autorun=${sweep}&modelsDir=${encodeURIComponent(modelsDir)}${pictureOnly ? '&pictureOnly=1' : ''}`,
+    `report.html?autorun=${sweep}&modelsDir=${encodeURIComponent(modelsDir)}${pictureOnly ? '&pictureOnly=1' : ''}${scaleOnly ? '&scaleOnly=1' : ''}`,
     baseUrl,
   ).href;
   console.log(`running the ${sweep} sweep at ${url}`);
@@ -109,7 +111,7 @@ try {
   console.log(
     `wrote ${['results.json', 'results.csv', 'picture-quality.csv', 'index.html', 'summary.md'].map((f) => resolve(outDir, f)).join(', ')}`,
   );
-  if (sweep === 'full') {
+  if (sweep === 'full' && !scaleOnly) {
     // docs/picture-quality.md carries the table between its markers
     const docs = resolve(root, 'docs/picture-quality.md');
     const [begin, end] = ['<!-- picture-quality-table:begin (npm run report rewrites this) -->', '<!-- picture-quality-table:end -->'];

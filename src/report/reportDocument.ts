@@ -3,6 +3,7 @@
  * frame time with the Pareto front marked, and a table), a CSV, and a Markdown summary.
  * Every text that comes from outside (the renderer string) is escaped.
  */
+import { scaleHtml, scaleMarkdown } from './scaleSweep.ts';
 import type { SweepResult, SweepRow } from './sweep.ts';
 import type { CurvatureMethod } from '../settings/Settings.ts';
 import { pictureQualityHtml, pictureQualityMarkdown } from './pictureQualityDocument.ts';
@@ -113,6 +114,7 @@ export function reportHtml(result: SweepResult): string {
 <h2>Invariance (shape-operator, sphere)</h2>${table(['case', 'median estimate', 'median error', 'change'], result.invariance.map((r) => [r.label, r.medianEstimate.toPrecision(6), percent(r.medianError), percent(r.change)]))}
 ${sections.join('\n')}
 ${result.pictureQuality ? pictureQualityHtml(result.pictureQuality) : ''}
+${result.scale ? scaleHtml(result.scale) : ''}
 </body></html>`;
 }
 
@@ -141,5 +143,6 @@ export function reportMarkdownSummary(result: SweepResult): string {
     ...result.targets.map((t) => `| ${t.name} | ${percent(t.measured)} | ${percent(t.limit)} | ${t.pass ? 'pass' : 'FAIL'} |`),
   ];
   if (result.pictureQuality) lines.push('', '## Picture quality', '', pictureQualityMarkdown(result.pictureQuality));
+  if (result.scale) lines.push('', scaleMarkdown(result.scale));
   return lines.join('\n') + '\n';
 }

@@ -4,7 +4,8 @@
  * it with ?autorun=<sweep>). The shared scans are fetched from shared-models/<file>
  * (the script serves its models folder there; ?modelsDir= only names it in messages).
  * ?pictureOnly=1 leaves the analytic surfaces out of the curvature sweep (its invariance
- * runs and targets still run), for quicker picture-quality runs.
+ * runs and targets still run), for quicker picture-quality runs. ?scaleOnly=1 runs only
+ * the scale section (issue 24).
  */
 import { ShadingApp } from '../app/ShadingApp.ts';
 import { DEFAULT_SETTINGS } from '../settings/presets.ts';
@@ -14,10 +15,16 @@ import { reportCsv, reportHtml, reportMarkdownSummary } from './reportDocument.t
 import { PICTURE_QUALITY_SWEEPS, runPictureQuality, type PictureQualityHost } from './pictureQualitySweep.ts';
 import { pictureQualityCsv, pictureQualityMarkdown } from './pictureQualityDocument.ts';
 import { parseObj } from '../loaders/parseObj.ts';
+import { measureStrength, noisySurface, runScale, SCALE_SWEEPS, type MeshFacts, type NoiseCase, type ScaleHost } from './scaleSweep.ts';
+import type { Settings } from '../settings/Settings.ts';
 import './reportPage.css';
 
 export interface CurvatureReportApi {
   run(sweep: keyof typeof SWEEPS): Promise<SweepResult>;
+  /** E of the default settings patched by `patch`, at width x height, by the scale section's code (tests/e2e/scale.spec.ts). */
+  strength(patch: Partial<Settings>, width: number, height: number): Promise<{ e: number; mesh: MeshFacts }>;
+  /** A PNG data URL of the default settings patched by `patch` at width x height; with `noise`, of that noisy surface (scripts/scale-figure.mjs). */
+  picture(patch: Partial<Settings>, width: number, height: number, noise?: NoiseCase): Promise<{ png: string; mesh: MeshFacts }>;
   result: SweepResult | null;
   files(): { json: string; csv: string; html: string; markdown: string; pictureCsv: string; pictureMarkdown: string } | null;
   done: boolean;
@@ -67,6 +74,12 @@ function start(): void {
     run: async () => {
       throw new Error(problem ?? 'not ready');
     },
+    strength: async () => {
+      throw new Error(problem ?? 'not ready');
+    },
+    picture: async () => {
+      throw new Error(problem ?? 'not ready');
+    },
   };
   window.curvatureReport = api;
   if (problem) {
@@ -110,13 +123,53 @@ function start(): void {
       return null;
     },
   };
+  const fetchScan = async (file: string): Promise<{ text: string } | { problem: string }> => {
+    try {
+      const response = await fetch(`shared-models/${encodeURIComponent(file)}`);
+      if (!response.ok) return { problem: `not found in ${modelsDir} (shared-models/${file} answered ${response.status}; set MODELS_DIR to the folder of the scanned models)` };
+      return { text: await response.text() };
+    } catch (error) {
+      return { problem: `could not fetch shared-models/${file}: ${error instanceof Error ? error.message : String(error)}` };
+    }
+  };
+  const scaleHost: ScaleHost = {
+    ...host,
+    onProgress: (label) => (status.textContent = label),
+    fetchScan,
+    async simplify(text, ratio) {
+      const { MeshoptSimplifier } = await import('meshoptimizer/simplifier');
+      await MeshoptSimplifier.ready;
+      const mesh = parseObj(text);
+      const target = 3 * Math.round((ratio * mesh.indices.length) / 3);
+      // error 1 (the whole mesh): the triangle count alone decides where it stops
+      const [simplified] = MeshoptSimplifier.simplify(mesh.indices, mesh.positions, 3, target, 1);
+      return { positions: mesh.positions, full: mesh.indices, simplified };
+    },
+  };
+  api.strength = async (patch, width, height) => {
+    await host.resize(width, height);
+    return measureStrength(app, patch, width, height);
+  };
+  api.picture = async (patch, width, height, noise) => {
+    await host.resize(width, height);
+    if (noise) {
+      const mesh = noisySurface(noise);
+      await app.set({ ...DEFAULT_SETTINGS, left: {}, model: app.get().model, tessellation: app.get().tessellation });
+      await app.loadTriangles(`${noise.surface} ${noise.tessellation / 1000}k, noise ${noise.amplitudePercent} %`, mesh.positions, mesh.indices);
+      patch = { ...patch, model: app.get().model, tessellation: app.get().tessellation };
+    }
+    const { mesh } = await measureStrength(app, patch, width, height);
+    return { png: await app.snapshot(), mesh };
+  };
   api.run = async (name) => {
     runButton.disabled = true;
     api.done = false;
     try {
-      const config = query.get('pictureOnly') === '1' ? { ...SWEEPS[name], surfaces: [] } : SWEEPS[name];
+      const scaleOnly = query.get('scaleOnly') === '1';
+      const config = query.get('pictureOnly') === '1' || scaleOnly ? { ...SWEEPS[name], surfaces: [] } : SWEEPS[name];
       const result = await runSweep(host, config);
-      result.pictureQuality = await runPictureQuality(pictureHost, PICTURE_QUALITY_SWEEPS[name]);
+      if (!scaleOnly) result.pictureQuality = await runPictureQuality(pictureHost, PICTURE_QUALITY_SWEEPS[name]);
+      result.scale = await runScale(scaleHost, SCALE_SWEEPS[name]);
       api.result = result;
       const files = api.files()!;
       frame.srcdoc = files.html;

@@ -9,6 +9,7 @@ import { TEST_SURFACES, type TestSurfaceId } from '../models/curvatureTestSurfac
 import { curvatureError, DEFAULT_SILHOUETTE_BAND_PIXELS, type CurvatureErrorResult } from './curvatureError.ts';
 import { timeFrames, type TimingMethod } from './frameTiming.ts';
 import type { PictureQualityResult } from './pictureQualitySweep.ts';
+import type { ScaleResult } from './scaleSweep.ts';
 
 export interface SweepConfig {
   name: string;
@@ -83,6 +84,7 @@ export interface SweepResult {
   seconds: number;
   /** The picture-quality sweep (reportPage runs it after this one). */
   pictureQuality?: PictureQualityResult;
+  scale?: ScaleResult;
 }
 
 /** The camera every run uses: oblique, so no surface is seen only face-on. */

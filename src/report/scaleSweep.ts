@@ -1,0 +1,400 @@
+/**
+ * The scale section of issue 24: is the enhanced picture a property of the shape rather than
+ * of its triangulation? At the default settings and camera, on colour read-backs:
+ *   E       mean |L_enhanced - L_plain| (Rec. 709 luminance, covered pixels), the enhancement's strength
+ *   D       mean |L_enhanced(T) - L_enhanced(reference)| against the finest tessellation; D_plain the same in Blinn-Phong
+ *   two resolutions  a scan against its meshoptimizer simplification: D_enhanced / D_plain
+ *   noise gain       mean |dL| between noisy and clean enhanced pictures / the same in Blinn-Phong
+ */
+import type { ShadingApp } from '../app/ShadingApp.ts';
+import type { Settings } from '../settings/Settings.ts';
+import { DEFAULT_SETTINGS } from '../settings/presets.ts';
+import { TEST_SURFACES, type TestSurfaceId } from '../models/curvatureTestSurfaces.ts';
+import { displaceAlongNormals } from '../models/surfaceNoise.ts';
+import { modelRadius } from '../geometry/meshMetrics.ts';
+import { luminanceOf, pictureError, type ScalarImage } from './pictureQuality.ts';
+
+export interface NoiseCase {
+  surface: TestSurfaceId;
+  tessellation: number;
+  /** Displacement amplitude in per cent of the model radius. */
+  amplitudePercent: number;
+  seed: number;
+}
+
+export interface ScaleConfig {
+  name: string;
+  width: number;
+  height: number;
+  surfaces: TestSurfaceId[];
+  /** Ascending; the last is the reference picture. */
+  tessellations: number[];
+  /** Tessellations whose E is held to the band around the reference's. */
+  bandTessellations: number[];
+  /** The tessellation of the D target. */
+  differenceTessellation: number;
+  builtins: 'bumpy'[];
+  /** A shared scan (shared-models/<file>) against its simplification to `simplifyRatio` of its triangles; null: none. */
+  scan: string | null;
+  simplifyRatio: number;
+  noise: NoiseCase[];
+}
+
+export const SCALE_SWEEPS: Record<'tiny' | 'full', ScaleConfig> = {
+  tiny: {
+    name: 'tiny', width: 200, height: 150, surfaces: ['wave'], tessellations: [10_000, 40_000], bandTessellations: [10_000], differenceTessellation: 10_000,
+    builtins: [], scan: null, simplifyRatio: 0.25, noise: [{ surface: 'wave', tessellation: 40_000, amplitudePercent: 0.1, seed: 1 }],
+  },
+  full: {
+    name: 'full', width: 400, height: 300, surfaces: ['sphere', 'capsule', 'torus', 'ellipsoid', 'saddle', 'wave'],
+    tessellations: [10_000, 40_000, 160_000, 640_000], bandTessellations: [40_000, 160_000], differenceTessellation: 40_000,
+    builtins: ['bumpy'], scan: 'stanford-bunny.obj', simplifyRatio: 0.25,
+    noise: (['sphere', 'capsule', 'torus', 'ellipsoid', 'saddle', 'wave'] as const).map((surface) => ({ surface, tessellation: 160_000, amplitudePercent: 0.1, seed: 1 })),
+  },
+};
+
+/** Targets of issue 24, points 4 and 5. */
+export const E_BAND: [number, number] = [0.8, 1.25];
+export const MIN_REFERENCE_E = 0.001;
+export const MIN_SIGMA_EDGE_LENGTHS = 1.5;
+export const MAX_DIFFERENCE_RATIO = 2;
+export const DIFFERENCE_SLACK = 0.001;
+export const MAX_NOISE_GAIN = 1.5;
+
+export interface PicturePair {
+  plain: ScalarImage;
+  enhanced: ScalarImage;
+}
+
+/** The mesh facts a row needs, from the app's modelInfo(). */
+export interface MeshFacts {
+  triangles: number;
+  radius: number;
+  meanEdgeLength: number;
+  /** The default sigma in mean edge lengths of this mesh. */
+  sigmaEdgeLengths: number;
+}
+
+export interface ScaleRow {
+  model: string;
+  tessellation: number | null;
+  mesh: MeshFacts;
+  /** mean |L_enhanced - L_plain| */
+  e: number;
+  /** Against the reference tessellation (null for the reference itself and for built-ins). */
+  d: number | null;
+  dPlain: number | null;
+}
+
+export interface NoiseRow {
+  surface: TestSurfaceId;
+  tessellation: number;
+  amplitudePercent: number;
+  /** Settings the row was measured with beyond the defaults. */
+  variant: string;
+  mesh: MeshFacts;
+  eClean: number;
+  noisyEnhanced: number;
+  noisyPlain: number;
+  gain: number;
+}
+
+export interface TwoResolutionRow {
+  file: string;
+  triangles: [number, number];
+  radius: [number, number];
+  enhanced: number;
+  plain: number;
+  ratio: number;
+}
+
+export interface ScaleTarget {
+  name: string;
+  measured: string;
+  limit: string;
+  /** null: not measurable here, `note` says why. */
+  pass: boolean | null;
+  note: string;
+}
+
+export interface ScaleResult {
+  config: ScaleConfig;
+  sigma: number;
+  detailSigma: number | null;
+  rows: ScaleRow[];
+  twoResolutions: TwoResolutionRow | null;
+  noise: NoiseRow[];
+  skipped: string[];
+  targets: ScaleTarget[];
+  seconds: number;
+}
+
+export interface ScaleHost {
+  app: ShadingApp;
+  resize(width: number, height: number): Promise<void>;
+  /** The text of a shared scan, or the reason it cannot be had. */
+  fetchScan?(file: string): Promise<{ text: string } | { problem: string }>;
+  /** Parses an OBJ and simplifies it to `ratio` of its triangles (loaded on demand). */
+  simplify?(text: string, ratio: number): Promise<{ positions: Float32Array; full: Uint32Array; simplified: Uint32Array }>;
+  onProgress?(label: string): void;
+}
+
+const defaults = (): Partial<Settings> => ({ ...DEFAULT_SETTINGS, left: {} });
+/** The defaults without changing the model: a loaded mesh stays shown while the settings keep naming the same built-in. */
+const defaultsKeepingModel = (app: ShadingApp): Partial<Settings> => ({ ...defaults(), model: app.get().model, tessellation: app.get().tessellation });
+
+/** The mean |dL| over pixels both pictures cover. */
+export const meanAbsoluteDifference = (a: ScalarImage, b: ScalarImage): number => pictureError(a, b).mean;
+
+/** Plain and enhanced Blinn-Phong pictures of what the app shows now, at the given size. */
+export async function picturePair(app: ShadingApp, width: number, height: number): Promise<PicturePair> {
+  const mode = app.get().mode;
+  await app.set({ mode: 'blinn-phong' });
+  const plain = luminanceOf(await app.measure('color', width, height));
+  await app.set({ mode: 'enhanced-blinn-phong' });
+  const enhanced = luminanceOf(await app.measure('color', width, height));
+  await app.set({ mode });
+  return { plain, enhanced };
+}
+
+/** E: the enhancement's strength. */
+export const enhancementStrength = (pair: PicturePair): number => meanAbsoluteDifference(pair.enhanced, pair.plain);
+
+/**
+ * The default sigma in mean edge lengths. `sigmaUnit` 'edge' is the app before issue 24
+ * (sigma in mean edge lengths), 'radius-percent' after it.
+ */
+export function sigmaInEdgeLengths(sigma: number, radius: number, meanEdgeLength: number): number {
+  return SIGMA_UNIT === 'edge' ? sigma : (sigma * radius) / 100 / meanEdgeLength;
+}
+
+/** Which unit this build's sigma has: the settings of issue 24 carry detailSigma. */
+export const SIGMA_UNIT: 'edge' | 'radius-percent' = 'detailSigma' in DEFAULT_SETTINGS ? 'radius-percent' : 'edge';
+
+/** E and the mesh facts of the default settings patched by `patch` (the model's too). */
+export async function measureStrength(app: ShadingApp, patch: Partial<Settings>, width: number, height: number): Promise<{ e: number; mesh: MeshFacts }> {
+  await app.set({ ...defaults(), ...patch });
+  return { e: enhancementStrength(await picturePair(app, width, height)), mesh: meshFacts(app) };
+}
+
+function meshFacts(app: ShadingApp): MeshFacts {
+  const info = app.modelInfo();
+  if (!info) throw new Error('scale sweep: no model shown');
+  return {
+    triangles: info.triangleCount,
+    radius: info.radius,
+    meanEdgeLength: info.meanEdgeLength,
+    sigmaEdgeLengths: sigmaInEdgeLengths(app.get().sigma, info.radius, info.meanEdgeLength),
+  };
+}
+
+const detailSigmaOf = (settings: Settings): number | null => {
+  const value = (settings as unknown as Record<string, unknown>).detailSigma;
+  return typeof value === 'number' ? value : null;
+};
+
+export async function runScale(host: ScaleHost, config: ScaleConfig): Promise<ScaleResult> {
+  const started = performance.now();
+  const { app } = host;
+  await host.resize(config.width, config.height);
+  const { width, height } = config;
+  const rows: ScaleRow[] = [];
+  const skipped: string[] = [];
+  for (const surface of config.surfaces) {
+    const reference = config.tessellations[config.tessellations.length - 1];
+    let referencePair: PicturePair | null = null;
+    // the reference first, so every other tessellation is compared with it at once
+    for (const tessellation of [reference, ...config.tessellations.slice(0, -1)]) {
+      host.onProgress?.(`scale: ${surface} ${tessellation / 1000}k`);
+      await app.set({ ...defaults(), model: surface, tessellation });
+      const pair = await picturePair(app, width, height);
+      referencePair ??= pair;
+      const isReference = tessellation === reference;
+      rows.push({
+        model: surface, tessellation, mesh: meshFacts(app), e: enhancementStrength(pair),
+        d: isReference ? null : meanAbsoluteDifference(pair.enhanced, referencePair.enhanced),
+        dPlain: isReference ? null : meanAbsoluteDifference(pair.plain, referencePair.plain),
+      });
+    }
+  }
+  for (const model of config.builtins) {
+    host.onProgress?.(`scale: ${model}`);
+    await app.set({ ...defaults(), model });
+    rows.push({ model, tessellation: null, mesh: meshFacts(app), e: enhancementStrength(await picturePair(app, width, height)), d: null, dPlain: null });
+  }
+  rows.sort((a, b) => (a.model === b.model ? (a.tessellation ?? 0) - (b.tessellation ?? 0) : 0));
+
+  let twoResolutions: TwoResolutionRow | null = null;
+  if (config.scan) {
+    const scan = host.fetchScan && host.simplify ? await host.fetchScan(config.scan) : { problem: 'this page cannot fetch scans' };
+    if ('problem' in scan) skipped.push(`${config.scan}: ${scan.problem}`);
+    else {
+      host.onProgress?.(`scale: ${config.scan} and its simplification`);
+      const mesh = await host.simplify!(scan.text, config.simplifyRatio);
+      await app.set(defaultsKeepingModel(app));
+      const pairs: PicturePair[] = [];
+      const facts: MeshFacts[] = [];
+      for (const indices of [mesh.full, mesh.simplified]) {
+        // loadTriangles hands its arrays to the Worker: copies, so the next load has them
+        await app.loadTriangles(config.scan, mesh.positions.slice(), indices.slice());
+        pairs.push(await picturePair(app, width, height));
+        facts.push(meshFacts(app));
+      }
+      const enhanced = meanAbsoluteDifference(pairs[0].enhanced, pairs[1].enhanced);
+      const plain = meanAbsoluteDifference(pairs[0].plain, pairs[1].plain);
+      twoResolutions = {
+        file: config.scan, triangles: [facts[0].triangles, facts[1].triangles], radius: [facts[0].radius, facts[1].radius], enhanced, plain, ratio: enhanced / plain,
+      };
+    }
+  }
+
+  const noise: NoiseRow[] = [];
+  const detailSigma = detailSigmaOf(app.get());
+  const variants: [string, Partial<Settings>][] = [['defaults', {}]];
+  if (detailSigma !== null && detailSigma !== 0) variants.push(['detailSigma 0', { detailSigma: 0 } as Partial<Settings>]);
+  for (const c of config.noise) {
+    host.onProgress?.(`scale: noisy ${c.surface} ${c.tessellation / 1000}k`);
+    const { positions: noisy, clean: positions, indices } = noisySurface(c);
+    const pictures: Record<string, { clean?: PicturePair; noisy?: PicturePair; facts?: MeshFacts }> = {};
+    for (const [label, shape] of [['clean', positions], ['noisy', noisy]] as const) {
+      await app.set(defaultsKeepingModel(app));
+      await app.loadTriangles(`${c.surface} ${c.tessellation / 1000}k ${label}`, shape.slice(), indices.slice());
+      for (const [variant, patch] of variants) {
+        await app.set({ ...defaultsKeepingModel(app), ...patch });
+        const entry = (pictures[variant] ??= {});
+        entry[label] = await picturePair(app, width, height);
+        entry.facts ??= meshFacts(app);
+      }
+    }
+    for (const [variant] of variants) {
+      const { clean: a, noisy: b, facts } = pictures[variant];
+      const noisyEnhanced = meanAbsoluteDifference(b!.enhanced, a!.enhanced);
+      const noisyPlain = meanAbsoluteDifference(b!.plain, a!.plain);
+      noise.push({
+        surface: c.surface, tessellation: c.tessellation, amplitudePercent: c.amplitudePercent, variant, mesh: facts!,
+        eClean: enhancementStrength(a!), noisyEnhanced, noisyPlain, gain: noisyEnhanced / noisyPlain,
+      });
+    }
+  }
+  if (config.scan || config.noise.length) await app.showBuiltinModel();
+  await app.set({ ...defaults() });
+  const result: ScaleResult = {
+    config, sigma: DEFAULT_SETTINGS.sigma, detailSigma, rows, twoResolutions, noise, skipped, targets: [], seconds: 0,
+  };
+  result.targets = scaleTargets(result);
+  result.seconds = (performance.now() - started) / 1000;
+  return result;
+}
+
+/** A test surface with the noise of `c` (amplitude in per cent of the model radius, as the app measures it) and its clean positions. */
+export function noisySurface(c: NoiseCase): { positions: Float32Array; clean: Float32Array; indices: Uint32Array } {
+  const mesh = TEST_SURFACES[c.surface].build(c.tessellation);
+  const amplitude = (c.amplitudePercent / 100) * modelRadius(mesh.positions);
+  return { positions: displaceAlongNormals(mesh.positions, mesh.indices, amplitude, c.seed), clean: mesh.positions, indices: mesh.indices };
+}
+
+
+const f4 = (value: number) => (Number.isFinite(value) ? value.toFixed(4) : 'n/a');
+const f2 = (value: number) => (Number.isFinite(value) ? value.toFixed(2) : 'n/a');
+
+/** Issue 24's targets; one that cannot be measured here is n/a with the reason, never FAIL. */
+export function scaleTargets(result: ScaleResult): ScaleTarget[] {
+  const { config } = result;
+  const targets: ScaleTarget[] = [];
+  const reference = config.tessellations[config.tessellations.length - 1];
+  const k = (t: number) => `${t / 1000}k`;
+  for (const surface of config.surfaces) {
+    const row = (t: number) => result.rows.find((r) => r.model === surface && r.tessellation === t);
+    const ref = row(reference);
+    if (!ref) continue;
+    for (const t of config.bandTessellations) {
+      const r = row(t);
+      if (!r) continue;
+      const ratio = r.e / ref.e;
+      const name = `${surface}: E at ${k(t)} / E at ${k(reference)}`;
+      const measured = `${f2(ratio)} (${f4(r.e)} / ${f4(ref.e)})`;
+      const limit = `${E_BAND[0]}-${E_BAND[1]}`;
+      if (!(ref.e >= MIN_REFERENCE_E))
+        targets.push({ name, measured, limit, pass: null, note: `n/a: E at ${k(reference)} is ${f4(ref.e)} < ${MIN_REFERENCE_E}` });
+      else if (!(r.mesh.sigmaEdgeLengths >= MIN_SIGMA_EDGE_LENGTHS))
+        targets.push({ name, measured, limit, pass: null, note: `too coarse for sigma: it spans ${f2(r.mesh.sigmaEdgeLengths)} < ${MIN_SIGMA_EDGE_LENGTHS} mean edge lengths` });
+      else targets.push({ name, measured, limit, pass: ratio >= E_BAND[0] && ratio <= E_BAND[1], note: `sigma spans ${f2(r.mesh.sigmaEdgeLengths)} edge lengths` });
+    }
+    const r = row(config.differenceTessellation);
+    if (r && r.d !== null && r.dPlain !== null) {
+      const limit = MAX_DIFFERENCE_RATIO * r.dPlain + DIFFERENCE_SLACK;
+      targets.push({
+        name: `${surface}: D at ${k(config.differenceTessellation)} <= ${MAX_DIFFERENCE_RATIO} D_plain + ${DIFFERENCE_SLACK}`,
+        measured: `${f4(r.d)} (D_plain ${f4(r.dPlain)})`, limit: f4(limit), pass: r.d <= limit, note: '',
+      });
+    }
+  }
+  // the tessellations of the band not in the sweep at all: said once
+  const two = result.twoResolutions;
+  if (two) {
+    targets.push({
+      name: `${two.file} at ${two.triangles[0]} and ${two.triangles[1]} triangles: enhanced D / plain D`,
+      measured: `${f2(two.ratio)} (${f4(two.enhanced)} / ${f4(two.plain)})`, limit: `${MAX_DIFFERENCE_RATIO}`, pass: two.ratio <= MAX_DIFFERENCE_RATIO, note: '',
+    });
+  } else if (config.scan) {
+    targets.push({ name: `${config.scan} against its simplification: enhanced D / plain D`, measured: '', limit: `${MAX_DIFFERENCE_RATIO}`, pass: null, note: `n/a: ${result.skipped.join('; ')}` });
+  } else {
+    targets.push({ name: 'a scan against its simplification: enhanced D / plain D', measured: '', limit: `${MAX_DIFFERENCE_RATIO}`, pass: null, note: `n/a: the ${config.name} sweep loads no scan` });
+  }
+  for (const n of result.noise.filter((row) => row.variant === 'defaults')) {
+    targets.push({
+      name: `noisy ${n.surface} ${k(n.tessellation)} (${n.amplitudePercent} % of the radius): noise gain`,
+      measured: `${f2(n.gain)} (${f4(n.noisyEnhanced)} / ${f4(n.noisyPlain)})`, limit: `${MAX_NOISE_GAIN}`, pass: n.gain <= MAX_NOISE_GAIN, note: '',
+    });
+  }
+  return targets;
+}
+
+export const targetVerdict = (t: ScaleTarget): string => (t.pass === null ? t.note : `${t.pass ? 'PASS' : 'FAIL'}${t.note ? ` (${t.note})` : ''}`);
+
+/** The section as markdown, for summary.md and the console. */
+export function scaleMarkdown(result: ScaleResult): string {
+  const lines = [
+    `## Scale (issue 24): ${result.config.width}x${result.config.height}, default settings (sigma ${result.sigma}${SIGMA_UNIT === 'edge' ? ' mean edge lengths' : ' % of the radius'}${result.detailSigma === null ? '' : `, detailSigma ${result.detailSigma}`}), default camera`,
+    '',
+    '| model | tessellation | triangles | sigma / mean edge | E | D | D plain |',
+    '|---|---|---|---|---|---|---|',
+    ...result.rows.map(
+      (r) => `| ${r.model} | ${r.tessellation ?? ''} | ${r.mesh.triangles} | ${f2(r.mesh.sigmaEdgeLengths)} | ${f4(r.e)} | ${r.d === null ? '' : f4(r.d)} | ${r.dPlain === null ? '' : f4(r.dPlain)} |`,
+    ),
+    '',
+  ];
+  if (result.noise.length) {
+    lines.push('| noisy surface | triangles | noise (% of radius) | settings | E clean | mean dL enhanced | mean dL plain | noise gain |', '|---|---|---|---|---|---|---|---|');
+    for (const n of result.noise)
+      lines.push(`| ${n.surface} | ${n.mesh.triangles} | ${n.amplitudePercent} | ${n.variant} | ${f4(n.eClean)} | ${f4(n.noisyEnhanced)} | ${f4(n.noisyPlain)} | ${f2(n.gain)} |`);
+    lines.push('');
+  }
+  lines.push('| scale target | measured | limit | result |', '|---|---|---|---|', ...result.targets.map((t) => `| ${t.name} | ${t.measured} | ${t.limit} | ${targetVerdict(t)} |`));
+  for (const s of result.skipped) lines.push('', `skipped: ${s}`);
+  return lines.join('\n');
+}
+
+const escape = (text: string) => text.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
+
+/** The section for report.html: the markdown's tables as HTML tables. */
+export function scaleHtml(result: ScaleResult): string {
+  const out: string[] = [];
+  let table: string[][] = [];
+  const flush = () => {
+    if (!table.length) return;
+    const [head, , ...body] = table;
+    out.push(`<table><thead><tr>${head.map((h) => `<th>${escape(h)}</th>`).join('')}</tr></thead><tbody>${body.map((r) => `<tr>${r.map((c) => `<td class="${/^PASS/.test(c) ? 'pass' : /^FAIL/.test(c) ? 'fail' : ''}">${escape(c)}</td>`).join('')}</tr>`).join('')}</tbody></table>`);
+    table = [];
+  };
+  for (const line of scaleMarkdown(result).split('\n')) {
+    if (line.startsWith('|')) table.push(line.slice(1, -1).split('|').map((c) => c.trim()));
+    else {
+      flush();
+      if (line.startsWith('## ')) out.push(`<h2>${escape(line.slice(3))}</h2>`);
+      else if (line) out.push(`<p>${escape(line)}</p>`);
+    }
+  }
+  flush();
+  return `<section>${out.join('\n')}</section>`;
+}
