@@ -42,7 +42,7 @@ export interface ScaleConfig {
 
 export const SCALE_SWEEPS: Record<'tiny' | 'full', ScaleConfig> = {
   tiny: {
-    name: 'tiny', width: 200, height: 150, surfaces: ['wave'], tessellations: [10_000, 40_000], bandTessellations: [10_000], differenceTessellation: 10_000,
+    name: 'tiny', width: 200, height: 150, surfaces: ['wave'], tessellations: [10_000, 40_000, 160_000], bandTessellations: [10_000, 40_000], differenceTessellation: 40_000,
     builtins: [], scan: null, simplifyRatio: 0.25, noise: [{ surface: 'wave', tessellation: 40_000, amplitudePercent: 0.1, seed: 1 }],
   },
   full: {

@@ -106,6 +106,10 @@ test('npm run report runs the tiny sweep end to end and writes sane results', as
   // default's own test is tests/e2e/pictureQuality.spec.ts), roughness once the reference exists
   const names = picture.targets.map((t: { name: string }) => t.name);
   expect(names.filter((n: string) => /quad blockiness|facet contrast/.test(n))).toHaveLength(4);
+  // where no qualifying pair exists (bumpy at 200x150) the facet contrast is not measured: n/a, not FAIL
+  const bumpyFacets = picture.targets.find((t: { name: string }) => t.name.startsWith('bumpy') && t.name.includes('facet contrast'));
+  expect(bumpyFacets.pass).toBeNull();
+  expect(bumpyFacets.note).toMatch(/^n\/a: no triangle edge .* at 200x150/);
   expect(names.filter((n: string) => /crawl index/.test(n))).toHaveLength(1);
   expect(names.filter((n: string) => /roughness/.test(n)).length + picture.unchecked.length).toBeGreaterThan(0);
   const pictureCsv = readFileSync(join(out, 'picture-quality.csv'), 'utf8').trim().split('\n');
@@ -139,4 +143,46 @@ test('npm run report runs the tiny sweep end to end and writes sane results', as
   expect(methodRow('enhanced-blinn-phong').roughness).toBeGreaterThan(methodRow('blinn-phong').roughness);
   const report = readFileSync(join(out, 'summary.md'), 'utf8');
   expect(report).toContain('| model | triangles | method | quad blockiness of L |');
+  expect(report).not.toMatch(/\| n\/a \| [\d.]+ \| FAIL \|/);
+
+  // the tiny scale section (issue 24): the wave at 10k, 40k and 160k (the reference), one noisy surface
+  interface ScaleRow {
+    model: string;
+    tessellation: number;
+    e: number;
+    d: number | null;
+    dPlain: number | null;
+    mesh: { sigmaEdgeLengths: number; meanEdgeLength: number; radius: number };
+  }
+  const scale = result.scale;
+  expect(scale.rows.map((r: ScaleRow) => `${r.model} ${r.tessellation}`)).toEqual(['wave 10000', 'wave 40000', 'wave 160000']);
+  for (const r of scale.rows as ScaleRow[]) {
+    expect(r.e, `E of wave ${r.tessellation}`).toBeGreaterThan(0.001);
+    expect(r.mesh.meanEdgeLength).toBeGreaterThan(0);
+    // a finer mesh has shorter edges, so the same sigma spans more of them
+    if (r.tessellation !== 160_000) {
+      expect(r.d).toBeGreaterThan(0);
+      expect(r.dPlain).toBeGreaterThan(0);
+    }
+  }
+  expect(scale.rows[0].mesh.meanEdgeLength).toBeGreaterThan(1.9 * scale.rows[1].mesh.meanEdgeLength);
+  expect(scale.noise.length).toBeGreaterThan(0);
+  for (const n of scale.noise) {
+    expect(n.noisyPlain).toBeGreaterThan(0);
+    expect(Number.isFinite(n.gain)).toBe(true);
+  }
+  type ScaleTarget = { name: string; pass: boolean | null; note: string };
+  const scaleTargets = scale.targets as ScaleTarget[];
+  // the band where sigma spans under 1.5 edge lengths, and the scan this sweep does not load, are not FAIL
+  for (const r of scale.rows.slice(0, 2) as ScaleRow[]) {
+    const band = scaleTargets.find((t) => t.name === `wave: E at ${r.tessellation / 1000}k / E at 160k`)!;
+    if (r.mesh.sigmaEdgeLengths < 1.5) {
+      expect(band.pass).toBeNull();
+      expect(band.note).toMatch(/^too coarse for sigma/);
+    } else expect(typeof band.pass).toBe('boolean');
+  }
+  expect(scaleTargets.find((t) => t.name.includes('simplification'))!.note).toMatch(/^n\/a: the tiny sweep loads no scan/);
+  expect(scaleTargets.filter((t) => /noise gain/.test(t.name))).toHaveLength(1);
+  expect(report).toContain('## Scale (issue 24): 200x150');
+  expect(html).toContain('Scale (issue 24)');
 });
