@@ -1,0 +1,177 @@
+// npm run figures:scale [-- --base-url URL]
+// The figures of issue 24, point 6 (docs/scale.md), in enhanced Blinn-Phong with the default
+// camera, drawn at 800x600 and shown at half size, each with a 3x crop (nearest neighbour):
+//   docs/scale/wave-tessellations.png  the wave at 2.5k, 40k and 640k triangles: sigma 2 mean
+//     edge lengths (the unit before issue 24, through an old-format link ?v=1&sigma=2, which the
+//     app converts for each mesh) above the default sigma
+//   docs/scale/noisy-wave.png  the wave at 160k triangles with 0.1 % noise: plain Blinn-Phong,
+//     enhanced without the detail floor (detailSigma 0), enhanced with the default
+// Without --base-url it builds the app and serves it with vite preview on a free port.
+import { chromium } from '@playwright/test';
+import { spawn, execFileSync } from 'node:child_process';
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { createServer } from 'node:net';
+import { dirname, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromiumPath, swiftShaderArgs } from './chromium.mjs';
+import { installSettledEvaluate } from './settledEvaluate.mjs';
+
+const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
+const i = process.argv.indexOf('--base-url');
+let baseUrl = i > 0 ? process.argv[i + 1] : null;
+const [WIDTH, HEIGHT] = [800, 600];
+// the crop, in canvas pixels: inside the wave in every picture
+const CROP = { x: 330, y: 250, width: 133, height: 100, zoom: 3 };
+const NOISE = { surface: 'wave', tessellation: 160_000, amplitudePercent: 0.1, seed: 1 };
+
+let preview = null;
+if (!baseUrl) {
+  const buildDir = resolve(root, 'node_modules/.cache/scale-figure-dist');
+  execFileSync(resolve(root, 'node_modules/.bin/vite'), ['build', '--outDir', buildDir, '--emptyOutDir', '--logLevel', 'warn'], {
+    cwd: root,
+    stdio: 'inherit',
+  });
+  const port = await new Promise((done) => {
+    const server = createServer().listen(0, '127.0.0.1', () => {
+      const { port: free } = server.address();
+      server.close(() => done(free));
+    });
+  });
+  preview = spawn(
+    resolve(root, 'node_modules/.bin/vite'),
+    ['preview', '--outDir', buildDir, '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'],
+    { cwd: root, stdio: 'ignore' },
+  );
+  baseUrl = `http://127.0.0.1:${port}/`;
+  for (let k = 0; k < 100; k++) {
+    try {
+      if ((await fetch(baseUrl)).ok) break;
+    } catch {}
+    await new Promise((r) => setTimeout(r, 100));
+  }
+}
+
+const browser = await chromium.launch({ executablePath: chromiumPath, args: swiftShaderArgs });
+await installSettledEvaluate(browser);
+
+/** The app's canvas for a link query, with the settings and mesh facts it showed. */
+async function linkPicture(query) {
+  const page = await browser.newPage({ viewport: { width: WIDTH, height: HEIGHT }, deviceScaleFactor: 1 });
+  page.on('pageerror', (error) => console.error(`[page error] ${error.message}`));
+  await page.goto(new URL(`./?embed=1&${query}`, baseUrl).href);
+  await page.waitForFunction(() => window.shading !== undefined);
+  await page.evaluate(() => window.shading.ready());
+  const shown = await page.evaluate(async () => ({
+    settings: window.shading.get(),
+    info: window.shading.modelInfo(),
+    png: await window.shading.snapshot(),
+  }));
+  await page.close();
+  return shown;
+}
+
+/** Lays out labelled rows of pictures, each with its 3x crop below, in a 2D canvas. */
+async function compose(rows, title) {
+  const page = await browser.newPage();
+  const png = await page.evaluate(
+    async ({ rows, title, crop, width, height }) => {
+      const [cellW, cellH, gap, labelH] = [width / 2, height / 2, 8, 22];
+      const cropH = crop.height * crop.zoom;
+      const columns = Math.max(...rows.map((r) => r.cells.length));
+      const canvas = document.createElement('canvas');
+      canvas.width = columns * (Math.max(cellW, crop.width * crop.zoom) + gap) - gap;
+      canvas.height = 30 + rows.length * (labelH + cellH + gap + cropH + gap);
+      const ctx = canvas.getContext('2d');
+      ctx.fillStyle = '#fff';
+      ctx.fillRect(0, 0, canvas.width, canvas.height);
+      ctx.fillStyle = '#000';
+      ctx.font = 'bold 15px sans-serif';
+      ctx.fillText(title, 4, 20);
+      ctx.font = '13px sans-serif';
+      const load = (src) =>
+        new Promise((done, fail) => {
+          const image = new window.Image();
+          image.onload = () => done(image);
+          image.onerror = fail;
+          image.src = src;
+        });
+      let y = 30;
+      for (const row of rows) {
+        let x = 0;
+        for (const cell of row.cells) {
+          const image = await load(cell.png);
+          ctx.fillStyle = '#000';
+          ctx.fillText(cell.label, x + 2, y + 15);
+          ctx.imageSmoothingEnabled = true;
+          ctx.drawImage(image, x, y + labelH, cellW, cellH);
+          // where the crop comes from
+          ctx.strokeStyle = '#ff0';
+          ctx.strokeRect(x + crop.x / 2, y + labelH + crop.y / 2, crop.width / 2, crop.height / 2);
+          ctx.imageSmoothingEnabled = false;
+          ctx.drawImage(image, crop.x, crop.y, crop.width, crop.height, x, y + labelH + cellH + gap, crop.width * crop.zoom, cropH);
+          x += Math.max(cellW, crop.width * crop.zoom) + gap;
+        }
+        y += labelH + cellH + gap + cropH + gap;
+      }
+      return canvas.toDataURL('image/png');
+    },
+    { rows, title, crop: CROP, width: WIDTH, height: HEIGHT },
+  );
+  await page.close();
+  return Buffer.from(png.split(',')[1], 'base64');
+}
+
+const sigmaLabel = (settings, info) =>
+  `sigma ${settings.sigma.toFixed(2)} % of r = ${((settings.sigma * info.radius) / 100 / info.meanEdgeLength).toFixed(2)} edges`;
+
+try {
+  mkdirSync(resolve(root, 'docs/scale'), { recursive: true });
+  const tessellations = [2_500, 40_000, 640_000];
+  const rows = [];
+  for (const [label, extra] of [
+    ['sigma 2 mean edge lengths (before issue 24; link ?v=1&sigma=2)', '&v=1&sigma=2'],
+    ['the default sigma', ''],
+  ]) {
+    const cells = [];
+    for (const t of tessellations) {
+      const shown = await linkPicture(`model=wave&tessellation=${t}&mode=enhanced-blinn-phong${extra}`);
+      console.log(`wave ${t}${extra}: ${shown.info.triangleCount} triangles, ${sigmaLabel(shown.settings, shown.info)}`);
+      cells.push({ png: shown.png, label: `${shown.info.triangleCount} triangles, ${sigmaLabel(shown.settings, shown.info)}` });
+    }
+    rows.push({ label, cells });
+    rows[rows.length - 1].cells[0].label = `${label}: ${cells[0].label}`;
+  }
+  const wave = resolve(root, 'docs/scale/wave-tessellations.png');
+  writeFileSync(
+    wave,
+    await compose(rows, 'Enhanced Blinn-Phong on the wave at 2.5k, 40k and 640k triangles: top sigma 2 edge lengths, bottom the default'),
+  );
+  console.log(`wrote ${wave}`);
+
+  const page = await browser.newPage({ viewport: { width: 1000, height: 900 }, deviceScaleFactor: 1 });
+  page.on('pageerror', (error) => console.error(`[page error] ${error.message}`));
+  await page.goto(new URL('report.html', baseUrl).href);
+  await page.waitForFunction(() => window.curvatureReport !== undefined);
+  const noisyCells = [];
+  for (const [label, patch] of [
+    ['plain Blinn-Phong', { mode: 'blinn-phong' }],
+    ['enhanced, detailSigma 0 (no floor)', { mode: 'enhanced-blinn-phong', detailSigma: 0 }],
+    ['enhanced, the default', { mode: 'enhanced-blinn-phong' }],
+  ]) {
+    const shown = await page.evaluate(([p, w, h, n]) => window.curvatureReport.picture(p, w, h, n), [patch, WIDTH, HEIGHT, NOISE]);
+    console.log(`noisy wave, ${label}: ${shown.mesh.triangles} triangles`);
+    noisyCells.push({ png: shown.png, label });
+  }
+  const noisy = resolve(root, 'docs/scale/noisy-wave.png');
+  writeFileSync(
+    noisy,
+    await compose(
+      [{ label: '', cells: noisyCells }],
+      `The wave at 160k triangles, noise of ${NOISE.amplitudePercent} % of the radius along the normals`,
+    ),
+  );
+  console.log(`wrote ${noisy}`);
+} finally {
+  await browser.close();
+  preview?.kill();
+}
