@@ -1,6 +1,6 @@
 // npm run figures:scale [-- --base-url URL]
 // The figures of issue 24, point 6 (docs/scale.md), in enhanced Blinn-Phong with the default
-// camera, drawn at 800x600 and shown at half size, each with a 3x crop (nearest neighbour):
+// camera, drawn at 800x600 and cut to the model, each with a 3x crop (nearest neighbour):
 //   docs/scale/wave-tessellations.png  the wave at 2.5k, 40k and 640k triangles: sigma 2 mean
 //     edge lengths (the unit before issue 24, through an old-format link ?v=1&sigma=2, which the
 //     app converts for each mesh) above the default sigma
@@ -20,8 +20,7 @@ const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const i = process.argv.indexOf('--base-url');
 let baseUrl = i > 0 ? process.argv[i + 1] : null;
 const [WIDTH, HEIGHT] = [800, 600];
-// the crop, in canvas pixels: inside the wave in every picture
-const CROP = { x: 330, y: 250, width: 133, height: 100, zoom: 3 };
+const ZOOM = 3;
 const NOISE = { surface: 'wave', tessellation: 160_000, amplitudePercent: 0.1, seed: 1 };
 
 let preview = null;
@@ -70,24 +69,15 @@ async function linkPicture(query) {
   return shown;
 }
 
-/** Lays out labelled rows of pictures, each with its 3x crop below, in a 2D canvas. */
+/**
+ * Lays out rows of pictures in a 2D canvas: each picture cut to the model's bounding box
+ * (the union over the figure), at 1x, with a 3x crop (nearest neighbour) of its middle third
+ * below; a row's label above it.
+ */
 async function compose(rows, title) {
   const page = await browser.newPage();
   const png = await page.evaluate(
-    async ({ rows, title, crop, width, height }) => {
-      const [cellW, cellH, gap, labelH] = [width / 2, height / 2, 8, 22];
-      const cropH = crop.height * crop.zoom;
-      const columns = Math.max(...rows.map((r) => r.cells.length));
-      const canvas = document.createElement('canvas');
-      canvas.width = columns * (Math.max(cellW, crop.width * crop.zoom) + gap) - gap;
-      canvas.height = 30 + rows.length * (labelH + cellH + gap + cropH + gap);
-      const ctx = canvas.getContext('2d');
-      ctx.fillStyle = '#fff';
-      ctx.fillRect(0, 0, canvas.width, canvas.height);
-      ctx.fillStyle = '#000';
-      ctx.font = 'bold 15px sans-serif';
-      ctx.fillText(title, 4, 20);
-      ctx.font = '13px sans-serif';
+    async ({ rows, title, zoom }) => {
       const load = (src) =>
         new Promise((done, fail) => {
           const image = new window.Image();
@@ -95,34 +85,73 @@ async function compose(rows, title) {
           image.onerror = fail;
           image.src = src;
         });
+      const images = [];
+      for (const row of rows) for (const cell of row.cells) images.push(await load(cell.png));
+      // the model's box: pixels unlike the top-left (background) pixel, in any picture
+      const box = { x0: Infinity, y0: Infinity, x1: -1, y1: -1 };
+      for (const image of images) {
+        const scratch = document.createElement('canvas');
+        [scratch.width, scratch.height] = [image.width, image.height];
+        const c = scratch.getContext('2d');
+        c.drawImage(image, 0, 0);
+        const d = c.getImageData(0, 0, image.width, image.height).data;
+        for (let y = 0; y < image.height; y++) {
+          for (let x = 0; x < image.width; x++) {
+            const j = 4 * (y * image.width + x);
+            if (Math.abs(d[j] - d[0]) + Math.abs(d[j + 1] - d[1]) + Math.abs(d[j + 2] - d[2]) <= 6) continue;
+            box.x0 = Math.min(box.x0, x);
+            box.y0 = Math.min(box.y0, y);
+            box.x1 = Math.max(box.x1, x);
+            box.y1 = Math.max(box.y1, y);
+          }
+        }
+      }
+      const [w, h] = [box.x1 - box.x0 + 9, box.y1 - box.y0 + 9];
+      const [x0, y0] = [box.x0 - 4, box.y0 - 4];
+      const crop = { x: x0 + Math.round(w / 3), y: y0 + Math.round(h / 3), w: Math.round(w / zoom), h: Math.round(h / zoom) };
+      const [gap, labelH, cellLabelH] = [8, 22, 18];
+      const columns = Math.max(...rows.map((r) => r.cells.length));
+      const canvas = document.createElement('canvas');
+      canvas.width = columns * (w + gap) - gap;
+      canvas.height = 30 + rows.length * (labelH + cellLabelH + 2 * h + 2 * gap);
+      const ctx = canvas.getContext('2d');
+      ctx.fillStyle = '#fff';
+      ctx.fillRect(0, 0, canvas.width, canvas.height);
+      ctx.fillStyle = '#000';
+      ctx.font = 'bold 15px sans-serif';
+      ctx.fillText(title, 4, 20);
       let y = 30;
+      let k = 0;
       for (const row of rows) {
+        ctx.fillStyle = '#000';
+        ctx.font = 'bold 13px sans-serif';
+        ctx.fillText(row.label, 2, y + 16);
+        ctx.font = '13px sans-serif';
         let x = 0;
         for (const cell of row.cells) {
-          const image = await load(cell.png);
+          const image = images[k++];
           ctx.fillStyle = '#000';
-          ctx.fillText(cell.label, x + 2, y + 15);
-          ctx.imageSmoothingEnabled = true;
-          ctx.drawImage(image, x, y + labelH, cellW, cellH);
-          // where the crop comes from
-          ctx.strokeStyle = '#ff0';
-          ctx.strokeRect(x + crop.x / 2, y + labelH + crop.y / 2, crop.width / 2, crop.height / 2);
+          ctx.fillText(cell.label, x + 2, y + labelH + 13);
+          const top = y + labelH + cellLabelH;
           ctx.imageSmoothingEnabled = false;
-          ctx.drawImage(image, crop.x, crop.y, crop.width, crop.height, x, y + labelH + cellH + gap, crop.width * crop.zoom, cropH);
-          x += Math.max(cellW, crop.width * crop.zoom) + gap;
+          ctx.drawImage(image, x0, y0, w, h, x, top, w, h);
+          ctx.strokeStyle = '#f0f';
+          ctx.strokeRect(x + crop.x - x0 + 0.5, top + crop.y - y0 + 0.5, crop.w, crop.h);
+          ctx.drawImage(image, crop.x, crop.y, crop.w, crop.h, x, top + h + gap, crop.w * zoom, crop.h * zoom);
+          x += w + gap;
         }
-        y += labelH + cellH + gap + cropH + gap;
+        y += labelH + cellLabelH + 2 * h + 2 * gap;
       }
       return canvas.toDataURL('image/png');
     },
-    { rows, title, crop: CROP, width: WIDTH, height: HEIGHT },
+    { rows, title, zoom: ZOOM },
   );
   await page.close();
   return Buffer.from(png.split(',')[1], 'base64');
 }
 
 const sigmaLabel = (settings, info) =>
-  `sigma ${settings.sigma.toFixed(2)} % of r = ${((settings.sigma * info.radius) / 100 / info.meanEdgeLength).toFixed(2)} edges`;
+  `sigma ${settings.sigma.toFixed(2)} % of r (${((settings.sigma * info.radius) / 100 / info.meanEdgeLength).toFixed(2)} edges)`;
 
 try {
   mkdirSync(resolve(root, 'docs/scale'), { recursive: true });
@@ -139,12 +168,11 @@ try {
       cells.push({ png: shown.png, label: `${shown.info.triangleCount} triangles, ${sigmaLabel(shown.settings, shown.info)}` });
     }
     rows.push({ label, cells });
-    rows[rows.length - 1].cells[0].label = `${label}: ${cells[0].label}`;
   }
   const wave = resolve(root, 'docs/scale/wave-tessellations.png');
   writeFileSync(
     wave,
-    await compose(rows, 'Enhanced Blinn-Phong on the wave at 2.5k, 40k and 640k triangles: top sigma 2 edge lengths, bottom the default'),
+    await compose(rows, 'Enhanced Blinn-Phong on the wave at 2.5k, 40k and 640k triangles, each with its middle third at 3x'),
   );
   console.log(`wrote ${wave}`);
 
@@ -166,7 +194,7 @@ try {
   writeFileSync(
     noisy,
     await compose(
-      [{ label: '', cells: noisyCells }],
+      [{ label: 'one noisy mesh, default settings; the middle and the right differ only in detailSigma', cells: noisyCells }],
       `The wave at 160k triangles, noise of ${NOISE.amplitudePercent} % of the radius along the normals`,
     ),
   );
