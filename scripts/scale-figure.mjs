@@ -5,7 +5,8 @@
 //     edge lengths (the unit before issue 24, through an old-format link ?v=1&sigma=2, which the
 //     app converts for each mesh) above the default sigma
 //   docs/scale/noisy-wave.png  the wave at 160k triangles with 0.1 % noise: plain Blinn-Phong,
-//     enhanced without the detail floor (detailSigma 0), enhanced with the default
+//     enhanced without the detail floor (detailSigma 0), enhanced with the default floor (or
+//     with FLOOR where the default is 0)
 // Without --base-url it builds the app and serves it with vite preview on a free port.
 import { chromium } from '@playwright/test';
 import { spawn, execFileSync } from 'node:child_process';
@@ -21,7 +22,9 @@ const i = process.argv.indexOf('--base-url');
 let baseUrl = i > 0 ? process.argv[i + 1] : null;
 const [WIDTH, HEIGHT] = [800, 600];
 const ZOOM = 3;
-const NOISE = { surface: 'wave', tessellation: 160_000, amplitudePercent: 0.1, seed: 1 };
+const NOISE = { surface: 'wave', tessellation: 160_000, amplitudePercent: 0.1, seed: 1, detailSigmas: [] };
+// the detail floor shown where the default has none (per cent of the radius)
+const FLOOR = 0.5;
 
 let preview = null;
 if (!baseUrl) {
@@ -181,13 +184,17 @@ try {
   await page.goto(new URL('report.html', baseUrl).href);
   await page.waitForFunction(() => window.curvatureReport !== undefined);
   const noisyCells = [];
+  // without the floor against the default floor, or a floor of FLOOR % where the default has none
+  const defaultFloor = await page.evaluate(() => window.curvatureReport.picture({}, 8, 6).then((p) => p.settings.detailSigma));
+  if (typeof defaultFloor !== 'number') throw new Error('this build has no detailSigma setting');
+  const floor = defaultFloor > 0 ? defaultFloor : FLOOR;
   for (const [label, patch] of [
     ['plain Blinn-Phong', { mode: 'blinn-phong' }],
-    ['enhanced, detailSigma 0 (no floor)', { mode: 'enhanced-blinn-phong', detailSigma: 0 }],
-    ['enhanced, the default', { mode: 'enhanced-blinn-phong' }],
+    [`enhanced, detailSigma 0 (no floor)${defaultFloor === 0 ? ', the default' : ''}`, { mode: 'enhanced-blinn-phong', detailSigma: 0 }],
+    [`enhanced, detailSigma ${floor} %${defaultFloor > 0 ? ', the default' : ''}`, { mode: 'enhanced-blinn-phong', detailSigma: floor }],
   ]) {
     const shown = await page.evaluate(([p, w, h, n]) => window.curvatureReport.picture(p, w, h, n), [patch, WIDTH, HEIGHT, NOISE]);
-    console.log(`noisy wave, ${label}: ${shown.mesh.triangles} triangles`);
+    console.log(`noisy wave, ${label}: ${shown.mesh.triangles} triangles, detailSigma ${shown.settings.detailSigma}`);
     noisyCells.push({ png: shown.png, label });
   }
   const noisy = resolve(root, 'docs/scale/noisy-wave.png');

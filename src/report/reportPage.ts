@@ -24,7 +24,7 @@ export interface CurvatureReportApi {
   /** E of the default settings patched by `patch`, at width x height, by the scale section's code (tests/e2e/scale.spec.ts). */
   strength(patch: Partial<Settings>, width: number, height: number): Promise<{ e: number; mesh: MeshFacts }>;
   /** A PNG data URL of the default settings patched by `patch` at width x height; with `noise`, of that noisy surface (scripts/scale-figure.mjs). */
-  picture(patch: Partial<Settings>, width: number, height: number, noise?: NoiseCase): Promise<{ png: string; mesh: MeshFacts }>;
+  picture(patch: Partial<Settings>, width: number, height: number, noise?: NoiseCase): Promise<{ png: string; mesh: MeshFacts; settings: Settings }>;
   result: SweepResult | null;
   files(): { json: string; csv: string; html: string; markdown: string; pictureCsv: string; pictureMarkdown: string } | null;
   done: boolean;
@@ -159,7 +159,7 @@ function start(): void {
       patch = { ...patch, model: app.get().model, tessellation: app.get().tessellation };
     }
     const { mesh } = await measureStrength(app, patch, width, height);
-    return { png: await app.snapshot(), mesh };
+    return { png: await app.snapshot(), mesh, settings: app.get() };
   };
   api.run = async (name) => {
     runButton.disabled = true;

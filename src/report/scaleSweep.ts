@@ -20,6 +20,8 @@ export interface NoiseCase {
   /** Displacement amplitude in per cent of the model radius. */
   amplitudePercent: number;
   seed: number;
+  /** detailSigma values (per cent of the radius) measured beside the default, where the app has the setting. */
+  detailSigmas: number[];
 }
 
 export interface ScaleConfig {
@@ -43,13 +45,15 @@ export interface ScaleConfig {
 export const SCALE_SWEEPS: Record<'tiny' | 'full', ScaleConfig> = {
   tiny: {
     name: 'tiny', width: 200, height: 150, surfaces: ['wave'], tessellations: [10_000, 40_000, 160_000], bandTessellations: [10_000, 40_000], differenceTessellation: 40_000,
-    builtins: [], scan: null, simplifyRatio: 0.25, noise: [{ surface: 'wave', tessellation: 40_000, amplitudePercent: 0.1, seed: 1 }],
+    builtins: [], scan: null, simplifyRatio: 0.25, noise: [{ surface: 'wave', tessellation: 40_000, amplitudePercent: 0.1, seed: 1, detailSigmas: [0, 0.5] }],
   },
   full: {
     name: 'full', width: 400, height: 300, surfaces: ['sphere', 'capsule', 'torus', 'ellipsoid', 'saddle', 'wave'],
     tessellations: [10_000, 40_000, 160_000, 640_000], bandTessellations: [40_000, 160_000], differenceTessellation: 40_000,
     builtins: ['bumpy'], scan: 'stanford-bunny.obj', simplifyRatio: 0.25,
-    noise: (['sphere', 'capsule', 'torus', 'ellipsoid', 'saddle', 'wave'] as const).map((surface) => ({ surface, tessellation: 160_000, amplitudePercent: 0.1, seed: 1 })),
+    noise: (['sphere', 'capsule', 'torus', 'ellipsoid', 'saddle', 'wave'] as const).map((surface) => ({
+      surface, tessellation: 160_000, amplitudePercent: 0.1, seed: 1, detailSigmas: surface === 'wave' ? [0, 0.1, 0.25, 0.5, 1] : [0, 0.5],
+    })),
   },
 };
 
@@ -250,10 +254,12 @@ export async function runScale(host: ScaleHost, config: ScaleConfig): Promise<Sc
 
   const noise: NoiseRow[] = [];
   const detailSigma = detailSigmaOf(app.get());
-  const variants: [string, Partial<Settings>][] = [['defaults', {}]];
-  if (detailSigma !== null && detailSigma !== 0) variants.push(['detailSigma 0', { detailSigma: 0 } as Partial<Settings>]);
   for (const c of config.noise) {
     host.onProgress?.(`scale: noisy ${c.surface} ${c.tessellation / 1000}k`);
+    // the default, and where the app has a detail floor, the other values asked for
+    const variants: [string, Partial<Settings>][] = [['defaults', {}]];
+    if (detailSigma !== null)
+      for (const value of c.detailSigmas) if (value !== detailSigma) variants.push([`detailSigma ${value}`, { detailSigma: value } as Partial<Settings>]);
     const { positions: noisy, clean: positions, indices } = noisySurface(c);
     const pictures: Record<string, { clean?: PicturePair; noisy?: PicturePair; facts?: MeshFacts }> = {};
     for (const [label, shape] of [['clean', positions], ['noisy', noisy]] as const) {
