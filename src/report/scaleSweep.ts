@@ -335,7 +335,6 @@ export function scaleTargets(result: ScaleResult): ScaleTarget[] {
       });
     }
   }
-  // the tessellations of the band not in the sweep at all: said once
   const two = result.twoResolutions;
   if (two) {
     targets.push({
