@@ -12,7 +12,8 @@ performance.mark('shading: entry'); // the start-up stages (scripts/benchStartup
 if (typeof WebGL2RenderingContext !== 'undefined') {
   // warnings about the query come once, from the viewer's own reading of it
   const settings = settingsFromQuery(window.location.search, { ...DEFAULT_SETTINGS }, () => {});
-  const { model, tessellation, sigma, creases, creaseAngle } = settings;
-  startGeometryEarly(model, tessellation, sigma, { mode: creases, angleDegrees: creaseAngle }, curvaturesFor(settings)); // as ShadingApp.creaseSetting()
+  const { model, tessellation, sigma, detailSigma, creases, creaseAngle } = settings;
+  const smoothing = { sigma, detailSigma };
+  startGeometryEarly(model, tessellation, smoothing, { mode: creases, angleDegrees: creaseAngle }, curvaturesFor(settings)); // as ShadingApp.creaseSetting()
 }
 void import('./startApp.ts').then(({ start }) => start());

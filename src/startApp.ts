@@ -6,7 +6,7 @@
  */
 import { ShadingApp } from './app/ShadingApp.ts';
 import { DEFAULT_SETTINGS } from './settings/presets.ts';
-import { settingsFromQuery, modelUrlFromQuery } from './settings/urlState.ts';
+import { settingsFromQuery, modelUrlFromQuery, isLegacyQuery } from './settings/urlState.ts';
 import { StatusOverlay } from './ui/StatusOverlay.ts';
 import { createAutomationApi } from './api/automationApi.ts';
 import { openViewerContext } from './app/checkWebGL2.ts';
@@ -30,6 +30,9 @@ export function start(): void {
 
   const initial = settingsFromQuery(window.location.search, { ...DEFAULT_SETTINGS }, warn);
   const app = new ShadingApp(canvas, initial, opened.context);
+  const search = window.location.search;
+  if (isLegacyQuery(search))
+    app.convertLegacyLink(import('./app/legacyLink.ts').then(({ LegacyLinkConversion }) => new LegacyLinkConversion(search, warn)));
   performance.mark('shading: viewer built');
   app.on('progress', (label, fraction) => status.setProgress(label, fraction));
   app.on('error', (message, topic) => status.showError(message, topic));

@@ -13,6 +13,8 @@ import type { MeshResources } from './MeshResources.ts';
 import type { MessageTopic } from './messageTopic.ts';
 import { curvaturesFor, takeEarlyPreparation } from './earlyStart.ts';
 import { TEST_SURFACE_IDS, type TestSurfaceId } from '../models/curvatureTestSurfaces.ts';
+import { smoothingOf } from '../settings/smoothing.ts';
+import type { LegacyLinkConversion } from './legacyLink.ts';
 
 export interface PreparationEvents {
   progress(label: string, fraction: number | null): void;
@@ -20,11 +22,15 @@ export interface PreparationEvents {
   resolved(topic: MessageTopic, startedAt: number): void;
   /** A preparation ended, however: push the state again. */
   ended(): void;
+  /** A v=1 link's widths, converted for the model just shown (legacyLink.ts). */
+  converted(patch: Partial<Settings>): void;
 }
 
 export class MeshPreparation {
   /** The built-in model shown, or null while a loaded file is shown (or none yet). */
   shownModel: ModelId | null = null;
+  /** A v=1 link waiting for its model, whose mesh converts its widths (its chunk loading). */
+  legacyLink: Promise<LegacyLinkConversion> | null = null;
 
   constructor(
     private readonly worker: GeometryWorkerClient,
@@ -42,6 +48,12 @@ export class MeshPreparation {
     return null;
   }
 
+  private async convertLegacyLink(): Promise<void> {
+    if (!this.legacyLink) return;
+    const patch = (await this.legacyLink).patchFor(this.meshes.modelInfo(), this.shownModel !== null);
+    if (patch) this.events.converted(patch); // its set() starts the smoothing of the converted widths
+  }
+
   /** The test surface shown, for its closed-form curvature; throws for any other model. */
   testSurface(): TestSurfaceId {
     const shown = this.shownModel;
@@ -56,7 +68,8 @@ export class MeshPreparation {
   /** The settings' built-in model. Never rejects: a failure is an error event. */
   async builtin(): Promise<void> {
     const settings = this.settings();
-    const { model, sigma, tessellation } = settings;
+    const { model, tessellation } = settings;
+    const smoothing = smoothingOf(settings);
     const startedAt = performance.now();
     this.events.progress(`Preparing ${model}`, 0);
     try {
@@ -65,13 +78,14 @@ export class MeshPreparation {
       const curvatures = curvaturesFor(settings);
       // the entry module may have started this very preparation before the viewer existed
       await this.meshes.prepare(
-        sigma,
+        smoothing,
         (unsmoothed) =>
-          takeEarlyPreparation(model, tessellation, sigma, creases, curvatures, { progress, unsmoothed }) ??
-          this.worker.prepareBuiltin(model, tessellation, sigma, creases, progress, unsmoothed, curvatures),
+          takeEarlyPreparation(model, tessellation, smoothing, creases, curvatures, { progress, unsmoothed }) ??
+          this.worker.prepareBuiltin(model, tessellation, smoothing, creases, progress, unsmoothed, curvatures),
       );
-      this.events.resolved('model', startedAt);
       this.shownModel = model;
+      await this.convertLegacyLink();
+      this.events.resolved('model', startedAt);
     } catch (error) {
       if (!(error instanceof SupersededError)) this.events.error(`Could not prepare model "${model}": ${messageOf(error)}`, 'model');
     } finally {
@@ -83,23 +97,24 @@ export class MeshPreparation {
   /** A mesh from outside (a file, a URL). Rejects, after an error event, with the same message; resolves when superseded. */
   async triangles(label: string, positions: Float32Array, indices: Uint32Array | null): Promise<void> {
     const settings = this.settings();
-    const sigma = settings.sigma;
+    const smoothing = smoothingOf(settings);
     const startedAt = performance.now();
     this.events.progress(`Preparing ${label}`, 0);
     try {
-      await this.meshes.prepare(sigma, (unsmoothed) =>
+      await this.meshes.prepare(smoothing, (unsmoothed) =>
         this.worker.prepareTriangles(
           positions,
           indices,
-          sigma,
+          smoothing,
           creaseSetting(settings),
           (stage, fraction) => this.events.progress(`${label}: ${stage}`, fraction),
           unsmoothed,
           curvaturesFor(settings),
         ),
       );
-      this.events.resolved('model', startedAt);
       this.shownModel = null;
+      await this.convertLegacyLink();
+      this.events.resolved('model', startedAt);
     } catch (error) {
       if (error instanceof SupersededError) return;
       const message = `Could not prepare ${label}: ${messageOf(error)}`;
@@ -118,8 +133,8 @@ export class MeshPreparation {
     const startedAt = performance.now();
     this.events.progress('Preparing the hard edges', 0);
     try {
-      await this.meshes.prepare(settings.sigma, () =>
-        this.worker.prepareShown(settings.sigma, creaseSetting(settings), (stage, fraction) =>
+      await this.meshes.prepare(smoothingOf(settings), () =>
+        this.worker.prepareShown(smoothingOf(settings), creaseSetting(settings), (stage, fraction) =>
           this.events.progress(`hard edges: ${stage}`, fraction),
         ),
       );

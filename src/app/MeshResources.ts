@@ -2,7 +2,7 @@
  * The shown mesh's data: its one BufferGeometry and the attributes derived from it in the
  * geometry Worker, each asked for with ensure(request) and cached by mesh generation and
  * parameters:
- * - n_s, the smoothed normals of a side's sigma (the right side's come with the mesh);
+ * - n_s, the smoothed normals of a side's sigma and detail floor (the right side's come with the mesh);
  * - K(n), the per-vertex mean curvature of the shading normals, once per mesh;
  * - K(n_s) of a side's smoothed normals (the vertex estimator's n' = (1 + lambda) K(n) - lambda K(n_s));
  * - K(n'_v) of a side's sharpened vertex normals normalize(n + lambda (n - n_s)) (vertex-exact);
@@ -22,11 +22,12 @@ import type { PreparedGeometry, UnsmoothedGeometry } from '../workers/geometryPr
 import { exaggeratedShadingSigmas } from '../geometry/multiScaleNormals.ts';
 import type { MessageTopic } from './messageTopic.ts';
 import { GeometryWorkerClient, SupersededError } from '../workers/GeometryWorkerClient.ts';
+import type { SmoothingSetting } from '../settings/smoothing.ts';
 import { syncGeometryAttributes } from './geometryAttributes.ts';
 
 /** What can be asked of the shown mesh. 'probe' smooths for the pixel probe on a channel of its own. */
 export type MeshAttributeRequest =
-  | { kind: 'smoothedNormal'; side: CompareSide | 'probe'; sigma: number }
+  | { kind: 'smoothedNormal'; side: CompareSide | 'probe'; smoothing: SmoothingSetting }
   | { kind: 'shadingCurvature' }
   | { kind: 'smoothedCurvature'; side: CompareSide; smoothedNormals: Float32Array }
   | { kind: 'sharpenedCurvature'; side: CompareSide; smoothedNormals: Float32Array; lambda: number }
@@ -104,16 +105,19 @@ export class MeshResources {
 
   /**
    * Shows the mesh a Worker preparation gives: first without its smoothed normals (a plain
-   * frame is drawn at once), then the same mesh with those of `sigma`, which keeps its GPU
-   * buffers. No smoothing is started meanwhile: the preparation brings the current sigma's.
+   * frame is drawn at once), then the same mesh with those of `smoothing`, which keeps its GPU
+   * buffers. No smoothing is started meanwhile: the preparation brings the current widths'.
    * Rejects as the preparation does (the shown mesh then stays).
    */
-  async prepare(sigma: number, run: (unsmoothed: (geometry: UnsmoothedGeometry) => void) => Promise<PreparedGeometry>): Promise<void> {
+  async prepare(
+    smoothing: SmoothingSetting,
+    run: (unsmoothed: (geometry: UnsmoothedGeometry) => void) => Promise<PreparedGeometry>,
+  ): Promise<void> {
     let settle = (): void => undefined;
     const incoming = new Promise<void>((resolve) => (settle = resolve));
     this.incoming = incoming;
     try {
-      this.show(await run((geometry) => this.show(geometry, null)), sigma);
+      this.show(await run((geometry) => this.show(geometry, null)), smoothing);
     } finally {
       if (this.incoming === incoming) this.incoming = null;
       settle();
@@ -135,10 +139,12 @@ export class MeshResources {
     return this.shownEntry(slotOf(request))?.value ?? null;
   }
 
-  /** The smoothed normals a side shows now, with their sigma. */
-  smoothedNormals(side: CompareSide): { sigma: number; normals: Float32Array } | null {
+  /** The smoothed normals a side shows now, with their widths. */
+  smoothedNormals(side: CompareSide): { smoothing: SmoothingSetting; normals: Float32Array } | null {
     const entry = this.shownEntry(`smoothedNormal:${side}`);
-    return entry?.value ? { sigma: entry.params[0] as number, normals: entry.value } : null;
+    if (!entry?.value) return null;
+    const [sigma, detailSigma] = entry.params as [number, number];
+    return { smoothing: { sigma, detailSigma }, normals: entry.value };
   }
 
   /** Exaggerated shading's normals a side shows now, one array per scale, with their parameters. */
@@ -156,13 +162,13 @@ export class MeshResources {
   }
 
   /**
-   * Asks for the smoothing each side's sigma needs. The left side gets a buffer of its own
-   * only while it is compared, reads smoothed normals, and its sigma differs (`leftSigma`).
+   * Asks for the smoothing each side's widths need. The left side gets a buffer of its own
+   * only while it is compared, reads smoothed normals, and its widths differ (`left`).
    */
-  askSmoothing(sigma: number, leftSigma: number | null): void {
-    if (leftSigma === null) this.releaseLeftSmoothing();
-    this.current({ kind: 'smoothedNormal', side: 'right', sigma });
-    if (leftSigma !== null) this.current({ kind: 'smoothedNormal', side: 'left', sigma: leftSigma });
+  askSmoothing(smoothing: SmoothingSetting, left: SmoothingSetting | null): void {
+    if (left === null) this.releaseLeftSmoothing();
+    this.current({ kind: 'smoothedNormal', side: 'right', smoothing });
+    if (left !== null) this.current({ kind: 'smoothedNormal', side: 'left', smoothing: left });
   }
 
   /** The left side no longer shows smoothed normals of its own. */
@@ -171,11 +177,11 @@ export class MeshResources {
     this.previous.delete('smoothedNormal:left');
   }
 
-  /** The pixel probe's n_s of the left side's sigma, shown by the left side until it is released. */
-  lendLeftSmoothing(sigma: number, normals: Float32Array): void {
+  /** The pixel probe's n_s of the left side's widths, shown by the left side until it is released. */
+  lendLeftSmoothing(smoothing: SmoothingSetting, normals: Float32Array): void {
     this.lendSlot('smoothedNormal:left', {
       generation: this.generation,
-      params: [sigma],
+      params: [smoothing.sigma, smoothing.detailSigma],
       value: normals,
       promise: Promise.resolve(normals),
     });
@@ -232,7 +238,7 @@ export class MeshResources {
   }
 
   /** A prepared mesh; a new one (other positions) gets a new BufferGeometry and forgets every attribute. */
-  private show(prepared: UnsmoothedGeometry | PreparedGeometry, sigma: number | null): void {
+  private show(prepared: UnsmoothedGeometry | PreparedGeometry, smoothing: SmoothingSetting | null): void {
     if (this.shown?.positions !== prepared.positions) {
       this.mesh.geometry.dispose();
       this.mesh.geometry = new THREE.BufferGeometry(); // attach() fills it
@@ -246,11 +252,11 @@ export class MeshResources {
     // smoothing asked of the mesh before is asked again once it is needed
     for (const side of ['right', 'left'])
       if (this.slots.get(`smoothedNormal:${side}`)?.value === null) this.slots.delete(`smoothedNormal:${side}`);
-    if (sigma !== null && 'smoothedNormals' in prepared) {
+    if (smoothing !== null && 'smoothedNormals' in prepared) {
       const normals = prepared.smoothedNormals;
       this.lendSlot('smoothedNormal:right', {
         generation: this.generation,
-        params: [sigma],
+        params: [smoothing.sigma, smoothing.detailSigma],
         value: normals,
         promise: Promise.resolve(normals),
       });
@@ -287,7 +293,7 @@ export class MeshResources {
   private paramsOf(request: MeshAttributeRequest): unknown[] {
     switch (request.kind) {
       case 'smoothedNormal':
-        return [request.sigma];
+        return [request.smoothing.sigma, request.smoothing.detailSigma];
       case 'shadingCurvature':
         return [this.shown?.shadingNormals];
       case 'smoothedCurvature':
@@ -352,7 +358,7 @@ export class MeshResources {
   }
 
   private async compute(request: MeshAttributeRequest): Promise<Float32Array> {
-    if (request.kind === 'smoothedNormal') return this.worker.smooth(request.sigma, request.side);
+    if (request.kind === 'smoothedNormal') return this.worker.smooth(request.smoothing, request.side);
     if (request.kind === 'scaleNormals') {
       const sigmas = exaggeratedShadingSigmas(request.sigma0, request.count);
       const { normals, milliseconds } = await this.worker.scaleNormals(sigmas, request.side);

@@ -33,6 +33,7 @@ import type { MessageTopic } from './messageTopic.ts';
 import type { ProbeReading } from './probeReading.ts';
 import { takeEarlyWorker } from './earlyStart.ts';
 import { watchEarlyPress } from './earlyPress.ts';
+import type { LegacyLinkConversion } from './legacyLink.ts';
 
 const FIELD_OF_VIEW_DEGREES = 35;
 
@@ -76,6 +77,7 @@ export class ShadingApp {
   private readonly preparation = new MeshPreparation(this.worker, this.meshes, () => this.settings, {
     ...this.relay,
     ended: () => this.applyAll(),
+    converted: (patch) => void this.set(patch),
   });
   private readonly view: ViewRenderer;
   private readonly context: ContextKeeper;
@@ -200,6 +202,11 @@ export class ShadingApp {
     await this.ready();
   }
 
+  /** Opens a v=1 link: its widths in edge lengths become settings once its model is shown. */
+  convertLegacyLink(conversion: Promise<LegacyLinkConversion>): void {
+    this.preparation.legacyLink = conversion;
+  }
+
   /** Shows the settings' built-in model again, in place of a loaded file. */
   async showBuiltinModel(): Promise<void> {
     this.work.track(this.preparation.builtin());
@@ -299,11 +306,7 @@ export class ShadingApp {
     return this.stillFrame.shown;
   }
 
-  /**
-   * Frees everything the viewer made: its GPU objects (geometry, programs, passes, targets),
-   * the geometry Worker, the controls and the observers. Nothing is drawn after; pending
-   * ready() promises resolve. The canvas stays the caller's.
-   */
+  /** Frees all the viewer made (GPU objects, Worker, controls, observers); pending ready()s resolve. The canvas stays. */
   dispose(): void {
     this.frames.stop();
     this.stillFrame.dispose();
@@ -318,11 +321,7 @@ export class ShadingApp {
     this.renderer.dispose();
   }
 
-  /**
-   * The view as drawn now (comparison included) at `scale` x the canvas's CSS size
-   * (captureDrawing); with `patch`, as those settings would draw it, which stay unchanged
-   * (ViewReadback.captureWith: a figure's cells).
-   */
+  /** The view as drawn now at `scale` x the CSS size; with `patch`, as those settings would draw it (a figure's cells). */
   captureImage(scale: number, patch?: Partial<Settings>): Promise<CapturedImage> {
     return this.readbacks().then((readback) => (patch ? readback.captureWith(patch, scale) : readback.capture(scale)));
   }

@@ -10,6 +10,7 @@ import { sideSettings, type CompareSide } from '../settings/compareSides.ts';
 import { plainCounterpart } from '../settings/modes.ts';
 import { shaderVariant, type Measurement, type ShaderVariant, type VariantOptions } from '../render/shaderVariant.ts';
 import type { MeshResources } from './MeshResources.ts';
+import { sameSmoothing, smoothingOf } from '../settings/smoothing.ts';
 
 export class VariantChooser {
   constructor(
@@ -28,12 +29,12 @@ export class VariantChooser {
   shown(settings: Settings): { variant: ShaderVariant; compareVariant: ShaderVariant | null } {
     const variant = this.now(settings);
     if (settings.compare === 'off') {
-      this.meshes.askSmoothing(settings.sigma, null);
+      this.meshes.askSmoothing(smoothingOf(settings), null);
       return { variant, compareVariant: null };
     }
     const left = sideSettings(settings, 'left');
-    const leftNeedsOwn = shaderVariant(left).needsSmoothedNormal && left.sigma !== settings.sigma;
-    this.meshes.askSmoothing(settings.sigma, leftNeedsOwn ? left.sigma : null);
+    const leftNeedsOwn = shaderVariant(left).needsSmoothedNormal && !sameSmoothing(left, settings);
+    this.meshes.askSmoothing(smoothingOf(settings), leftNeedsOwn ? smoothingOf(left) : null);
     const compareVariant = this.now(left, undefined, {
       leftSmoothedNormal: leftNeedsOwn && this.meshes.smoothedNormals('left') !== null,
       leftSide: true,

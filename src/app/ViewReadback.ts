@@ -22,6 +22,7 @@ import { SupersededError } from '../workers/GeometryWorkerClient.ts';
 import type { MeshResources } from './MeshResources.ts';
 import type { VariantChooser } from './VariantChooser.ts';
 import { probeReadingFrom, type ProbeReading } from './probeReading.ts';
+import { sameSmoothing, smoothingOf } from '../settings/smoothing.ts';
 
 /** What a read-back asks of the app. */
 export interface ReadbackHost {
@@ -160,12 +161,20 @@ export class ViewReadback {
     if (!(x >= 0 && x < css.x && y >= 0 && y < css.y) || !this.meshes.info || this.context.lost) return null;
     const sideAt = () =>
       this.view.sideViews(this.host.settings()).find((v) => x >= v.x0 && x < v.x1) ?? this.view.sideViews(this.host.settings())[0];
-    const leftSigma = sideSettings(this.host.settings(), 'left').sigma;
-    if (sideAt().side === 'left' && leftSigma !== this.host.settings().sigma && this.meshes.smoothedNormals('left')?.sigma !== leftSigma) {
-      // A plain left side has no buffer of its own, but its n_s is still that of its sigma.
+    const leftSmoothing = smoothingOf(sideSettings(this.host.settings(), 'left'));
+    const leftShown = this.meshes.smoothedNormals('left')?.smoothing;
+    if (
+      sideAt().side === 'left' &&
+      !sameSmoothing(leftSmoothing, this.host.settings()) &&
+      !(leftShown && sameSmoothing(leftShown, leftSmoothing))
+    ) {
+      // A plain left side has no buffer of its own, but its n_s is still that of its widths.
       // The probe's own channel never cancels the left side's smoothing.
       try {
-        this.meshes.lendLeftSmoothing(leftSigma, await this.meshes.ensure({ kind: 'smoothedNormal', side: 'probe', sigma: leftSigma }));
+        this.meshes.lendLeftSmoothing(
+          leftSmoothing,
+          await this.meshes.ensure({ kind: 'smoothedNormal', side: 'probe', smoothing: leftSmoothing }),
+        );
       } catch (error) {
         if (error instanceof SupersededError) return null;
         throw error;
@@ -174,8 +183,9 @@ export class ViewReadback {
     const optionsAt = () => {
       const side = sideAt().side;
       const settings = sideSettings(this.host.settings(), side);
+      const shown = this.meshes.smoothedNormals('left')?.smoothing;
       const ownSmoothing =
-        side === 'left' && settings.sigma !== this.host.settings().sigma && this.meshes.smoothedNormals('left')?.sigma === settings.sigma;
+        side === 'left' && !sameSmoothing(settings, this.host.settings()) && shown !== undefined && sameSmoothing(shown, settings);
       return { settings, options: { leftSmoothedNormal: ownSmoothing, leftSide: side === 'left' } };
     };
     // the probe reads n_s, K(n) and K(n_s) even where the mode does not draw them

@@ -10,6 +10,7 @@ import type { ModelId, Settings } from '../settings/Settings.ts';
 import { shaderVariant } from '../render/shaderVariant.ts';
 import type { CreaseSetting } from '../geometry/creaseChoice.ts';
 import type { PreparedGeometry, UnsmoothedGeometry } from '../workers/geometryProtocol.ts';
+import type { SmoothingSetting } from '../settings/smoothing.ts';
 
 interface Listeners {
   progress: (stage: string, fraction: number) => void;
@@ -26,8 +27,17 @@ interface EarlyPreparation {
 
 let earlyWorker: GeometryWorkerClient | null = null;
 let early: EarlyPreparation | null = null;
-const keyOf = (model: ModelId, tessellation: number, sigma: number, creases: CreaseSetting, curvatures: Curvatures) =>
-  JSON.stringify([model, tessellation, sigma, creases.mode, creases.angleDegrees, curvatures.shading, curvatures.smoothed]);
+const keyOf = (model: ModelId, tessellation: number, smoothing: SmoothingSetting, creases: CreaseSetting, curvatures: Curvatures) =>
+  JSON.stringify([
+    model,
+    tessellation,
+    smoothing.sigma,
+    smoothing.detailSigma,
+    creases.mode,
+    creases.angleDegrees,
+    curvatures.shading,
+    curvatures.smoothed,
+  ]);
 
 /**
  * The curvatures the Worker computes right after preparing a mesh for these settings: K(n)
@@ -42,13 +52,13 @@ export function curvaturesFor(settings: Settings): Curvatures {
 export function startGeometryEarly(
   model: ModelId,
   tessellation: number,
-  sigma: number,
+  smoothing: SmoothingSetting,
   creases: CreaseSetting,
   curvatures: Curvatures,
 ): void {
   earlyWorker = new GeometryWorkerClient();
   const preparation: EarlyPreparation = {
-    key: keyOf(model, tessellation, sigma, creases, curvatures),
+    key: keyOf(model, tessellation, smoothing, creases, curvatures),
     prepared: null!,
     lastProgress: null,
     unsmoothed: null,
@@ -57,7 +67,7 @@ export function startGeometryEarly(
   preparation.prepared = earlyWorker.prepareBuiltin(
     model,
     tessellation,
-    sigma,
+    smoothing,
     creases,
     (stage, fraction) => {
       preparation.lastProgress = [stage, fraction];
@@ -87,14 +97,14 @@ export function takeEarlyWorker(): GeometryWorkerClient | null {
 export function takeEarlyPreparation(
   model: ModelId,
   tessellation: number,
-  sigma: number,
+  smoothing: SmoothingSetting,
   creases: CreaseSetting,
   curvatures: Curvatures,
   listeners: Listeners,
 ): Promise<PreparedGeometry> | null {
   const preparation = early;
   early = null;
-  if (!preparation || preparation.key !== keyOf(model, tessellation, sigma, creases, curvatures)) return null;
+  if (!preparation || preparation.key !== keyOf(model, tessellation, smoothing, creases, curvatures)) return null;
   preparation.listeners = listeners;
   if (preparation.lastProgress) listeners.progress(...preparation.lastProgress);
   if (preparation.unsmoothed) listeners.unsmoothed(preparation.unsmoothed);

@@ -109,7 +109,7 @@ const need = () => {
 
 /** The floor draws the mesh the Worker prepares (same weld), placed as the app places it. */
 function useFloorMesh(mesh: IndexedMesh): void {
-  const prepared = prepareMesh(mesh.positions, mesh.indices, 0);
+  const prepared = prepareMesh(mesh.positions, mesh.indices, { sigma: 0, detailSigma: 0 });
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute('position', new THREE.BufferAttribute(prepared.positions, 3));
   geometry.setIndex(new THREE.BufferAttribute(prepared.indices, 1));

@@ -1,18 +1,19 @@
 /**
  * The normals of exaggerated shading (Rusinkiewicz, Burns & DeCarlo 2006) at several
- * scales: n_i is the normal field smoothed with the app's surface Gaussian (the diffusion
- * of smoothedNormals.ts) of sigma_i = 2^i sigma_0 edge lengths, i = 0 .. count - 1.
+ * scales: n_i is the normal field smoothed with the app's surface Gaussian
+ * (surfaceGaussian.ts) of sigma_i = 2^i sigma_0, i = 0 .. count - 1.
  *
- * The scales come from one diffusion run: the variances of successive diffusions add, so
- * scale i + 1 continues from scale i's unnormalised vectors with 2 (sigma_{i+1}^2 - sigma_i^2)
- * more steps; the whole costs what the coarsest scale alone costs (2 sigma_{count-1}^2 steps).
+ * The scales come from one run: Gaussians compose with their variances added, so scale
+ * i + 1 continues from scale i's unnormalised vectors with a Gaussian of
+ * sqrt(sigma_{i+1}^2 - sigma_i^2); the whole costs about what the coarsest scale alone costs.
  * Each scale is normalised into its own copy; a sum that cancels falls back to the one-ring
  * normal (as computeSmoothedNormals does), so every result is unit length and finite.
  */
 import type { IndexedMesh } from './IndexedMesh.ts';
-import { buildVertexAdjacency, type VertexAdjacency } from './vertexAdjacency.ts';
+import { buildVertexAdjacency } from './vertexAdjacency.ts';
 import { computeOneRingNormals } from './vertexNormals.ts';
-import { diffuseVertexValues, diffusionStepsForSigma } from './diffuseVertexValues.ts';
+import { applySurfaceGaussian, surfaceGaussianOperator, type SurfaceGaussianOperator } from './surfaceGaussian.ts';
+import { normaliseOrFallBack } from './smoothedNormals.ts';
 
 /** sigma_i = 2^i sigma_0, i = 0 .. count - 1. */
 export function exaggeratedShadingSigmas(sigma0: number, count: number): number[] {
@@ -20,13 +21,13 @@ export function exaggeratedShadingSigmas(sigma0: number, count: number): number[
 }
 
 export interface MultiScaleOptions {
-  adjacency?: VertexAdjacency;
+  operator?: SurfaceGaussianOperator;
   oneRingNormals?: Float32Array;
-  /** Fraction of the diffusion steps done. */
+  /** Fraction done. */
   onProgress?: (fraction: number) => void;
 }
 
-/** One Float32Array of count x 3V values: scale i's unit normals at [3 V i, 3 V (i + 1)). */
+/** One Float32Array of count x 3V values: scale i's unit normals at [3 V i, 3 V (i + 1)); sigmas in model units. */
 export function computeMultiScaleNormals(mesh: IndexedMesh, sigmas: readonly number[], options: MultiScaleOptions = {}): Float32Array {
   for (let i = 0; i < sigmas.length; i++) {
     const sigma = sigmas[i];
@@ -34,35 +35,30 @@ export function computeMultiScaleNormals(mesh: IndexedMesh, sigmas: readonly num
       throw new RangeError(`computeMultiScaleNormals: sigmas must be finite, >= 0 and increasing, got ${sigmas.join(', ')}`);
   }
   const oneRing = options.oneRingNormals ?? computeOneRingNormals(mesh);
-  const adjacency = options.adjacency ?? buildVertexAdjacency(mesh);
+  const operator = options.operator ?? surfaceGaussianOperator(mesh.positions, buildVertexAdjacency(mesh));
   const size = oneRing.length;
   const result = new Float32Array(size * sigmas.length);
-  const totalSteps = sigmas.length > 0 ? diffusionStepsForSigma(sigmas[sigmas.length - 1]) : 0;
+  const last = sigmas.length > 0 ? sigmas[sigmas.length - 1] : 0;
   let state = oneRing;
-  let stepsDone = 0;
+  let reached = 0;
   sigmas.forEach((sigma, i) => {
-    const steps = diffusionStepsForSigma(sigma) - stepsDone;
-    if (steps > 0) {
-      const before = stepsDone;
-      state = diffuseVertexValues(state, adjacency, steps, (fraction) =>
-        options.onProgress?.(totalSteps > 0 ? (before + fraction * steps) / totalSteps : 1),
+    if (sigma > reached) {
+      const before = reached;
+      const step = Math.sqrt(sigma * sigma - reached * reached);
+      // progress in variance, which the cost follows roughly
+      state = applySurfaceGaussian(
+        state,
+        operator,
+        step,
+        (fraction) => options.onProgress?.((before * before + fraction * step * step) / (last * last)),
+        state !== oneRing,
       );
-      stepsDone += steps;
+      reached = sigma;
     }
-    normaliseInto(state, oneRing, result.subarray(i * size, (i + 1) * size));
+    const target = result.subarray(i * size, (i + 1) * size);
+    target.set(state);
+    normaliseOrFallBack(target, oneRing);
   });
   options.onProgress?.(1);
   return result;
-}
-
-function normaliseInto(values: Float32Array, fallback: Float32Array, target: Float32Array): void {
-  for (let v = 0; v < values.length; v += 3) {
-    const [x, y, z] = [values[v], values[v + 1], values[v + 2]];
-    const length = Math.sqrt(x * x + y * y + z * z);
-    const source = length > 1e-6 ? values : fallback;
-    const scale = length > 1e-6 ? 1 / length : 1;
-    target[v] = source[v] * scale;
-    target[v + 1] = source[v + 1] * scale;
-    target[v + 2] = source[v + 2] * scale;
-  }
 }

@@ -3,17 +3,18 @@
  * weld → split creases → shading normals n → smoothed normals n_s → metrics. Positions are not recentred:
  * the app frames the model with `center` and `radius`.
  *
- * The one-ring adjacency (which walks the mesh's index) and one-ring normals are cached per prepared mesh (keyed on its
- * index array) so that recomputeSmoothedNormals, called while the user drags sigma, only
- * redoes the diffusion. A PreparedMesh that crossed a Worker boundary is a copy without a
- * cache entry; the first recompute then rebuilds both.
+ * The surface Gaussian's operator (which walks the mesh's index), the one-ring normals and n
+ * are cached per prepared mesh (keyed on its index array) so that recomputeSmoothedNormals,
+ * called while the user drags sigma, only redoes the smoothing. A PreparedMesh that crossed a
+ * Worker boundary is a copy without a cache entry; the first recompute then rebuilds them.
  */
 
 import type { IndexedMesh } from './IndexedMesh.ts';
 import { weldVertices } from './weldVertices.ts';
 import { computeOneRingNormals, computeShadingNormals } from './vertexNormals.ts';
 import { buildVertexAdjacency, type VertexAdjacency } from './vertexAdjacency.ts';
-import { computeSmoothedNormals } from './smoothedNormals.ts';
+import { computeSmoothedNormals, type SmoothingWidths } from './smoothedNormals.ts';
+import { surfaceGaussianOperator, type SurfaceGaussianOperator } from './surfaceGaussian.ts';
 import { meanEdgeLength, modelCenter, modelRadius } from './meshMetrics.ts';
 import { splitCreases } from './splitCreases.ts';
 import { chooseCreaseAngle, type CreaseSetting } from './creaseChoice.ts';
@@ -42,10 +43,27 @@ export interface PreparedMesh {
 /** A prepared mesh before its smoothed normals: enough for a plain frame. */
 export type UnsmoothedMesh = Omit<PreparedMesh, 'smoothedNormals'>;
 
+/**
+ * The smoothing widths as the settings give them: per cent of the model radius, so that the
+ * enhancement is a property of the shape, not of its triangulation (issue 24).
+ */
+export interface SmoothingSetting {
+  sigma: number;
+  detailSigma: number;
+}
+
+/** The widths in model units, for a mesh of this radius. */
+export function smoothingWidths(setting: SmoothingSetting, radius: number): SmoothingWidths {
+  return { sigma: (setting.sigma / 100) * radius, detailSigma: (setting.detailSigma / 100) * radius };
+}
+
 interface SmoothingInputs {
+  /** The mesh's positions when these were made (compared by identity). */
   positions: Float32Array;
-  adjacency: VertexAdjacency;
+  operator: SurfaceGaussianOperator;
   oneRingNormals: Float32Array;
+  /** n, for the detail floor. */
+  shadingNormals: Float32Array;
 }
 
 // Shares of the overall progress bar, roughly proportional to run time. The smoothing
@@ -57,7 +75,7 @@ const smoothingCache = new WeakMap<Uint32Array, SmoothingInputs>();
 
 /**
  * @param indices triangle index triples, or null for a non-indexed triangle soup.
- * @param sigmaInEdgeLengths width of the normal smoothing, in mean edge lengths.
+ * @param smoothing the widths of the normal smoothing, in per cent of the model radius.
  * @param onProgress fraction in [0, 1] of the whole pipeline, and the current stage name.
  * @param creases which edges are hard (creaseChoice.ts); their vertices are split after
  *   welding, so that neither n nor n_s is averaged across them.
@@ -74,7 +92,7 @@ const smoothingCache = new WeakMap<Uint32Array, SmoothingInputs>();
 export function prepareMesh(
   positions: Float32Array,
   indices: Uint32Array | null,
-  sigmaInEdgeLengths: number,
+  smoothing: SmoothingSetting,
   onProgress?: (fraction: number, stage: string) => void,
   creases: CreaseSetting = NO_CREASES,
   onUnsmoothed?: (mesh: UnsmoothedMesh) => void,
@@ -118,7 +136,10 @@ export function prepareMesh(
     adjacency = buildVertexAdjacency(mesh);
   }
   const oneRingNormals = computeOneRingNormals(mesh);
-  const keptIndices = keepSmoothingInputs ? mesh.indices.slice() : null;
+  // what the smoothing reads after the Worker gave the mesh's arrays away (a small mesh's)
+  const kept = keepSmoothingInputs
+    ? { indices: mesh.indices.slice(), positions: mesh.positions.slice(), shadingNormals: shadingNormals.slice() }
+    : null;
   const unsmoothed: UnsmoothedMesh = {
     positions: mesh.positions,
     indices: mesh.indices,
@@ -132,20 +153,26 @@ export function prepareMesh(
     creaseEdgeCount: split.creaseEdgeCount,
   };
   onUnsmoothed?.(unsmoothed);
-  if (keptIndices) {
+  if (kept) {
     onProgress?.(0.4, 'adjacency');
-    adjacency = buildVertexAdjacency({ positions: mesh.positions, indices: keptIndices }, unsmoothed.vertexCount);
-    smoothingCache.set(mesh.indices, { positions: mesh.positions, adjacency, oneRingNormals });
+    adjacency = buildVertexAdjacency({ positions: kept.positions, indices: kept.indices }, unsmoothed.vertexCount);
+  }
+  const operator = surfaceGaussianOperator(kept ? kept.positions : mesh.positions, adjacency!);
+  if (kept) {
+    releaseBuffers(kept.positions); // the operator holds what it read of them
+    smoothingCache.set(mesh.indices, { positions: mesh.positions, operator, oneRingNormals, shadingNormals: kept.shadingNormals });
   }
 
   onProgress?.(SMOOTHING_START, 'smoothed normals');
-  const smoothedNormals = computeSmoothedNormals(mesh, sigmaInEdgeLengths, {
-    adjacency: adjacency!,
+  const smoothedNormals = computeSmoothedNormals(mesh, smoothingWidths(smoothing, unsmoothed.radius), {
+    operator,
     oneRingNormals,
+    shadingNormals: kept ? kept.shadingNormals : shadingNormals,
     onProgress: (fraction) => onProgress?.(SMOOTHING_START * (1 - fraction) + SMOOTHING_END * fraction, 'smoothed normals'),
     ...(keepSmoothingInputs ? {} : { consumeOneRingNormals: { fallbackNormals: shadingNormals } }),
   });
-  if (!keepSmoothingInputs) releaseBuffers(adjacency!.degree, adjacency!.added, adjacency!.repeated); // its indices are the mesh's
+  // its indices are the mesh's
+  if (!keepSmoothingInputs) releaseBuffers(adjacency!.degree, adjacency!.added, adjacency!.repeated, operator.neighbourWeight);
 
   const prepared: PreparedMesh = { ...unsmoothed, smoothedNormals };
   onProgress?.(1, 'done');
@@ -161,7 +188,7 @@ function hasNonZeroArea(mesh: IndexedMesh): boolean {
 
 /** Whether a new sigma can be smoothed without the mesh's arrays (its adjacency and one-ring normals are kept). */
 export function holdsSmoothingInputs(prepared: PreparedMesh): boolean {
-  return (smoothingCache.get(prepared.indices)?.adjacency.indices.length ?? 0) > 0; // a detached index reads as empty
+  return (smoothingCache.get(prepared.indices)?.operator.adjacency.indices.length ?? 0) > 0; // a detached index reads as empty
 }
 
 /** False once the mesh's arrays were transferred away (a detached array reads as empty). */
@@ -182,36 +209,44 @@ export function restoreMeshArrays(prepared: PreparedMesh, arrays: Pick<PreparedM
   prepared.shadingNormals = arrays.shadingNormals;
   if (cached) {
     // an adjacency rebuilt from the given-away arrays walked their index: now the copy's
-    const adjacency = cached.adjacency.indices.length > 0 ? cached.adjacency : { ...cached.adjacency, indices: prepared.indices };
-    smoothingCache.set(prepared.indices, { ...cached, positions: prepared.positions, adjacency });
+    const { adjacency } = cached.operator;
+    const operator =
+      adjacency.indices.length > 0 ? cached.operator : { ...cached.operator, adjacency: { ...adjacency, indices: prepared.indices } };
+    const shadingNormals = cached.shadingNormals.length > 0 ? cached.shadingNormals : prepared.shadingNormals;
+    smoothingCache.set(prepared.indices, { ...cached, positions: prepared.positions, operator, shadingNormals });
   }
 }
 
-/** New smoothed normals for another sigma, reusing the welded mesh (and cached adjacency). */
-export function recomputeSmoothedNormals(prepared: PreparedMesh, sigma: number): Float32Array {
+/** The cached smoothing inputs of a prepared mesh, rebuilt from its arrays when missing. */
+function smoothingInputs(prepared: PreparedMesh): SmoothingInputs {
   let inputs = smoothingCache.get(prepared.indices);
-  if (inputs === undefined || inputs.positions !== prepared.positions || inputs.adjacency.indices.length === 0) {
+  if (inputs === undefined || inputs.positions !== prepared.positions || inputs.operator.adjacency.indices.length === 0) {
     const mesh: IndexedMesh = { positions: prepared.positions, indices: prepared.indices };
     inputs = {
       positions: prepared.positions,
-      adjacency: buildVertexAdjacency(mesh),
+      operator: surfaceGaussianOperator(prepared.positions, buildVertexAdjacency(mesh)),
       oneRingNormals: computeOneRingNormals(mesh),
+      shadingNormals: prepared.shadingNormals,
     };
     smoothingCache.set(prepared.indices, inputs);
   }
-  return computeSmoothedNormals(prepared, sigma, {
-    adjacency: inputs.adjacency,
-    oneRingNormals: inputs.oneRingNormals,
-  });
+  return inputs;
+}
+
+/** New smoothed normals for other widths, reusing the welded mesh (and cached operator). */
+export function recomputeSmoothedNormals(prepared: PreparedMesh, smoothing: SmoothingSetting): Float32Array {
+  const { operator, oneRingNormals, shadingNormals } = smoothingInputs(prepared);
+  return computeSmoothedNormals(prepared, smoothingWidths(smoothing, prepared.radius), { operator, oneRingNormals, shadingNormals });
 }
 
 /**
- * Exaggerated shading's normals at `sigmas` (computeMultiScaleNormals), reusing the cached
- * adjacency. Its code loads on first use: the default scene has none (issue 14).
+ * Exaggerated shading's normals at `sigmas` (per cent of the model radius;
+ * computeMultiScaleNormals), reusing the cached operator. Its code loads on first use: the
+ * default scene has none (issue 14).
  */
 export async function recomputeMultiScaleNormals(prepared: PreparedMesh, sigmas: readonly number[]): Promise<Float32Array> {
   const { computeMultiScaleNormals } = await import('./multiScaleNormals.ts');
-  recomputeSmoothedNormals(prepared, 0); // fills the cache (sigma 0 is a copy of the one-ring normals)
-  const inputs = smoothingCache.get(prepared.indices)!;
-  return computeMultiScaleNormals(prepared, sigmas, { adjacency: inputs.adjacency, oneRingNormals: inputs.oneRingNormals });
+  const { operator, oneRingNormals } = smoothingInputs(prepared);
+  const lengths = sigmas.map((sigma) => (sigma / 100) * prepared.radius);
+  return computeMultiScaleNormals(prepared, lengths, { operator, oneRingNormals });
 }

@@ -1,68 +1,102 @@
 /**
  * The smoothed normal n_s of the paper's Eq. 5: the normal field convolved with a Gaussian
- * of width sigma measured on the surface, sigma in units of the mesh's mean edge length.
- *
- * The surface Gaussian is realised as heat diffusion (see diffuseVertexValues.ts):
- *   x⁰_i     = one-ring normal of vertex i (normalize(sum of unit face normals))
- *   x^{s+1}_i = (1 - t_s) x^s_i + t_s · mean_{j in N(i)} x^s_j
- *   n_s,i    = normalize(x^K_i)
- * with K = 2·sigma² steps in total (floor(K) steps with t = 1, one with t = frac(K)):
- * one full step on a regular triangulation has per-axis variance e²/2, and variances add,
- * so K steps give variance sigma²·e². The vectors stay unnormalised during the iteration
- * (a linear filter, like a convolution) and are normalised once at the end.
+ * of width sigma on the surface, sigma in model units (surfaceGaussian.ts):
+ *   n_s = normalize(G_sigma * x),  x = the one-ring normals (normalize(sum of unit face normals)).
  * sigma = 0 returns the one-ring normals exactly, the seed student's smoothed normal.
- * A sum that cancels to (near) zero falls back to the one-ring normal of that vertex, so
- * the result is always unit length and never NaN.
+ *
+ * The detail floor (issue 24): unsharp masking amplifies everything finer than sigma, a
+ * scan's noise included. With detailSigma > 0 the mask becomes the band n_d - n_s, where
+ * n_d = normalize(G_detailSigma * n) is n with the finest detail smoothed away. The app's
+ * shader forms the mask as n - (its smoothed normal), so the smoothed normal handed on is
+ *   normalize(n - n_d + n_s),
+ * whose mask n - that is n_d - n_s up to the normalisation; every consumer of n_s (the
+ * shaders, the vertex curvature K(n_s), the probe) then takes the band without knowing it.
+ * A sum that cancels to (near) zero falls back (to the one-ring normal, or n_s), so the
+ * result is always unit length and never NaN.
  */
 
 import type { IndexedMesh } from './IndexedMesh.ts';
 import { buildVertexAdjacency, type VertexAdjacency } from './vertexAdjacency.ts';
-import { computeOneRingNormals } from './vertexNormals.ts';
-import { diffuseVertexValues, diffusionStepsForSigma } from './diffuseVertexValues.ts';
+import { computeOneRingNormals, computeShadingNormals } from './vertexNormals.ts';
+import { applySurfaceGaussian, surfaceGaussianOperator, type SurfaceGaussianOperator } from './surfaceGaussian.ts';
+import { releaseBuffers } from './releaseBuffers.ts';
+
+/** The two Gaussian widths of the enhancement, in model units (lengths). */
+export interface SmoothingWidths {
+  sigma: number;
+  /** The detail floor sigma_0: 0 leaves the mask n - n_s as the paper has it. */
+  detailSigma: number;
+}
 
 export interface SmoothedNormalOptions {
   /** Reuse a one-ring adjacency already built for this mesh. */
   adjacency?: VertexAdjacency;
+  /** Reuse the surface Gaussian's operator of this mesh. */
+  operator?: SurfaceGaussianOperator;
   /** Reuse computeOneRingNormals(mesh) already computed for this mesh. */
   oneRingNormals?: Float32Array;
-  /** Called after each diffusion step with the fraction done (ends with 1). */
+  /** Reuse computeShadingNormals(mesh) (only read with a detail floor). */
+  shadingNormals?: Float32Array;
+  /** Called with the fraction done (ends with 1). */
   onProgress?: (fraction: number) => void;
   /**
-   * The diffusion may overwrite `oneRingNormals` (one array fewer); a vertex whose sum
+   * The smoothing may overwrite `oneRingNormals` (one array fewer); a vertex whose sum
    * cancels then falls back to its normal in `fallbackNormals` instead of its one-ring normal.
    */
   consumeOneRingNormals?: { fallbackNormals: Float32Array };
 }
 
-export function computeSmoothedNormals(mesh: IndexedMesh, sigmaInEdgeLengths: number, options: SmoothedNormalOptions = {}): Float32Array {
-  if (!(sigmaInEdgeLengths >= 0) || !Number.isFinite(sigmaInEdgeLengths)) {
-    throw new RangeError(`computeSmoothedNormals: sigma must be a finite number >= 0, got ${sigmaInEdgeLengths}`);
-  }
+export function computeSmoothedNormals(mesh: IndexedMesh, widths: SmoothingWidths, options: SmoothedNormalOptions = {}): Float32Array {
+  for (const [name, width] of Object.entries(widths))
+    if (!(width >= 0) || !Number.isFinite(width))
+      throw new RangeError(`computeSmoothedNormals: ${name} must be a finite number >= 0, got ${width}`);
   const oneRingNormals = options.oneRingNormals ?? computeOneRingNormals(mesh);
   const consumed = options.consumeOneRingNormals;
-  const steps = diffusionStepsForSigma(sigmaInEdgeLengths);
-  if (steps === 0) {
+  if (widths.sigma === 0 && widths.detailSigma === 0) {
     options.onProgress?.(1);
     return consumed ? oneRingNormals : oneRingNormals.slice();
   }
-  const adjacency = options.adjacency ?? buildVertexAdjacency(mesh);
-  const diffused = diffuseVertexValues(oneRingNormals, adjacency, steps, options.onProgress, consumed !== undefined);
-  const fallback = consumed ? consumed.fallbackNormals : oneRingNormals;
+  const operator = options.operator ?? surfaceGaussianOperator(mesh.positions, options.adjacency ?? buildVertexAdjacency(mesh));
+  const detail = widths.detailSigma > 0;
+  // the detail floor's smoothing is narrow and cheap: a tenth of the bar
+  const share = detail ? 0.9 : 1;
+  const smoothed = applySurfaceGaussian(
+    oneRingNormals,
+    operator,
+    widths.sigma,
+    (f) => options.onProgress?.(share * f),
+    consumed !== undefined,
+  );
+  normaliseOrFallBack(smoothed, consumed ? consumed.fallbackNormals : oneRingNormals);
+  if (!detail) return smoothed;
 
-  for (let v = 0; v < diffused.length; v += 3) {
-    const x = diffused[v],
-      y = diffused[v + 1],
-      z = diffused[v + 2];
+  const shadingNormals = options.shadingNormals ?? computeShadingNormals(mesh);
+  const detailSmoothed = applySurfaceGaussian(shadingNormals, operator, widths.detailSigma, (f) =>
+    options.onProgress?.(share + (1 - share) * f),
+  );
+  normaliseOrFallBack(detailSmoothed, shadingNormals);
+  for (let i = 0; i < smoothed.length; i++) detailSmoothed[i] = shadingNormals[i] - detailSmoothed[i] + smoothed[i];
+  normaliseOrFallBack(detailSmoothed, smoothed);
+  smoothed.set(detailSmoothed);
+  releaseBuffers(detailSmoothed);
+  return smoothed;
+}
+
+/** Normalises xyz triples in place; a (near) zero one takes the fallback's. */
+export function normaliseOrFallBack(values: Float32Array, fallback: Float32Array): void {
+  for (let v = 0; v < values.length; v += 3) {
+    const x = values[v],
+      y = values[v + 1],
+      z = values[v + 2];
     const length = Math.sqrt(x * x + y * y + z * z);
     if (length > 1e-6) {
-      diffused[v] = x / length;
-      diffused[v + 1] = y / length;
-      diffused[v + 2] = z / length;
+      values[v] = x / length;
+      values[v + 1] = y / length;
+      values[v + 2] = z / length;
     } else {
-      diffused[v] = fallback[v];
-      diffused[v + 1] = fallback[v + 1];
-      diffused[v + 2] = fallback[v + 2];
+      values[v] = fallback[v];
+      values[v + 1] = fallback[v + 1];
+      values[v + 2] = fallback[v + 2];
     }
   }
-  return diffused;
 }

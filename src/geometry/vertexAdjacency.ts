@@ -9,7 +9,7 @@
  * Why not one list of neighbours per vertex (CSR): that list is as long as the index (24 MB
  * on 2M triangles) and would sit beside the index for as long as the smoothing runs; this
  * keeps 4 bytes per vertex and the few corrections (issue 14). The diffusion walks the
- * triangles (diffuseVertexValues.ts); ringOf lists one vertex's neighbours.
+ * triangles (surfaceGaussian.ts); ringOf lists one vertex's neighbours.
  */
 
 import type { IndexedMesh } from './IndexedMesh.ts';

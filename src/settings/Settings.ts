@@ -50,6 +50,7 @@ export interface Settings {
   differenceGain: number;
 
   sigma: number;
+  detailSigma: number;
   lambdaSharp: number;
   lambdaCurv: number;
   linkLambdas: boolean;
@@ -155,7 +156,8 @@ export const SETTINGS_SCHEMA: { readonly [K in ParameterKey]: ParamSpec } = {
   splitPosition: num('Compare', 'divider', 0.05, 0.95, 0.01),
   differenceGain: num('Compare', 'difference gain', 1, 64, 1),
 
-  sigma: num('Enhancement', 'sigma (edge lengths)', 0, 8, 0.1),
+  sigma: num('Enhancement', 'sigma (% of model radius)', 0, 10, 0.05),
+  detailSigma: num('Enhancement', 'detail floor sigma_0 (% radius)', 0, 2, 0.01),
   lambdaSharp: num('Enhancement', 'lambda sharpen', -1, 8, 0.05),
   lambdaCurv: num('Enhancement', 'lambda curvature', 0, 4, 0.005),
   linkLambdas: {

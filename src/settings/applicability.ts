@@ -31,6 +31,7 @@ function actsOnSide(key: ParameterKey, side: Settings): Applicability {
   const shown = (condition: boolean): Applicability => (condition ? 'shown' : 'hidden');
   switch (key) {
     case 'sigma':
+    case 'detailSigma':
     case 'lambdaSharp':
       return shown(needs.smoothedNormal);
     case 'reflectanceScaling':

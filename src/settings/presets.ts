@@ -43,7 +43,8 @@ export const DEFAULT_SETTINGS: Readonly<Settings> = Object.freeze({
   left: Object.freeze({}),
   splitPosition: 0.5,
   differenceGain: 4,
-  sigma: 2,
+  sigma: 2.7,
+  detailSigma: 0,
   lambdaSharp: 2,
   lambdaCurv: 0.08,
   linkLambdas: false,
@@ -75,6 +76,7 @@ export const DEFAULT_SETTINGS: Readonly<Settings> = Object.freeze({
 export const SEED_PRESET: Partial<Settings> = {
   ...seedColors,
   sigma: 0,
+  detailSigma: 0,
   lambdaSharp: 1.1,
   lambdaCurv: 1.1,
   linkLambdas: true,

@@ -26,7 +26,9 @@ export const SETTINGS_HELP: { readonly [K in ParameterKey]: string } = {
   differenceGain:
     'Difference view: luminance of right minus left, times this gain, on the diverging map (red: the right side is brighter, blue: darker, grey: equal).',
   sigma:
-    "Width of the Gaussian that smooths the normal field (Eq. 5), in mean edge lengths, measured on the surface. 0 = the seed's one-ring average.",
+    "Width of the Gaussian that smooths the normal field (Eq. 5), measured on the surface, in per cent of the model radius: the same shape is enhanced alike at any tessellation. 0 = the seed's one-ring average.",
+  detailSigma:
+    "Detail floor: n is first smoothed by a narrow Gaussian of this width (per cent of the model radius), so the mask becomes the band n_sigma0 - n_s and detail finer than sigma_0 (a scan's noise) is not sharpened. 0 = the paper's mask n - n_s.",
   lambdaSharp: "Unsharp-mask strength (Eq. 6): n' = normalize(n + lambda (n - n_s)). Negative values smooth.",
   lambdaCurv: 'Curvature mapping scale (Eq. 8): P = (lambda |k|)^alpha, k the dimensionless mean curvature.',
   linkLambdas: 'Use lambda sharpen for the curvature mapping too, as the seed did.',
@@ -78,9 +80,9 @@ export const SETTINGS_HELP: { readonly [K in ParameterKey]: string } = {
   cameraElevation: 'Camera position above the horizontal, degrees.',
   cameraDistance: 'Camera distance from the model centre, in model radii (scroll to zoom).',
   background: 'Colour behind the model (not shaded; also what the difference view compares there).',
-  exaggeratedScales: `Exaggerated shading (Rusinkiewicz et al. 2006): how many scales of normals n_i, smoothed at sigma_i = 2^i sigma_0. At most ${MAX_EXAGGERATED_SCALES}: one vertex attribute each, and WebGL2 guarantees 16 (more are clamped). The smoothing costs 2 sigma^2 diffusion steps at the coarsest scale: 4x more per added scale.`,
+  exaggeratedScales: `Exaggerated shading (Rusinkiewicz et al. 2006): how many scales of normals n_i, smoothed at sigma_i = 2^i sigma_0. At most ${MAX_EXAGGERATED_SCALES}: one vertex attribute each, and WebGL2 guarantees 16 (more are clamped). The smoothing costs about as much as one smoothing at the coarsest scale: 2x more per added scale.`,
   exaggeratedSigma0:
-    'Exaggerated shading: the finest scale sigma_0, in mean edge lengths (the same diffusion as the paper sigma); scale i is smoothed at 2^i sigma_0. 0 = no smoothing: every scale is the shading normal n, so 1 scale with a = 1 is the unexaggerated 0.5 + 0.5 n . l.',
+    "Exaggerated shading: the finest scale sigma_0, in per cent of the model radius (the same surface Gaussian as the paper's sigma); scale i is smoothed at 2^i sigma_0. 0 = no smoothing: every scale is the shading normal n, so 1 scale with a = 1 is the unexaggerated 0.5 + 0.5 n . l.",
   exaggeratedContribution:
     'Exaggerated shading: the weight of scale i is k_i proportional to sigma_i^b, normalised to sum 1. 0 = all scales alike; negative b favours fine detail, positive the overall shape (the paper shows b = 1, 0, -1, -2).',
   exaggeration:

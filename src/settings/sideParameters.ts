@@ -6,6 +6,7 @@ import type { Settings } from './Settings.ts';
  */
 export const SIDE_PARAMETER_KEYS = [
   'sigma',
+  'detailSigma',
   'lambdaSharp',
   'lambdaCurv',
   'linkLambdas',

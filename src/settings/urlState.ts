@@ -11,17 +11,35 @@ import { applyPatch, describeValue, validatePatch, type Warn } from './validateS
 /** Keys that are not settings but are understood in the query. */
 const NON_SETTING_KEYS = new Set(['v', 'preset', 'embed', 'origins']);
 
-/** The left side's own parameters are `left.<parameter>=<value>`. */
-const LEFT_PREFIX = 'left.';
+/**
+ * The version of the link format; links carry it as `v=`. A link without one is read as the
+ * current version. v=1 gave the smoothing widths in mean edge lengths: those keys
+ * (LEGACY_WIDTH_KEYS) are left out of the settings, and the viewer converts them once it
+ * knows the mesh (app/legacyLink.ts, issue 24).
+ */
+export const STATE_VERSION = 2;
 
-/** The version of the link format; links carry it as `v=`, older links read the same way. */
-export const STATE_VERSION = 1;
+/** The widths that v=1 links gave in mean edge lengths, now per cent of the model radius. */
+export const LEGACY_WIDTH_KEYS = ['sigma', 'exaggeratedSigma0'] as const;
+
+/** The left side's own parameters are `left.<parameter>=<value>`. */
+export const LEFT_PREFIX = 'left.';
+
+export function linkVersion(params: URLSearchParams): number {
+  return Number(params.get('v') ?? STATE_VERSION);
+}
+
+/** Whether the query is a link of an older format (its widths are converted: app/legacyLink.ts). */
+export function isLegacyQuery(search: string): boolean {
+  return linkVersion(new URLSearchParams(search)) < STATE_VERSION;
+}
 
 export function settingsFromQuery(search: string, defaults: Settings, warn: Warn): Settings {
   const params = new URLSearchParams(search);
-  const version = Number(params.get('v') ?? STATE_VERSION);
+  const version = linkVersion(params);
   if (!(version <= STATE_VERSION))
     warn(`link format v=${params.get('v')} is newer than this app's (${STATE_VERSION}); settings it does not know are ignored`);
+  const legacy: ReadonlySet<string> = new Set(version < STATE_VERSION ? LEGACY_WIDTH_KEYS : []);
   let settings = { ...defaults };
   const preset = params.get('preset');
   if (preset !== null) {
@@ -32,8 +50,9 @@ export function settingsFromQuery(search: string, defaults: Settings, warn: Warn
   const raw: Record<string, unknown> = Object.create(null);
   const left: Record<string, string> = Object.create(null);
   for (const [key, value] of params) {
-    if (key.startsWith(LEFT_PREFIX)) left[key.slice(LEFT_PREFIX.length)] = value;
-    else if (!NON_SETTING_KEYS.has(key) && !(key === 'model' && looksLikeUrl(value))) raw[key] = value;
+    if (key.startsWith(LEFT_PREFIX)) {
+      if (!legacy.has(key.slice(LEFT_PREFIX.length))) left[key.slice(LEFT_PREFIX.length)] = value;
+    } else if (!NON_SETTING_KEYS.has(key) && !legacy.has(key) && !(key === 'model' && looksLikeUrl(value))) raw[key] = value;
   }
   if (Object.keys(left).length > 0) raw.left = left;
   return applyPatch(settings, validatePatch(raw, warn));

@@ -9,7 +9,8 @@ import { isHidden, onOpened } from './lilGuiState.ts';
 import type { ShadingApp } from '../app/ShadingApp.ts';
 import { figureViewer } from '../export/figureViewer.ts';
 import { DEFAULT_SETTINGS, FRAME_VIEW } from '../settings/presets.ts';
-import { settingsFromQuery, queryFromSettings, queryWithModelUrl, modelUrlFromQuery } from '../settings/urlState.ts';
+import { settingsFromQuery, queryFromSettings, queryWithModelUrl, modelUrlFromQuery, isLegacyQuery } from '../settings/urlState.ts';
+import { namesLegacyWidths } from '../app/legacyLink.ts';
 import { validatePatch } from '../settings/validateSettings.ts';
 import type { ControlPanel } from './ControlPanel.ts';
 import { CurvatureLegend } from './CurvatureLegend.ts';
@@ -217,6 +218,8 @@ export function attachUi(
   app.on('settingsChanged', onSettingsChanged);
   // changes made before this module arrived reach the address bar now
   if (JSON.stringify(current) !== JSON.stringify(initial)) onSettingsChanged(current, false);
+  // a link of an older format without widths to convert (legacyLink.ts) is rewritten now
+  else if (isLegacyQuery(window.location.search) && !namesLegacyWidths(window.location.search)) writeUrl();
 
   installKeyboardShortcuts(
     window,

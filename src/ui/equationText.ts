@@ -197,7 +197,22 @@ function sharpeningLines(settings: Settings): EquationLine[] {
   const sign = lambda < 0 ? MINUS : '+';
   return [
     ["n' = normalize(n ", sign, ` ${magnitude} (n ${MINUS} n`, sub('s'), '))'],
-    ['n', sub('s'), ` = n smoothed by a Gaussian of \u03C3 = ${formatValue('sigma', settings.sigma)} mean edge lengths`],
+    ['n', sub('s'), ` = n smoothed by a Gaussian of \u03C3 = ${formatValue('sigma', settings.sigma)} % of the model radius`],
+    ...(settings.detailSigma > 0
+      ? [
+          [
+            'detail floor: the mask is n',
+            sub('\u03C30'),
+            ` ${MINUS} n`,
+            sub('s'),
+            `, n`,
+            sub('\u03C30'),
+            ` = n smoothed at \u03C3`,
+            sub('0'),
+            ` = ${formatValue('detailSigma', settings.detailSigma)} %`,
+          ] satisfies EquationLine,
+        ]
+      : []),
   ];
 }
 

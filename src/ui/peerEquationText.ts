@@ -128,7 +128,15 @@ export function peerMethodEquations(
     case 'exaggerated-shading': {
       const last = String(Math.round(settings.exaggeratedScales) - 1);
       lines.push(
-        ['n', sub('i'), ' = n smoothed at σ', sub('i'), ' = 2', sup('i'), `·${v('exaggeratedSigma0')} mean edge lengths, i = 0…${last}`],
+        [
+          'n',
+          sub('i'),
+          ' = n smoothed at σ',
+          sub('i'),
+          ' = 2',
+          sup('i'),
+          `·${v('exaggeratedSigma0')} % of the model radius, i = 0…${last}`,
+        ],
         ['l', sub('i'), ' = normalize(l ', MINUS, ' (l·n', sub('i+1'), ')n', sub('i+1'), `) for i < ${last}; l`, sub(last), ' = l'],
         [
           'k',

@@ -37,7 +37,14 @@ export function probeLines(reading: ProbeReading, appSettings: Settings): ProbeL
   const lines: ProbeLine[] = [
     { label: 'mode', value: info.label + side },
     { label: 'n (view space)', value: vector(reading.normal) },
-    { label: `n_s (σ = ${number(settings.sigma)})`, value: vector(reading.smoothedNormal) },
+    {
+      // with a detail floor the buffer holds n − (n_σ0 − n_s), so that n − it is the band
+      label:
+        settings.detailSigma > 0
+          ? `n − (n_σ0 − n_s) (σ = ${number(settings.sigma)} %, σ0 = ${number(settings.detailSigma)} %)`
+          : `n_s (σ = ${number(settings.sigma)} % of radius)`,
+      value: vector(reading.smoothedNormal),
+    },
     { label: `n′ = normalize(n + ${number(settings.lambdaSharp)} (n − n_s))`, value: vector(reading.sharpenedNormal) },
     // pass 1 of the hessian method holds n' only, so its k(n) would repeat k(n')
     {

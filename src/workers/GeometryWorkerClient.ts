@@ -8,6 +8,7 @@
  */
 import type { ModelId } from '../settings/Settings.ts';
 import type { CreaseSetting } from '../geometry/creaseChoice.ts';
+import type { SmoothingSetting } from '../geometry/prepareMesh.ts';
 import type {
   CurvatureJobs,
   GeometryRequest,
@@ -143,30 +144,30 @@ export class GeometryWorkerClient {
   prepareBuiltin(
     id: ModelId,
     tessellation: number,
-    sigma: number,
+    smoothing: SmoothingSetting,
     creases: CreaseSetting,
     onProgress?: Pending['onProgress'],
     onUnsmoothed?: Pending['onUnsmoothed'],
     curvatures: Curvatures = NO_CURVATURES,
   ): Promise<PreparedGeometry> {
-    return this.prepare({ kind: 'builtin', id, tessellation }, sigma, creases, onProgress, onUnsmoothed, curvatures);
+    return this.prepare({ kind: 'builtin', id, tessellation }, smoothing, creases, onProgress, onUnsmoothed, curvatures);
   }
 
   prepareTriangles(
     positions: Float32Array,
     indices: Uint32Array | null,
-    sigma: number,
+    smoothing: SmoothingSetting,
     creases: CreaseSetting,
     onProgress?: Pending['onProgress'],
     onUnsmoothed?: Pending['onUnsmoothed'],
     curvatures: Curvatures = NO_CURVATURES,
   ): Promise<PreparedGeometry> {
-    return this.prepare({ kind: 'triangles', positions, indices }, sigma, creases, onProgress, onUnsmoothed, curvatures);
+    return this.prepare({ kind: 'triangles', positions, indices }, smoothing, creases, onProgress, onUnsmoothed, curvatures);
   }
 
   /** The shown mesh (or the model being prepared, once it is) prepared again with another crease setting. */
-  prepareShown(sigma: number, creases: CreaseSetting, onProgress?: Pending['onProgress']): Promise<PreparedGeometry> {
-    return this.prepare({ kind: 'shown' }, sigma, creases, onProgress);
+  prepareShown(smoothing: SmoothingSetting, creases: CreaseSetting, onProgress?: Pending['onProgress']): Promise<PreparedGeometry> {
+    return this.prepare({ kind: 'shown' }, smoothing, creases, onProgress);
   }
 
   /**
@@ -199,18 +200,18 @@ export class GeometryWorkerClient {
   }
 
   /** Smoothed normals of the last prepared mesh; a newer request on the same channel supersedes this one. */
-  async smooth(sigma: number, channel: string): Promise<Float32Array> {
+  async smooth(smoothing: SmoothingSetting, channel: string): Promise<Float32Array> {
     const jobId = this.nextJobId++;
     const preparedWith = this.latestPrepare;
     this.latestSmooth.set(channel, jobId);
-    const response = await this.request({ type: 'smooth', jobId, sigma });
+    const response = await this.request({ type: 'smooth', jobId, smoothing });
     // a prepare sent after this job makes its answer belong to the previous mesh
     if (jobId !== this.latestSmooth.get(channel) || preparedWith !== this.latestPrepare) throw new SupersededError();
     if (response.type !== 'smoothed') throw new Error('unexpected worker reply');
     return response.smoothedNormals;
   }
 
-  /** Exaggerated shading's normals at `sigmas`, concatenated; a newer request on the same channel supersedes this one. */
+  /** Exaggerated shading's normals at `sigmas` (per cent of the model radius), concatenated; a newer request on the same channel supersedes this one. */
   async scaleNormals(sigmas: number[], channel: string): Promise<{ normals: Float32Array; milliseconds: number }> {
     const jobId = this.nextJobId++;
     const preparedWith = this.latestPrepare;
@@ -255,7 +256,7 @@ export class GeometryWorkerClient {
 
   private async prepare(
     source: Extract<GeometryRequest, { type: 'prepare' }>['source'],
-    sigma: number,
+    smoothing: SmoothingSetting,
     creases: CreaseSetting,
     onProgress?: Pending['onProgress'],
     onUnsmoothed?: Pending['onUnsmoothed'],
@@ -289,7 +290,7 @@ export class GeometryWorkerClient {
           type: 'prepare',
           jobId,
           source,
-          sigma,
+          smoothing,
           creases,
           curvatureJobs,
           bigMeshTriangles: testHooks()?.bigMeshTriangles ?? BIG_MESH_TRIANGLES,

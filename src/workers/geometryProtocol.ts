@@ -1,6 +1,7 @@
 /** Messages between the app and the geometry Worker. Buffers travel as transferables. */
 import type { ModelId } from '../settings/Settings.ts';
 import type { CreaseSetting } from '../geometry/creaseChoice.ts';
+import type { SmoothingSetting } from '../geometry/prepareMesh.ts';
 
 /**
  * Job ids under which a prepare goes on to answer K(n) and K(n_s) of the mesh it prepared
@@ -15,7 +16,8 @@ export interface CurvatureJobs {
 /** What every prepare request carries besides its source. */
 interface PrepareOptions {
   jobId: number;
-  sigma: number;
+  /** sigma and the detail floor, in per cent of the model radius. */
+  smoothing: SmoothingSetting;
   creases: CreaseSetting;
   curvatureJobs?: CurvatureJobs;
   /**
@@ -31,8 +33,8 @@ export type GeometryRequest =
   | (PrepareOptions & { type: 'prepare'; source: { kind: 'triangles'; positions: Float32Array; indices: Uint32Array | null } })
   /** The mesh the Worker holds, prepared again (new crease setting): welding joins its split copies back first. */
   | (PrepareOptions & { type: 'prepare'; source: { kind: 'shown' } })
-  | { type: 'smooth'; jobId: number; sigma: number }
-  /** Exaggerated shading's normals at each sigma, concatenated (multiScaleNormals.ts). */
+  | { type: 'smooth'; jobId: number; smoothing: SmoothingSetting }
+  /** Exaggerated shading's normals at each sigma (per cent of the model radius), concatenated (multiScaleNormals.ts). */
   | { type: 'scaleNormals'; jobId: number; sigmas: number[] }
   | { type: 'vertexCurvature'; jobId: number }
   /** Mean curvature of another normal field on the same mesh (n_s, or the sharpened vertex normals). */
@@ -84,7 +86,7 @@ export type GeometryResponse =
   | { type: 'needMesh'; jobId: number; meshJob: number }
   /** Its last: the smoothed normals of the mesh sent as 'unsmoothed'. */
   | { type: 'prepared'; jobId: number; smoothedNormals: Float32Array; prepareMilliseconds: number }
-  | { type: 'smoothed'; jobId: number; sigma: number; smoothedNormals: Float32Array; milliseconds: number }
+  | { type: 'smoothed'; jobId: number; smoothing: SmoothingSetting; smoothedNormals: Float32Array; milliseconds: number }
   | { type: 'scaleNormals'; jobId: number; normals: Float32Array; milliseconds: number }
   /** Mean curvature x model radius per vertex, from the Rusinkiewicz tensor. */
   | { type: 'vertexCurvature'; jobId: number; curvature: Float32Array; milliseconds: number }

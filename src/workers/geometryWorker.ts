@@ -143,7 +143,7 @@ async function handle(request: GeometryRequest): Promise<void> {
       const prepared = prepareMesh(
         raw.positions,
         raw.indices,
-        request.sigma,
+        request.smoothing,
         (fraction, stage) => reply({ type: 'progress', jobId, stage, fraction }),
         request.creases,
         (unsmoothed) => {
@@ -187,8 +187,8 @@ async function handle(request: GeometryRequest): Promise<void> {
     } else {
       if (!current) throw new Error('no mesh prepared yet');
       const start = performance.now();
-      const smoothedNormals = recomputeSmoothedNormals(await smoothableMesh(jobId), request.sigma);
-      reply({ type: 'smoothed', jobId, sigma: request.sigma, smoothedNormals, milliseconds: performance.now() - start }, [
+      const smoothedNormals = recomputeSmoothedNormals(await smoothableMesh(jobId), request.smoothing);
+      reply({ type: 'smoothed', jobId, smoothing: request.smoothing, smoothedNormals, milliseconds: performance.now() - start }, [
         smoothedNormals.buffer,
       ]);
     }

@@ -32,7 +32,7 @@ const SIGMAS = [1, 2, 4];
 const LOAD_SIGMA = 2;
 
 const raw = objPath ? parseObj(readFileSync(objPath, 'utf8')) : createTorus(1, 0.4, 250, 200);
-const prepared = prepareMesh(raw.positions, raw.indices, LOAD_SIGMA);
+const prepared = prepareMesh(raw.positions, raw.indices, { sigma: LOAD_SIGMA, detailSigma: 0 });
 const { shadingNormals, smoothedNormals, indices } = prepared;
 
 // the prepared mesh as the soup the peer works on: every triangle its own three corners
@@ -65,7 +65,7 @@ const timed = (work: () => unknown) => () => {
 /** One sigma change: smoothing + K(n_s) is the case's time; K(n_s) from the kept operator is extra. */
 const sigmaChange = (sigma: number) => () => {
   const start = performance.now();
-  const normals = recomputeSmoothedNormals(prepared, sigma);
+  const normals = recomputeSmoothedNormals(prepared, { sigma: sigma, detailSigma: 0 });
   const middle = performance.now();
   computeMeanCurvatures(prepared, [normals]);
   const end = performance.now();

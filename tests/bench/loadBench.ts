@@ -33,7 +33,7 @@ async function load(spec: string): Promise<void> {
   const t0 = performance.now();
   const parsed = await parseModel(buffer, file.name);
   const t1 = performance.now();
-  const prepared = prepareMesh(parsed.positions, parsed.indices, 2);
+  const prepared = prepareMesh(parsed.positions, parsed.indices, { sigma: 2, detailSigma: 0 });
   const t2 = performance.now();
   const peakRss = process.resourceUsage().maxRSS * 1024;
   console.log(

@@ -12,13 +12,13 @@ import { BufferAttribute, BufferGeometry } from 'three';
 import { createTorus } from '../../src/models/analyticSurfaces.ts';
 import { weldVertices } from '../../src/geometry/weldVertices.ts';
 import { computeSmoothedNormals } from '../../src/geometry/smoothedNormals.ts';
-import { prepareMesh, recomputeSmoothedNormals } from '../../src/geometry/prepareMesh.ts';
+import { prepareMesh, recomputeSmoothedNormals, smoothingWidths } from '../../src/geometry/prepareMesh.ts';
 
 const [major, minor, repetitions] = process.argv.slice(2).map(Number);
 const torus = createTorus(1, 0.4, major, minor);
 const mesh = weldVertices(torus.positions, torus.indices);
 const triangles = mesh.indices.length / 3;
-const prepared = prepareMesh(mesh.positions, mesh.indices, 0); // for the cached-adjacency case
+const prepared = prepareMesh(mesh.positions, mesh.indices, { sigma: 0, detailSigma: 0 }); // for the cached-adjacency case
 
 const geometry = new BufferGeometry();
 geometry.setAttribute('position', new BufferAttribute(mesh.positions, 3));
@@ -30,9 +30,9 @@ const cases: Record<string, () => unknown> = {
     geometry.computeVertexNormals();
     return geometry.getAttribute('normal');
   },
-  sigma0: () => computeSmoothedNormals(mesh, 0),
-  sigma2: () => computeSmoothedNormals(mesh, 2),
-  sigma2Cached: () => recomputeSmoothedNormals(prepared, 2),
+  sigma0: () => computeSmoothedNormals(mesh, { sigma: 0, detailSigma: 0 }),
+  sigma2: () => computeSmoothedNormals(mesh, smoothingWidths({ sigma: 2, detailSigma: 0 }, prepared.radius)),
+  sigma2Cached: () => recomputeSmoothedNormals(prepared, { sigma: 2, detailSigma: 0 }),
 };
 const names = Object.keys(cases);
 const samples: Record<string, number[]> = Object.fromEntries(names.map((n) => [n, []]));

@@ -35,7 +35,7 @@ test("measure('triangle'): each pixel's surface point lies in the triangle whose
   await openApp(page, 'model=sphere&tessellation=2500&cameraAzimuth=20&cameraElevation=15');
   const pixels = await samples(page, ['triangle', 'position']);
   const raw = await builtinModel('sphere', 2500);
-  const mesh = prepareMesh(raw.positions, raw.indices, 2);
+  const mesh = prepareMesh(raw.positions, raw.indices, { sigma: 2, detailSigma: 0 });
   const triangleCount = mesh.indices.length / 3;
   expect(await page.evaluate(() => window.shading.modelInfo()!.triangleCount)).toBe(triangleCount);
   expect(pixels.length).toBeGreaterThan(1_000);

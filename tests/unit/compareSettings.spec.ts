@@ -78,13 +78,13 @@ test('the probe readout names each quantity with the live parameters of the prob
   const settings = applyPatch({ ...DEFAULT_SETTINGS }, { compare: 'split', left: { sigma: 5, lambdaSharp: 0.5 } } as Partial<Settings>);
   const right = probeLines(READING, settings);
   expect(right.find((l) => l.label.startsWith('n′ ='))!.label).toBe('n′ = normalize(n + 2 (n − n_s))');
-  expect(right.find((l) => l.label.startsWith('n_s'))!.label).toBe('n_s (σ = 2)');
+  expect(right.find((l) => l.label.startsWith('n_s'))!.label).toBe('n_s (σ = 2.7 % of radius)');
   expect(right.find((l) => l.label.startsWith('G('))!.value).toBe('0.59');
   expect(right.find((l) => l.label === 'this mode uses')!.value).toBe('n′ and G');
 
   const left = probeLines({ ...READING, side: 'left', mode: 'blinn-phong' }, settings);
   expect(left.find((l) => l.label === 'mode')!.value).toBe('Blinn-Phong (left side)');
-  expect(left.find((l) => l.label.startsWith('n_s'))!.label).toBe('n_s (σ = 5)');
+  expect(left.find((l) => l.label.startsWith('n_s'))!.label).toBe('n_s (σ = 5 % of radius)');
   expect(left.find((l) => l.label.startsWith('n′ ='))!.label).toBe('n′ = normalize(n + 0.5 (n − n_s))');
   expect(left.find((l) => l.label === 'this mode uses')!.value).toMatch(/^n and δ\(n\)/);
 });

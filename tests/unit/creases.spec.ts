@@ -94,7 +94,7 @@ test('dihedral angles: the edges of a cube are 90 degrees, its face diagonals 0;
 
 test('a cube with crease angle 60 gets 24 vertices (4 per face) and flat normals n and n_s', () => {
   for (const source of [cube(), { positions: toTriangleSoup(cube()), indices: null }]) {
-    const prepared = prepareMesh(source.positions, source.indices, 2, undefined, AT_60);
+    const prepared = prepareMesh(source.positions, source.indices, { sigma: 2, detailSigma: 0 }, undefined, AT_60);
     expect(prepared.vertexCount).toBe(24);
     expect(prepared.triangleCount).toBe(12);
     expect(prepared.creaseAngle).toBe(60);
@@ -105,7 +105,7 @@ test('a cube with crease angle 60 gets 24 vertices (4 per face) and flat normals
 });
 
 test("a cube with creases off keeps 8 vertices and averaged normals (1, 1, 1)/sqrt 3 at the corners; 'auto' splits it like 'on'", () => {
-  const prepared = prepareMesh(cube().positions, cube().indices, 2, undefined, OFF);
+  const prepared = prepareMesh(cube().positions, cube().indices, { sigma: 2, detailSigma: 0 }, undefined, OFF);
   expect(prepared.vertexCount).toBe(8);
   expect(prepared.creaseAngle).toBe(0);
   expect(prepared.creaseEdgeCount).toBe(0);
@@ -116,17 +116,19 @@ test("a cube with creases off keeps 8 vertices and averaged normals (1, 1, 1)/sq
     }
   }
   // Every one of a cube's sharp edges stands apart from its flat diagonals.
-  const auto = prepareMesh(cube().positions, cube().indices, 2, undefined, { mode: 'auto', angleDegrees: 60 });
+  const auto = prepareMesh(cube().positions, cube().indices, { sigma: 2, detailSigma: 0 }, undefined, { mode: 'auto', angleDegrees: 60 });
   expect(auto.vertexCount).toBe(24);
   // Above the cube's 90 degrees nothing is a crease.
-  expect(prepareMesh(cube().positions, cube().indices, 2, undefined, { mode: 'on', angleDegrees: 95 }).vertexCount).toBe(8);
+  expect(
+    prepareMesh(cube().positions, cube().indices, { sigma: 2, detailSigma: 0 }, undefined, { mode: 'on', angleDegrees: 95 }).vertexCount,
+  ).toBe(8);
 });
 
 test('a smooth sphere is untouched by creases: same vertices, indices and normals as without', () => {
   const sphere = createSphere(1, 4);
-  const without = prepareMesh(sphere.positions, sphere.indices, 2, undefined, OFF);
+  const without = prepareMesh(sphere.positions, sphere.indices, { sigma: 2, detailSigma: 0 }, undefined, OFF);
   for (const creases of [AT_60, DEFAULT_CREASES, { mode: 'on', angleDegrees: 10 } as CreaseSetting]) {
-    const withCreases = prepareMesh(sphere.positions, sphere.indices, 2, undefined, creases);
+    const withCreases = prepareMesh(sphere.positions, sphere.indices, { sigma: 2, detailSigma: 0 }, undefined, creases);
     expect(withCreases.vertexCount).toBe(without.vertexCount);
     expect(withCreases.creaseEdgeCount).toBe(0);
     expect(withCreases.indices).toEqual(without.indices);
@@ -136,9 +138,9 @@ test('a smooth sphere is untouched by creases: same vertices, indices and normal
 });
 
 test('the split mesh welds back to the unsplit one (how the Worker prepares the shown mesh again at another crease angle)', () => {
-  const creased = prepareMesh(cube().positions, cube().indices, 2, undefined, AT_60);
-  const again = prepareMesh(creased.positions, creased.indices, 2, undefined, OFF);
-  const direct = prepareMesh(cube().positions, cube().indices, 2, undefined, OFF);
+  const creased = prepareMesh(cube().positions, cube().indices, { sigma: 2, detailSigma: 0 }, undefined, AT_60);
+  const again = prepareMesh(creased.positions, creased.indices, { sigma: 2, detailSigma: 0 }, undefined, OFF);
+  const direct = prepareMesh(cube().positions, cube().indices, { sigma: 2, detailSigma: 0 }, undefined, OFF);
   expect(again.vertexCount).toBe(8);
   expect(again.positions).toEqual(direct.positions);
   expect(again.indices).toEqual(direct.indices);
@@ -172,12 +174,12 @@ test("fandisk at the default crease setting ('auto', 60 degrees): its 700 crease
   const raw = loadObj(path!);
   const welded = weldVertices(raw.positions, raw.indices);
   expect(welded.positions.length / 3).toBe(6475);
-  const prepared = prepareMesh(raw.positions, raw.indices, 2, undefined, DEFAULT_CREASES);
+  const prepared = prepareMesh(raw.positions, raw.indices, { sigma: 2, detailSigma: 0 }, undefined, DEFAULT_CREASES);
   expect(prepared.creaseAngle).toBe(60);
   expect(prepared.creaseEdgeCount).toBe(700);
   expect(prepared.vertexCount).toBe(6475 + 710);
   expect(prepared.triangleCount).toBe(12946);
-  const off = prepareMesh(raw.positions, raw.indices, 2, undefined, OFF);
+  const off = prepareMesh(raw.positions, raw.indices, { sigma: 2, detailSigma: 0 }, undefined, OFF);
   expect(off.vertexCount).toBe(6475);
 });
 
@@ -190,7 +192,7 @@ for (const file of ['stanford-bunny.obj', 'armadillo.obj', 'dragon.obj']) {
     const decision = chooseCreaseAngle(welded, DEFAULT_CREASES);
     expect(decision.sharperEdges).toBeGreaterThan(50); // 'on' would cut it
     expect(decision.angleDegrees).toBe(0);
-    const prepared = prepareMesh(raw.positions, raw.indices, 0, undefined, DEFAULT_CREASES);
+    const prepared = prepareMesh(raw.positions, raw.indices, { sigma: 0, detailSigma: 0 }, undefined, DEFAULT_CREASES);
     expect(prepared.vertexCount).toBe(welded.positions.length / 3);
     expect(prepared.creaseEdgeCount).toBe(0);
   });

@@ -37,7 +37,7 @@ test('every mode: its own formula; the enhanced ones add the sharpening with lam
     const { title, body } = text(withMode(mode.id, { lambdaSharp: 2.35, sigma: 3.1 }));
     titles.add(title);
     if (!expected[mode.id].test(body)) problems.push(`${mode.id}: no ${expected[mode.id]} in\n${body}`);
-    const sharpening = body.includes("n' = normalize(n + 2.35 (n − n_s))") && body.includes('σ = 3.1 mean edge lengths');
+    const sharpening = body.includes("n' = normalize(n + 2.35 (n − n_s))") && body.includes('σ = 3.1 % of the model radius');
     if (sharpening !== mode.enhanced) problems.push(`${mode.id}: sharpening shown ${sharpening}, enhanced ${mode.enhanced}`);
   }
   expect(problems).toEqual([]);

@@ -5,6 +5,7 @@
 import { test, expect } from '@playwright/test';
 import { computeMultiScaleNormals, exaggeratedShadingSigmas } from '../../src/geometry/multiScaleNormals.ts';
 import { computeSmoothedNormals } from '../../src/geometry/smoothedNormals.ts';
+import { meanEdgeLength } from '../../src/geometry/meshMetrics.ts';
 import { createBumpyShape } from '../../src/models/bumpyShape.ts';
 import { allUnitAndFinite, angleStatsDegrees } from './support.ts';
 
@@ -12,9 +13,11 @@ test('sigma_i = 2^i sigma_0', () => {
   expect(exaggeratedShadingSigmas(0.5, 4)).toEqual([0.5, 1, 2, 4]);
 });
 
-test('each scale is the smoothing of its sigma: exact for whole step counts, within 0.05 degrees for fractional ones', () => {
+test('each scale is the smoothing of its sigma, within 0.1 degrees (Gaussians compose: the series each approximate to 1e-3)', () => {
   const mesh = createBumpyShape(4);
-  for (const sigma0 of [1, 0.75]) {
+  // model units (radius about 1): 1 and 0.75 mean edge lengths of this level
+  const edge = meanEdgeLength(mesh);
+  for (const sigma0 of [edge, 0.75 * edge]) {
     const sigmas = exaggeratedShadingSigmas(sigma0, 4);
     const all = computeMultiScaleNormals(mesh, sigmas);
     const size = mesh.positions.length;
@@ -24,10 +27,9 @@ test('each scale is the smoothing of its sigma: exact for whole step counts, wit
     const previousToNext: number[] = [];
     sigmas.forEach((sigma, i) => {
       const scale = all.subarray(i * size, (i + 1) * size);
-      const stats = angleStatsDegrees(scale, computeSmoothedNormals(mesh, sigma));
+      const stats = angleStatsDegrees(scale, computeSmoothedNormals(mesh, { sigma, detailSigma: 0 }));
       lines.push(`sigma ${sigma}: mean ${stats.mean.toExponential(2)}°, max ${stats.max.toExponential(2)}°`);
-      // whole step counts all the way: the same sums in the same order
-      expect(stats.max).toBeLessThan(sigma0 === 1 ? 1e-3 : 0.05);
+      expect(stats.max).toBeLessThan(0.1);
       if (i > 0) previousToNext.push(angleStatsDegrees(all.subarray((i - 1) * size, i * size), scale).mean);
     });
     console.log(

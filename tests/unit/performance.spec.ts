@@ -10,7 +10,9 @@ import { weldVertices } from '../../src/geometry/weldVertices.ts';
 import { computeSmoothedNormals } from '../../src/geometry/smoothedNormals.ts';
 import { computeOneRingNormals } from '../../src/geometry/vertexNormals.ts';
 import { buildVertexAdjacency } from '../../src/geometry/vertexAdjacency.ts';
-import { prepareMesh } from '../../src/geometry/prepareMesh.ts';
+import { prepareMesh, smoothingWidths } from '../../src/geometry/prepareMesh.ts';
+import { surfaceGaussianDegree, surfaceGaussianOperator } from '../../src/geometry/surfaceGaussian.ts';
+import { modelRadius } from '../../src/geometry/meshMetrics.ts';
 import { loadObj, missingModelMessage, modelPath, toTriangleSoup } from './support.ts';
 
 /** Best of `runs` timings in ms, after one warm-up run. */
@@ -35,13 +37,16 @@ test('1M-triangle soup: welding and smoothing (timings logged)', () => {
   const mesh = weld.result;
   const adjacency = buildVertexAdjacency(mesh);
   const oneRingNormals = computeOneRingNormals(mesh);
-  const sigma0 = bestTime(2, () => computeSmoothedNormals(mesh, 0, { adjacency, oneRingNormals }));
-  const sigma2 = bestTime(2, () => computeSmoothedNormals(mesh, 2, { adjacency, oneRingNormals }));
-  const sigma2Cold = bestTime(2, () => computeSmoothedNormals(mesh, 2));
-  const prepare = bestTime(1, () => prepareMesh(soup, null, 2));
+  const operator = surfaceGaussianOperator(mesh.positions, adjacency);
+  // the default sigma, 2.7 % of the radius (1.4)
+  const widths = { sigma: 0.027 * 1.4, detailSigma: 0 };
+  const sigma0 = bestTime(2, () => computeSmoothedNormals(mesh, { sigma: 0, detailSigma: 0 }, { operator, oneRingNormals }));
+  const sigma2 = bestTime(2, () => computeSmoothedNormals(mesh, widths, { operator, oneRingNormals }));
+  const sigma2Cold = bestTime(2, () => computeSmoothedNormals(mesh, widths));
+  const prepare = bestTime(1, () => prepareMesh(soup, null, { sigma: 2, detailSigma: 0 }));
   console.log(
     `1M-triangle torus soup: weld ${weld.ms.toFixed(0)} ms; smoothing sigma 0 ${sigma0.ms.toFixed(0)} ms, ` +
-      `sigma 2 (8 steps) ${sigma2.ms.toFixed(0)} ms, sigma 2 incl. adjacency + one-ring ${sigma2Cold.ms.toFixed(0)} ms; ` +
+      `sigma 2.7 % (${surfaceGaussianDegree(operator, widths.sigma)} products) ${sigma2.ms.toFixed(0)} ms, incl. adjacency, operator + one-ring ${sigma2Cold.ms.toFixed(0)} ms; ` +
       `prepareMesh ${prepare.ms.toFixed(0)} ms`,
   );
   expect(sigma2.result.length).toBe(mesh.positions.length);
@@ -56,9 +61,11 @@ test('armadillo.obj: parse, weld and smoothing timings', () => {
   const weld = bestTime(2, () => weldVertices(raw.positions, raw.indices));
   const weldSoup = bestTime(2, () => weldVertices(toTriangleSoup(raw), null));
   const mesh = weld.result;
-  const sigma0 = bestTime(2, () => computeSmoothedNormals(mesh, 0));
-  const sigma2 = bestTime(2, () => computeSmoothedNormals(mesh, 2));
-  const prepare = bestTime(1, () => prepareMesh(raw.positions, raw.indices, 2));
+  const sigma0 = bestTime(2, () => computeSmoothedNormals(mesh, { sigma: 0, detailSigma: 0 }));
+  const sigma2 = bestTime(2, () =>
+    computeSmoothedNormals(mesh, smoothingWidths({ sigma: 2.7, detailSigma: 0 }, modelRadius(mesh.positions))),
+  );
+  const prepare = bestTime(1, () => prepareMesh(raw.positions, raw.indices, { sigma: 2, detailSigma: 0 }));
   console.log(
     `armadillo (${raw.positions.length / 3} vertices, ${raw.indices.length / 3} triangles → ` +
       `${mesh.positions.length / 3} welded): read+parse ${parse.ms.toFixed(0)} ms, weld ${weld.ms.toFixed(1)} ms, ` +

@@ -7,6 +7,7 @@ import {
   prepareMesh,
   recomputeSmoothedNormals,
   restoreMeshArrays,
+  smoothingWidths,
 } from '../../src/geometry/prepareMesh.ts';
 import { computeSmoothedNormals } from '../../src/geometry/smoothedNormals.ts';
 import { computeShadingNormals } from '../../src/geometry/vertexNormals.ts';
@@ -17,7 +18,7 @@ test('a sphere soup is welded, measured and given both normal fields; positions 
   const sphere = createSphere(2, 4);
   const soup = toTriangleSoup(sphere);
   for (let o = 0; o < soup.length; o += 3) soup[o] += 5;
-  const prepared = prepareMesh(soup, null, 2);
+  const prepared = prepareMesh(soup, null, { sigma: 2, detailSigma: 0 });
   expect(prepared.vertexCount).toBe(sphere.positions.length / 3);
   expect(prepared.triangleCount).toBe(sphere.indices.length / 3);
   expect(prepared.positions.length).toBe(prepared.vertexCount * 3);
@@ -41,26 +42,31 @@ test('a sphere soup is welded, measured and given both normal fields; positions 
   }
   expect(angleStatsDegrees(prepared.shadingNormals, analytic).max).toBeLessThan(2);
   expect(Array.from(prepared.shadingNormals)).toEqual(Array.from(computeShadingNormals(prepared)));
-  expect(Array.from(prepared.smoothedNormals)).toEqual(Array.from(computeSmoothedNormals(prepared, 2)));
+  expect(Array.from(prepared.smoothedNormals)).toEqual(
+    Array.from(computeSmoothedNormals(prepared, smoothingWidths({ sigma: 2, detailSigma: 0 }, prepared.radius))),
+  );
 });
 
 test('recomputeSmoothedNormals matches a fresh computation, also on a structured-cloned mesh', () => {
   const sphere = createSphere(1, 3);
-  const prepared = prepareMesh(sphere.positions, sphere.indices, 1);
+  const prepared = prepareMesh(sphere.positions, sphere.indices, { sigma: 1, detailSigma: 0 });
   for (const sigma of [0, 0.7, 3]) {
-    const expected = Array.from(computeSmoothedNormals(prepared, sigma));
-    expect(Array.from(recomputeSmoothedNormals(prepared, sigma)), `sigma ${sigma}`).toEqual(expected);
+    const expected = Array.from(computeSmoothedNormals(prepared, smoothingWidths({ sigma, detailSigma: 0 }, prepared.radius)));
+    expect(Array.from(recomputeSmoothedNormals(prepared, { sigma: sigma, detailSigma: 0 })), `sigma ${sigma}`).toEqual(expected);
     // What the app gets back from a Worker: a copy without the cached adjacency.
-    expect(Array.from(recomputeSmoothedNormals(structuredClone(prepared), sigma)), `clone, sigma ${sigma}`).toEqual(expected);
+    expect(
+      Array.from(recomputeSmoothedNormals(structuredClone(prepared), { sigma: sigma, detailSigma: 0 })),
+      `clone, sigma ${sigma}`,
+    ).toEqual(expected);
   }
   // A different sigma gives a different field (the cache does not return stale results).
-  expect(Array.from(recomputeSmoothedNormals(prepared, 3))).not.toEqual(Array.from(prepared.smoothedNormals));
+  expect(Array.from(recomputeSmoothedNormals(prepared, { sigma: 3, detailSigma: 0 }))).not.toEqual(Array.from(prepared.smoothedNormals));
 });
 
 test('progress goes from 0 to 1 without going back, naming the stages', () => {
   const sphere = createSphere(1, 3);
   const reports: Array<[number, string]> = [];
-  prepareMesh(sphere.positions, sphere.indices, 2, (fraction, stage) => reports.push([fraction, stage]));
+  prepareMesh(sphere.positions, sphere.indices, { sigma: 2, detailSigma: 0 }, (fraction, stage) => reports.push([fraction, stage]));
   expect(reports[0][0]).toBe(0);
   expect(reports[reports.length - 1][0]).toBe(1);
   for (let i = 1; i < reports.length; i++) expect(reports[i][0]).toBeGreaterThanOrEqual(reports[i - 1][0]);
@@ -70,33 +76,33 @@ test('progress goes from 0 to 1 without going back, naming the stages', () => {
 });
 
 test('empty input and meshes with nothing left after welding throw clear errors', () => {
-  expect(() => prepareMesh(new Float32Array(0), null, 2)).toThrow(/no vertices/);
-  expect(() => prepareMesh(new Float32Array(9), new Uint32Array(0), 2)).toThrow(/no triangles/);
-  expect(() => prepareMesh(new Float32Array(6), null, 2)).toThrow(/no triangles/);
+  expect(() => prepareMesh(new Float32Array(0), null, { sigma: 2, detailSigma: 0 })).toThrow(/no vertices/);
+  expect(() => prepareMesh(new Float32Array(9), new Uint32Array(0), { sigma: 2, detailSigma: 0 })).toThrow(/no triangles/);
+  expect(() => prepareMesh(new Float32Array(6), null, { sigma: 2, detailSigma: 0 })).toThrow(/no triangles/);
   // A triangle whose corners all coincide: degenerate after welding.
-  expect(() => prepareMesh(new Float32Array([1, 1, 1, 1, 1, 1, 1, 1, 1]), null, 2)).toThrow(/after welding/);
+  expect(() => prepareMesh(new Float32Array([1, 1, 1, 1, 1, 1, 1, 1, 1]), null, { sigma: 2, detailSigma: 0 })).toThrow(/after welding/);
 });
 
 test('a mesh whose arrays were given away still re-smooths from its cache, and takes copies back', () => {
   const sphere = createSphere(1, 3);
-  const prepared = prepareMesh(sphere.positions, sphere.indices, 2);
+  const prepared = prepareMesh(sphere.positions, sphere.indices, { sigma: 2, detailSigma: 0 });
   const kept = {
     positions: prepared.positions.slice(),
     indices: prepared.indices.slice(),
     shadingNormals: prepared.shadingNormals.slice(),
   };
-  const before = recomputeSmoothedNormals(prepared, 1.5);
+  const before = recomputeSmoothedNormals(prepared, { sigma: 1.5, detailSigma: 0 });
   // what the Worker does when it posts them to the app
   structuredClone([prepared.positions, prepared.indices, prepared.shadingNormals], {
     transfer: [prepared.positions.buffer, prepared.indices.buffer, prepared.shadingNormals.buffer],
   });
   expect(holdsMeshArrays(prepared)).toBe(false);
-  expect(Array.from(recomputeSmoothedNormals(prepared, 1.5))).toEqual(Array.from(before));
+  expect(Array.from(recomputeSmoothedNormals(prepared, { sigma: 1.5, detailSigma: 0 }))).toEqual(Array.from(before));
   expect(() => restoreMeshArrays(prepared, { ...kept, indices: kept.indices.subarray(3) })).toThrow(/another mesh/);
   restoreMeshArrays(prepared, kept);
   expect(holdsMeshArrays(prepared)).toBe(true);
   expect(prepared.positions).toBe(kept.positions);
-  expect(Array.from(recomputeSmoothedNormals(prepared, 1.5))).toEqual(Array.from(before));
+  expect(Array.from(recomputeSmoothedNormals(prepared, { sigma: 1.5, detailSigma: 0 }))).toEqual(Array.from(before));
 });
 
 // Issue 14: a big mesh keeps no adjacency and one-ring normals (its diffusion overwrites the
@@ -104,14 +110,32 @@ test('a mesh whose arrays were given away still re-smooths from its cache, and t
 test('a big mesh keeps no smoothing inputs, smooths the same, and a new sigma rebuilds them from its arrays', () => {
   const sphere = createSphere(1, 4);
   const triangles = sphere.indices.length / 3;
-  const kept = prepareMesh(sphere.positions.slice(), sphere.indices.slice(), 2);
-  const big = prepareMesh(sphere.positions.slice(), sphere.indices.slice(), 2, undefined, undefined, undefined, false, triangles);
+  const kept = prepareMesh(sphere.positions.slice(), sphere.indices.slice(), { sigma: 2, detailSigma: 0 });
+  const big = prepareMesh(
+    sphere.positions.slice(),
+    sphere.indices.slice(),
+    { sigma: 2, detailSigma: 0 },
+    undefined,
+    undefined,
+    undefined,
+    false,
+    triangles,
+  );
   expect(holdsSmoothingInputs(kept)).toBe(true);
   expect(holdsSmoothingInputs(big)).toBe(false);
   expect(Array.from(big.smoothedNormals)).toEqual(Array.from(kept.smoothedNormals));
   expect(Array.from(big.shadingNormals)).toEqual(Array.from(kept.shadingNormals));
   // one more triangle than the mesh has: kept
-  const under = prepareMesh(sphere.positions.slice(), sphere.indices.slice(), 2, undefined, undefined, undefined, false, triangles + 1);
+  const under = prepareMesh(
+    sphere.positions.slice(),
+    sphere.indices.slice(),
+    { sigma: 2, detailSigma: 0 },
+    undefined,
+    undefined,
+    undefined,
+    false,
+    triangles + 1,
+  );
   expect(holdsSmoothingInputs(under)).toBe(true);
   // a big mesh's next sigma needs its arrays: without them there is nothing to rebuild from
   const arrays = { positions: big.positions.slice(), indices: big.indices.slice(), shadingNormals: big.shadingNormals.slice() };
@@ -119,25 +143,36 @@ test('a big mesh keeps no smoothing inputs, smooths the same, and a new sigma re
     transfer: [big.positions.buffer, big.indices.buffer, big.shadingNormals.buffer],
   });
   restoreMeshArrays(big, arrays);
-  expect(Array.from(recomputeSmoothedNormals(big, 3))).toEqual(Array.from(recomputeSmoothedNormals(kept, 3)));
+  expect(Array.from(recomputeSmoothedNormals(big, { sigma: 3, detailSigma: 0 }))).toEqual(
+    Array.from(recomputeSmoothedNormals(kept, { sigma: 3, detailSigma: 0 })),
+  );
   expect(holdsSmoothingInputs(big)).toBe(true);
 });
 
 // The Worker transfers a smaller mesh's arrays to the app in onUnsmoothed, before the smoothing runs.
 test('a mesh whose arrays are taken before its smoothing smooths as one whose arrays stay', () => {
   const sphere = createSphere(1, 4);
-  const stays = prepareMesh(sphere.positions.slice(), sphere.indices.slice(), 2);
+  const stays = prepareMesh(sphere.positions.slice(), sphere.indices.slice(), { sigma: 2, detailSigma: 0 });
   let taken = 0;
-  const given = prepareMesh(sphere.positions.slice(), sphere.indices.slice(), 2, undefined, undefined, (unsmoothed) => {
-    structuredClone([unsmoothed.positions, unsmoothed.indices, unsmoothed.shadingNormals], {
-      transfer: [unsmoothed.positions.buffer, unsmoothed.indices.buffer, unsmoothed.shadingNormals.buffer],
-    });
-    taken = unsmoothed.indices.length === 0 ? 1 : 0;
-  });
+  const given = prepareMesh(
+    sphere.positions.slice(),
+    sphere.indices.slice(),
+    { sigma: 2, detailSigma: 0 },
+    undefined,
+    undefined,
+    (unsmoothed) => {
+      structuredClone([unsmoothed.positions, unsmoothed.indices, unsmoothed.shadingNormals], {
+        transfer: [unsmoothed.positions.buffer, unsmoothed.indices.buffer, unsmoothed.shadingNormals.buffer],
+      });
+      taken = unsmoothed.indices.length === 0 ? 1 : 0;
+    },
+  );
   expect(taken).toBe(1);
   expect(holdsMeshArrays(given)).toBe(false);
   expect(Array.from(given.smoothedNormals)).toEqual(Array.from(stays.smoothedNormals));
   // and a later sigma still smooths from what it kept
   expect(holdsSmoothingInputs(given)).toBe(true);
-  expect(Array.from(recomputeSmoothedNormals(given, 3))).toEqual(Array.from(recomputeSmoothedNormals(stays, 3)));
+  expect(Array.from(recomputeSmoothedNormals(given, { sigma: 3, detailSigma: 0 }))).toEqual(
+    Array.from(recomputeSmoothedNormals(stays, { sigma: 3, detailSigma: 0 })),
+  );
 });

@@ -5,7 +5,7 @@
 
 import { test, expect } from '@playwright/test';
 import { buildVertexAdjacency, ringOf, type VertexAdjacency } from '../../src/geometry/vertexAdjacency.ts';
-import { diffuseVertexValues } from '../../src/geometry/diffuseVertexValues.ts';
+import { applySurfaceLaplacian, surfaceGaussianOperator } from '../../src/geometry/surfaceGaussian.ts';
 import { createSphere } from '../../src/models/analyticSurfaces.ts';
 
 const rings = (adjacency: VertexAdjacency) => Array.from({ length: adjacency.degree.length }, (_, v) => ringOf(adjacency, v));
@@ -17,19 +17,6 @@ function definitionRings(indices: ArrayLike<number>, vertexCount: number): numbe
   for (let t = 0; t + 2 < indices.length; t += 3)
     for (let k = 0; k < 3; k++) for (let j = 0; j < 3; j++) if (indices[t + k] !== indices[t + j]) sets[indices[t + k]].add(indices[t + j]);
   return sets.map((set) => sorted([...set]));
-}
-
-/** One diffusion step as the formula reads, over the definition's rings, in float64. */
-function plainStep(values: Float32Array, itemSize: number, ringsByVertex: number[][], weight: number): number[] {
-  const out: number[] = [];
-  ringsByVertex.forEach((ring, v) => {
-    for (let k = 0; k < itemSize; k++) {
-      const own = values[v * itemSize + k];
-      if (ring.length === 0) out.push(own);
-      else out.push((1 - weight) * own + (weight * ring.reduce((sum, w) => sum + values[w * itemSize + k], 0)) / ring.length);
-    }
-  });
-  return out;
 }
 
 const fan = (centre: number, first: number, count: number, closed: boolean) =>
@@ -77,17 +64,34 @@ test('a closed, consistently oriented mesh needs no corrections; an open strip a
   expect(strip.added.length / 2).toBe(2 * 40 + 2);
 });
 
-test('a diffusion step over the adjacency equals the plain average over the definition rings', () => {
+test('the surface Laplacian over the adjacency equals h_i (v_i - ring mean) over the definition rings', () => {
   for (const [name, indices] of Object.entries(MESHES)) {
-    const mesh = meshOf(indices, 1);
+    const unplaced = meshOf(indices, 1);
+    const mesh = { ...unplaced, positions: Float32Array.from(unplaced.positions, (_, i) => Math.sin(2.3 * i + 1)) };
     const vertexCount = mesh.positions.length / 3;
-    const adjacency = buildVertexAdjacency(mesh);
+    const operator = surfaceGaussianOperator(mesh.positions, buildVertexAdjacency(mesh));
     const values = Float32Array.from({ length: vertexCount * 3 }, (_, i) => Math.sin(1.7 * i + 0.3));
-    for (const weight of [1, 0.35]) {
-      const diffused = Array.from(diffuseVertexValues(values, adjacency, weight));
-      const expected = plainStep(values, 3, definitionRings(indices, vertexCount), weight);
-      const worst = Math.max(...diffused.map((value, i) => Math.abs(value - expected[i])));
-      expect(worst, `${name}, weight ${weight}`).toBeLessThan(1e-6);
-    }
+    const product = applySurfaceLaplacian(values, operator);
+    const rings = definitionRings(indices, vertexCount);
+    // h_i from the rings, capped as the operator caps it (4x the mean)
+    const p = mesh.positions;
+    const scales = rings.map((ring, v) => {
+      const squared = ring.reduce(
+        (sum, w) => sum + (p[3 * v] - p[3 * w]) ** 2 + (p[3 * v + 1] - p[3 * w + 1]) ** 2 + (p[3 * v + 2] - p[3 * w + 2]) ** 2,
+        0,
+      );
+      return ring.length > 0 && squared > 0 ? (4 * ring.length) / squared : 0;
+    });
+    const positive = scales.filter((h) => h > 0);
+    const cap = (4 * positive.reduce((sum, h) => sum + h, 0)) / positive.length;
+    let worst = 0;
+    rings.forEach((ring, v) => {
+      const h = Math.min(scales[v], cap);
+      for (let c = 0; c < 3; c++) {
+        const mean = ring.length > 0 ? ring.reduce((sum, w) => sum + values[3 * w + c], 0) / ring.length : values[3 * v + c];
+        worst = Math.max(worst, Math.abs(product[3 * v + c] - h * (values[3 * v + c] - mean)) / Math.max(1, h));
+      }
+    });
+    expect(worst, name).toBeLessThan(1e-4);
   }
 });

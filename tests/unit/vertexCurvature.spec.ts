@@ -8,6 +8,7 @@ import { createSphere } from '../../src/models/analyticSurfaces.ts';
 import { builtinModel } from '../../src/models/builtinModels.ts';
 import { MODEL_IDS, type ModelId } from '../../src/settings/Settings.ts';
 import { DEFAULT_SETTINGS } from '../../src/settings/presets.ts';
+import { smoothingOf } from '../../src/settings/smoothing.ts';
 import { referenceVertexCurvature } from './referenceVertexCurvature.ts';
 import { loadObj, missingModelMessage, modelPath } from './support.ts';
 
@@ -70,10 +71,10 @@ async function preparedModel(name: string, file: string | null): Promise<Prepare
     const path = modelPath(file);
     if (path === null) return null;
     const raw = loadObj(path);
-    return prepareMesh(raw.positions, raw.indices, DEFAULT_SETTINGS.sigma);
+    return prepareMesh(raw.positions, raw.indices, smoothingOf(DEFAULT_SETTINGS));
   }
   const raw = await builtinModel(name as ModelId, DEFAULT_SETTINGS.tessellation);
-  return prepareMesh(raw.positions, raw.indices, DEFAULT_SETTINGS.sigma);
+  return prepareMesh(raw.positions, raw.indices, smoothingOf(DEFAULT_SETTINGS));
 }
 
 /**

@@ -1,0 +1,216 @@
+/**
+ * The surface Gaussian of the paper's Eq. 5, with its width sigma in model units: the heat
+ * kernel exp(-t M) at t = sigma² / 2, M ≈ -Δ on the surface, applied to xyz per vertex.
+ *
+ * M = H (I - D⁻¹ A) on the one-ring graph: the uniform random-walk Laplacian, scaled per
+ * vertex by h_i = 4 / (mean squared length of i's ring edges). One random-walk step moves
+ * by a per-axis variance of that mean / 2, which is heat time mean / 4: so h makes M the
+ * Laplace-Beltrami operator's discrete stand-in wherever the edges are, and the width is in
+ * model units on uneven sampling too. M is similar to a symmetric positive semi-definite
+ * matrix (H D⁻¹ is a positive diagonal), so its spectrum is real, in [0, Λ], Λ = 2 max h
+ * (Gershgorin), and exp(-t M) is a Chebyshev series in Y = (2 / Λ) M - I
+ * (chebyshevHeatKernel.ts) of degree about sqrt(t Λ): linear in sigma / edge length, where
+ * explicit diffusion needs (sigma / edge length)² steps.
+ *
+ * h_i is capped at RING_SCALE_CAP times the mean: a few tiny edges (a scan's slivers)
+ * would otherwise set Λ, and the degree, for the whole mesh; such a vertex diffuses a little
+ * slower than the rest, a local narrowing of the kernel.
+ */
+
+import type { VertexAdjacency } from './vertexAdjacency.ts';
+import { heatKernelCoefficients } from './chebyshevHeatKernel.ts';
+import { releaseBuffers } from './releaseBuffers.ts';
+
+const RING_SCALE_CAP = 4;
+
+export interface SurfaceGaussianOperator {
+  adjacency: VertexAdjacency;
+  /** b_i = 2 h_i / (Λ deg_i): Y v_i = (b_i deg_i - 1) v_i - b_i Σ_{j ~ i} v_j. 0 for a vertex without neighbours. */
+  neighbourWeight: Float32Array;
+  /** Λ, the bound of M's spectrum, in 1 / lengthUnit². */
+  spectralBound: number;
+  /** The root mean square ring edge: h is kept in its units, so models 1e-20 or 1e30 across stay in float range. */
+  lengthUnit: number;
+}
+
+/** The operator of a mesh: one pass over its triangles (positions are read here only). */
+export function surfaceGaussianOperator(positions: Float32Array, adjacency: VertexAdjacency): SurfaceGaussianOperator {
+  const { indices, degree, added, repeated } = adjacency;
+  const vertexCount = degree.length;
+  const squaredSum = new Float64Array(vertexCount); // float64: a float32 square of 1e-21 or 1e30 leaves the range
+  const squared = (v: number, w: number) => {
+    const dx = positions[3 * v] - positions[3 * w],
+      dy = positions[3 * v + 1] - positions[3 * w + 1],
+      dz = positions[3 * v + 2] - positions[3 * w + 2];
+    return dx * dx + dy * dy + dz * dz;
+  };
+  for (let c = 0; c < indices.length; c += 3) {
+    const a = indices[c],
+      b = indices[c + 1],
+      d = indices[c + 2];
+    squaredSum[a] += squared(a, b);
+    squaredSum[b] += squared(b, d);
+    squaredSum[d] += squared(d, a);
+  }
+  for (let p = 0; p < added.length; p += 2) squaredSum[added[p]] += squared(added[p], added[p + 1]);
+  for (let p = 0; p < repeated.length; p += 2) squaredSum[repeated[p]] -= squared(repeated[p], repeated[p + 1]);
+  let total = 0,
+    links = 0;
+  for (let v = 0; v < vertexCount; v++) {
+    total += squaredSum[v];
+    links += degree[v];
+  }
+  const unitSquared = links > 0 && total > 0 ? total / links : 1;
+
+  // h_i = 4 deg_i / Σ |e|², in units of 1 / unitSquared
+  const ringScale = new Float32Array(vertexCount);
+  for (let v = 0; v < vertexCount; v++)
+    ringScale[v] = degree[v] > 0 && squaredSum[v] > 0 ? (4 * degree[v] * unitSquared) / squaredSum[v] : 0;
+  releaseBuffers(squaredSum);
+  let scaleSum = 0,
+    scaled = 0;
+  for (let v = 0; v < vertexCount; v++) {
+    if (!(ringScale[v] > 0)) continue;
+    scaleSum += ringScale[v];
+    scaled++;
+  }
+  const cap = scaled > 0 ? (RING_SCALE_CAP * scaleSum) / scaled : 0;
+  let largest = 0;
+  for (let v = 0; v < vertexCount; v++) {
+    if (ringScale[v] > cap) ringScale[v] = cap;
+    if (ringScale[v] > largest) largest = ringScale[v];
+  }
+  const spectralBound = 2 * largest;
+  const neighbourWeight = ringScale;
+  for (let v = 0; v < vertexCount; v++)
+    neighbourWeight[v] = degree[v] > 0 && spectralBound > 0 ? (2 * ringScale[v]) / (spectralBound * degree[v]) : 0;
+  return { adjacency, neighbourWeight, spectralBound, lengthUnit: Math.sqrt(unitSquared) };
+}
+
+/** The number of Y products a Gaussian of width sigma (model units) takes on this operator. */
+export function surfaceGaussianDegree(operator: SurfaceGaussianOperator, sigma: number): number {
+  return heatKernelCoefficients(heatKernelBeta(operator, sigma)).length - 1;
+}
+
+function heatKernelBeta(operator: SurfaceGaussianOperator, sigma: number): number {
+  const relative = sigma / operator.lengthUnit;
+  return ((relative * relative) / 2) * (operator.spectralBound / 2);
+}
+
+/**
+ * exp(-(sigma² / 2) M) applied to `values` (xyz per vertex; linear: the caller normalises).
+ * Returns a new array and leaves the input alone, unless `consumeInput`: the input is then
+ * one of the three working arrays (one fewer: 12 MB on 1M vertices). sigma = 0 returns the
+ * values (a copy unless consumed). Calls onProgress(done / total) after each product.
+ */
+export function applySurfaceGaussian(
+  values: Float32Array,
+  operator: SurfaceGaussianOperator,
+  sigma: number,
+  onProgress?: (fraction: number) => void,
+  consumeInput = false,
+): Float32Array {
+  const vertexCount = operator.adjacency.degree.length;
+  if (values.length !== vertexCount * 3) throw new Error(`surface Gaussian: ${values.length} values for ${vertexCount} vertices × 3`);
+  const coefficients = heatKernelCoefficients(heatKernelBeta(operator, sigma));
+  const degree = coefficients.length - 1;
+  if (degree === 0) {
+    onProgress?.(1);
+    const kept: Float32Array = consumeInput ? values : values.slice();
+    if (coefficients[0] !== 2) for (let i = 0; i < kept.length; i++) kept[i] *= coefficients[0] / 2;
+    return kept;
+  }
+
+  // T_0 = x, T_1 = Y x, T_{k+1} = 2 Y T_k - T_{k-1} (written over T_{k-1}); sum += c_k T_k
+  let previous: Float32Array = consumeInput ? values : values.slice();
+  let current: Float32Array = new Float32Array(values.length);
+  const sum = new Float32Array(values.length);
+  chebyshevStep(previous, current, operator, 1, 0, sum, coefficients[0] / 2);
+  onProgress?.(1 / degree);
+  for (let k = 1; k < degree; k++) {
+    chebyshevStep(current, previous, operator, 2, -1, sum, coefficients[k]);
+    const newest = previous;
+    previous = current;
+    current = newest;
+    onProgress?.((k + 1) / degree);
+  }
+  const last = coefficients[degree];
+  for (let i = 0; i < sum.length; i++) sum[i] += last * current[i];
+  releaseBuffers(previous, current);
+  return sum;
+}
+
+/** M v, the operator the Gaussian is the heat kernel of: h_i (v_i - mean of v over i's ring), in 1 / length². */
+export function applySurfaceLaplacian(values: Float32Array, operator: SurfaceGaussianOperator): Float32Array {
+  const product = new Float32Array(values.length);
+  chebyshevStep(values, product, operator, 1, 0, new Float32Array(values.length), 0); // Y v
+  const half = operator.spectralBound / 2 / operator.lengthUnit ** 2;
+  for (let i = 0; i < product.length; i++) product[i] = half * (product[i] + values[i]);
+  return product;
+}
+
+/**
+ * target <- scale Y source + keep target, and sum += sumWeight source (source is T_k, and
+ * sum takes its term in the same pass). Unrolled: this is the hot loop of the smoothing.
+ * The neighbour sums are gathered by walking the triangles (each corner links to the next
+ * corner), then corrected by the adjacency's added and repeated links.
+ */
+function chebyshevStep(
+  source: Float32Array,
+  target: Float32Array,
+  operator: SurfaceGaussianOperator,
+  scale: number,
+  keep: number,
+  sum: Float32Array,
+  sumWeight: number,
+): void {
+  const { adjacency, neighbourWeight } = operator;
+  const { indices, degree, added, repeated } = adjacency;
+  for (let v = 0, o = 0; v < degree.length; v++, o += 3) {
+    const diagonal = scale * (neighbourWeight[v] * degree[v] - 1);
+    const x = source[o],
+      y = source[o + 1],
+      z = source[o + 2];
+    target[o] = diagonal * x + keep * target[o];
+    target[o + 1] = diagonal * y + keep * target[o + 1];
+    target[o + 2] = diagonal * z + keep * target[o + 2];
+    sum[o] += sumWeight * x;
+    sum[o + 1] += sumWeight * y;
+    sum[o + 2] += sumWeight * z;
+  }
+  for (let c = 0; c < indices.length; c += 3) {
+    const a = indices[c],
+      b = indices[c + 1],
+      d = indices[c + 2];
+    const a3 = 3 * a,
+      b3 = 3 * b,
+      d3 = 3 * d;
+    const wa = scale * neighbourWeight[a],
+      wb = scale * neighbourWeight[b],
+      wd = scale * neighbourWeight[d];
+    target[a3] -= wa * source[b3];
+    target[a3 + 1] -= wa * source[b3 + 1];
+    target[a3 + 2] -= wa * source[b3 + 2];
+    target[b3] -= wb * source[d3];
+    target[b3 + 1] -= wb * source[d3 + 1];
+    target[b3 + 2] -= wb * source[d3 + 2];
+    target[d3] -= wd * source[a3];
+    target[d3 + 1] -= wd * source[a3 + 1];
+    target[d3 + 2] -= wd * source[a3 + 2];
+  }
+  addScaledPairs(added, -scale, neighbourWeight, source, target);
+  addScaledPairs(repeated, scale, neighbourWeight, source, target);
+}
+
+/** target[v] += sign * weight[v] * source[w] for each (v, w) pair. */
+function addScaledPairs(pairs: Uint32Array, sign: number, weight: Float32Array, source: Float32Array, target: Float32Array): void {
+  for (let p = 0; p < pairs.length; p += 2) {
+    const v = pairs[p];
+    const v3 = 3 * v,
+      w3 = 3 * pairs[p + 1];
+    const w = sign * weight[v];
+    target[v3] += w * source[w3];
+    target[v3 + 1] += w * source[w3 + 1];
+    target[v3 + 2] += w * source[w3 + 2];
+  }
+}
