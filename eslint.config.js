@@ -46,4 +46,11 @@ export default tseslint.config(
       '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_', ignoreRestSiblings: true }],
     },
   },
+  // the cross-engine smoke tier's page functions (run in the browser through its driver)
+  {
+    files: ['tests/engines/**/*.mjs'],
+    languageOptions: {
+      globals: Object.fromEntries(['Blob', 'File', 'DataTransfer', 'DragEvent', 'atob'].map((name) => [name, 'readonly'])),
+    },
+  },
 );
