@@ -37,7 +37,7 @@ async function openedApp() {
   return {
     readyMs: Math.round(performance.now() - (navigation ? navigation.startTime : 0)),
     waitedMs: Math.round(performance.now() - started),
-    renderer: gl ? gl.getParameter(gl.RENDERER) : null,
+    renderer: gl ? gl.getParameter(gl.getExtension('WEBGL_debug_renderer_info')?.UNMASKED_RENDERER_WEBGL ?? gl.RENDERER) : null,
     extensions: gl ? gl.getSupportedExtensions() : [],
     byob,
     marks: performance.getEntriesByType('mark').map((mark) => mark.name),
