@@ -149,7 +149,7 @@ try {
         appUrl: `${urls.app}/`,
         hostUrl: `${urls.host}/embed-example.html?app=${encodeURIComponent(`${urls.app}/index.html`)}`,
         screenshotDir: resultsDir,
-        reference,
+        reference: name === 'chromium' ? null : (reference ?? {}),
       });
       if (name === 'chromium') reference = lumas;
       for (const result of results) {

@@ -126,6 +126,7 @@ async function driveEmbed() {
 
 // ---- the checks ----
 
+/** `reference`: Chromium's mean luma per mode, or null when this run is Chromium's. */
 export async function runSmoke(engine, { appUrl, hostUrl, screenshotDir, reference }) {
   const results = [];
   const lumas = {};
@@ -176,8 +177,9 @@ export async function runSmoke(engine, { appUrl, hostUrl, screenshotDir, referen
       bumpy.set(mode, picture);
       const { meanLuma, coverage } = modelStats(picture);
       lumas[mode] = meanLuma;
-      const base = reference?.[mode];
-      if (base === undefined) return { ok: coverage > 0.1 && meanLuma > 1, detail: `luma ${meanLuma.toFixed(2)} (the reference)` };
+      if (!reference) return { ok: coverage > 0.1 && meanLuma > 1, detail: `luma ${meanLuma.toFixed(2)} (the reference)` };
+      const base = reference[mode];
+      if (base === undefined) return { ok: false, detail: `luma ${meanLuma.toFixed(2)}; Chromium has no value to compare with` };
       const off = (meanLuma - base) / base;
       return {
         ok: Math.abs(off) <= LUMA_TOLERANCE && coverage > 0.1,
