@@ -87,6 +87,7 @@ async function launchFirefox(env) {
     env,
     defaultViewport: { width: WIDTH, height: HEIGHT },
     protocolTimeout: CALL_TIMEOUT_MS + 10_000,
+    timeout: CALL_TIMEOUT_MS, // the launch, on 2 busy cores
   });
   const page = await browser.newPage();
   await page.setViewport({ width: WIDTH, height: HEIGHT });
@@ -111,12 +112,15 @@ async function launchWebKit(env) {
   server.stderr.on('data', (chunk) => (serverLog += chunk));
   const stop = () => server.exitCode === null && server.kill();
   try {
-    await waitForHttp(`http://127.0.0.1:${port}/status`, 20_000);
+    await waitForHttp(`http://127.0.0.1:${port}/status`, 30_000);
     const capabilities = {
       browserName: 'MiniBrowser',
       'webkitgtk:browserOptions': { binary: MINIBROWSER, args: ['--automation'] },
     };
-    const driver = await new Builder().usingServer(`http://127.0.0.1:${port}`).withCapabilities(capabilities).build();
+    const driver = await withTimeout(
+      new Builder().usingServer(`http://127.0.0.1:${port}`).withCapabilities(capabilities).build(),
+      'starting MiniBrowser',
+    );
     await driver.manage().setTimeouts({ script: CALL_TIMEOUT_MS, pageLoad: CALL_TIMEOUT_MS });
     const version = (await driver.getCapabilities()).get('browserVersion');
     const run = async (fn, ...args) =>
