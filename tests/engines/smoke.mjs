@@ -40,9 +40,16 @@ async function openedApp() {
     renderer: gl ? gl.getParameter(gl.getExtension('WEBGL_debug_renderer_info')?.UNMASKED_RENDERER_WEBGL ?? gl.RENDERER) : null,
     extensions: gl ? gl.getSupportedExtensions() : [],
     byob,
-    marks: performance.getEntriesByType('mark').map((mark) => mark.name),
     canvas: [document.getElementById('viewport').clientWidth, document.getElementById('viewport').clientHeight],
   };
+}
+
+/** The performance marks once those awaited are there, or after 20 s (compileAsync may settle after ready()). */
+async function startupMarks(awaited) {
+  const names = () => performance.getEntriesByType('mark').map((mark) => mark.name);
+  const until = Date.now() + 20_000;
+  while (!awaited.every((name) => names().includes(name)) && Date.now() < until) await new Promise((resolve) => setTimeout(resolve, 50));
+  return names();
 }
 
 async function setAndSnapshot(patch) {
@@ -161,8 +168,9 @@ export async function runSmoke(engine, { appUrl, hostUrl, screenshotDir, referen
   // KHR_parallel_shader_compile: compileAsync where present, else the linking task and a 1-pixel first draw
   await check('start-up programs: the path for KHR_parallel_shader_compile', async () => {
     const parallel = has('KHR_parallel_shader_compile');
-    const compiled = opened.marks.includes('shading: programs compiled');
-    const drawn = opened.marks.includes('shading: programs drawn');
+    const marks = await engine.run(startupMarks, ['shading: programs compiled', ...(parallel ? [] : ['shading: programs drawn'])]);
+    const compiled = marks.includes('shading: programs compiled');
+    const drawn = marks.includes('shading: programs drawn');
     return {
       ok: compiled && drawn === !parallel,
       detail: `${parallel ? 'has it: compileAsync' : 'lacks it: linked in a task, drawn into 1 pixel'}; marks: compiled ${compiled}, 1-pixel draw ${drawn}`,
