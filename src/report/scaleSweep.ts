@@ -20,7 +20,7 @@ export interface NoiseCase {
   /** Displacement amplitude in per cent of the model radius. */
   amplitudePercent: number;
   seed: number;
-  /** detailSigma values (per cent of the radius) measured beside the default, where the app has the setting. */
+  /** detailSigma values (per cent of the radius) measured beside the default. */
   detailSigmas: number[];
 }
 
@@ -124,7 +124,7 @@ export interface ScaleTarget {
 export interface ScaleResult {
   config: ScaleConfig;
   sigma: number;
-  detailSigma: number | null;
+  detailSigma: number;
   rows: ScaleRow[];
   twoResolutions: TwoResolutionRow | null;
   noise: NoiseRow[];
@@ -164,16 +164,10 @@ export async function picturePair(app: ShadingApp, width: number, height: number
 /** E: the enhancement's strength. */
 export const enhancementStrength = (pair: PicturePair): number => meanAbsoluteDifference(pair.enhanced, pair.plain);
 
-/**
- * The default sigma in mean edge lengths. `sigmaUnit` 'edge' is the app before issue 24
- * (sigma in mean edge lengths), 'radius-percent' after it.
- */
+/** sigma (per cent of the model radius) in mean edge lengths of a mesh. */
 export function sigmaInEdgeLengths(sigma: number, radius: number, meanEdgeLength: number): number {
-  return SIGMA_UNIT === 'edge' ? sigma : (sigma * radius) / 100 / meanEdgeLength;
+  return (sigma * radius) / 100 / meanEdgeLength;
 }
-
-/** Which unit this build's sigma has: the settings of issue 24 carry detailSigma. */
-export const SIGMA_UNIT: 'edge' | 'radius-percent' = 'detailSigma' in DEFAULT_SETTINGS ? 'radius-percent' : 'edge';
 
 /** E and the mesh facts of the default settings patched by `patch` (the model's too). */
 export async function measureStrength(app: ShadingApp, patch: Partial<Settings>, width: number, height: number): Promise<{ e: number; mesh: MeshFacts }> {
@@ -192,10 +186,6 @@ function meshFacts(app: ShadingApp): MeshFacts {
   };
 }
 
-const detailSigmaOf = (settings: Settings): number | null => {
-  const value = (settings as unknown as Record<string, unknown>).detailSigma;
-  return typeof value === 'number' ? value : null;
-};
 
 export async function runScale(host: ScaleHost, config: ScaleConfig): Promise<ScaleResult> {
   const started = performance.now();
@@ -253,13 +243,12 @@ export async function runScale(host: ScaleHost, config: ScaleConfig): Promise<Sc
   }
 
   const noise: NoiseRow[] = [];
-  const detailSigma = detailSigmaOf(app.get());
+  const detailSigma = app.get().detailSigma;
   for (const c of config.noise) {
     host.onProgress?.(`scale: noisy ${c.surface} ${c.tessellation / 1000}k`);
-    // the default, and where the app has a detail floor, the other values asked for
+    // the default, and the other detail floors asked for
     const variants: [string, Partial<Settings>][] = [['defaults', {}]];
-    if (detailSigma !== null)
-      for (const value of c.detailSigmas) if (value !== detailSigma) variants.push([`detailSigma ${value}`, { detailSigma: value } as Partial<Settings>]);
+    for (const value of c.detailSigmas) if (value !== detailSigma) variants.push([`detailSigma ${value}`, { detailSigma: value }]);
     const { positions: noisy, clean: positions, indices } = noisySurface(c);
     const pictures: Record<string, { clean?: PicturePair; noisy?: PicturePair; facts?: MeshFacts }> = {};
     for (const [label, shape] of [['clean', positions], ['noisy', noisy]] as const) {
@@ -360,7 +349,7 @@ export const targetVerdict = (t: ScaleTarget): string => (t.pass === null ? t.no
 /** The section as markdown, for summary.md and the console. */
 export function scaleMarkdown(result: ScaleResult): string {
   const lines = [
-    `## Scale (issue 24): ${result.config.width}x${result.config.height}, default settings (sigma ${result.sigma}${SIGMA_UNIT === 'edge' ? ' mean edge lengths' : ' % of the radius'}${result.detailSigma === null ? '' : `, detailSigma ${result.detailSigma}`}), default camera`,
+    `## Scale (issue 24): ${result.config.width}x${result.config.height}, default settings (sigma ${result.sigma} % of the model radius, detailSigma ${result.detailSigma} %), default camera`,
     '',
     '| model | tessellation | triangles | sigma / mean edge | E | D | D plain |',
     '|---|---|---|---|---|---|---|',
