@@ -39,21 +39,28 @@ export interface ScaleConfig {
   /** A shared scan (shared-models/<file>) against its simplification to `simplifyRatio` of its triangles; null: none. */
   scan: string | null;
   simplifyRatio: number;
+  /** Settings the scan pair is also measured with, beside the defaults (diagnostics, no target). */
+  scanVariants: Partial<Settings>[];
   noise: NoiseCase[];
 }
 
 export const SCALE_SWEEPS: Record<'tiny' | 'full', ScaleConfig> = {
   tiny: {
     name: 'tiny', width: 200, height: 150, surfaces: ['wave'], tessellations: [10_000, 40_000, 160_000], bandTessellations: [10_000, 40_000], differenceTessellation: 40_000,
-    builtins: [], scan: null, simplifyRatio: 0.25, noise: [{ surface: 'wave', tessellation: 40_000, amplitudePercent: 0.1, seed: 1, detailSigmas: [0, 0.5] }],
+    builtins: [], scan: null, simplifyRatio: 0.25, scanVariants: [], noise: [{ surface: 'wave', tessellation: 40_000, amplitudePercent: 0.1, seed: 1, detailSigmas: [0, 0.5] }],
   },
   full: {
     name: 'full', width: 400, height: 300, surfaces: ['sphere', 'capsule', 'torus', 'ellipsoid', 'saddle', 'wave'],
     tessellations: [10_000, 40_000, 160_000, 640_000], bandTessellations: [40_000, 160_000], differenceTessellation: 40_000,
     builtins: ['bumpy'], scan: 'stanford-bunny.obj', simplifyRatio: 0.25,
-    noise: (['sphere', 'capsule', 'torus', 'ellipsoid', 'saddle', 'wave'] as const).map((surface) => ({
-      surface, tessellation: 160_000, amplitudePercent: 0.1, seed: 1, detailSigmas: surface === 'wave' ? [0, 0.1, 0.25, 0.5, 1] : [0, 0.5],
-    })),
+    scanVariants: [{ sigma: 2 * DEFAULT_SETTINGS.sigma }, { detailSigma: 0.5 }, { detailSigma: 1 }],
+    noise: [
+      ...(['sphere', 'capsule', 'torus', 'ellipsoid', 'saddle', 'wave'] as const).map((surface) => ({
+        surface, tessellation: 160_000, amplitudePercent: 0.1, seed: 1, detailSigmas: surface === 'wave' ? [0, 0.1, 0.25, 0.5, 1, 2] : [0, 0.5, 1],
+      })),
+      // per-vertex noise is finer on a finer mesh: the same wave at 40k and 640k
+      ...[40_000, 640_000].map((tessellation) => ({ surface: 'wave' as const, tessellation, amplitudePercent: 0.1, seed: 1, detailSigmas: [0, 0.5, 1] })),
+    ],
   },
 };
 
@@ -105,8 +112,12 @@ export interface NoiseRow {
 
 export interface TwoResolutionRow {
   file: string;
+  /** 'defaults', or the settings changed from them. */
+  variant: string;
   triangles: [number, number];
   radius: [number, number];
+  sigmaEdgeLengths: [number, number];
+  e: [number, number];
   enhanced: number;
   plain: number;
   ratio: number;
@@ -126,7 +137,8 @@ export interface ScaleResult {
   sigma: number;
   detailSigma: number;
   rows: ScaleRow[];
-  twoResolutions: TwoResolutionRow | null;
+  /** The scan against its simplification: the defaults first, then `scanVariants`. */
+  twoResolutions: TwoResolutionRow[];
   noise: NoiseRow[];
   skipped: string[];
   targets: ScaleTarget[];
@@ -163,6 +175,11 @@ export async function picturePair(app: ShadingApp, width: number, height: number
 
 /** E: the enhancement's strength. */
 export const enhancementStrength = (pair: PicturePair): number => meanAbsoluteDifference(pair.enhanced, pair.plain);
+
+const variantLabel = (patch: Partial<Settings>): string =>
+  Object.entries(patch)
+    .map(([key, value]) => `${key} ${typeof value === 'number' ? Number(value.toFixed(3)) : String(value)}`)
+    .join(', ');
 
 /** sigma (per cent of the model radius) in mean edge lengths of a mesh. */
 export function sigmaInEdgeLengths(sigma: number, radius: number, meanEdgeLength: number): number {
@@ -218,27 +235,34 @@ export async function runScale(host: ScaleHost, config: ScaleConfig): Promise<Sc
   }
   rows.sort((a, b) => (a.model === b.model ? (a.tessellation ?? 0) - (b.tessellation ?? 0) : 0));
 
-  let twoResolutions: TwoResolutionRow | null = null;
+  const twoResolutions: TwoResolutionRow[] = [];
   if (config.scan) {
     const scan = host.fetchScan && host.simplify ? await host.fetchScan(config.scan) : { problem: 'this page cannot fetch scans' };
     if ('problem' in scan) skipped.push(`${config.scan}: ${scan.problem}`);
     else {
       host.onProgress?.(`scale: ${config.scan} and its simplification`);
       const mesh = await host.simplify!(scan.text, config.simplifyRatio);
-      await app.set(defaultsKeepingModel(app));
-      const pairs: PicturePair[] = [];
-      const facts: MeshFacts[] = [];
+      const variants: [string, Partial<Settings>][] = [['defaults', {}], ...config.scanVariants.map((patch): [string, Partial<Settings>] => [variantLabel(patch), patch])];
+      const measured: { pair: PicturePair; facts: MeshFacts }[][] = variants.map(() => []);
       for (const indices of [mesh.full, mesh.simplified]) {
+        await app.set(defaultsKeepingModel(app));
         // loadTriangles hands its arrays to the Worker: copies, so the next load has them
         await app.loadTriangles(config.scan, mesh.positions.slice(), indices.slice());
-        pairs.push(await picturePair(app, width, height));
-        facts.push(meshFacts(app));
+        for (const [v, [, patch]] of variants.entries()) {
+          await app.set({ ...defaultsKeepingModel(app), ...patch });
+          measured[v].push({ pair: await picturePair(app, width, height), facts: meshFacts(app) });
+        }
       }
-      const enhanced = meanAbsoluteDifference(pairs[0].enhanced, pairs[1].enhanced);
-      const plain = meanAbsoluteDifference(pairs[0].plain, pairs[1].plain);
-      twoResolutions = {
-        file: config.scan, triangles: [facts[0].triangles, facts[1].triangles], radius: [facts[0].radius, facts[1].radius], enhanced, plain, ratio: enhanced / plain,
-      };
+      for (const [v, [variant]] of variants.entries()) {
+        const [a, b] = measured[v];
+        const enhanced = meanAbsoluteDifference(a.pair.enhanced, b.pair.enhanced);
+        const plain = meanAbsoluteDifference(a.pair.plain, b.pair.plain);
+        twoResolutions.push({
+          file: config.scan, variant, triangles: [a.facts.triangles, b.facts.triangles], radius: [a.facts.radius, b.facts.radius],
+          sigmaEdgeLengths: [a.facts.sigmaEdgeLengths, b.facts.sigmaEdgeLengths], e: [enhancementStrength(a.pair), enhancementStrength(b.pair)],
+          enhanced, plain, ratio: enhanced / plain,
+        });
+      }
     }
   }
 
@@ -248,7 +272,7 @@ export async function runScale(host: ScaleHost, config: ScaleConfig): Promise<Sc
     host.onProgress?.(`scale: noisy ${c.surface} ${c.tessellation / 1000}k`);
     // the default, and the other detail floors asked for
     const variants: [string, Partial<Settings>][] = [['defaults', {}]];
-    for (const value of c.detailSigmas) if (value !== detailSigma) variants.push([`detailSigma ${value}`, { detailSigma: value }]);
+    for (const value of c.detailSigmas) if (value !== detailSigma) variants.push([variantLabel({ detailSigma: value }), { detailSigma: value }]);
     const { positions: noisy, clean: positions, indices } = noisySurface(c);
     const pictures: Record<string, { clean?: PicturePair; noisy?: PicturePair; facts?: MeshFacts }> = {};
     for (const [label, shape] of [['clean', positions], ['noisy', noisy]] as const) {
@@ -324,7 +348,7 @@ export function scaleTargets(result: ScaleResult): ScaleTarget[] {
       });
     }
   }
-  const two = result.twoResolutions;
+  const two = result.twoResolutions.find((r) => r.variant === 'defaults');
   if (two) {
     targets.push({
       name: `${two.file} at ${two.triangles[0]} and ${two.triangles[1]} triangles: enhanced D / plain D`,
@@ -362,6 +386,12 @@ export function scaleMarkdown(result: ScaleResult): string {
     lines.push('| noisy surface | triangles | noise (% of radius) | settings | E clean | mean dL enhanced | mean dL plain | noise gain |', '|---|---|---|---|---|---|---|---|');
     for (const n of result.noise)
       lines.push(`| ${n.surface} | ${n.mesh.triangles} | ${n.amplitudePercent} | ${n.variant} | ${f4(n.eClean)} | ${f4(n.noisyEnhanced)} | ${f4(n.noisyPlain)} | ${f2(n.gain)} |`);
+    lines.push('');
+  }
+  if (result.twoResolutions.length) {
+    lines.push('| scan pair | settings | triangles | sigma / mean edge | E | mean dL enhanced | mean dL plain | ratio |', '|---|---|---|---|---|---|---|---|');
+    for (const t of result.twoResolutions)
+      lines.push(`| ${t.file} | ${t.variant} | ${t.triangles.join(' / ')} | ${t.sigmaEdgeLengths.map(f2).join(' / ')} | ${t.e.map(f4).join(' / ')} | ${f4(t.enhanced)} | ${f4(t.plain)} | ${f2(t.ratio)} |`);
     lines.push('');
   }
   lines.push('| scale target | measured | limit | result |', '|---|---|---|---|', ...result.targets.map((t) => `| ${t.name} | ${t.measured} | ${t.limit} | ${targetVerdict(t)} |`));

@@ -24,7 +24,7 @@ function result(rows: ScaleRow[], surfaces = ['wave']): ScaleResult {
     sigma: 2.7,
     detailSigma: 0,
     rows,
-    twoResolutions: null,
+    twoResolutions: [],
     noise: [],
     skipped: [],
     targets: [],
