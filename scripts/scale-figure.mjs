@@ -6,7 +6,8 @@
 //     app converts for each mesh) above the default sigma
 //   docs/scale/noisy-wave.png  the wave at 160k triangles with 0.1 % noise: plain Blinn-Phong,
 //     enhanced without the detail floor (detailSigma 0), enhanced with the default floor (or
-//     with FLOOR where the default is 0)
+//     with each of FLOORS where the default is 0)
+// The labels give each wave picture's E (mean |L_enhanced - L_plain|, the report's measure at 400x300).
 // Without --base-url it builds the app and serves it with vite preview on a free port.
 import { chromium } from '@playwright/test';
 import { spawn, execFileSync } from 'node:child_process';
@@ -23,8 +24,8 @@ let baseUrl = i > 0 ? process.argv[i + 1] : null;
 const [WIDTH, HEIGHT] = [800, 600];
 const ZOOM = 3;
 const NOISE = { surface: 'wave', tessellation: 160_000, amplitudePercent: 0.1, seed: 1, detailSigmas: [] };
-// the detail floor shown where the default has none (per cent of the radius)
-const FLOOR = 0.5;
+// the detail floors shown where the default has none (per cent of the radius)
+const FLOORS = [0.5, 1];
 
 let preview = null;
 if (!baseUrl) {
@@ -158,6 +159,10 @@ const sigmaLabel = (settings, info) =>
 
 try {
   mkdirSync(resolve(root, 'docs/scale'), { recursive: true });
+  const report = await browser.newPage({ viewport: { width: 1000, height: 900 }, deviceScaleFactor: 1 });
+  report.on('pageerror', (error) => console.error(`[page error] ${error.message}`));
+  await report.goto(new URL('report.html', baseUrl).href);
+  await report.waitForFunction(() => window.curvatureReport !== undefined);
   const tessellations = [2_500, 40_000, 640_000];
   const rows = [];
   for (const [label, extra] of [
@@ -167,8 +172,14 @@ try {
     const cells = [];
     for (const t of tessellations) {
       const shown = await linkPicture(`model=wave&tessellation=${t}&mode=enhanced-blinn-phong${extra}`);
-      console.log(`wave ${t}${extra}: ${shown.info.triangleCount} triangles, ${sigmaLabel(shown.settings, shown.info)}`);
-      cells.push({ png: shown.png, label: `${shown.info.triangleCount} triangles, ${sigmaLabel(shown.settings, shown.info)}` });
+      // E of the same state (the sigma the link was converted to), by the report's code
+      const { e } = await report.evaluate(
+        ([p]) => window.curvatureReport.strength(p, 400, 300),
+        [{ model: 'wave', tessellation: t, sigma: shown.settings.sigma }],
+      );
+      const label = `${shown.info.triangleCount} triangles, ${sigmaLabel(shown.settings, shown.info)}, E ${e.toFixed(4)}`;
+      console.log(`wave ${t}${extra}: ${label}`);
+      cells.push({ png: shown.png, label });
     }
     rows.push({ label, cells });
   }
@@ -179,21 +190,20 @@ try {
   );
   console.log(`wrote ${wave}`);
 
-  const page = await browser.newPage({ viewport: { width: 1000, height: 900 }, deviceScaleFactor: 1 });
-  page.on('pageerror', (error) => console.error(`[page error] ${error.message}`));
-  await page.goto(new URL('report.html', baseUrl).href);
-  await page.waitForFunction(() => window.curvatureReport !== undefined);
   const noisyCells = [];
-  // without the floor against the default floor, or a floor of FLOOR % where the default has none
-  const defaultFloor = await page.evaluate(() => window.curvatureReport.picture({}, 8, 6).then((p) => p.settings.detailSigma));
+  // without the floor against the default floor, or against FLOORS where the default has none
+  const defaultFloor = await report.evaluate(() => window.curvatureReport.picture({}, 8, 6).then((p) => p.settings.detailSigma));
   if (typeof defaultFloor !== 'number') throw new Error('this build has no detailSigma setting');
-  const floor = defaultFloor > 0 ? defaultFloor : FLOOR;
-  for (const [label, patch] of [
+  const floors = defaultFloor > 0 ? [0, defaultFloor] : [0, ...FLOORS];
+  const cases = [
     ['plain Blinn-Phong', { mode: 'blinn-phong' }],
-    [`enhanced, detailSigma 0 (no floor)${defaultFloor === 0 ? ', the default' : ''}`, { mode: 'enhanced-blinn-phong', detailSigma: 0 }],
-    [`enhanced, detailSigma ${floor} %${defaultFloor > 0 ? ', the default' : ''}`, { mode: 'enhanced-blinn-phong', detailSigma: floor }],
-  ]) {
-    const shown = await page.evaluate(([p, w, h, n]) => window.curvatureReport.picture(p, w, h, n), [patch, WIDTH, HEIGHT, NOISE]);
+    ...floors.map((floor) => [
+      `enhanced, detailSigma ${floor} %${floor === 0 ? ' (no floor)' : ''}${floor === defaultFloor ? ', the default' : ''}`,
+      { mode: 'enhanced-blinn-phong', detailSigma: floor },
+    ]),
+  ];
+  for (const [label, patch] of cases) {
+    const shown = await report.evaluate(([p, w, h, n]) => window.curvatureReport.picture(p, w, h, n), [patch, WIDTH, HEIGHT, NOISE]);
     console.log(`noisy wave, ${label}: ${shown.mesh.triangles} triangles, detailSigma ${shown.settings.detailSigma}`);
     noisyCells.push({ png: shown.png, label });
   }
@@ -201,7 +211,7 @@ try {
   writeFileSync(
     noisy,
     await compose(
-      [{ label: 'one noisy mesh, default settings; the middle and the right differ only in detailSigma', cells: noisyCells }],
+      [{ label: 'one noisy mesh, default settings; the enhanced pictures differ only in detailSigma', cells: noisyCells }],
       `The wave at 160k triangles, noise of ${NOISE.amplitudePercent} % of the radius along the normals`,
     ),
   );
