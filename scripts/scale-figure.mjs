@@ -15,6 +15,7 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { createServer } from 'node:net';
 import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { PNG } from 'pngjs';
 import { chromiumPath, swiftShaderArgs } from './chromium.mjs';
 import { installSettledEvaluate } from './settledEvaluate.mjs';
 
@@ -151,7 +152,8 @@ async function compose(rows, title) {
     { rows, title, zoom: ZOOM },
   );
   await page.close();
-  return Buffer.from(png.split(',')[1], 'base64');
+  // RGB at deflate level 9: a third smaller than the canvas's RGBA
+  return PNG.sync.write(PNG.sync.read(Buffer.from(png.split(',')[1], 'base64')), { colorType: 2, inputHasAlpha: true, deflateLevel: 9 });
 }
 
 const sigmaLabel = (settings, info) =>
