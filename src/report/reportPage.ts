@@ -15,7 +15,7 @@ import { reportCsv, reportHtml, reportMarkdownSummary } from './reportDocument.t
 import { PICTURE_QUALITY_SWEEPS, runPictureQuality, type PictureQualityHost } from './pictureQualitySweep.ts';
 import { pictureQualityCsv, pictureQualityMarkdown } from './pictureQualityDocument.ts';
 import { parseObj } from '../loaders/parseObj.ts';
-import { measureStrength, noisySurface, runScale, SCALE_SWEEPS, type MeshFacts, type NoiseCase, type ScaleHost } from './scaleSweep.ts';
+import { measureNoise, measureStrength, noisySurface, runScale, SCALE_SWEEPS, type MeshFacts, type NoiseCase, type NoiseRow, type ScaleHost } from './scaleSweep.ts';
 import type { Settings } from '../settings/Settings.ts';
 import './reportPage.css';
 
@@ -23,6 +23,8 @@ export interface CurvatureReportApi {
   run(sweep: keyof typeof SWEEPS): Promise<SweepResult>;
   /** E of the default settings patched by `patch`, at width x height, by the scale section's code (tests/e2e/scale.spec.ts). */
   strength(patch: Partial<Settings>, width: number, height: number): Promise<{ e: number; mesh: MeshFacts }>;
+  /** Noise gain of a noisy surface at each of `variants` ([label, patch] beside the defaults), by the scale section's code. */
+  noise(c: NoiseCase, variants: [string, Partial<Settings>][], width: number, height: number): Promise<NoiseRow[]>;
   /** A PNG data URL of the default settings patched by `patch` at width x height; with `noise`, of that noisy surface (scripts/scale-figure.mjs). */
   picture(patch: Partial<Settings>, width: number, height: number, noise?: NoiseCase): Promise<{ png: string; mesh: MeshFacts; settings: Settings }>;
   result: SweepResult | null;
@@ -78,6 +80,9 @@ function start(): void {
       throw new Error(problem ?? 'not ready');
     },
     picture: async () => {
+      throw new Error(problem ?? 'not ready');
+    },
+    noise: async () => {
       throw new Error(problem ?? 'not ready');
     },
   };
@@ -149,6 +154,12 @@ function start(): void {
   api.strength = async (patch, width, height) => {
     await host.resize(width, height);
     return measureStrength(app, patch, width, height);
+  };
+  api.noise = async (c, variants, width, height) => {
+    await host.resize(width, height);
+    const rows = await measureNoise(app, c, variants, width, height);
+    await app.showBuiltinModel();
+    return rows;
   };
   api.picture = async (patch, width, height, noise) => {
     await host.resize(width, height);

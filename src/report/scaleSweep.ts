@@ -22,6 +22,8 @@ export interface NoiseCase {
   seed: number;
   /** detailSigma values (per cent of the radius) measured beside the default. */
   detailSigmas: number[];
+  /** Other settings measured beside the default (diagnostics: which term carries the noise). */
+  variants?: Partial<Settings>[];
 }
 
 export interface ScaleConfig {
@@ -44,6 +46,9 @@ export interface ScaleConfig {
   noise: NoiseCase[];
 }
 
+/** Which term carries the noise: the mask alone (no curvature scaling), the curvature scaling alone (no sharpening). */
+const NOISE_TERMS: Partial<Settings>[] = [{ lambdaCurv: 0 }, { detailSigma: 1, lambdaCurv: 0 }, { lambdaSharp: 0 }];
+
 export const SCALE_SWEEPS: Record<'tiny' | 'full', ScaleConfig> = {
   tiny: {
     name: 'tiny', width: 200, height: 150, surfaces: ['wave'], tessellations: [10_000, 40_000, 160_000], bandTessellations: [10_000, 40_000], differenceTessellation: 40_000,
@@ -57,9 +62,12 @@ export const SCALE_SWEEPS: Record<'tiny' | 'full', ScaleConfig> = {
     noise: [
       ...(['sphere', 'capsule', 'torus', 'ellipsoid', 'saddle', 'wave'] as const).map((surface) => ({
         surface, tessellation: 160_000, amplitudePercent: 0.1, seed: 1, detailSigmas: surface === 'wave' ? [0, 0.1, 0.25, 0.5, 1, 2] : [0, 0.5, 1],
+        variants: surface === 'wave' ? NOISE_TERMS : [],
       })),
       // per-vertex noise is finer on a finer mesh: the same wave at 40k and 640k
-      ...[40_000, 640_000].map((tessellation) => ({ surface: 'wave' as const, tessellation, amplitudePercent: 0.1, seed: 1, detailSigmas: [0, 0.5, 1] })),
+      ...[40_000, 640_000].map((tessellation) => ({
+        surface: 'wave' as const, tessellation, amplitudePercent: 0.1, seed: 1, detailSigmas: [0, 0.5, 1], variants: tessellation === 640_000 ? NOISE_TERMS : [],
+      })),
     ],
   },
 };
@@ -273,27 +281,8 @@ export async function runScale(host: ScaleHost, config: ScaleConfig): Promise<Sc
     // the default, and the other detail floors asked for
     const variants: [string, Partial<Settings>][] = [['defaults', {}]];
     for (const value of c.detailSigmas) if (value !== detailSigma) variants.push([variantLabel({ detailSigma: value }), { detailSigma: value }]);
-    const { positions: noisy, clean: positions, indices } = noisySurface(c);
-    const pictures: Record<string, { clean?: PicturePair; noisy?: PicturePair; facts?: MeshFacts }> = {};
-    for (const [label, shape] of [['clean', positions], ['noisy', noisy]] as const) {
-      await app.set(defaultsKeepingModel(app));
-      await app.loadTriangles(`${c.surface} ${c.tessellation / 1000}k ${label}`, shape.slice(), indices.slice());
-      for (const [variant, patch] of variants) {
-        await app.set({ ...defaultsKeepingModel(app), ...patch });
-        const entry = (pictures[variant] ??= {});
-        entry[label] = await picturePair(app, width, height);
-        entry.facts ??= meshFacts(app);
-      }
-    }
-    for (const [variant] of variants) {
-      const { clean: a, noisy: b, facts } = pictures[variant];
-      const noisyEnhanced = meanAbsoluteDifference(b!.enhanced, a!.enhanced);
-      const noisyPlain = meanAbsoluteDifference(b!.plain, a!.plain);
-      noise.push({
-        surface: c.surface, tessellation: c.tessellation, amplitudePercent: c.amplitudePercent, variant, mesh: facts!,
-        eClean: enhancementStrength(a!), noisyEnhanced, noisyPlain, gain: noisyEnhanced / noisyPlain,
-      });
-    }
+    for (const patch of c.variants ?? []) variants.push([variantLabel(patch), patch]);
+    noise.push(...(await measureNoise(app, c, variants, width, height)));
   }
   if (config.scan || config.noise.length) await app.showBuiltinModel();
   await app.set({ ...defaults() });
@@ -303,6 +292,31 @@ export async function runScale(host: ScaleHost, config: ScaleConfig): Promise<Sc
   result.targets = scaleTargets(result);
   result.seconds = (performance.now() - started) / 1000;
   return result;
+}
+
+/** Noise gain of one noisy surface at each of `variants` (label, settings beside the defaults). */
+export async function measureNoise(app: ShadingApp, c: NoiseCase, variants: [string, Partial<Settings>][], width: number, height: number): Promise<NoiseRow[]> {
+  const { positions: noisy, clean: positions, indices } = noisySurface(c);
+  const pictures: Record<string, { clean?: PicturePair; noisy?: PicturePair; facts?: MeshFacts }> = {};
+  for (const [label, shape] of [['clean', positions], ['noisy', noisy]] as const) {
+    await app.set(defaultsKeepingModel(app));
+    await app.loadTriangles(`${c.surface} ${c.tessellation / 1000}k ${label}`, shape.slice(), indices.slice());
+    for (const [variant, patch] of variants) {
+      await app.set({ ...defaultsKeepingModel(app), ...patch });
+      const entry = (pictures[variant] ??= {});
+      entry[label] = await picturePair(app, width, height);
+      entry.facts ??= meshFacts(app);
+    }
+  }
+  return variants.map(([variant]) => {
+    const { clean: a, noisy: b, facts } = pictures[variant];
+    const noisyEnhanced = meanAbsoluteDifference(b!.enhanced, a!.enhanced);
+    const noisyPlain = meanAbsoluteDifference(b!.plain, a!.plain);
+    return {
+      surface: c.surface, tessellation: c.tessellation, amplitudePercent: c.amplitudePercent, variant, mesh: facts!,
+      eClean: enhancementStrength(a!), noisyEnhanced, noisyPlain, gain: noisyEnhanced / noisyPlain,
+    };
+  });
 }
 
 /** A test surface with the noise of `c` (amplitude in per cent of the model radius, as the app measures it) and its clean positions. */
