@@ -65,6 +65,8 @@ const base = quick
       torus: [500, 250],
       normalRepetitions: 3,
       curvatureRepetitions: 5,
+      scaleSegments: 250,
+      scaleRepetitions: 1,
     }
   : {
       fill: { width: 1920, height: 1080 },
@@ -77,6 +79,8 @@ const base = quick
       torus: [1000, 500],
       normalRepetitions: 7,
       curvatureRepetitions: 7,
+      scaleSegments: 1000,
+      scaleRepetitions: 3,
     };
 // --repetitions N: more interleaved repetitions of the frame-time cases (less noise on a shared machine)
 const P = { ...base, repetitions: Number(option('repetitions', base.repetitions)) };
@@ -279,7 +283,11 @@ await build({
     emptyOutDir: true,
     target: 'node20',
     rollupOptions: {
-      input: { normalsBench: resolve(root, 'tests/bench/normalsBench.ts'), curvatureBench: resolve(root, 'tests/bench/curvatureBench.ts') },
+      input: {
+        normalsBench: resolve(root, 'tests/bench/normalsBench.ts'),
+        curvatureBench: resolve(root, 'tests/bench/curvatureBench.ts'),
+        scaleSmoothingBench: resolve(root, 'tests/bench/scaleSmoothingBench.ts'),
+      },
       output: { entryFileNames: '[name].mjs' },
     },
   },
@@ -291,6 +299,13 @@ const normalsOut = execFileSync(
   { encoding: 'utf8', maxBuffer: 1 << 24 },
 );
 results.normals = JSON.parse(normalsOut.trim().split('\n').pop());
+// n_s at the default and the largest sigma on the big-mesh torus (issue 24)
+const scaleOut = execFileSync(
+  process.execPath,
+  ['--max-old-space-size=8192', join(benchBuildDir, 'scaleSmoothingBench.mjs'), String(P.scaleSegments), String(P.scaleRepetitions)],
+  { encoding: 'utf8', maxBuffer: 1 << 24 },
+);
+results.scaleSmoothing = JSON.parse(scaleOut.trim().split('\n').pop());
 
 // ---------- per-vertex curvature precompute (Node) ----------
 // On the armadillo; without it on a generated torus of the same size, so the code still runs
@@ -552,6 +567,27 @@ results.initialJs = {
 };
 
 // ---------- targets ----------
+/** Issue 24, point 2: n_s on the 2M-triangle torus at the default and the largest sigma; a sigma change on the armadillo (100k triangles). */
+function scaleSmoothingTargets(scale, curvature) {
+  const full = scale.triangles >= 2_000_000;
+  const size = `${scale.triangles.toLocaleString('en')} tris${full ? '' : ' (--quick: not the 2M size)'}`;
+  const row = (name, label, limit) => ({
+    name: `n_s at the ${label} sigma (${scale.widths[name]} % of the radius, ${scale.sigmaPerEdgeLength[name].toFixed(1)} edge lengths) on 2M triangles <= ${limit / 1000} s`,
+    measured: `${scale.medianMs[name].toFixed(0)} ms (${scale.degrees[name]} products, adjacency and operator included) on ${size}`,
+    pass: full ? scale.medianMs[name] <= limit : null,
+  });
+  const change = curvature.medianMs.sigma2;
+  return [
+    row('defaultSigma', 'default', 1500),
+    row('largestSigma', 'largest', 4000),
+    {
+      name: 'a sigma change on a 100k-triangle model (n_s and K(n_s) in the Worker) <= 100 ms',
+      measured: `${change.toFixed(0)} ms on ${curvature.substitute ? 'the generated torus: no armadillo.obj' : 'the armadillo'}`,
+      pass: curvature.substitute ? null : change <= 100,
+    },
+  ];
+}
+
 function fillCase(label) {
   return results.fill.cases.find((c) => c.label === label);
 }
@@ -601,6 +637,7 @@ results.targets = [
     pass: idleFrames === 0,
   },
 ];
+results.targets.push(...scaleSmoothingTargets(results.scaleSmoothing, c));
 results.targets.push(...startupTargets(results.startup), ...uploadTargets(results.uploads), ...bigMeshTargets(results.bigMesh));
 results.seconds = (performance.now() - startedAt) / 1000;
 

@@ -43,7 +43,7 @@ export const DEFAULT_SETTINGS: Readonly<Settings> = Object.freeze({
   left: Object.freeze({}),
   splitPosition: 0.5,
   differenceGain: 4,
-  sigma: 2.7,
+  sigma: 2.8,
   detailSigma: 0,
   lambdaSharp: 2,
   lambdaCurv: 0.08,

@@ -111,6 +111,10 @@ test('npm run bench --quick runs end to end and writes sane results', async ({ b
 
   expect(r.normals.triangles).toBeGreaterThan(100_000);
   for (const key of ['three', 'sigma0', 'sigma2', 'sigma2Cached']) expect(r.normals.medianMs[key]).toBeGreaterThan(0);
+  // n_s at the default and the largest sigma (issue 24): the larger costs more products
+  expect(r.scaleSmoothing.triangles).toBeGreaterThan(100_000); // --quick: about 125k
+  expect(r.scaleSmoothing.degrees.largestSigma).toBeGreaterThan(r.scaleSmoothing.degrees.defaultSigma);
+  for (const key of ['defaultSigma', 'largestSigma']) expect(r.scaleSmoothing.medianMs[key]).toBeGreaterThan(0);
 
   // render on demand: nothing drawn while idle, frames while orbiting
   const [idle, orbit, after] = r.idle.app;
@@ -164,6 +168,6 @@ test('npm run bench --quick runs end to end and writes sane results', async ({ b
   for (const stage of ['reading PLY', 'welding', 'shading normals', 'smoothed normals']) expect(appStages).toContain(stage);
   expect(stdout).toContain('## Big mesh');
 
-  expect(r.targets).toHaveLength(13);
+  expect(r.targets).toHaveLength(16);
   for (const t of r.targets) expect([true, false, null]).toContain(t.pass);
 });

@@ -28,7 +28,7 @@ test("the left side's parameters round-trip through the URL and are validated th
   const log = await openApp(page, 'model=torus&compare=side-by-side&left.lambdaSharp=0&left.sigma=1e9&left.cameraAzimuth=10&left.bogus=1');
   const settings = await page.evaluate(() => window.shading.get());
   // sigma clamps to its range; the camera is shared and unknown names are ignored
-  expect(settings.left).toEqual({ lambdaSharp: 0, sigma: 8 });
+  expect(settings.left).toEqual({ lambdaSharp: 0, sigma: 10 });
   for (const key of ['left.sigma', 'left.cameraAzimuth', 'left.bogus']) {
     expect(
       log.warnings.some((w) => w.includes(`"${key}"`)),

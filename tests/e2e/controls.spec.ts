@@ -48,7 +48,7 @@ test('unknown or out-of-range URL values are ignored or clamped with a warning, 
   const log = await openApp(page, 'model=sphere&mode=bogus&sigma=1e9&lambdaSharp=abc&nonsense=1&background=red');
   const settings = await page.evaluate(() => window.shading.get());
   expect(settings.mode).toBe('enhanced-blinn-phong');
-  expect(settings.sigma).toBe(8);
+  expect(settings.sigma).toBe(10);
   expect(settings.lambdaSharp).toBe(2);
   expect(settings.background).toBe('#4275fa');
   expect(log.errors).toEqual([]);
@@ -155,7 +155,7 @@ test('back and forward step through models and modes; links carry a version', as
   await page.evaluate(() => window.shading.set({ lambdaSharp: 3 })); // a parameter: same entry
   await page.evaluate(() => window.shading.set({ mode: 'enhanced-gooch' }));
   await page.waitForFunction(() => window.location.search.includes('mode=enhanced-gooch'));
-  expect(page.url()).toContain('v=1');
+  expect(page.url()).toContain('v=2');
   await page.goBack();
   await page.waitForFunction(() => window.shading.get().mode === 'gooch');
   expect(await page.evaluate(() => window.shading.get().lambdaSharp)).toBe(3);
