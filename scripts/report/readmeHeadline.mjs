@@ -1,6 +1,7 @@
-// The README's headline table of the picture-quality sweep: for each model (the coarse
-// analytic surfaces included), the old default (shape-operator) against the new one, from
-// the sweep's picture-quality.csv. `npm run report` (full sweep) rewrites the README region.
+// The README's headline table of the picture-quality sweep: for the default model and the
+// scans (the analytic surfaces are in docs/picture-quality.md), the old default
+// (shape-operator) against the new one, from the sweep's picture-quality.csv. `npm run
+// report` (full sweep) rewrites the README region.
 
 import { replaceRegion } from '../readmeRegion.mjs';
 
@@ -18,7 +19,8 @@ const fixed = (value, digits = 2) => (value === '' || value === undefined || !Nu
 /** Markdown table: model, triangles, blockiness / facet contrast / roughness vs reference, old default -> new. */
 export function headlineTable(csv, oldDefault, newDefault) {
   const rows = parseCsv(csv);
-  const models = [...new Set(rows.map((r) => r.model))];
+  // the analytic surfaces are named by size ("sphere 2.5k"): docs/picture-quality.md has them
+  const models = [...new Set(rows.map((r) => r.model))].filter((model) => !/ [\d.]+k$/.test(model));
   const lines = [
     `| model | triangles | quad blockiness (≤ 1.05) | facet contrast (≤ 1.15) | roughness / vertex-exact (≤ 1.2) |`,
     '|---|---|---|---|---|',

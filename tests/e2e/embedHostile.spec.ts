@@ -5,6 +5,7 @@ import { writeFileSync } from 'node:fs';
 import { pathToFileURL } from 'node:url';
 import { serveBuiltApp } from './support/staticServer.ts';
 import { waitForPageUi } from './support/appPage.ts';
+import { DEFAULT_SETTINGS } from '../../src/settings/presets.ts';
 
 // Hostile hosts and inputs for the embed API (issue 15, item 2): each test is one repro.
 // embed-example.html is served from a second origin, so the app is cross-origin to its host.
@@ -216,7 +217,7 @@ test('binary payloads and oversized structures are refused before they are walke
   expect(results.longString.message).toContain('larger than');
   expect(results.cyclic.message).toContain('cyclic');
   for (const reply of Object.values(results).filter((r) => typeof r === 'object')) expect(typeof (reply as Reply).id).toBe('number');
-  expect(results.stillWorks).toBe(2); // none of the refused patches applied
+  expect(results.stillWorks).toBe(DEFAULT_SETTINGS.sigma); // none of the refused patches applied
   console.log(
     `[embed messages] refusal round trips (ms, shared machine, not asserted): ${Object.entries(results)
       .filter(([, r]) => typeof r === 'object')
