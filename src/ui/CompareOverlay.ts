@@ -19,7 +19,12 @@ export class CompareOverlay {
     this.rightLabel.className = 'compare-label compare-label--right';
     this.divider.className = 'compare-divider';
     this.divider.setAttribute('role', 'separator');
-    this.divider.setAttribute('aria-label', 'drag to move the divider');
+    // a focusable separator is a widget: it states where it is (per cent from the left)
+    this.divider.setAttribute('aria-label', 'divider between the two sides; left and right arrows move it');
+    this.divider.setAttribute('aria-orientation', 'vertical');
+    this.divider.setAttribute('aria-valuemin', '5');
+    this.divider.setAttribute('aria-valuemax', '95');
+    this.divider.setAttribute('aria-valuenow', '50');
     this.divider.tabIndex = 0;
     parent.append(this.leftLabel, this.rightLabel, this.divider);
     this.divider.addEventListener('pointerdown', (event) => {
@@ -33,7 +38,9 @@ export class CompareOverlay {
     });
     this.divider.addEventListener('keydown', (event) => {
       const step = event.key === 'ArrowLeft' ? -0.02 : event.key === 'ArrowRight' ? 0.02 : 0;
-      if (step) this.onDrag(this.position + step);
+      if (!step) return;
+      event.preventDefault();
+      this.onDrag(this.position + step);
     });
     this.update(null);
   }
@@ -61,6 +68,7 @@ export class CompareOverlay {
     this.position = layout === 'split' ? settings.splitPosition : 0.5;
     const percent = `${(100 * this.position).toFixed(2)}%`;
     this.divider.style.left = percent;
+    this.divider.setAttribute('aria-valuenow', String(Math.round(100 * this.position)));
     this.leftLabel.style.right = `calc(100% - ${percent} + 8px)`;
     this.rightLabel.style.left = `calc(${percent} + 8px)`;
   }

@@ -61,6 +61,9 @@ export class ControlPanel {
     this.values = { ...initial };
     this.latest = initial;
     this.gui = new GUI({ title: 'Geometry-based shading', container, width: 300 });
+    // a landmark of its own: lil-gui places itself in <body>, outside <main>
+    this.gui.domElement.setAttribute('role', 'complementary');
+    this.gui.domElement.setAttribute('aria-label', 'controls');
     const folders = this.folders;
     for (const key of SETTING_KEYS) {
       const spec = SETTINGS_SCHEMA[key];

@@ -79,6 +79,20 @@ export class PixelProbe implements Sheet {
     return reading;
   }
 
+  /** The keyboard's probe: opens at the canvas centre, or reads again where it is. */
+  place(): void {
+    const point = this.element.hidden ? null : this.probed;
+    void this.probeAt(point?.x ?? this.canvas.clientWidth / 2, point?.y ?? this.canvas.clientHeight / 2);
+  }
+
+  /** Moves the probe by (dx, dy) CSS px, inside the canvas; from the centre when it is closed. */
+  moveBy(dx: number, dy: number): void {
+    const from = (!this.element.hidden && this.probed) || { x: this.canvas.clientWidth / 2, y: this.canvas.clientHeight / 2 };
+    const x = Math.min(this.canvas.clientWidth - 1, Math.max(0, from.x + dx));
+    const y = Math.min(this.canvas.clientHeight - 1, Math.max(0, from.y + dy));
+    void this.probeAt(x, y);
+  }
+
   /** The settings or the view changed: an open probe reads its pixel again, so it never shows a stale mode. */
   refresh(): void {
     clearTimeout(this.refreshTimer);

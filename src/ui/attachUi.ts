@@ -22,6 +22,8 @@ import type { StatusOverlay } from './StatusOverlay.ts';
 import { OverlayLayout } from './overlayLayout.ts';
 import { OneSheetAtATime } from './narrowScreen.ts';
 import { installKeyboardShortcuts } from './keyboardShortcuts.ts';
+import { installViewKeys } from './viewKeys.ts';
+import { viewDescription, viewLabel } from './viewDescription.ts';
 import { ModelLoader } from '../loaders/ModelLoader.ts';
 import { ModelInput } from './ModelInput.ts';
 import { releaseContextOutOfView } from '../app/embedVisibility.ts';
@@ -171,6 +173,7 @@ export function attachUi(
     loadedModelName = null;
     modelInput?.clear();
     panel?.showLoadedModel(null);
+    describeView();
   };
   const showBuiltinModelAgain = () => {
     forgetLoadedModel();
@@ -185,6 +188,7 @@ export function attachUi(
       loadedModelName = model.name;
       modelInput?.setLoaded(model);
       panel?.showLoadedModel(model.name);
+      describeView();
       writeUrl();
     },
     busy: (name) => modelInput?.setBusy(name),
@@ -200,6 +204,12 @@ export function attachUi(
   const queryModelUrl = modelUrlFromQuery(window.location.search);
   if (queryModelUrl !== null) void loader.loadUrl(queryModelUrl);
 
+  // the canvas's text alternative follows the model, the mode and the view
+  const description = document.getElementById('view-description');
+  const describeView = (settings = app.get()) => {
+    canvas.setAttribute('aria-label', viewLabel(settings, loadedModelName));
+    if (description) description.textContent = viewDescription(settings, loadedModelName);
+  };
   let urlTimer = 0;
   const onSettingsChanged = (settings: Settings, fromView: boolean) => {
     if (settings.model !== builtinModel) {
@@ -208,6 +218,7 @@ export function attachUi(
       forgetLoadedModel();
     }
     legend.update(settings);
+    describeView(settings);
     if (!fromView) equations.update(settings); // the equations do not depend on the camera
     compare.update(settings);
     panel?.update(settings);
@@ -216,6 +227,7 @@ export function attachUi(
     urlTimer = window.setTimeout(() => writeUrl(settings), fromView ? 250 : 0);
   };
   app.on('settingsChanged', onSettingsChanged);
+  describeView();
   // changes made before this module arrived reach the address bar now
   if (JSON.stringify(current) !== JSON.stringify(initial)) onSettingsChanged(current, false);
   // a link of an older format without widths to convert (legacyLink.ts) is rewritten now
@@ -236,6 +248,11 @@ export function attachUi(
     layout.stack,
   );
   sheets.add(pixelProbe);
+  installViewKeys(canvas, {
+    get: () => app.get(),
+    set: (patch) => void app.set(validatePatch(patch, warn)),
+    probe: { place: () => pixelProbe.place(), moveBy: (dx, dy) => pixelProbe.moveBy(dx, dy) },
+  });
   app.on('settingsChanged', () => pixelProbe.refresh());
   if (!embedded) void openPanel();
   return { exporter, probe: (x, y) => pixelProbe.probeAt(x, y), dropped: (files, uriList) => modelInput?.dropped(files, uriList) };
