@@ -21,6 +21,8 @@ export class PixelProbe implements Sheet {
   private pressed: { x: number; y: number; id: number } | null = null;
   private request = 0;
   private probed: { x: number; y: number } | null = null;
+  /** The point of the reading on its way, if any. */
+  private aim: { x: number; y: number } | null = null;
   private refreshTimer: ReturnType<typeof setTimeout> | undefined;
   private readonly openListeners: (() => void)[] = [];
 
@@ -63,12 +65,16 @@ export class PixelProbe implements Sheet {
   /** Probes the canvas point (CSS px from its top left) and shows the reading. */
   async probeAt(x: number, y: number): Promise<ProbeReading | null> {
     const request = ++this.request;
+    this.aim = { x, y };
     this.element.dataset.reading = 'pending';
     let reading: ProbeReading | null;
     try {
       reading = await this.read(x, y);
     } finally {
-      if (request === this.request) delete this.element.dataset.reading;
+      if (request === this.request) {
+        delete this.element.dataset.reading;
+        this.aim = null;
+      }
     }
     if (request !== this.request) return reading; // a newer click won
     if (!reading) {
@@ -87,7 +93,9 @@ export class PixelProbe implements Sheet {
 
   /** Moves the probe by (dx, dy) CSS px, inside the canvas; from the centre when it is closed. */
   moveBy(dx: number, dy: number): void {
-    const from = (!this.element.hidden && this.probed) || { x: this.canvas.clientWidth / 2, y: this.canvas.clientHeight / 2 };
+    // from the point asked for last: key repeats come faster than the readings
+    const from = this.aim ??
+      (this.element.hidden ? null : this.probed) ?? { x: this.canvas.clientWidth / 2, y: this.canvas.clientHeight / 2 };
     const x = Math.min(this.canvas.clientWidth - 1, Math.max(0, from.x + dx));
     const y = Math.min(this.canvas.clientHeight - 1, Math.max(0, from.y + dy));
     void this.probeAt(x, y);
@@ -114,6 +122,7 @@ export class PixelProbe implements Sheet {
   hide(): void {
     this.request++;
     this.probed = null;
+    this.aim = null;
     clearTimeout(this.refreshTimer);
     delete this.element.dataset.reading;
     this.element.hidden = true;

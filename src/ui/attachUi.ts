@@ -239,7 +239,7 @@ export function attachUi(
     (mode) => void app.set({ mode }),
     { toggleEquations: () => equations.toggle(), frame },
   );
-  new ShortcutHelp(root);
+  new ShortcutHelp(document.body); // above the panel, which lil-gui places in <body>
   const pixelProbe = new PixelProbe(
     root,
     canvas,
