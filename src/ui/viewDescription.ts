@@ -15,7 +15,7 @@ const COLOURS: Record<ShadingStyle, (settings: Settings) => string> = {
   gooch: () => 'Gooch shading: warm colour where the surface faces the light, cool colour where it turns away',
   'normal-view': () => 'the surface direction as colour: red for right, green for up, blue towards you',
   'curvature-view': (s) =>
-    `curvature on a diverging map: red convex, blue concave, grey flat (full colour at ±${Number(s.curvatureRange.toPrecision(3))} × the model radius)`,
+    `curvature on a diverging map: red convex, blue concave, grey flat (mean curvature × model radius, full colour at ±${Number(s.curvatureRange.toPrecision(3))})`,
   'radiance-scaling': () => 'shading made brighter on convex and darker in concave parts (radiance scaling)',
   'screen-space-cavity': () => 'ridges lightened and cavities darkened from the on-screen normals (cavity shading)',
   'exaggerated-shading': () => 'light exaggerated at several scales of detail, so small relief shows (exaggerated shading)',
@@ -52,5 +52,5 @@ export function viewDescription(settings: Settings, loadedModel: string | null):
     shown = `${settings.compare === 'split' ? 'a split view' : 'two views side by side'}; left, ${side(sideSettings(settings, 'left'))}; right, ${side(settings)}`;
   const camera = `Seen from azimuth ${round(settings.cameraAzimuth)}°, elevation ${round(settings.cameraElevation)}°, at ${Number(settings.cameraDistance.toFixed(2))} model radii`;
   const light = `light at azimuth ${round(settings.lightAzimuth)}°, elevation ${round(settings.lightElevation)}°${settings.lightFollowsCamera ? ' from the camera' : ''}`;
-  return `Shows ${model} in ${shown}. ${camera}; ${light}. Keys: arrows orbit, + and - zoom, Shift+arrows move the light, P probes the centre pixel, Ctrl+arrows move the probe, ? lists every key.`;
+  return `Shows ${model} in ${shown}. ${camera}; ${light}. Drag or the arrow keys orbit; scroll, pinch or + and - zoom; Shift+arrows move the light; a click, a tap or P probes a pixel, Ctrl+arrows move the probe; ? lists every key.`;
 }

@@ -19,18 +19,19 @@ async function violations(page: Page): Promise<string[]> {
 /** Opens every shown folder of the panel, one at a time, until none is left closed (folders nest). */
 async function openEveryFolder(page: Page): Promise<void> {
   for (;;) {
-    const closed = page.locator('.lil-gui.lil-closed:not(.lil-root) > .lil-title:visible');
-    if ((await closed.count()) === 0) return;
-    const title = await closed.first().textContent();
-    await openFolder(page, new RegExp(`^${title!.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}$`));
+    const closed = page.locator('.lil-gui:not(.lil-root) > .lil-title[aria-expanded="false"]:visible');
+    const titles = await closed.allTextContents();
+    if (titles.length === 0) return;
+    await openFolder(page, new RegExp(`^${titles[0].replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}$`));
   }
 }
 
-/** Opens the panel's folder of that title, if it is closed. */
+/** Opens the panel's folder of that title, if it is closed, and waits until lil-gui's opening is over. */
 async function openFolder(page: Page, title: RegExp): Promise<void> {
   const button = page.locator('.lil-gui .lil-title', { hasText: title });
   if ((await button.getAttribute('aria-expanded')) === 'false') await button.click();
   await expect(button).toHaveAttribute('aria-expanded', 'true');
+  await expect(button.locator('..')).not.toHaveClass(/lil-closed|lil-transition/);
 }
 
 const SMALL = 'model=sphere&tessellation=2000';

@@ -164,20 +164,29 @@ test('the split divider moves with the arrow keys and says where it is', async (
   expect((await page.evaluate(() => window.shading.get())).splitPosition).toBeCloseTo(0.52, 6);
 });
 
-test('reduced motion: the panel folders open without an animation', async ({ browser, baseURL }) => {
+test('reduced motion: the panel folders open without an animation, and end open', async ({ browser, baseURL }) => {
   for (const reducedMotion of ['no-preference', 'reduce'] as const) {
     const context = await browser.newContext({ reducedMotion, baseURL, viewport: { width: 800, height: 600 } });
     const page = await context.newPage();
     await openApp(page, QUERY);
-    const duration = await page.evaluate(() => {
-      const folder = document.querySelector('.lil-gui .lil-gui')!;
-      folder.classList.add('lil-transition');
-      const seconds = parseFloat(getComputedStyle(folder.querySelector('.lil-children')!).transitionDuration);
-      folder.classList.remove('lil-transition');
+    const folder = page.locator('.lil-gui:not(.lil-root)', {
+      has: page.locator(':scope > .lil-title', { hasText: /^Light & view$/ }),
+    });
+    const duration = await folder.evaluate((element) => {
+      element.classList.add('lil-transition');
+      const seconds = parseFloat(getComputedStyle(element.querySelector('.lil-children')!).transitionDuration);
+      element.classList.remove('lil-transition');
       return seconds;
     });
     if (reducedMotion === 'reduce') expect(duration).toBeLessThan(0.001);
     else expect(duration).toBeGreaterThan(0.1);
+    // opened by lil-gui's own animation code: it must end open, at its natural height
+    await folder.locator(':scope > .lil-title').click();
+    await expect(folder).not.toHaveClass(/lil-closed|lil-transition/);
+    await expect
+      .poll(() => folder.locator(':scope > .lil-children').evaluate((e) => (e as HTMLElement).style.height), { timeout: 5000 })
+      .toBe('');
+    await expect(folder.locator('.lil-controller', { hasText: 'camera azimuth' })).toBeVisible();
     await context.close();
   }
 });
