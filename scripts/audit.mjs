@@ -79,11 +79,19 @@ try {
   console.log('| preset | performance | accessibility | best practices | SEO | total blocking time |');
   console.log('|---|---|---|---|---|---|');
   for (const [preset, lhrs] of Object.entries(results)) {
-    const score = (id) => median(lhrs.map((lhr) => Math.round(100 * (lhr.categories[id].score ?? 0))));
-    const tbt = median(lhrs.map((lhr) => lhr.audits['total-blocking-time'].numericValue));
-    console.log(`| ${preset} | ${CATEGORIES.map(score).join(' | ')} | ${Math.round(tbt)} ms |`);
+    // a category Lighthouse could not score (e.g. no LCP under load) counts as missing, not as 0
+    const scored = (id) => lhrs.map((lhr) => lhr.categories[id].score).filter((v) => v !== null);
+    const score = (id) => (scored(id).length ? median(scored(id).map((v) => Math.round(100 * v))) : NaN);
+    const shown = (id) => (Number.isNaN(score(id)) ? 'not scored' : String(score(id)));
+    const tbts = lhrs.map((lhr) => lhr.audits['total-blocking-time'].numericValue).filter(Number.isFinite);
+    const tbt = tbts.length ? `${Math.round(median(tbts))} ms` : 'not measured';
+    console.log(`| ${preset} | ${CATEGORIES.map(shown).join(' | ')} | ${tbt} |`);
+    for (const lhr of lhrs) {
+      const problems = ['largest-contentful-paint', 'total-blocking-time'].map((id) => lhr.audits[id].errorMessage).filter(Boolean);
+      if (lhr.runtimeError || problems.length) console.log(`  ${preset}: ${lhr.runtimeError?.message ?? problems.join('; ')}`);
+    }
     for (const [id, target] of Object.entries(TARGETS)) {
-      if (score(id) < target) {
+      if (!(score(id) >= target)) {
         missed++;
         const failing = lhrs[0].categories[id].auditRefs
           .map((ref) => lhrs[0].audits[ref.id])
