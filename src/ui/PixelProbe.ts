@@ -21,6 +21,8 @@ export class PixelProbe implements Sheet {
   private pressed: { x: number; y: number; id: number } | null = null;
   private request = 0;
   private probed: { x: number; y: number } | null = null;
+  /** The point of the reading on its way, if any. */
+  private aim: { x: number; y: number } | null = null;
   private refreshTimer: ReturnType<typeof setTimeout> | undefined;
   private readonly openListeners: (() => void)[] = [];
 
@@ -63,12 +65,16 @@ export class PixelProbe implements Sheet {
   /** Probes the canvas point (CSS px from its top left) and shows the reading. */
   async probeAt(x: number, y: number): Promise<ProbeReading | null> {
     const request = ++this.request;
+    this.aim = { x, y };
     this.element.dataset.reading = 'pending';
     let reading: ProbeReading | null;
     try {
       reading = await this.read(x, y);
     } finally {
-      if (request === this.request) delete this.element.dataset.reading;
+      if (request === this.request) {
+        delete this.element.dataset.reading;
+        this.aim = null;
+      }
     }
     if (request !== this.request) return reading; // a newer click won
     if (!reading) {
@@ -77,6 +83,22 @@ export class PixelProbe implements Sheet {
     }
     this.show(reading, x, y);
     return reading;
+  }
+
+  /** The keyboard's probe: opens at the canvas centre, or reads again where it is. */
+  place(): void {
+    const point = this.element.hidden ? null : this.probed;
+    void this.probeAt(point?.x ?? this.canvas.clientWidth / 2, point?.y ?? this.canvas.clientHeight / 2);
+  }
+
+  /** Moves the probe by (dx, dy) CSS px, inside the canvas; from the centre when it is closed. */
+  moveBy(dx: number, dy: number): void {
+    // from the point asked for last: key repeats come faster than the readings
+    const from = this.aim ??
+      (this.element.hidden ? null : this.probed) ?? { x: this.canvas.clientWidth / 2, y: this.canvas.clientHeight / 2 };
+    const x = Math.min(this.canvas.clientWidth - 1, Math.max(0, from.x + dx));
+    const y = Math.min(this.canvas.clientHeight - 1, Math.max(0, from.y + dy));
+    void this.probeAt(x, y);
   }
 
   /** The settings or the view changed: an open probe reads its pixel again, so it never shows a stale mode. */
@@ -100,6 +122,7 @@ export class PixelProbe implements Sheet {
   hide(): void {
     this.request++;
     this.probed = null;
+    this.aim = null;
     clearTimeout(this.refreshTimer);
     delete this.element.dataset.reading;
     this.element.hidden = true;
