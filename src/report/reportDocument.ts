@@ -3,7 +3,7 @@
  * frame time with the Pareto front marked, and a table), a CSV, and a Markdown summary.
  * Every text that comes from outside (the renderer string) is escaped.
  */
-import { scaleHtml, scaleMarkdown } from './scaleSweep.ts';
+import { scaleHtml, scaleMarkdown } from './scaleDocument.ts';
 import type { SweepResult, SweepRow } from './sweep.ts';
 import type { CurvatureMethod } from '../settings/Settings.ts';
 import { pictureQualityHtml, pictureQualityMarkdown } from './pictureQualityDocument.ts';

@@ -16,6 +16,7 @@ import { PICTURE_QUALITY_SWEEPS, runPictureQuality, type PictureQualityHost } fr
 import { pictureQualityCsv, pictureQualityMarkdown } from './pictureQualityDocument.ts';
 import { parseObj } from '../loaders/parseObj.ts';
 import { measureNoise, measureStrength, noisySurface, runScale, SCALE_SWEEPS, type MeshFacts, type NoiseCase, type NoiseRow, type ScaleHost } from './scaleSweep.ts';
+import { scaleTargets } from './scaleDocument.ts';
 import type { Settings } from '../settings/Settings.ts';
 import './reportPage.css';
 
@@ -181,6 +182,7 @@ function start(): void {
       const result = await runSweep(host, config);
       if (!scaleOnly) result.pictureQuality = await runPictureQuality(pictureHost, PICTURE_QUALITY_SWEEPS[name]);
       result.scale = await runScale(scaleHost, SCALE_SWEEPS[name]);
+      result.scale.targets = scaleTargets(result.scale);
       api.result = result;
       const files = api.files()!;
       frame.srcdoc = files.html;

@@ -5,7 +5,8 @@
  */
 import type { Page } from '@playwright/test';
 import { test, expect } from './support/test.ts';
-import { E_BAND, MIN_SIGMA_EDGE_LENGTHS, type MeshFacts } from '../../src/report/scaleSweep.ts';
+import type { MeshFacts } from '../../src/report/scaleSweep.ts';
+import { E_BAND, MIN_SIGMA_EDGE_LENGTHS } from '../../src/report/scaleDocument.ts';
 import type { Settings } from '../../src/settings/Settings.ts';
 
 /**

@@ -34,10 +34,10 @@ test('every mode: its own formula; the enhanced ones add the sharpening with lam
   const titles = new Set<string>();
   const problems: string[] = [];
   for (const mode of MODES) {
-    const { title, body } = text(withMode(mode.id, { lambdaSharp: 2.35, sigma: 3.1 }));
+    const { title, body } = text(withMode(mode.id, { lambdaSharp: 2.35, sigma: 3.15 }));
     titles.add(title);
     if (!expected[mode.id].test(body)) problems.push(`${mode.id}: no ${expected[mode.id]} in\n${body}`);
-    const sharpening = body.includes("n' = normalize(n + 2.35 (n − n_s))") && body.includes('σ = 3.1 % of the model radius');
+    const sharpening = body.includes("n' = normalize(n + 2.35 (n − n_s))") && body.includes('σ = 3.15 % of the model radius');
     if (sharpening !== mode.enhanced) problems.push(`${mode.id}: sharpening shown ${sharpening}, enhanced ${mode.enhanced}`);
   }
   expect(problems).toEqual([]);

@@ -1,7 +1,8 @@
 /** The scale section's verdicts (issue 24): PASS and FAIL where measurable, n/a with the reason where not. */
 
 import { test, expect } from '@playwright/test';
-import { SCALE_SWEEPS, scaleMarkdown, scaleTargets, targetVerdict, type ScaleResult, type ScaleRow } from '../../src/report/scaleSweep.ts';
+import { SCALE_SWEEPS, type ScaleResult, type ScaleRow } from '../../src/report/scaleSweep.ts';
+import { scaleMarkdown, scaleTargets, targetVerdict } from '../../src/report/scaleDocument.ts';
 
 const row = (
   tessellation: number,
