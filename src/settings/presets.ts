@@ -95,8 +95,8 @@ export const COMPARE_METHODS_PRESET: Partial<Settings> = {
   model: 'bunny',
   // The built-in bunny (3.6k triangles, mean edge 5.8 % of its radius) cannot carry the
   // default 2.8 % (0.49 of its edges: n_s would be its one-ring normal, the mask ~0);
-  // 11.5 % is 2 of its edges, the look it had before sigma was in model units (docs/scale.md)
-  sigma: 11.5,
+  // 10 % (the largest) is 1.7 of its edges, near the 2 edges it had before sigma was in model units (docs/scale.md)
+  sigma: 10,
   mode: 'enhanced-blinn-phong',
   compare: 'side-by-side',
   compareLeftMode: 'radiance-scaling',

@@ -349,8 +349,8 @@ test('file names: model, mode, parameters and scale in safe characters, also for
 test('figure: Blinn-Phong, toon, Gooch (rows) x plain, enhanced (columns), each cell the direct render of its mode, labelled', async ({
   page,
 }) => {
-  // the built-in bunny is too coarse for the default sigma (docs/scale.md): 11.5 % is 2 of its edges
-  const log = await openApp(page, 'model=bunny&sigma=11.5&mode=enhanced-gooch&compare=split&cameraAzimuth=20');
+  // the built-in bunny is too coarse for the default sigma (docs/scale.md): 10 % is 1.7 of its edges
+  const log = await openApp(page, 'model=bunny&sigma=10&mode=enhanced-gooch&compare=split&cameraAzimuth=20');
   // the state, the address (as a set of parameters; the figure may write it in canonical order) and the history
   const where = () =>
     page.evaluate(() => ({
@@ -367,7 +367,7 @@ test('figure: Blinn-Phong, toon, Gooch (rows) x plain, enhanced (columns), each 
   // the methods figure (its own test below) has its button beside this one
   await expect(page.locator('.lil-gui button', { hasText: 'save methods figure' })).toHaveCount(1);
   expect(after, 'the figure puts the user\u2019s view back, no history entries').toEqual(before);
-  expect(figure.fileName).toBe('gbs_figure_bunny_s11p5-ls2-lc0p08-a2_1x.png');
+  expect(figure.fileName).toBe('gbs_figure_bunny_s10-ls2-lc0p08-a2_1x.png');
   expect(figure.text.Title).toBe('Blinn-Phong, toon and Gooch shading, plain and enhanced, on bunny');
   expect(JSON.parse(figure.text.Settings)).toEqual(before.settings);
 
