@@ -28,17 +28,8 @@ export function loadObj(path: string): IndexedMesh {
   return parseObj(readFileSync(path, 'utf8'));
 }
 
-/** Deterministic PRNG in [0, 1) so that randomised tests are reproducible. */
-export function seededRandom(seed: number): () => number {
-  let state = seed >>> 0;
-  return () => {
-    state = (state + 0x6d2b79f5) >>> 0;
-    let t = state;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+/** Deterministic PRNG in [0, 1) so that randomised tests are reproducible (the noisy surfaces' own). */
+export { seededRandom } from '../../src/models/surfaceNoise.ts';
 
 /** The non-indexed triangle soup of a mesh: every triangle gets its own 3 vertices. */
 export function toTriangleSoup(mesh: IndexedMesh): Float32Array {
