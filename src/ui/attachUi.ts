@@ -6,6 +6,7 @@
  * from a URL.
  */
 import { isHidden, onOpened } from './lilGuiState.ts';
+import { settleFolderAnimations } from './folderAnimation.ts';
 import type { ShadingApp } from '../app/ShadingApp.ts';
 import { figureViewer } from '../export/figureViewer.ts';
 import { DEFAULT_SETTINGS, FRAME_VIEW } from '../settings/presets.ts';
@@ -115,6 +116,7 @@ export function attachUi(
       close: () => created.gui.close(),
     });
     modelInput?.addToPanel(created.gui);
+    settleFolderAnimations(created.gui);
     if (loadedModelName !== null) created.showLoadedModel(loadedModelName);
     return created;
   };

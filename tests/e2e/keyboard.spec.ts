@@ -164,6 +164,22 @@ test('the split divider moves with the arrow keys and says where it is', async (
   expect((await page.evaluate(() => window.shading.get())).splitPosition).toBeCloseTo(0.52, 6);
 });
 
+test('a folder whose opening transition never ends (no transitionend) still ends open, at its height, and clickable', async ({ page }) => {
+  await openApp(page, QUERY);
+  // the failure CI met once: no frame between the start and the target height, so no transition to end
+  await page.addStyleTag({ content: '.lil-gui.lil-transition > .lil-children { transition-property: none !important; }' });
+  const folder = page.locator('.lil-gui:not(.lil-root)', {
+    has: page.locator(':scope > .lil-title', { hasText: /^Light & view$/ }),
+  });
+  await folder.locator(':scope > .lil-title').click();
+  await expect
+    .poll(() => folder.locator(':scope > .lil-children').evaluate((e) => (e as HTMLElement).style.height), { timeout: 5000 })
+    .toBe('');
+  await expect(folder).not.toHaveClass(/lil-closed|lil-transition/);
+  const children = folder.locator(':scope > .lil-children');
+  expect(await children.evaluate((e) => getComputedStyle(e).pointerEvents)).toBe('auto');
+});
+
 test('reduced motion: the panel folders open without an animation, and end open', async ({ browser, baseURL }) => {
   for (const reducedMotion of ['no-preference', 'reduce'] as const) {
     const context = await browser.newContext({ reducedMotion, baseURL, viewport: { width: 800, height: 600 } });
