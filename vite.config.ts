@@ -2,6 +2,7 @@ import { build, defineConfig, type Plugin } from 'vite';
 import { readdirSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { threeAnimationTreeShaking } from './scripts/vite/threeAnimationTreeShaking.ts';
+import { threeWithoutXR } from './scripts/vite/threeWithoutXR.ts';
 import { siteUrl } from './scripts/vite/siteUrl.ts';
 
 // Every top-level .html file is a page of the app (index.html, report.html, ...).
@@ -62,7 +63,7 @@ function compactGlsl(): Plugin {
 
 export default defineConfig({
   base: './',
-  plugins: [otherPagesBuild(), compactGlsl(), threeAnimationTreeShaking(), siteUrl()],
+  plugins: [otherPagesBuild(), compactGlsl(), threeAnimationTreeShaking(), threeWithoutXR(), siteUrl()],
   build: {
     target: 'es2022',
     // every browser with WebGL2 and module Workers preloads modules itself
