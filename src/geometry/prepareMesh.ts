@@ -14,7 +14,7 @@ import { weldVertices } from './weldVertices.ts';
 import { computeOneRingNormals, computeShadingNormals } from './vertexNormals.ts';
 import { buildVertexAdjacency, type VertexAdjacency } from './vertexAdjacency.ts';
 import { computeSmoothedNormals, type SmoothingWidths } from './smoothedNormals.ts';
-import { surfaceGaussianOperator, type SurfaceGaussianOperator } from './surfaceGaussian.ts';
+import { releaseSurfaceGaussianOperator, surfaceGaussianOperator, type SurfaceGaussianOperator } from './surfaceGaussian.ts';
 import { meanEdgeLength, modelCenter, modelRadius } from './meshMetrics.ts';
 import { splitCreases } from './splitCreases.ts';
 import { chooseCreaseAngle, type CreaseSetting } from './creaseChoice.ts';
@@ -157,9 +157,9 @@ export function prepareMesh(
     onProgress?.(0.4, 'adjacency');
     adjacency = buildVertexAdjacency({ positions: kept.positions, indices: kept.indices }, unsmoothed.vertexCount);
   }
+  // the operator holds the positions: its two-level path (a wide sigma) reads them
   const operator = surfaceGaussianOperator(kept ? kept.positions : mesh.positions, adjacency!);
   if (kept) {
-    releaseBuffers(kept.positions); // the operator holds what it read of them
     smoothingCache.set(mesh.indices, { positions: mesh.positions, operator, oneRingNormals, shadingNormals: kept.shadingNormals });
   }
 
@@ -172,7 +172,7 @@ export function prepareMesh(
     ...(keepSmoothingInputs ? {} : { consumeOneRingNormals: { fallbackNormals: shadingNormals } }),
   });
   // its indices are the mesh's
-  if (!keepSmoothingInputs) releaseBuffers(adjacency!.degree, adjacency!.added, adjacency!.repeated, operator.neighbourWeight);
+  if (!keepSmoothingInputs) releaseSurfaceGaussianOperator(operator);
 
   const prepared: PreparedMesh = { ...unsmoothed, smoothedNormals };
   onProgress?.(1, 'done');
@@ -210,8 +210,11 @@ export function restoreMeshArrays(prepared: PreparedMesh, arrays: Pick<PreparedM
   if (cached) {
     // an adjacency rebuilt from the given-away arrays walked their index: now the copy's
     const { adjacency } = cached.operator;
+    const held = cached.operator.positions?.length ? cached.operator.positions : prepared.positions;
     const operator =
-      adjacency.indices.length > 0 ? cached.operator : { ...cached.operator, adjacency: { ...adjacency, indices: prepared.indices } };
+      adjacency.indices.length > 0
+        ? { ...cached.operator, positions: held }
+        : { ...cached.operator, adjacency: { ...adjacency, indices: prepared.indices }, positions: held };
     const shadingNormals = cached.shadingNormals.length > 0 ? cached.shadingNormals : prepared.shadingNormals;
     smoothingCache.set(prepared.indices, { ...cached, positions: prepared.positions, operator, shadingNormals });
   }

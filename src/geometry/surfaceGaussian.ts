@@ -20,8 +20,26 @@
 import type { VertexAdjacency } from './vertexAdjacency.ts';
 import { heatKernelCoefficients } from './chebyshevHeatKernel.ts';
 import { releaseBuffers } from './releaseBuffers.ts';
+import {
+  buildCoarseGrid,
+  coarseHeatKernel,
+  coarseOperator,
+  prolongFromGrid,
+  restrictToGrid,
+  type CoarseGrid,
+  type CoarseOperator,
+} from './coarseSurfaceGaussian.ts';
 
 const RING_SCALE_CAP = 4;
+
+// The two-level path (coarseSurfaceGaussian.ts) takes over from a series this long, on a
+// mesh this big: below, the series is cheap (a few ms a product) and building a grid is not.
+const COARSE_FROM_DEGREE = 24;
+const COARSE_FROM_VERTICES = 32768;
+// Cells of at least this many RMS edges (a cluster of ~6-10 vertices), and sigma spans 2.5-5 of
+// them: the coarse series' degree then stays about the same whatever sigma / edge is.
+const CELL_EDGES = 2.5;
+const SIGMA_CELLS = 2.5;
 
 export interface SurfaceGaussianOperator {
   adjacency: VertexAdjacency;
@@ -31,6 +49,10 @@ export interface SurfaceGaussianOperator {
   spectralBound: number;
   /** The root mean square ring edge: h is kept in its units, so models 1e-20 or 1e30 across stay in float range. */
   lengthUnit: number;
+  /** The mesh's positions (not a copy), for the two-level path; without them (or detached) the series runs on the mesh. */
+  positions?: Float32Array;
+  /** The last coarse grid and its operator, kept for the next sigma of the same octave. */
+  coarse?: { grid: CoarseGrid; operator: CoarseOperator };
 }
 
 /** The operator of a mesh: one pass over its triangles (positions are read here only). */
@@ -84,7 +106,49 @@ export function surfaceGaussianOperator(positions: Float32Array, adjacency: Vert
   const neighbourWeight = ringScale;
   for (let v = 0; v < vertexCount; v++)
     neighbourWeight[v] = degree[v] > 0 && spectralBound > 0 ? (2 * ringScale[v]) / (spectralBound * degree[v]) : 0;
-  return { adjacency, neighbourWeight, spectralBound, lengthUnit: Math.sqrt(unitSquared) };
+  return { adjacency, neighbourWeight, spectralBound, lengthUnit: Math.sqrt(unitSquared), positions };
+}
+
+/** Frees the operator's arrays and its coarse grid's (its index is the mesh's, and stays). */
+export function releaseSurfaceGaussianOperator(operator: SurfaceGaussianOperator): void {
+  const { degree, added, repeated } = operator.adjacency;
+  releaseBuffers(degree, added, repeated, operator.neighbourWeight);
+  releaseCoarse(operator);
+}
+
+function releaseCoarse(operator: SurfaceGaussianOperator): void {
+  if (!operator.coarse) return;
+  const { grid, operator: coarse } = operator.coarse;
+  releaseBuffers(grid.cluster, grid.memberCount, grid.positions, grid.ringStart, grid.ring, grid.wideStart, grid.wide);
+  releaseBuffers(grid.indices, coarse.scale, coarse.edgeWeight);
+  operator.coarse = undefined;
+}
+
+/**
+ * The coarse grid and operator for sigma, or null when the series on the mesh is cheaper (or
+ * the positions are gone). The cell is CELL_EDGES RMS edges times a power of two, so that
+ * dragging sigma within an octave reuses the grid.
+ */
+function coarseLevel(operator: SurfaceGaussianOperator, sigma: number, fineDegree: number): SurfaceGaussianOperator['coarse'] | null {
+  const positions = operator.positions;
+  const vertexCount = operator.adjacency.degree.length;
+  const smallest = CELL_EDGES * operator.lengthUnit;
+  // sigma spans at least SIGMA_CELLS cells, so that the blurs (about half a cell) leave most of it to the coarse series
+  if (
+    fineDegree <= COARSE_FROM_DEGREE ||
+    vertexCount < COARSE_FROM_VERTICES ||
+    sigma < SIGMA_CELLS * smallest ||
+    !positions ||
+    positions.length !== 3 * vertexCount
+  )
+    return null;
+  const cellSize = smallest * 2 ** Math.floor(Math.log2(Math.max(1, sigma / (SIGMA_CELLS * smallest))));
+  if (operator.coarse?.grid.cellSize !== cellSize) {
+    releaseCoarse(operator);
+    const grid = buildCoarseGrid(positions, operator.adjacency.indices, vertexCount, cellSize);
+    operator.coarse = { grid, operator: coarseOperator(grid) };
+  }
+  return operator.coarse;
 }
 
 /** The number of Y products a Gaussian of width sigma (model units) takes on this operator. */
@@ -114,6 +178,18 @@ export function applySurfaceGaussian(
   if (values.length !== vertexCount * 3) throw new Error(`surface Gaussian: ${values.length} values for ${vertexCount} vertices × 3`);
   const coefficients = heatKernelCoefficients(heatKernelBeta(operator, sigma));
   const degree = coefficients.length - 1;
+  const coarse = coarseLevel(operator, sigma, degree);
+  const coarseSigma = coarse ? Math.sqrt(Math.max(0, sigma * sigma - coarse.grid.addedVariance)) : 0;
+  if (coarse && coarseSigma >= 2 * coarse.grid.cellSize) {
+    // restrict, smooth the clusters by what the two blurs leave of sigma, prolong
+    const restricted = restrictToGrid(coarse.grid, values);
+    const smoothed = coarseHeatKernel(coarse.grid, coarse.operator, restricted, coarseSigma, (f) => onProgress?.(0.95 * f));
+    const result = consumeInput ? values : new Float32Array(values.length);
+    prolongFromGrid(coarse.grid, operator.positions!, smoothed, result);
+    releaseBuffers(smoothed);
+    onProgress?.(1);
+    return result;
+  }
   if (degree === 0) {
     onProgress?.(1);
     const kept: Float32Array = consumeInput ? values : values.slice();
