@@ -1,18 +1,21 @@
 /**
  * The coarse grid of the two-level surface Gaussian (surfaceGaussian.ts): a wide sigma is
  * smoothed on clusters of vertices, not on the vertices, so that its Chebyshev series runs on
- * a graph several times smaller, with several times fewer terms.
+ * a graph about ten times smaller, with several times fewer terms.
  *
  * Clusters: the vertices in one cell of a voxel grid AND connected by mesh edges inside it,
- * so the two faces of a thin part never share one. The coarse mesh: cluster centroids,
- * joined where a mesh edge joins their members, written as degenerate triangles (a, b, a)
- * so that the fine path's adjacency and operator take it as it is.
+ * so the two faces of a thin part never share one. Their centroids are joined where a mesh
+ * edge joins their members (deduplicated in an open-addressing table).
+ * The coarse operator is not the mesh's uniform random walk: centroids lie unevenly (a cell
+ * holds 2 or 3 columns of a grid), and a uniform walk over them drifts (errors of 7 % of a
+ * sinusoid's amplitude, measured). Its weights are distance falloffs over the clusters two
+ * coarse edges around, tilted to a zero first moment (coarseOperator).
  * Restriction: the members' mean. Prolongation: a vertex takes the weighted mean of its
- * cluster's and that cluster's coarse neighbours' values, weights (1 - d² / R²)², d the
- * distance to a centroid, R the cell size: every centroid within R lies in one of the 27
- * cells around the vertex's, so the result is smooth across cluster borders. Both are
- * blurs: their per-axis variances are measured here, and the coarse Gaussian is narrowed by
- * them (Gaussians compose with their variances added).
+ * cluster's and that cluster's coarse neighbours' values, falloff weights (1 - d² / R²)², d
+ * the distance to a centroid, R the cell size (every centroid within R lies in one of the 27
+ * cells around the vertex's), tilted in the same way: smooth across cluster borders, and a
+ * linear field is reproduced. Both are blurs: their per-axis variances are measured here,
+ * and the coarse Gaussian is narrowed by them (Gaussians compose with their variances added).
  */
 
 import { releaseBuffers } from './releaseBuffers.ts';
@@ -25,8 +28,6 @@ export interface CoarseGrid {
   memberCount: Uint32Array;
   /** Cluster centroids, xyz. */
   positions: Float32Array;
-  /** The coarse edges as triangles (a, b, a), a < b. */
-  indices: Uint32Array;
   /** Each cluster's coarse neighbours (CSR), for the prolongation. */
   ringStart: Uint32Array;
   ring: Uint32Array;
@@ -143,12 +144,10 @@ export function buildCoarseGrid(positions: Float32Array, indices: Uint32Array, v
 
   const pairs = coarseEdges(indices, cluster, count);
   const edgeCount = pairs.length / 2;
-  const coarseIndices = new Uint32Array(3 * edgeCount);
   const ringStart = new Uint32Array(count + 1);
   for (let e = 0; e < edgeCount; e++) {
     const a = pairs[2 * e],
       b = pairs[2 * e + 1];
-    coarseIndices.set([a, b, a], 3 * e);
     ringStart[a + 1]++;
     ringStart[b + 1]++;
   }
@@ -169,7 +168,6 @@ export function buildCoarseGrid(positions: Float32Array, indices: Uint32Array, v
     cluster,
     memberCount,
     positions: centroids,
-    indices: coarseIndices,
     ringStart,
     ring,
     wideStart,
@@ -250,50 +248,75 @@ function prolongationWeights(
   target: Float32Array | null,
 ): number {
   const { cluster, ringStart, ring, positions: centroids, cellSize } = grid;
+  const inverse = 1 / cellSize;
   const own = cluster[v];
   const px = positions[3 * v],
     py = positions[3 * v + 1],
     pz = positions[3 * v + 2];
-  const moments = scratchMoments.fill(0);
   const start = ringStart[own] - 1,
     end = ringStart[own + 1];
-  for (let r = start; r < end; r++) {
+  if (4 * (end - start) > scratchOffsets.length) scratchOffsets = new Float64Array(8 * (end - start));
+  const offsets = scratchOffsets;
+  // the candidates' offsets (in cells) and falloff weights, and the moments the tilt needs
+  let m0 = 0,
+    m1 = 0,
+    m2 = 0,
+    m3 = 0,
+    xx = 0,
+    yy = 0,
+    zz = 0,
+    xy = 0,
+    xz = 0,
+    yz = 0;
+  for (let r = start, o = 0; r < end; r++, o += 4) {
     const j = r === start ? own : ring[r];
-    accumulateMoments(
-      moments,
-      (centroids[3 * j] - px) / cellSize,
-      (centroids[3 * j + 1] - py) / cellSize,
-      (centroids[3 * j + 2] - pz) / cellSize,
-      true,
-    );
+    const dx = (centroids[3 * j] - px) * inverse,
+      dy = (centroids[3 * j + 1] - py) * inverse,
+      dz = (centroids[3 * j + 2] - pz) * inverse;
+    const f = 1 - (dx * dx + dy * dy + dz * dz);
+    const b = f > 0 ? f * f : 0;
+    offsets[o] = dx;
+    offsets[o + 1] = dy;
+    offsets[o + 2] = dz;
+    offsets[o + 3] = b;
+    m0 += b;
+    m1 += b * dx;
+    m2 += b * dy;
+    m3 += b * dz;
+    xx += b * dx * dx;
+    yy += b * dy * dy;
+    zz += b * dz * dz;
+    xy += b * dx * dy;
+    xz += b * dx * dz;
+    yz += b * dy * dz;
   }
-  if (!(moments[0] > 0)) {
-    if (target) target.set(coarse!.subarray(3 * own, 3 * own + 3), 3 * v);
-    return squaredDistance(positions, v, centroids, own);
-  }
-  tilt(moments);
-  const [mx, my, mz] = scratchTilt;
   let weightSum = 0,
     second = 0,
     x = 0,
     y = 0,
     z = 0;
-  for (let r = start; r < end; r++) {
-    const j = r === start ? own : ring[r];
-    const dx = (centroids[3 * j] - px) / cellSize,
-      dy = (centroids[3 * j + 1] - py) / cellSize,
-      dz = (centroids[3 * j + 2] - pz) / cellSize;
-    const d2 = dx * dx + dy * dy + dz * dz;
-    const falloff = 1 - d2;
-    if (falloff <= 0) continue;
-    const w = falloff * falloff * Math.max(0, 1 + mx * dx + my * dy + mz * dz);
-    weightSum += w;
-    second += w * d2;
-    if (coarse) {
-      x += w * coarse[3 * j];
-      y += w * coarse[3 * j + 1];
-      z += w * coarse[3 * j + 2];
+  if (m0 > 0) {
+    scratchMoments.set([m0, m1, m2, m3, xx, yy, zz, xy, xz, yz]);
+    const [mx, my, mz] = tilt(scratchMoments);
+    for (let r = start, o = 0; r < end; r++, o += 4) {
+      if (!(offsets[o + 3] > 0)) continue;
+      const dx = offsets[o],
+        dy = offsets[o + 1],
+        dz = offsets[o + 2];
+      const w = offsets[o + 3] * Math.max(0, 1 + mx * dx + my * dy + mz * dz);
+      weightSum += w;
+      second += w * (dx * dx + dy * dy + dz * dz);
+      if (coarse) {
+        const j3 = 3 * (r === start ? own : ring[r]);
+        x += w * coarse[j3];
+        y += w * coarse[j3 + 1];
+        z += w * coarse[j3 + 2];
+      }
     }
+  }
+  if (!(weightSum > 0)) {
+    if (target) target.set(coarse!.subarray(3 * own, 3 * own + 3), 3 * v);
+    return squaredDistance(positions, v, centroids, own);
   }
   if (target) {
     target[3 * v] = x / weightSum;
@@ -303,6 +326,7 @@ function prolongationWeights(
   return (second / weightSum) * cellSize * cellSize;
 }
 
+let scratchOffsets = new Float64Array(64);
 const scratchMoments = new Float64Array(10);
 const scratchTilt = new Float64Array(3);
 

@@ -120,7 +120,7 @@ function releaseCoarse(operator: SurfaceGaussianOperator): void {
   if (!operator.coarse) return;
   const { grid, operator: coarse } = operator.coarse;
   releaseBuffers(grid.cluster, grid.memberCount, grid.positions, grid.ringStart, grid.ring, grid.wideStart, grid.wide);
-  releaseBuffers(grid.indices, coarse.scale, coarse.edgeWeight);
+  releaseBuffers(coarse.scale, coarse.edgeWeight);
   operator.coarse = undefined;
 }
 
