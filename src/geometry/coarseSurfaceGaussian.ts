@@ -419,7 +419,8 @@ export function coarseOperator(grid: CoarseGrid): CoarseOperator {
       weightSum += w;
       second += w * d2;
     }
-    for (let r = ringStart[i]; r < ringStart[i + 1]; r++) edgeWeight[r] /= weightSum;
+    // a cluster with no other within reach (a long edge's end) keeps its value: weights 0
+    for (let r = ringStart[i]; r < ringStart[i + 1]; r++) edgeWeight[r] = weightSum > 0 ? edgeWeight[r] / weightSum : 0;
     // in 1 / cellSize², the series' unit
     scale[i] = weightSum > 0 && second > 0 ? (4 * weightSum) / (second * WIDE_RING * WIDE_RING) : 0;
     if (scale[i] > 0) {

@@ -9,6 +9,7 @@ import { computeSmoothedNormals } from '../../src/geometry/smoothedNormals.ts';
 import { applySurfaceGaussian, surfaceGaussianOperator, type SurfaceGaussianOperator } from '../../src/geometry/surfaceGaussian.ts';
 import { buildVertexAdjacency } from '../../src/geometry/vertexAdjacency.ts';
 import { weldVertices } from '../../src/geometry/weldVertices.ts';
+import { computeOneRingNormals } from '../../src/geometry/vertexNormals.ts';
 import type { IndexedMesh } from '../../src/geometry/IndexedMesh.ts';
 import { allUnitAndFinite, angleStatsDegrees } from './support.ts';
 
@@ -181,6 +182,8 @@ test('degenerate inputs on the two-level path: unit, finite normals; progress ri
     const smoothed = computeSmoothedNormals(mesh, { sigma, detailSigma: sigma / 4 }, { operator, onProgress: (f) => fractions.push(f) });
     expect(operator.coarse, `the two-level path is taken at sigma ${sigma}`).toBeDefined();
     expect(allUnitAndFinite(smoothed)).toBe(true);
+    // finite before the normalisation too: the fan's clusters have no other within reach
+    expect(applySurfaceGaussian(computeOneRingNormals(mesh), operator, sigma).every(Number.isFinite)).toBe(true);
     expect(fractions[fractions.length - 1]).toBe(1);
     for (let i = 1; i < fractions.length; i++) expect(fractions[i]).toBeGreaterThanOrEqual(fractions[i - 1]);
   }
