@@ -14,7 +14,13 @@ import { weldVertices } from './weldVertices.ts';
 import { computeOneRingNormals, computeShadingNormals } from './vertexNormals.ts';
 import { buildVertexAdjacency, type VertexAdjacency } from './vertexAdjacency.ts';
 import { computeSmoothedNormals, type SmoothingWidths } from './smoothedNormals.ts';
-import { releaseSurfaceGaussianOperator, surfaceGaussianOperator, type SurfaceGaussianOperator } from './surfaceGaussian.ts';
+import {
+  cornerOperator,
+  releaseSurfaceGaussianOperator,
+  surfaceGaussianOperator,
+  takesTwoLevel,
+  type SurfaceGaussianOperator,
+} from './surfaceGaussian.ts';
 import { meanEdgeLength, modelCenter, modelRadius } from './meshMetrics.ts';
 import { splitCreases } from './splitCreases.ts';
 import { chooseCreaseAngle, type CreaseSetting } from './creaseChoice.ts';
@@ -131,9 +137,18 @@ export function prepareMesh(
   // A bigger one builds it first, and its normals' float64 sums (24 MB on 1M vertices) and
   // the adjacency's temporaries never coexist.
   let adjacency: VertexAdjacency | null = null;
+  // A big mesh whose smoothing takes the two-level path needs no adjacency (0.5 s on 2M
+  // triangles): the triangles give what that path reads. The detail floor runs the series.
+  let twoLevel: SurfaceGaussianOperator | null = null;
   if (!keepSmoothingInputs) {
     onProgress?.(0.4, 'adjacency');
-    adjacency = buildVertexAdjacency(mesh);
+    const { sigma, detailSigma } = smoothingWidths(smoothing, modelRadius(mesh.positions));
+    twoLevel = detailSigma === 0 ? cornerOperator(mesh.positions, mesh.indices, mesh.positions.length / 3) : null;
+    if (twoLevel && !takesTwoLevel(twoLevel, sigma)) {
+      releaseSurfaceGaussianOperator(twoLevel);
+      twoLevel = null;
+    }
+    if (!twoLevel) adjacency = buildVertexAdjacency(mesh);
   }
   const oneRingNormals = computeOneRingNormals(mesh);
   // what the smoothing reads after the Worker gave the mesh's arrays away (a small mesh's)
@@ -158,7 +173,7 @@ export function prepareMesh(
     adjacency = buildVertexAdjacency({ positions: kept.positions, indices: kept.indices }, unsmoothed.vertexCount);
   }
   // the operator holds the positions: its two-level path (a wide sigma) reads them
-  const operator = surfaceGaussianOperator(kept ? kept.positions : mesh.positions, adjacency!);
+  const operator = twoLevel ?? surfaceGaussianOperator(kept ? kept.positions : mesh.positions, adjacency!);
   if (kept) {
     smoothingCache.set(mesh.indices, { positions: mesh.positions, operator, oneRingNormals, shadingNormals: kept.shadingNormals });
   }

@@ -49,6 +49,8 @@ export interface SurfaceGaussianOperator {
   spectralBound: number;
   /** The root mean square ring edge: h is kept in its units, so models 1e-20 or 1e30 across stay in float range. */
   lengthUnit: number;
+  /** The RMS edge over the triangles' corners (the two-level path's cells are measured in it: the same with or without the adjacency's corrections). */
+  cellUnit?: number;
   /** The mesh's positions (not a copy), for the two-level path; without them (or detached) the series runs on the mesh. */
   positions?: Float32Array;
   /** The last coarse grid and its operator, kept for the next sigma of the same octave. */
@@ -74,6 +76,8 @@ export function surfaceGaussianOperator(positions: Float32Array, adjacency: Vert
     squaredSum[b] += squared(b, d);
     squaredSum[d] += squared(d, a);
   }
+  let cornerTotal = 0;
+  for (let v = 0; v < vertexCount; v++) cornerTotal += squaredSum[v];
   for (let p = 0; p < added.length; p += 2) squaredSum[added[p]] += squared(added[p], added[p + 1]);
   for (let p = 0; p < repeated.length; p += 2) squaredSum[repeated[p]] -= squared(repeated[p], repeated[p + 1]);
   let total = 0,
@@ -106,7 +110,45 @@ export function surfaceGaussianOperator(positions: Float32Array, adjacency: Vert
   const neighbourWeight = ringScale;
   for (let v = 0; v < vertexCount; v++)
     neighbourWeight[v] = degree[v] > 0 && spectralBound > 0 ? (2 * ringScale[v]) / (spectralBound * degree[v]) : 0;
-  return { adjacency, neighbourWeight, spectralBound, lengthUnit: Math.sqrt(unitSquared), positions };
+  const cellUnit = indices.length > 0 && cornerTotal > 0 ? Math.sqrt(cornerTotal / indices.length) : Math.sqrt(unitSquared);
+  return { adjacency, neighbourWeight, spectralBound, lengthUnit: Math.sqrt(unitSquared), cellUnit, positions };
+}
+
+/**
+ * The operator as the triangles alone give it (each corner's link counts, no corrections):
+ * what the two-level path reads (the RMS edge, Λ) without building the adjacency, 0.5 s on
+ * 2M triangles. The series must not run on it (a border's links are one-way): see takesTwoLevel.
+ */
+export function cornerOperator(positions: Float32Array, indices: Uint32Array, vertexCount: number): SurfaceGaussianOperator {
+  const degree = new Uint32Array(vertexCount);
+  for (let c = 0; c < indices.length; c++) degree[indices[c]]++;
+  return surfaceGaussianOperator(positions, { indices, degree, added: new Uint32Array(0), repeated: new Uint32Array(0) });
+}
+
+/** Whether applySurfaceGaussian takes the two-level path for sigma on this operator. */
+export function takesTwoLevel(operator: SurfaceGaussianOperator, sigma: number): boolean {
+  return twoLevelCell(operator, sigma, surfaceGaussianDegree(operator, sigma)) !== null;
+}
+
+/**
+ * The coarse cell for sigma, or null when the series on the mesh is cheaper (or the positions
+ * are gone). The cell is CELL_EDGES RMS edges times a power of two, so that dragging sigma
+ * within an octave reuses the grid; sigma spans at least SIGMA_CELLS cells, so that the blurs
+ * (about half a cell) leave most of it to the coarse series.
+ */
+function twoLevelCell(operator: SurfaceGaussianOperator, sigma: number, fineDegree: number): number | null {
+  const positions = operator.positions;
+  const vertexCount = operator.adjacency.degree.length;
+  const smallest = CELL_EDGES * (operator.cellUnit ?? operator.lengthUnit);
+  if (
+    fineDegree <= COARSE_FROM_DEGREE ||
+    vertexCount < COARSE_FROM_VERTICES ||
+    sigma < SIGMA_CELLS * smallest ||
+    !positions ||
+    positions.length !== 3 * vertexCount
+  )
+    return null;
+  return smallest * 2 ** Math.floor(Math.log2(sigma / (SIGMA_CELLS * smallest)));
 }
 
 /** Frees the operator's arrays and its coarse grid's (its index is the mesh's, and stays). */
@@ -124,28 +166,13 @@ function releaseCoarse(operator: SurfaceGaussianOperator): void {
   operator.coarse = undefined;
 }
 
-/**
- * The coarse grid and operator for sigma, or null when the series on the mesh is cheaper (or
- * the positions are gone). The cell is CELL_EDGES RMS edges times a power of two, so that
- * dragging sigma within an octave reuses the grid.
- */
+/** The coarse grid and operator for sigma (twoLevelCell), built or kept. */
 function coarseLevel(operator: SurfaceGaussianOperator, sigma: number, fineDegree: number): SurfaceGaussianOperator['coarse'] | null {
-  const positions = operator.positions;
-  const vertexCount = operator.adjacency.degree.length;
-  const smallest = CELL_EDGES * operator.lengthUnit;
-  // sigma spans at least SIGMA_CELLS cells, so that the blurs (about half a cell) leave most of it to the coarse series
-  if (
-    fineDegree <= COARSE_FROM_DEGREE ||
-    vertexCount < COARSE_FROM_VERTICES ||
-    sigma < SIGMA_CELLS * smallest ||
-    !positions ||
-    positions.length !== 3 * vertexCount
-  )
-    return null;
-  const cellSize = smallest * 2 ** Math.floor(Math.log2(Math.max(1, sigma / (SIGMA_CELLS * smallest))));
+  const cellSize = twoLevelCell(operator, sigma, fineDegree);
+  if (cellSize === null) return null;
   if (operator.coarse?.grid.cellSize !== cellSize) {
     releaseCoarse(operator);
-    const grid = buildCoarseGrid(positions, operator.adjacency.indices, vertexCount, cellSize);
+    const grid = buildCoarseGrid(operator.positions!, operator.adjacency.indices, operator.adjacency.degree.length, cellSize);
     operator.coarse = { grid, operator: coarseOperator(grid) };
   }
   return operator.coarse;
@@ -179,8 +206,9 @@ export function applySurfaceGaussian(
   const coefficients = heatKernelCoefficients(heatKernelBeta(operator, sigma));
   const degree = coefficients.length - 1;
   const coarse = coarseLevel(operator, sigma, degree);
-  const coarseSigma = coarse ? Math.sqrt(Math.max(0, sigma * sigma - coarse.grid.addedVariance)) : 0;
-  if (coarse && coarseSigma >= 2 * coarse.grid.cellSize) {
+  if (coarse) {
+    // sigma >= SIGMA_CELLS cells, the blurs about half a cell: the coarse sigma stays above 2 cells
+    const coarseSigma = Math.sqrt(Math.max(0, sigma * sigma - coarse.grid.addedVariance));
     // restrict, smooth the clusters by what the two blurs leave of sigma, prolong
     const restricted = restrictToGrid(coarse.grid, values);
     const smoothed = coarseHeatKernel(coarse.grid, coarse.operator, restricted, coarseSigma, (f) => onProgress?.(0.95 * f));

@@ -6,7 +6,14 @@
 
 import { test, expect } from '@playwright/test';
 import { computeSmoothedNormals } from '../../src/geometry/smoothedNormals.ts';
-import { applySurfaceGaussian, surfaceGaussianOperator, type SurfaceGaussianOperator } from '../../src/geometry/surfaceGaussian.ts';
+import {
+  applySurfaceGaussian,
+  surfaceGaussianOperator,
+  takesTwoLevel,
+  type SurfaceGaussianOperator,
+} from '../../src/geometry/surfaceGaussian.ts';
+import { prepareMesh, recomputeSmoothedNormals, smoothingWidths } from '../../src/geometry/prepareMesh.ts';
+import { createTorus } from '../../src/models/analyticSurfaces.ts';
 import { buildVertexAdjacency } from '../../src/geometry/vertexAdjacency.ts';
 import { weldVertices } from '../../src/geometry/weldVertices.ts';
 import { computeOneRingNormals } from '../../src/geometry/vertexNormals.ts';
@@ -187,4 +194,13 @@ test('degenerate inputs on the two-level path: unit, finite normals; progress ri
     expect(fractions[fractions.length - 1]).toBe(1);
     for (let i = 1; i < fractions.length; i++) expect(fractions[i]).toBeGreaterThanOrEqual(fractions[i - 1]);
   }
+});
+
+test('a big mesh smoothed on the two-level path without its adjacency gives what a recompute with the adjacency gives', () => {
+  const torus = createTorus(1, 0.4, 300, 300);
+  const setting = { sigma: 10, detailSigma: 0 }; // per cent of the radius: 7 RMS edges
+  const prepared = prepareMesh(torus.positions, torus.indices, setting, undefined, undefined, undefined, false, 1);
+  const sigma = smoothingWidths(setting, prepared.radius).sigma;
+  expect(takesTwoLevel(operatorOf(prepared), sigma)).toBe(true);
+  expect(Array.from(recomputeSmoothedNormals(prepared, setting))).toEqual(Array.from(prepared.smoothedNormals));
 });
