@@ -176,7 +176,7 @@ export function buildCoarseGrid(positions: Float32Array, indices: Uint32Array, v
   };
   // the blurs' second moments, per axis of the surface (two of them: |d|² / 2), averaged over
   // the vertices: over every stride-th of a big mesh (a mean, not the time of a prolongation)
-  const stride = Math.max(1, Math.floor(vertexCount / 65536));
+  const stride = Math.max(1, Math.floor(vertexCount / 16384));
   let moment = 0,
     sampled = 0;
   for (let v = 0; v < vertexCount; v += stride, sampled++)
