@@ -193,6 +193,8 @@ function heatKernelBeta(operator: SurfaceGaussianOperator, sigma: number): numbe
  * Returns a new array and leaves the input alone, unless `consumeInput`: the input is then
  * one of the three working arrays (one fewer: 12 MB on 1M vertices). sigma = 0 returns the
  * values (a copy unless consumed). Calls onProgress(done / total) after each product.
+ * A wide sigma on a big mesh (twoLevelCell) is smoothed on a coarse grid instead
+ * (coarseSurfaceGaussian.ts), kept on the operator for the next sigma of its octave.
  */
 export function applySurfaceGaussian(
   values: Float32Array,
