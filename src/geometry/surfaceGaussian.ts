@@ -20,19 +20,11 @@
 import type { VertexAdjacency } from './vertexAdjacency.ts';
 import { heatKernelCoefficients } from './chebyshevHeatKernel.ts';
 import { releaseBuffers } from './releaseBuffers.ts';
-import {
-  buildCoarseGrid,
-  coarseHeatKernel,
-  coarseOperator,
-  prolongFromGrid,
-  restrictToGrid,
-  type CoarseGrid,
-  type CoarseOperator,
-} from './coarseSurfaceGaussian.ts';
+import type { CoarseGrid, CoarseOperator } from './twoLevelGaussian.ts';
 
 const RING_SCALE_CAP = 4;
 
-// The two-level path (coarseSurfaceGaussian.ts) takes over from a series this long, on a
+// The two-level path (twoLevelGaussian.ts) takes over from a series this long, on a
 // mesh this big: below, the series is cheap (a few ms a product) and building a grid is not.
 const COARSE_FROM_DEGREE = 24;
 const COARSE_FROM_VERTICES = 32768;
@@ -40,6 +32,23 @@ const COARSE_FROM_VERTICES = 32768;
 // them: the coarse series' degree then stays about the same whatever sigma / edge is.
 const CELL_EDGES = 2.5;
 const SIGMA_CELLS = 2.5;
+
+type TwoLevelPath = typeof import('./twoLevelGaussian.ts');
+let twoLevelPath: TwoLevelPath | null = null;
+
+/**
+ * Loads the two-level path (a chunk of its own). Until it is loaded, every sigma runs the
+ * series on the mesh: the same Gaussian, slower on a big mesh. The Worker awaits this before
+ * it smooths a mesh of COARSE_FROM_VERTICES or more.
+ */
+export async function loadTwoLevelPath(): Promise<void> {
+  twoLevelPath ??= await import('./twoLevelGaussian.ts');
+}
+
+/** Whether a mesh of this many vertices can take the two-level path (loadTwoLevelPath is then worth its fetch). */
+export function mayTakeTwoLevel(vertexCount: number): boolean {
+  return vertexCount >= COARSE_FROM_VERTICES;
+}
 
 export interface SurfaceGaussianOperator {
   adjacency: VertexAdjacency;
@@ -144,6 +153,7 @@ function twoLevelCell(operator: SurfaceGaussianOperator, sigma: number, fineDegr
     fineDegree <= COARSE_FROM_DEGREE ||
     vertexCount < COARSE_FROM_VERTICES ||
     sigma < SIGMA_CELLS * smallest ||
+    !twoLevelPath ||
     !positions ||
     positions.length !== 3 * vertexCount
   )
@@ -155,27 +165,7 @@ function twoLevelCell(operator: SurfaceGaussianOperator, sigma: number, fineDegr
 export function releaseSurfaceGaussianOperator(operator: SurfaceGaussianOperator): void {
   const { degree, added, repeated } = operator.adjacency;
   releaseBuffers(degree, added, repeated, operator.neighbourWeight);
-  releaseCoarse(operator);
-}
-
-function releaseCoarse(operator: SurfaceGaussianOperator): void {
-  if (!operator.coarse) return;
-  const { grid, operator: coarse } = operator.coarse;
-  releaseBuffers(grid.cluster, grid.memberCount, grid.positions, grid.ringStart, grid.ring, grid.wideStart, grid.wide);
-  releaseBuffers(coarse.scale, coarse.edgeWeight);
-  operator.coarse = undefined;
-}
-
-/** The coarse grid and operator for sigma (twoLevelCell), built or kept. */
-function coarseLevel(operator: SurfaceGaussianOperator, sigma: number, fineDegree: number): SurfaceGaussianOperator['coarse'] | null {
-  const cellSize = twoLevelCell(operator, sigma, fineDegree);
-  if (cellSize === null) return null;
-  if (operator.coarse?.grid.cellSize !== cellSize) {
-    releaseCoarse(operator);
-    const grid = buildCoarseGrid(operator.positions!, operator.adjacency.indices, operator.adjacency.degree.length, cellSize);
-    operator.coarse = { grid, operator: coarseOperator(grid) };
-  }
-  return operator.coarse;
+  twoLevelPath?.releaseCoarse(operator);
 }
 
 /** The number of Y products a Gaussian of width sigma (model units) takes on this operator. */
@@ -194,7 +184,7 @@ function heatKernelBeta(operator: SurfaceGaussianOperator, sigma: number): numbe
  * one of the three working arrays (one fewer: 12 MB on 1M vertices). sigma = 0 returns the
  * values (a copy unless consumed). Calls onProgress(done / total) after each product.
  * A wide sigma on a big mesh (twoLevelCell) is smoothed on a coarse grid instead
- * (coarseSurfaceGaussian.ts), kept on the operator for the next sigma of its octave.
+ * (twoLevelGaussian.ts, once loaded), kept on the operator for the next sigma of its octave.
  */
 export function applySurfaceGaussian(
   values: Float32Array,
@@ -207,19 +197,8 @@ export function applySurfaceGaussian(
   if (values.length !== vertexCount * 3) throw new Error(`surface Gaussian: ${values.length} values for ${vertexCount} vertices × 3`);
   const coefficients = heatKernelCoefficients(heatKernelBeta(operator, sigma));
   const degree = coefficients.length - 1;
-  const coarse = coarseLevel(operator, sigma, degree);
-  if (coarse) {
-    // sigma >= SIGMA_CELLS cells, the blurs about half a cell: the coarse sigma stays above 2 cells
-    const coarseSigma = Math.sqrt(Math.max(0, sigma * sigma - coarse.grid.addedVariance));
-    // restrict, smooth the clusters by what the two blurs leave of sigma, prolong
-    const restricted = restrictToGrid(coarse.grid, values);
-    const smoothed = coarseHeatKernel(coarse.grid, coarse.operator, restricted, coarseSigma, (f) => onProgress?.(0.95 * f));
-    const result = consumeInput ? values : new Float32Array(values.length);
-    prolongFromGrid(coarse.grid, operator.positions!, smoothed, result);
-    releaseBuffers(smoothed);
-    onProgress?.(1);
-    return result;
-  }
+  const cellSize = twoLevelCell(operator, sigma, degree);
+  if (cellSize !== null) return twoLevelPath!.applyTwoLevelGaussian(values, operator, sigma, cellSize, onProgress, consumeInput);
   if (degree === 0) {
     onProgress?.(1);
     const kept: Float32Array = consumeInput ? values : values.slice();

@@ -17,6 +17,7 @@ import {
   type UnsmoothedMesh,
 } from '../geometry/prepareMesh.ts';
 import { builtinModel } from '../models/builtinModels.ts';
+import { loadTwoLevelPath, mayTakeTwoLevel } from '../geometry/surfaceGaussian.ts';
 import {
   applyMeanCurvatureOperator,
   computeMeanCurvatures,
@@ -140,6 +141,8 @@ async function handle(request: GeometryRequest): Promise<void> {
           geometry.indices.buffer,
           geometry.shadingNormals.buffer,
         ]);
+      // a big mesh may smooth on a coarse grid: its code loads first (the default scene's mesh is small)
+      if (mayTakeTwoLevel(raw.positions.length / 3)) await loadTwoLevelPath();
       const prepared = prepareMesh(
         raw.positions,
         raw.indices,
@@ -182,11 +185,13 @@ async function handle(request: GeometryRequest): Promise<void> {
     } else if (request.type === 'scaleNormals') {
       if (!current) throw new Error('no mesh prepared yet');
       const start = performance.now();
+      if (mayTakeTwoLevel(current.vertexCount)) await loadTwoLevelPath();
       const normals = await recomputeMultiScaleNormals(await smoothableMesh(jobId), request.sigmas);
       reply({ type: 'scaleNormals', jobId, normals, milliseconds: performance.now() - start }, [normals.buffer]);
     } else {
       if (!current) throw new Error('no mesh prepared yet');
       const start = performance.now();
+      if (mayTakeTwoLevel(current.vertexCount)) await loadTwoLevelPath();
       const smoothedNormals = recomputeSmoothedNormals(await smoothableMesh(jobId), request.smoothing);
       reply({ type: 'smoothed', jobId, smoothing: request.smoothing, smoothedNormals, milliseconds: performance.now() - start }, [
         smoothedNormals.buffer,

@@ -1,5 +1,5 @@
 /**
- * The two-level surface Gaussian (coarseSurfaceGaussian.ts), taken for a wide sigma on a big
+ * The two-level surface Gaussian (twoLevelGaussian.ts, loaded), taken for a wide sigma on a big
  * mesh: still the Gaussian exp(-sigma² k² / 2), thin parts still do not leak, it agrees with
  * the series on the mesh, and degenerate inputs still give unit, finite normals.
  */
@@ -8,6 +8,7 @@ import { test, expect } from '@playwright/test';
 import { computeSmoothedNormals } from '../../src/geometry/smoothedNormals.ts';
 import {
   applySurfaceGaussian,
+  loadTwoLevelPath,
   surfaceGaussianOperator,
   takesTwoLevel,
   type SurfaceGaussianOperator,
@@ -35,6 +36,8 @@ function createGrid(n: number, height: (x: number, y: number) => number = () => 
     }
   return { positions, indices };
 }
+
+test.beforeAll(loadTwoLevelPath);
 
 const operatorOf = (mesh: IndexedMesh) => surfaceGaussianOperator(mesh.positions, buildVertexAdjacency(mesh));
 /** The same operator without the positions: the series on the mesh. */
