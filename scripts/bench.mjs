@@ -573,7 +573,7 @@ function scaleSmoothingTargets(scale, curvature) {
   const size = `${scale.triangles.toLocaleString('en')} tris${full ? '' : ' (--quick: not the 2M size)'}`;
   const row = (name, label, limit) => ({
     name: `n_s at the ${label} sigma (${scale.widths[name]} % of the radius, ${scale.sigmaPerEdgeLength[name].toFixed(1)} edge lengths) on 2M triangles <= ${limit / 1000} s`,
-    measured: `${scale.medianMs[name].toFixed(0)} ms (${scale.degrees[name]} products, adjacency and operator included) on ${size}`,
+    measured: `${scale.medianMs[name].toFixed(0)} ms (${scale.paths[name]}; ${scale.degrees[name]} products on the mesh's series; operator included) on ${size}`,
     pass: full ? scale.medianMs[name] <= limit : null,
   });
   const change = curvature.medianMs.sigma2;

@@ -137,18 +137,10 @@ export function prepareMesh(
   // A bigger one builds it first, and its normals' float64 sums (24 MB on 1M vertices) and
   // the adjacency's temporaries never coexist.
   let adjacency: VertexAdjacency | null = null;
-  // A big mesh whose smoothing takes the two-level path needs no adjacency (0.5 s on 2M
-  // triangles): the triangles give what that path reads. The detail floor runs the series.
-  let twoLevel: SurfaceGaussianOperator | null = null;
+  let bigMeshOperator: SurfaceGaussianOperator | null = null;
   if (!keepSmoothingInputs) {
     onProgress?.(0.4, 'adjacency');
-    const { sigma, detailSigma } = smoothingWidths(smoothing, modelRadius(mesh.positions));
-    twoLevel = detailSigma === 0 ? cornerOperator(mesh.positions, mesh.indices, mesh.positions.length / 3) : null;
-    if (twoLevel && !takesTwoLevel(twoLevel, sigma)) {
-      releaseSurfaceGaussianOperator(twoLevel);
-      twoLevel = null;
-    }
-    if (!twoLevel) adjacency = buildVertexAdjacency(mesh);
+    bigMeshOperator = smoothingOperator(mesh, smoothing);
   }
   const oneRingNormals = computeOneRingNormals(mesh);
   // what the smoothing reads after the Worker gave the mesh's arrays away (a small mesh's)
@@ -173,7 +165,7 @@ export function prepareMesh(
     adjacency = buildVertexAdjacency({ positions: kept.positions, indices: kept.indices }, unsmoothed.vertexCount);
   }
   // the operator holds the positions: its two-level path (a wide sigma) reads them
-  const operator = twoLevel ?? surfaceGaussianOperator(kept ? kept.positions : mesh.positions, adjacency!);
+  const operator = bigMeshOperator ?? surfaceGaussianOperator(kept!.positions, adjacency!);
   if (kept) {
     smoothingCache.set(mesh.indices, { positions: mesh.positions, operator, oneRingNormals, shadingNormals: kept.shadingNormals });
   }
@@ -192,6 +184,21 @@ export function prepareMesh(
   const prepared: PreparedMesh = { ...unsmoothed, smoothedNormals };
   onProgress?.(1, 'done');
   return prepared;
+}
+
+/**
+ * The operator of a mesh's first smoothing, built the cheaper way: from its triangles alone
+ * when that smoothing takes the two-level path, which needs no adjacency (0.5 s on 2M
+ * triangles); else from its adjacency. The detail floor runs the series: adjacency.
+ */
+export function smoothingOperator(mesh: IndexedMesh, smoothing: SmoothingSetting): SurfaceGaussianOperator {
+  const { sigma, detailSigma } = smoothingWidths(smoothing, modelRadius(mesh.positions));
+  if (detailSigma === 0) {
+    const fromTriangles = cornerOperator(mesh.positions, mesh.indices, mesh.positions.length / 3);
+    if (takesTwoLevel(fromTriangles, sigma)) return fromTriangles;
+    releaseSurfaceGaussianOperator(fromTriangles);
+  }
+  return surfaceGaussianOperator(mesh.positions, buildVertexAdjacency(mesh));
 }
 
 /** True when at least one triangle has a non-zero (finite) cross product of its edges. */

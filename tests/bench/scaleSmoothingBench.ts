@@ -2,18 +2,18 @@
  * n_s at the widths the user picks, for `npm run bench` (issue 24, point 2; bundled by Vite
  * and run in its own Node process by scripts/bench.mjs): on the big-mesh bench's torus
  * (R = 1, r = 0.6, about 2 segments² triangles), times from the welded mesh
- *   - defaultSigma: adjacency, operator, one-ring normals and n_s at the default sigma, the
- *     Worker's smoothing of a new model;
+ *   - defaultSigma: operator (prepareMesh's smoothingOperator: from the triangles on the
+ *     two-level path, else with the adjacency), one-ring normals and n_s at the default
+ *     sigma, the Worker's smoothing of a new big model (its two-level path loaded, as there);
  *   - largestSigma: the same at the slider's largest sigma;
- *   - degrees: the Chebyshev degree of each (the products the smoothing made).
+ *   - degrees: the Chebyshev degree of each on the mesh, and the path each took.
  * Prints one JSON line. argv: segments repetitions.
  */
 import { TEST_SURFACES } from '../../src/models/curvatureTestSurfaces.ts';
-import { buildVertexAdjacency } from '../../src/geometry/vertexAdjacency.ts';
 import { computeOneRingNormals } from '../../src/geometry/vertexNormals.ts';
 import { computeSmoothedNormals } from '../../src/geometry/smoothedNormals.ts';
-import { surfaceGaussianDegree, surfaceGaussianOperator } from '../../src/geometry/surfaceGaussian.ts';
-import { smoothingWidths } from '../../src/geometry/prepareMesh.ts';
+import { loadTwoLevelPath, surfaceGaussianDegree, takesTwoLevel } from '../../src/geometry/surfaceGaussian.ts';
+import { smoothingOperator, smoothingWidths } from '../../src/geometry/prepareMesh.ts';
 import { modelRadius, meanEdgeLength } from '../../src/geometry/meshMetrics.ts';
 import { DEFAULT_SETTINGS } from '../../src/settings/presets.ts';
 import { SETTINGS_SCHEMA } from '../../src/settings/Settings.ts';
@@ -25,16 +25,21 @@ const spec = SETTINGS_SCHEMA.sigma;
 const largest = spec.kind === 'number' ? spec.max : NaN;
 const widths = { defaultSigma: DEFAULT_SETTINGS.sigma, largestSigma: largest };
 
-function smooth(percent: number): number {
-  const adjacency = buildVertexAdjacency(mesh);
-  const operator = surfaceGaussianOperator(mesh.positions, adjacency);
+await loadTwoLevelPath();
+const paths: Record<string, string> = {};
+
+function smooth(name: string, percent: number): number {
+  const setting = { sigma: percent, detailSigma: DEFAULT_SETTINGS.detailSigma };
+  const operator = smoothingOperator(mesh, setting);
+  const sigma = (percent / 100) * radius;
+  paths[name] = takesTwoLevel(operator, sigma) ? 'two-level' : 'series';
   const oneRingNormals = computeOneRingNormals(mesh);
-  computeSmoothedNormals(mesh, smoothingWidths({ sigma: percent, detailSigma: DEFAULT_SETTINGS.detailSigma }, radius), {
+  computeSmoothedNormals(mesh, smoothingWidths(setting, radius), {
     operator,
     oneRingNormals,
     consumeOneRingNormals: { fallbackNormals: oneRingNormals },
   });
-  return surfaceGaussianDegree(operator, (percent / 100) * radius);
+  return surfaceGaussianDegree(operator, sigma);
 }
 
 const samples: Record<string, number[]> = { defaultSigma: [], largestSigma: [] };
@@ -42,7 +47,7 @@ const degrees: Record<string, number> = {};
 for (let rep = 0; rep < repetitions; rep++) {
   for (const name of rep % 2 === 0 ? ['defaultSigma', 'largestSigma'] : ['largestSigma', 'defaultSigma']) {
     const start = performance.now();
-    degrees[name] = smooth(widths[name as keyof typeof widths]);
+    degrees[name] = smooth(name, widths[name as keyof typeof widths]);
     samples[name].push(performance.now() - start);
   }
 }
@@ -54,6 +59,7 @@ console.log(
     sigmaPerEdgeLength: Object.fromEntries(Object.entries(widths).map(([k, p]) => [k, ((p / 100) * radius) / meanEdgeLength(mesh)])),
     widths,
     degrees,
+    paths,
     repetitions,
     medianMs: Object.fromEntries(Object.keys(samples).map((n) => [n, median(samples[n])])),
     samplesMs: samples,
