@@ -730,10 +730,12 @@ curvatureRow('weldVertices of the soup (for scale: the app welds every model)', 
 log(
   `peer / ours at load: ${c.peerToMeanCurvatures.toFixed(1)}x (paired per repetition, median; target >= 20x); computeVertexCurvature before / now: ${c.beforeToVertexCurvature.toFixed(1)}x`,
 );
-log('per sigma change (Worker): sigma  recomputeSmoothedNormals ms  + K(n_s) ms  = total ms   K(n_s) from a kept operator ms');
+log(
+  'per sigma change (Worker): sigma % recomputeSmoothedNormals ms  + K(n_s), kept operator ms  = total ms   K(n_s) by computeMeanCurvatures ms',
+);
 for (const sigma of c.sigmas)
   log(
-    `${String(sigma).padStart(32)}  ${fmt(c.medianMs[`smoothing${sigma}`], 1, 27)}  ${fmt(c.medianMs[`curvature${sigma}`], 1, 11)}  ${fmt(c.medianMs[`sigma${sigma}`], 1, 10)}   ${fmt(c.medianMs[`keptOperator${sigma}`], 1, 30)}`,
+    `${String(sigma).padStart(32)}  ${fmt(c.medianMs[`smoothing${sigma}`], 1, 27)}  ${fmt(c.medianMs[`keptOperator${sigma}`], 1, 27)}  ${fmt(c.medianMs[`sigma${sigma}`], 1, 10)}   ${fmt(c.medianMs[`curvature${sigma}`], 1, 34)}`,
   );
 
 log('\n## Idle cost (render on demand)');

@@ -10,9 +10,11 @@
  *   - vertexCurvature / vertexCurvatureBefore: computeVertexCurvature(mesh, n) now, and the
  *     implementation it replaced (tests/unit/referenceVertexCurvature.ts), one field each;
  *   - weldSoup: weldVertices of the soup, for scale (the app pays it for every model anyway);
- *   - sigma1 / sigma2 / sigma4: one sigma change in the Worker, recomputeSmoothedNormals
- *     (adjacency cached) then computeMeanCurvatures(mesh, [n_s]); the two parts are timed
- *     separately as well, and K(n_s) also from a MeanCurvatureOperator kept since load.
+ *   - sigma1 / sigma2 / sigma4: one sigma change as the Worker makes it: recomputeSmoothedNormals
+ *     (adjacency cached; the two-level path loaded, as the Worker loads it for 32k vertices or
+ *     more), then K(n_s) from the MeanCurvatureOperator kept since load (the Worker keeps
+ *     one below 500k faces); the parts are timed separately as well, and K(n_s) also by
+ *     computeMeanCurvatures, which a mesh above 500k faces pays instead.
  * Prints one JSON line.
  * argv: objPath ('' for the generated torus) repetitions
  */
@@ -20,6 +22,7 @@ import { readFileSync } from 'node:fs';
 import { parseObj } from '../../src/loaders/parseObj.ts';
 import { createTorus } from '../../src/models/analyticSurfaces.ts';
 import { prepareMesh, recomputeSmoothedNormals } from '../../src/geometry/prepareMesh.ts';
+import { loadTwoLevelPath, mayTakeTwoLevel } from '../../src/geometry/surfaceGaussian.ts';
 import { weldVertices } from '../../src/geometry/weldVertices.ts';
 import { applyMeanCurvatureOperator, computeMeanCurvatures, meanCurvatureOperator } from '../../src/geometry/meanCurvature.ts';
 import { computeVertexCurvature } from '../../src/geometry/vertexCurvature.ts';
@@ -32,6 +35,7 @@ const SIGMAS = [1, 2, 4];
 const LOAD_SIGMA = 2;
 
 const raw = objPath ? parseObj(readFileSync(objPath, 'utf8')) : createTorus(1, 0.4, 250, 200);
+if (mayTakeTwoLevel(raw.positions.length / 3)) await loadTwoLevelPath();
 const prepared = prepareMesh(raw.positions, raw.indices, { sigma: LOAD_SIGMA, detailSigma: 0 });
 const { shadingNormals, smoothedNormals, indices } = prepared;
 
@@ -62,18 +66,18 @@ const timed = (work: () => unknown) => () => {
   work();
   return performance.now() - start;
 };
-/** One sigma change: smoothing + K(n_s) is the case's time; K(n_s) from the kept operator is extra. */
+/** One sigma change: smoothing + K(n_s) from the kept operator is the case's time; computeMeanCurvatures is extra. */
 const sigmaChange = (sigma: number) => () => {
   const start = performance.now();
   const normals = recomputeSmoothedNormals(prepared, { sigma: sigma, detailSigma: 0 });
   const middle = performance.now();
-  computeMeanCurvatures(prepared, [normals]);
-  const end = performance.now();
   applyMeanCurvatureOperator(operator, prepared, normals);
+  const end = performance.now();
+  computeMeanCurvatures(prepared, [normals]);
   if (record) {
     parts[`smoothing${sigma}`].push(middle - start);
-    parts[`curvature${sigma}`].push(end - middle);
-    parts[`keptOperator${sigma}`].push(performance.now() - end);
+    parts[`keptOperator${sigma}`].push(end - middle);
+    parts[`curvature${sigma}`].push(performance.now() - end);
   }
   return end - start;
 };
