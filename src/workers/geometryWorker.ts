@@ -77,11 +77,13 @@ self.onmessage = (event: MessageEvent<GeometryRequest | MeshReply>) => {
 // KEPT_OPERATOR_FACES the geometry is recomputed instead of kept.
 const KEPT_OPERATOR_FACES = 500_000;
 const curvatureOperators = new WeakMap<PreparedMesh, MeanCurvatureOperator>();
-function meanCurvatureOf(mesh: PreparedMesh, normals: Float32Array): Float32Array {
-  if (mesh.triangleCount > KEPT_OPERATOR_FACES) return computeMeanCurvatures(mesh, [normals])[0];
+/** The mean curvature of each field: in one pass over the faces when the geometry is not kept. */
+function meanCurvaturesOf(mesh: PreparedMesh, fields: Float32Array[]): Float32Array[] {
+  if (mesh.triangleCount > KEPT_OPERATOR_FACES) return computeMeanCurvatures(mesh, fields);
   let operator = curvatureOperators.get(mesh);
   if (!operator) curvatureOperators.set(mesh, (operator = meanCurvatureOperator(mesh)));
-  return applyMeanCurvatureOperator(operator, mesh, normals);
+  const kept = operator;
+  return fields.map((normals) => applyMeanCurvatureOperator(kept, mesh, normals));
 }
 
 // The bend of the hard edges, which the split mesh's tensors cannot see; once per mesh.
@@ -96,16 +98,24 @@ async function creaseCurvatureOf(mesh: PreparedMesh): Promise<Float32Array | nul
   return creaseCurvatures.get(mesh) ?? null;
 }
 
-/** K of `normals` on `mesh` (mean curvature x model radius, the creases' bend added), as a 'vertexCurvature' reply. */
-async function replyCurvature(jobId: number, mesh: PreparedMesh, normals: Float32Array): Promise<void> {
+/** K of each field on `mesh` (mean curvature x model radius, the creases' bend added), as 'vertexCurvature' replies in order. */
+async function replyCurvatures(mesh: PreparedMesh, jobs: { jobId: number; normals: Float32Array }[]): Promise<void> {
+  if (jobs.length === 0) return;
   try {
     const start = performance.now();
-    const meanCurvature = meanCurvatureOf(mesh, normals);
+    const curvatures = meanCurvaturesOf(
+      mesh,
+      jobs.map((job) => job.normals),
+    );
     const creases = await creaseCurvatureOf(mesh);
-    for (let i = 0; i < meanCurvature.length; i++) meanCurvature[i] = (meanCurvature[i] + (creases ? creases[i] : 0)) * mesh.radius;
-    reply({ type: 'vertexCurvature', jobId, curvature: meanCurvature, milliseconds: performance.now() - start }, [meanCurvature.buffer]);
+    const milliseconds = (performance.now() - start) / jobs.length;
+    jobs.forEach(({ jobId }, k) => {
+      const curvature = curvatures[k];
+      for (let i = 0; i < curvature.length; i++) curvature[i] = (curvature[i] + (creases ? creases[i] : 0)) * mesh.radius;
+      reply({ type: 'vertexCurvature', jobId, curvature, milliseconds }, [curvature.buffer]);
+    });
   } catch (error) {
-    reply({ type: 'error', jobId, message: error instanceof Error ? error.message : String(error) });
+    for (const { jobId } of jobs) reply({ type: 'error', jobId, message: error instanceof Error ? error.message : String(error) });
   }
 }
 
@@ -173,15 +183,17 @@ async function handle(request: GeometryRequest): Promise<void> {
       // arrives and draws no stand-in between the two (the shape operator, whose first draw
       // on a software rasteriser took 90-135 ms, longer than the curvatures: issue 14).
       if (heldBack && wantsCurvatures) reply({ type: 'progress', jobId, stage: 'vertex curvature', fraction: 1 });
-      if (jobs.shading) await replyCurvature(jobs.shading, prepared, prepared.shadingNormals);
-      if (jobs.smoothed) await replyCurvature(jobs.smoothed, prepared, prepared.smoothedNormals);
+      await replyCurvatures(prepared, [
+        ...(jobs.shading ? [{ jobId: jobs.shading, normals: prepared.shadingNormals }] : []),
+        ...(jobs.smoothed ? [{ jobId: jobs.smoothed, normals: prepared.smoothedNormals }] : []),
+      ]);
       if (heldBack) handOver(heldBack);
       reply({ type: 'prepared', jobId, smoothedNormals: prepared.smoothedNormals, prepareMilliseconds }, [prepared.smoothedNormals.buffer]);
     } else if (request.type === 'vertexCurvature' || request.type === 'curvatureOfNormals') {
       const mesh = await shownMesh(jobId);
       const normals = request.type === 'curvatureOfNormals' ? request.normals : mesh.shadingNormals;
       if (normals.length !== mesh.positions.length) throw new Error('the normals belong to another mesh');
-      await replyCurvature(jobId, mesh, normals);
+      await replyCurvatures(mesh, [{ jobId, normals }]);
     } else if (request.type === 'scaleNormals') {
       if (!current) throw new Error('no mesh prepared yet');
       const start = performance.now();
