@@ -25,9 +25,12 @@ import type { CoarseGrid, CoarseOperator } from './twoLevelGaussian.ts';
 const RING_SCALE_CAP = 4;
 
 // The two-level path (twoLevelGaussian.ts) takes over from a series this long, on a
-// mesh this big: below, the series is cheap (a few ms a product) and building a grid is not.
+// mesh this big, costing this many vertex-products: below, the series is cheap (it is
+// 463 ms at the default sigma on 640k triangles, 13.8M) and exact, and the two-level path
+// differs from it by 0.1-0.3 degrees, 1 degree at a border.
 const COARSE_FROM_DEGREE = 24;
 const COARSE_FROM_VERTICES = 32768;
+const COARSE_FROM_WORK = 16_000_000;
 // Cells of at least this many RMS edges (a cluster of ~6-10 vertices), and sigma spans 2.5-5 of
 // them: the coarse series' degree then stays about the same whatever sigma / edge is.
 const CELL_EDGES = 2.5;
@@ -62,6 +65,8 @@ export interface SurfaceGaussianOperator {
   cellUnit?: number;
   /** The mesh's positions (not a copy), for the two-level path; without them (or detached) the series runs on the mesh. */
   positions?: Float32Array;
+  /** The series' cost (products x vertices) from which the two-level path is taken, if not COARSE_FROM_WORK (tests take it on smaller meshes). */
+  twoLevelFromWork?: number;
   /** The last coarse grid and its operator, kept for the next sigma of the same octave. */
   coarse?: { grid: CoarseGrid; operator: CoarseOperator };
 }
@@ -152,6 +157,7 @@ function twoLevelCell(operator: SurfaceGaussianOperator, sigma: number, fineDegr
   if (
     fineDegree <= COARSE_FROM_DEGREE ||
     vertexCount < COARSE_FROM_VERTICES ||
+    fineDegree * vertexCount < (operator.twoLevelFromWork ?? COARSE_FROM_WORK) ||
     sigma < SIGMA_CELLS * smallest ||
     !twoLevelPath ||
     !positions ||

@@ -39,7 +39,12 @@ function createGrid(n: number, height: (x: number, y: number) => number = () => 
 
 test.beforeAll(loadTwoLevelPath);
 
-const operatorOf = (mesh: IndexedMesh) => surfaceGaussianOperator(mesh.positions, buildVertexAdjacency(mesh));
+// The app takes the two-level path from 16M vertex-products of the series (a 640k-triangle
+// mesh at the default sigma stays on the series); these meshes are smaller, to stay quick.
+const operatorOf = (mesh: IndexedMesh): SurfaceGaussianOperator => ({
+  ...surfaceGaussianOperator(mesh.positions, buildVertexAdjacency(mesh)),
+  twoLevelFromWork: 0,
+});
 /** The same operator without the positions: the series on the mesh. */
 const fineOnly = (operator: SurfaceGaussianOperator): SurfaceGaussianOperator => ({ ...operator, positions: undefined, coarse: undefined });
 
@@ -200,10 +205,10 @@ test('degenerate inputs on the two-level path: unit, finite normals; progress ri
 });
 
 test('a big mesh smoothed on the two-level path without its adjacency gives what a recompute with the adjacency gives', () => {
-  const torus = createTorus(1, 0.4, 300, 300);
-  const setting = { sigma: 10, detailSigma: 0 }; // per cent of the radius: 7 RMS edges
+  const torus = createTorus(1, 0.4, 600, 600); // 360k vertices: as the app chooses, without twoLevelFromWork
+  const setting = { sigma: 10, detailSigma: 0 }; // per cent of the radius: 14 RMS edges
   const prepared = prepareMesh(torus.positions, torus.indices, setting, undefined, undefined, undefined, false, 1);
   const sigma = smoothingWidths(setting, prepared.radius).sigma;
-  expect(takesTwoLevel(operatorOf(prepared), sigma)).toBe(true);
+  expect(takesTwoLevel(surfaceGaussianOperator(prepared.positions, buildVertexAdjacency(prepared)), sigma)).toBe(true);
   expect(Array.from(recomputeSmoothedNormals(prepared, setting))).toEqual(Array.from(prepared.smoothedNormals));
 });
