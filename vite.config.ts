@@ -3,6 +3,7 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { threeAnimationTreeShaking } from './scripts/vite/threeAnimationTreeShaking.ts';
 import { siteUrl } from './scripts/vite/siteUrl.ts';
+import { serviceWorker } from './scripts/vite/serviceWorker.ts';
 
 // Every top-level .html file is a page of the app (index.html, report.html, ...).
 const pages = Object.fromEntries(
@@ -62,7 +63,7 @@ function compactGlsl(): Plugin {
 
 export default defineConfig({
   base: './',
-  plugins: [otherPagesBuild(), compactGlsl(), threeAnimationTreeShaking(), siteUrl()],
+  plugins: [otherPagesBuild(), compactGlsl(), threeAnimationTreeShaking(), siteUrl(), serviceWorker()],
   build: {
     target: 'es2022',
     // every browser with WebGL2 and module Workers preloads modules itself

@@ -47,13 +47,14 @@ export class StatusOverlay {
     this.progressBar.value = fraction;
   }
 
-  /** A passing confirmation (not a problem): fades after a few seconds. */
-  showNotice(text: string): void {
+  /** A passing confirmation (not a problem): fades after a few seconds; a lasting one stays until dismissed. */
+  showNotice(text: string, lasting = false): void {
     const notice = document.createElement('div');
     notice.className = 'status-notice';
     notice.textContent = shortenLongWords(text);
     this.messages.append(notice);
-    window.setTimeout(() => notice.remove(), 4000);
+    if (lasting) notice.append(closeButton('dismiss', () => notice.remove()));
+    else window.setTimeout(() => notice.remove(), 4000);
   }
 
   /** A problem; with a topic, a later success of that topic clears it (see resolved). */
