@@ -1,7 +1,7 @@
 /**
  * The page's side of the service worker (issue 26, src/offline/serviceWorker.ts): loaded
  * after the first frame, so it costs the start nothing. Registers `sw.js` beside the page
- * (any subfolder), asks it to look for a new build now, hourly and when the tab comes back,
+ * (any subfolder), asks it to look for a new build hourly and when the tab comes back,
  * and says in the page when a build other than this page's took over: a reload shows it.
  */
 import type { StatusOverlay } from '../ui/StatusOverlay.ts';
@@ -47,8 +47,8 @@ export async function registerServiceWorker(status: Pick<StatusOverlay, 'showNot
     console.warn(`[shading] no offline copy: the service worker did not register (${error instanceof Error ? error.message : String(error)})`);
     return;
   }
+  // the browser looks at each load; a page left open looks hourly and when shown again
   const lookForUpdate = () => void registration.update().catch(() => undefined); // offline: nothing to look for
-  lookForUpdate();
   window.setInterval(lookForUpdate, HOURLY);
   document.addEventListener('visibilitychange', () => document.visibilityState === 'visible' && lookForUpdate());
   await compare();

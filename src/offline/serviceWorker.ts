@@ -31,6 +31,7 @@ async function fetchFresh(url: string): Promise<Response> {
 worker.addEventListener('install', (event) => {
   event.waitUntil(
     (async () => {
+      await caches.delete(CURRENT); // a build deployed again: its cache anew, last in caches.keys()' order
       const cache = await caches.open(CURRENT);
       try {
         await Promise.all([...precached].map(async (url) => cache.put(url, await fetchFresh(url))));

@@ -25,6 +25,8 @@ export interface ServeOptions {
   under?: string;
   /** Extra headers for a file, by its path inside the app (e.g. 'assets/x-1a2b.js'). */
   headers?: (path: string) => Record<string, string>;
+  /** The folder served, asked on each request (a test may swap builds); default builtAppDir. */
+  root?: () => string;
 }
 
 export interface StaticServer {
@@ -35,7 +37,7 @@ export interface StaticServer {
 }
 
 /** Port 0 picks a free one. */
-export async function serveBuiltApp(port = 0, { under = '/', headers }: ServeOptions = {}): Promise<StaticServer> {
+export async function serveBuiltApp(port = 0, { under = '/', headers, root = () => builtAppDir }: ServeOptions = {}): Promise<StaticServer> {
   const requests: StaticServer['requests'] = [];
   const server: Server = createServer(
     (request, response) =>
@@ -50,7 +52,7 @@ export async function serveBuiltApp(port = 0, { under = '/', headers }: ServeOpt
         const path = normalize(pathname.slice(under.length)).replace(/^(\.\.[/\\])+/, '');
         const file = path === '.' || path.endsWith('/') || path === '' ? join(path === '.' ? '' : path, 'index.html') : path;
         try {
-          const body = await readFile(join(builtAppDir, file));
+          const body = await readFile(join(root(), file));
           answer(200, TYPES[extname(file)] ?? 'application/octet-stream', body, headers?.(file) ?? {});
         } catch {
           answer(404, 'text/plain', 'not found');
