@@ -57,7 +57,8 @@ export function serviceWorker(): Plugin {
       const source = readFileSync(resolve(root, 'src/offline/serviceWorker.ts'), 'utf8');
       const { code } = await transformWithOxc(source, 'serviceWorker.ts', { lang: 'ts' });
       const script = code.replace(/^export \{\s*\};?$/m, '');
-      if (/^\s*(import|export)\b/m.test(script)) throw new Error('src/offline/serviceWorker.ts must import and export nothing: sw.js is a classic script');
+      if (/^\s*(import|export)\b/m.test(script))
+        throw new Error('src/offline/serviceWorker.ts must import and export nothing: sw.js is a classic script');
       this.emitFile({
         type: 'asset',
         fileName: SERVICE_WORKER_FILE,

@@ -39,12 +39,16 @@ export async function registerServiceWorker(status: Pick<StatusOverlay, 'showNot
     status.showNotice(NEW_BUILD, true);
   };
   container.addEventListener('controllerchange', () => void compare());
-  await new Promise((idle) => (window.requestIdleCallback ? window.requestIdleCallback(idle, { timeout: 2000 }) : window.setTimeout(idle, 200)));
+  await new Promise((idle) =>
+    window.requestIdleCallback ? window.requestIdleCallback(idle, { timeout: 2000 }) : window.setTimeout(idle, 200),
+  );
   let registration: ServiceWorkerRegistration;
   try {
     registration = await container.register('./sw.js', { scope: './' });
   } catch (error) {
-    console.warn(`[shading] no offline copy: the service worker did not register (${error instanceof Error ? error.message : String(error)})`);
+    console.warn(
+      `[shading] no offline copy: the service worker did not register (${error instanceof Error ? error.message : String(error)})`,
+    );
     return;
   }
   // the browser looks at each load; a page left open looks hourly and when shown again

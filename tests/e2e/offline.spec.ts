@@ -69,7 +69,8 @@ function centre(pixels: Pixels, background: string): { isBackground: boolean; lu
   const at = (x: number, y: number) => [0, 1, 2].map((c) => pixels.data[4 * (y * pixels.width + x) + c]);
   const middle = at(cx, cy);
   const luminances: number[] = [];
-  for (let y = cy - 20; y <= cy + 20; y++) for (let x = cx - 20; x <= cx + 20; x++) luminances.push(at(x, y).reduce((s, v) => s + v, 0) / 3);
+  for (let y = cy - 20; y <= cy + 20; y++)
+    for (let x = cx - 20; x <= cx + 20; x++) luminances.push(at(x, y).reduce((s, v) => s + v, 0) / 3);
   return {
     isBackground: middle.every((v, c) => Math.abs(v - bg[c]) <= 2),
     luminanceSpread: Math.max(...luminances) - Math.min(...luminances),
@@ -182,7 +183,10 @@ test('an embed on a course page of the same site draws offline after the first v
 test('?model=<url> downloads still go to the network and the model cache, not into the offline copy', async ({ page, context }) => {
   const folder = await mkdtemp(join(tmpdir(), 'shading-model-'));
   await writeFile(join(folder, 'sphere.obj'), writeObj(createSphere(1, 3)));
-  const models = await serveBuiltApp(0, { root: () => folder, headers: () => ({ 'access-control-allow-origin': '*', 'cache-control': 'no-store' }) });
+  const models = await serveBuiltApp(0, {
+    root: () => folder,
+    headers: () => ({ 'access-control-allow-origin': '*', 'cache-control': 'no-store' }),
+  });
   try {
     const url = `${models.origin}/sphere.obj`;
     const query = `?model=${encodeURIComponent(url)}`;
@@ -222,7 +226,8 @@ test.describe('a new deploy', () => {
   let root = '';
   let deploy: StaticServer;
   let served = '';
-  const buildOf = async (folder: string) => /<meta name="shading-build" content="([0-9a-f]+)"/.exec(await readFile(join(folder, 'index.html'), 'utf8'))![1];
+  const buildOf = async (folder: string) =>
+    /<meta name="shading-build" content="([0-9a-f]+)"/.exec(await readFile(join(folder, 'index.html'), 'utf8'))![1];
 
   test.beforeAll(async () => {
     test.setTimeout(180_000);

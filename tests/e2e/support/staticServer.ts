@@ -37,7 +37,10 @@ export interface StaticServer {
 }
 
 /** Port 0 picks a free one. */
-export async function serveBuiltApp(port = 0, { under = '/', headers, root = () => builtAppDir }: ServeOptions = {}): Promise<StaticServer> {
+export async function serveBuiltApp(
+  port = 0,
+  { under = '/', headers, root = () => builtAppDir }: ServeOptions = {},
+): Promise<StaticServer> {
   const requests: StaticServer['requests'] = [];
   const server: Server = createServer(
     (request, response) =>
