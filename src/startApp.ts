@@ -71,9 +71,6 @@ export function start(): void {
     window.setTimeout(() => {
       void loadUi();
       if (!framed) void messaging();
-      // the offline copy (issue 26): only in a build, where sw.js exists
-      if (import.meta.env.PROD)
-        void import('./offline/registerServiceWorker.ts').then(({ registerServiceWorker }) => registerServiceWorker(status));
     }, 0),
   );
 }

@@ -1,9 +1,9 @@
 /**
  * Everything of the viewer beside the canvas: the panel, legend, equations, comparison
- * labels, pixel probe, shortcuts, model loading, exports and the address bar. A chunk of
- * its own that src/startApp.ts loads once the first requested frame is drawn (issue 14:
- * the initial JS is what that frame needs), or at once when the page must load a model
- * from a URL.
+ * labels, pixel probe, shortcuts, model loading, exports, the address bar and the offline
+ * copy (src/offline/). A chunk of its own that src/startApp.ts loads once the first
+ * requested frame is drawn (issue 14: the initial JS is what that frame needs), or at once
+ * when the page must load a model from a URL.
  */
 import { isHidden, onOpened } from './lilGuiState.ts';
 import { settleFolderAnimations } from './folderAnimation.ts';
@@ -257,5 +257,10 @@ export function attachUi(
   });
   app.on('settingsChanged', () => pixelProbe.refresh());
   if (!embedded) void openPanel();
+  // the offline copy (issue 26), once the first requested frame is drawn; only a build has sw.js
+  if (import.meta.env.PROD)
+    void app
+      .ready()
+      .then(() => import('../offline/registerServiceWorker.ts').then(({ registerServiceWorker }) => registerServiceWorker(status)));
   return { exporter, probe: (x, y) => pixelProbe.probeAt(x, y), dropped: (files, uriList) => modelInput?.dropped(files, uriList) };
 }
