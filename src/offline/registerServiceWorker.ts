@@ -1,8 +1,9 @@
 /**
  * The page's side of the service worker (issue 26, src/offline/serviceWorker.ts): loaded
  * after the first frame, so it costs the start nothing. Registers `sw.js` beside the page
- * (any subfolder), asks it to look for a new build hourly and when the tab comes back,
- * and says in the page when a build other than this page's took over: a reload shows it.
+ * (any subfolder), asks it to look for a new build at once, hourly and when the tab comes
+ * back, and says in the page when a build other than this page's took over, or when the
+ * host serves no sw.js any more: a reload shows it.
  */
 import type { StatusOverlay } from '../ui/StatusOverlay.ts';
 
@@ -51,8 +52,18 @@ export async function registerServiceWorker(status: Pick<StatusOverlay, 'showNot
     );
     return;
   }
-  // the browser looks at each load; a page left open looks hourly and when shown again
-  const lookForUpdate = () => void registration.update().catch(() => undefined); // offline: nothing to look for
+  // A deploy without sw.js (a build from before the offline copy): the browser would keep
+  // its copy of this build for ever, so it steps aside and the next load is the host's.
+  const withdrawn = async () => {
+    const answer = await fetch('./sw.js', { method: 'HEAD', cache: 'no-store' }).catch(() => null); // offline: null
+    if (answer?.status !== 404 && answer?.status !== 410) return;
+    await registration.unregister();
+    told = true;
+    status.showNotice(NEW_BUILD, true);
+  };
+  // now (the browser's own look at each load does not tell the page), hourly and when shown again
+  const lookForUpdate = () => void registration.update().catch(withdrawn);
+  lookForUpdate();
   window.setInterval(lookForUpdate, HOURLY);
   document.addEventListener('visibilitychange', () => document.visibilityState === 'visible' && lookForUpdate());
   await compare();

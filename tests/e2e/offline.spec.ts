@@ -5,10 +5,11 @@
  * answer. A first visit installs it; a reload with the network off then draws the default
  * scene, each built-in model, compressed glTF and an embed as online. `?model=<url>`
  * downloads still go to the network and the app's own model cache. Two builds served in
- * turn: the open page says a new one is there, and a reload takes it.
+ * turn: the open page says a new one is there, and a reload takes it; a host that serves no
+ * sw.js any more (a build from before it) gets its pages back.
  */
 import { execFile } from 'node:child_process';
-import { mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
+import { cp, mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { promisify } from 'node:util';
@@ -222,7 +223,7 @@ test('?model=<url> downloads still go to the network and the model cache, not in
 });
 
 test.describe('a new deploy', () => {
-  const builds = { a: '', b: '' };
+  const builds = { a: '', b: '', before: '' };
   let root = '';
   let deploy: StaticServer;
   let served = '';
@@ -239,6 +240,12 @@ test.describe('a new deploy', () => {
     builds.b = join(root, 'b');
     await build(builds.a, {});
     await build(builds.b, { SITE_URL: 'https://example.edu/courses/shading/' });
+    // as the builds before the offline copy were: A without sw.js and its stamp
+    builds.before = join(root, 'before');
+    await cp(builds.a, builds.before, { recursive: true });
+    await rm(join(builds.before, 'sw.js'));
+    const page = join(builds.before, 'index.html');
+    await writeFile(page, (await readFile(page, 'utf8')).replace(/\s*<meta name="shading-build"[^>]*>/, ''));
     served = builds.a;
     deploy = await serveBuiltApp(0, { under: UNDER, headers: noStore, root: () => served });
   });
@@ -247,7 +254,10 @@ test.describe('a new deploy', () => {
     if (root) await rm(root, { recursive: true });
   });
 
-  test('the open page says a new version is there, a reload takes it; a later deploy is taken the same way', async ({ page, context }) => {
+  test('the open page says a new version is there, a reload takes it; so are a rollback and a build without sw.js', async ({
+    page,
+    context,
+  }) => {
     const [a, b] = [await buildOf(builds.a), await buildOf(builds.b)];
     expect(a).not.toBe(b);
     const shownBuild = () => page.evaluate(() => document.querySelector<HTMLMetaElement>('meta[name="shading-build"]')!.content);
@@ -286,5 +296,16 @@ test.describe('a new deploy', () => {
     await waitForOfflineCopy(page);
     await reloadOffline(page, context);
     expect(await shownBuild()).toBe(a);
+    await context.setOffline(false);
+
+    // a build from before the offline copy (no sw.js, no build stamp): the copy steps aside
+    served = builds.before;
+    await page.evaluate(() => document.dispatchEvent(new Event('visibilitychange')));
+    await expect(notice).toBeVisible({ timeout: 60_000 });
+    await page.reload();
+    await waitForApp(page);
+    expect(await page.locator('meta[name="shading-build"]').count(), "the host's build").toBe(0);
+    expect(await page.evaluate(() => navigator.serviceWorker.controller)).toBeNull();
+    expect(await page.evaluate(async () => (await navigator.serviceWorker.getRegistration()) ?? null)).toBeNull();
   });
 });
