@@ -4,6 +4,7 @@ import { resolve } from 'node:path';
 import { threeAnimationTreeShaking } from './scripts/vite/threeAnimationTreeShaking.ts';
 import { threeWithoutXR } from './scripts/vite/threeWithoutXR.ts';
 import { siteUrl } from './scripts/vite/siteUrl.ts';
+import { serviceWorker } from './scripts/vite/serviceWorker.ts';
 
 // Every top-level .html file is a page of the app (index.html, report.html, ...).
 const pages = Object.fromEntries(
@@ -63,7 +64,7 @@ function compactGlsl(): Plugin {
 
 export default defineConfig({
   base: './',
-  plugins: [otherPagesBuild(), compactGlsl(), threeAnimationTreeShaking(), threeWithoutXR(), siteUrl()],
+  plugins: [otherPagesBuild(), compactGlsl(), threeAnimationTreeShaking(), threeWithoutXR(), siteUrl(), serviceWorker()],
   build: {
     target: 'es2022',
     // every browser with WebGL2 and module Workers preloads modules itself
