@@ -25,12 +25,12 @@ import type { CoarseGrid, CoarseOperator } from './twoLevelGaussian.ts';
 const RING_SCALE_CAP = 4;
 
 // The two-level path (twoLevelGaussian.ts) takes over from a series this long, on a
-// mesh this big, costing this many vertex-products: below, the series is cheap (it is
-// 463 ms at the default sigma on 640k triangles, 13.8M) and exact, and the two-level path
-// differs from it by 0.1-0.3 degrees, 1 degree at a border.
+// mesh this big, costing this many vertex-products (about a second here): below, the
+// series is affordable (the wave at 640k triangles and the default sigma: 16.7M, ~0.5 s)
+// and exact, and the two-level path differs from it by 0.1-0.3 degrees, 1 at a border.
 const COARSE_FROM_DEGREE = 24;
 const COARSE_FROM_VERTICES = 32768;
-const COARSE_FROM_WORK = 16_000_000;
+const COARSE_FROM_WORK = 32_000_000;
 // Cells of at least this many RMS edges (a cluster of ~6-10 vertices), and sigma spans 2.5-5 of
 // them: the coarse series' degree then stays about the same whatever sigma / edge is.
 const CELL_EDGES = 2.5;

@@ -39,7 +39,7 @@ function createGrid(n: number, height: (x: number, y: number) => number = () => 
 
 test.beforeAll(loadTwoLevelPath);
 
-// The app takes the two-level path from 16M vertex-products of the series (a 640k-triangle
+// The app takes the two-level path from 32M vertex-products of the series (a 640k-triangle
 // mesh at the default sigma stays on the series); these meshes are smaller, to stay quick.
 const operatorOf = (mesh: IndexedMesh): SurfaceGaussianOperator => ({
   ...surfaceGaussianOperator(mesh.positions, buildVertexAdjacency(mesh)),
@@ -205,8 +205,8 @@ test('degenerate inputs on the two-level path: unit, finite normals; progress ri
 });
 
 test('a big mesh smoothed on the two-level path without its adjacency gives what a recompute with the adjacency gives', () => {
-  const torus = createTorus(1, 0.4, 600, 600); // 360k vertices: as the app chooses, without twoLevelFromWork
-  const setting = { sigma: 10, detailSigma: 0 }; // per cent of the radius: 14 RMS edges
+  const torus = createTorus(1, 0.4, 800, 800); // 640k vertices: as the app chooses, without twoLevelFromWork
+  const setting = { sigma: 10, detailSigma: 0 }; // per cent of the radius: 19 RMS edges
   const prepared = prepareMesh(torus.positions, torus.indices, setting, undefined, undefined, undefined, false, 1);
   const sigma = smoothingWidths(setting, prepared.radius).sigma;
   expect(takesTwoLevel(surfaceGaussianOperator(prepared.positions, buildVertexAdjacency(prepared)), sigma)).toBe(true);
