@@ -2,6 +2,7 @@
 // by src/render/shaderVariant.ts choose the style and include only what it needs. The
 // shading itself is chunks/shadeSurface.glsl, which the GPU test kernel runs too.
 //   STYLE_LAMBERT | STYLE_BLINN_PHONG | STYLE_TOON | STYLE_GOOCH | STYLE_NORMAL_VIEW | STYLE_CURVATURE_VIEW
+//   STYLE_MASK_VIEW           the unsharp mask n - n_s itself (a teaching view)
 //   USE_SHARPENING            unsharp masking (Eq. 6), per vertex: the varying is n'
 //   SMOOTH_NORMAL_LEFT        (vertex stage) the smoothed normal comes from smoothNormalLeft
 //   USE_CURVATURE             screen-space mean curvature
@@ -21,7 +22,7 @@
 layout(location = 0) out highp vec4 fragColor;
 
 in vec3 vViewPosition;
-#if !defined(USE_SHARPENING) || defined(MEASURE_PROBE)
+#if !defined(USE_SHARPENING) || defined(MEASURE_PROBE) || defined(STYLE_MASK_VIEW)
 in vec3 vNormal;
 #else
 #define vNormal vec3(0.0)
@@ -31,7 +32,7 @@ in vec3 vSharpenedNormal;
 #else
 #define vSharpenedNormal vec3(0.0)
 #endif
-#if defined(USE_SHARPENING) && defined(MEASURE_PROBE)
+#if defined(USE_SHARPENING) && (defined(MEASURE_PROBE) || defined(STYLE_MASK_VIEW))
 in vec3 vSmoothNormal;
 #else
 #define vSmoothNormal vec3(0.0)

@@ -30,6 +30,8 @@
 #include "chunks/gooch.glsl"
 #elif defined(STYLE_CURVATURE_VIEW)
 #include "chunks/divergingColormap.glsl"
+#elif defined(STYLE_MASK_VIEW)
+#include "chunks/unsharpMask.glsl"
 #elif defined(STYLE_RADIANCE_SCALING)
 #include "chunks/blinnPhong.glsl"
 #include "chunks/radianceScalingVergne.glsl"
@@ -61,7 +63,7 @@ SurfaceShading surfaceNormals(vec3 interpolatedNormal, vec3 interpolatedSmoothNo
   // facing applied before normalising, so a vanished normal falls back towards the viewer
 #ifdef USE_SHARPENING
   surface.shadedNormal = safeNormalize(facing * interpolatedSharpenedNormal, vec3(0.0, 0.0, 1.0));
-#ifdef MEASURE_PROBE
+#if defined(MEASURE_PROBE) || defined(STYLE_MASK_VIEW)
   surface.normal = safeNormalize(facing * interpolatedNormal, vec3(0.0, 0.0, 1.0));
   surface.smoothedNormal = safeNormalize(facing * interpolatedSmoothNormal, surface.normal);
 #else
@@ -125,6 +127,8 @@ SurfaceShading shadeSurface(vec3 interpolatedNormal, vec3 interpolatedSmoothNorm
   surface.color = goochShading(n, lightDir, viewDirection, expP);
 #elif defined(STYLE_NORMAL_VIEW)
   surface.color = 0.5 * n + 0.5;
+#elif defined(STYLE_MASK_VIEW)
+  surface.color = maskColor(surface.normal, surface.smoothedNormal);
 #elif defined(STYLE_CURVATURE_VIEW)
   surface.color = divergingColor(surface.curvature / curvatureRange);
 #elif defined(STYLE_RADIANCE_SCALING)

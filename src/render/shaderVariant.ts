@@ -38,6 +38,7 @@ const STYLE_DEFINES: Record<ShadingStyle, string> = {
   gooch: 'STYLE_GOOCH',
   'normal-view': 'STYLE_NORMAL_VIEW',
   'curvature-view': 'STYLE_CURVATURE_VIEW',
+  'mask-view': 'STYLE_MASK_VIEW',
   'radiance-scaling': 'STYLE_RADIANCE_SCALING',
   'screen-space-cavity': 'STYLE_SCREEN_SPACE_CAVITY',
   'exaggerated-shading': 'STYLE_EXAGGERATED_SHADING',

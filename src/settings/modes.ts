@@ -16,6 +16,7 @@ export const MODE_IDS = [
   'enhanced-normal',
   'curvature',
   'enhanced-curvature',
+  'mask',
   'radiance-scaling',
   'screen-space-cavity',
   'exaggerated-shading',
@@ -30,6 +31,7 @@ export type ShadingStyle =
   | 'gooch'
   | 'normal-view'
   | 'curvature-view'
+  | 'mask-view'
   | 'radiance-scaling'
   | 'screen-space-cavity'
   | 'exaggerated-shading';
@@ -56,6 +58,8 @@ export const MODES: readonly ModeInfo[] = [
   { id: 'enhanced-normal', label: 'Enhanced normals', key: '9', style: 'normal-view', enhanced: true },
   { id: 'curvature', label: 'Curvature', key: '6', style: 'curvature-view', enhanced: false },
   { id: 'enhanced-curvature', label: 'Enhanced curvature', key: '7', style: 'curvature-view', enhanced: true },
+  // a diagnostic view for teaching: the high-frequency part that sharpening adds (Eq. 6)
+  { id: 'mask', label: 'Unsharp mask n − n_s', key: 'm', style: 'mask-view', enhanced: true },
   // Peer methods: they shade n itself; their buffers come from a screen-space pre-pass.
   { id: 'radiance-scaling', label: 'Radiance scaling (Vergne 2010)', key: 'r', style: 'radiance-scaling', enhanced: false },
   { id: 'screen-space-cavity', label: 'Screen-space cavity (Blender)', key: 'c', style: 'screen-space-cavity', enhanced: false },
@@ -77,8 +81,9 @@ export function modeInfo(id: ModeId): ModeInfo {
   return info;
 }
 
-/** The plain style of an enhanced mode (enhanced-gooch -> gooch); a plain mode is its own. */
+/** The plain style of an enhanced mode (enhanced-gooch -> gooch; the mask: the normals); a plain mode is its own. */
 export function plainCounterpart(id: ModeId): ModeId {
+  if (id === 'mask') return 'normal';
   return id.startsWith('enhanced-') ? (id.slice('enhanced-'.length) as ModeId) : id;
 }
 
@@ -96,7 +101,7 @@ export function modeNeeds(id: ModeId): {
   normalBuffer: boolean;
 } {
   const { style, enhanced } = modeInfo(id);
-  const shades = style !== 'normal-view' && style !== 'curvature-view';
+  const shades = style !== 'normal-view' && style !== 'curvature-view' && style !== 'mask-view';
   return {
     smoothedNormal: enhanced,
     curvature: style === 'curvature-view' || (enhanced && shades),

@@ -153,6 +153,9 @@ export function equationsFor(all: Settings, side: CompareSide = 'right'): Equati
     case 'normal-view':
       lines.push([`RGB = 0.5\u00B7${n} + 0.5`, ' (view space)']);
       break;
+    case 'mask-view':
+      lines.push([`RGB = 0.5 + 0.5\u00B7clamp(4(n ${MINUS} n`, sub('s'), `), ${MINUS}1, 1)`, ' (view space; grey: no mask)']);
+      break;
     case 'curvature-view':
       lines.push(...curvatureLines(settings));
       lines.push([

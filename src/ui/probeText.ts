@@ -19,6 +19,7 @@ const DELTA_NAMES = {
   gooch: 't = (1 + n·l)/2',
   'normal-view': 'ρ_d = n·l',
   'curvature-view': 'ρ_d = n·l',
+  'mask-view': 'ρ_d = n·l',
   'radiance-scaling': 'ρ_d = n·l',
   'screen-space-cavity': 'ρ_d = n·l',
   'exaggerated-shading': 'ρ_d = n·l',

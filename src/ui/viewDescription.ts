@@ -16,6 +16,8 @@ const COLOURS: Record<ShadingStyle, (settings: Settings) => string> = {
   'normal-view': () => 'the surface direction as colour: red for right, green for up, blue towards you',
   'curvature-view': (s) =>
     `curvature on a diverging map: red convex, blue concave, grey flat (mean curvature × model radius, full colour at ±${Number(s.curvatureRange.toPrecision(3))})`,
+  'mask-view': () =>
+    'the unsharp mask n − n_s as colour: grey where the surface is smooth at the scale sigma, coloured where detail finer than sigma bends it',
   'radiance-scaling': () => 'shading made brighter on convex and darker in concave parts (radiance scaling)',
   'screen-space-cavity': () => 'ridges lightened and cavities darkened from the on-screen normals (cavity shading)',
   'exaggerated-shading': () => 'light exaggerated at several scales of detail, so small relief shows (exaggerated shading)',
@@ -24,7 +26,7 @@ const COLOURS: Record<ShadingStyle, (settings: Settings) => string> = {
 function side(settings: Settings): string {
   const info = modeInfo(settings.mode);
   const enhanced = info.enhanced
-    ? info.style === 'curvature-view' || info.style === 'normal-view'
+    ? info.style === 'curvature-view' || info.style === 'normal-view' || info.style === 'mask-view'
       ? ', of the sharpened normals'
       : '; enhanced: the sharpened normals and curvature-scaled reflectance make ridges and valleys stand out'
     : '';

@@ -27,6 +27,7 @@ test('every mode: its own formula; the enhanced ones add the sharpening with lam
     'enhanced-normal': /RGB = 0\.5·n' \+ 0\.5/,
     curvature: /colour = diverging\(k \//,
     'enhanced-curvature': /colour = diverging\(k \//,
+    mask: /RGB = 0\.5 \+ 0\.5·clamp\(4\(n − n_s\), −1, 1\)/,
     'radiance-scaling': /I = 0\.\d\d·L_a \+ 0\.\d\d·ρ_d·σ\(ρ_d,c\)·L_d/,
     'screen-space-cavity': /I = \(.*ρ_s·L_s\)·\(c \+ 1\)/,
     'exaggerated-shading': /c = 0\.5 \+ 0\.5·Σ_ik_i·clamp\(8\.0·n_i·l_i, −1, 1\)/,
