@@ -38,6 +38,8 @@ function formatRange(spec: ParamSpec): string {
       return 'true, false';
     case 'color':
       return code('#rrggbb');
+    case 'text':
+      return [code("''"), ...spec.options.map(code), 'the address of a .json file'].join(', ');
     case 'enum': {
       const allModes = MODE_IDS.every((id) => spec.options.includes(id));
       if (!allModes) return spec.options.map(code).join(', ');

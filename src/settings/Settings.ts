@@ -15,6 +15,11 @@ export type { ParamSpec } from './parameterSpec.ts';
 export const MODEL_IDS = ['bumpy', 'bunny', ...TEST_SURFACE_IDS] as const;
 export type ModelId = (typeof MODEL_IDS)[number];
 
+/** The built-in lessons (src/lessons/builtin/); their texts load only when one is opened. */
+export const BUILTIN_LESSON_IDS = ['method', 'curvature', 'methods'] as const;
+/** The most steps a lesson may have. */
+export const MAX_LESSON_STEPS = 100;
+
 export const CURVATURE_METHODS = ['vertex', 'shape-operator', 'hessian', 'vertex-exact', 'seed'] as const;
 export type CurvatureMethod = (typeof CURVATURE_METHODS)[number];
 
@@ -105,6 +110,11 @@ export interface Settings {
   cameraElevation: number;
   cameraDistance: number;
   background: HexColor;
+
+  /** '' (none), a built-in lesson's id, or the address of a lesson file (docs/lessons.md). */
+  lesson: string;
+  /** The lesson's step, from 1. */
+  lessonStep: number;
 }
 
 export { SIDE_PARAMETER_KEYS, type SideParameterKey, type SideOverrides } from './sideParameters.ts';
@@ -239,6 +249,9 @@ export const SETTINGS_SCHEMA: { readonly [K in ParameterKey]: ParamSpec } = {
   cameraElevation: num('Light & view', 'camera elevation', -89, 89, 0.1),
   cameraDistance: num('Light & view', 'camera distance', 1.05, 100, 0.01),
   background: color('Light & view', 'background'),
+
+  lesson: { kind: 'text', folder: 'Lesson', label: 'lesson', options: BUILTIN_LESSON_IDS, maxLength: 2048 },
+  lessonStep: num('Lesson', 'lesson step', 1, MAX_LESSON_STEPS, 1),
 };
 
 export const SETTING_KEYS = Object.keys(SETTINGS_SCHEMA) as ParameterKey[];

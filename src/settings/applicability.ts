@@ -76,7 +76,7 @@ function actsOnSide(key: ParameterKey, side: Settings): Applicability {
     case 'lightAzimuth':
     case 'lightElevation':
     case 'lightFollowsCamera':
-      return shown(style !== 'normal-view' && style !== 'curvature-view');
+      return shown(style !== 'normal-view' && style !== 'curvature-view' && style !== 'mask-view');
     default:
       if (key.startsWith('toon')) return shown(style === 'toon');
       if (key.startsWith('gooch')) return shown(style === 'gooch');
@@ -97,6 +97,8 @@ export function applicability(key: ParameterKey, settings: Settings, context: Pa
       return settings.compare === 'split' ? 'shown' : 'hidden';
     case 'differenceGain':
       return settings.compare === 'difference' ? 'shown' : 'hidden';
+    case 'lessonStep':
+      return settings.lesson === '' ? 'hidden' : 'shown';
     default:
       break;
   }

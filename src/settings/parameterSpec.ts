@@ -6,7 +6,7 @@
 
 export interface ParamBase {
   label: string;
-  folder: 'Model' | 'Compare' | 'Enhancement' | 'Peer methods' | 'Blinn-Phong' | 'Toon' | 'Gooch' | 'Light & view';
+  folder: 'Model' | 'Compare' | 'Enhancement' | 'Peer methods' | 'Blinn-Phong' | 'Toon' | 'Gooch' | 'Light & view' | 'Lesson';
 }
 export interface NumberParam extends ParamBase {
   kind: 'number';
@@ -24,7 +24,13 @@ export interface BooleanParam extends ParamBase {
 export interface ColorParam extends ParamBase {
   kind: 'color';
 }
-export type ParamSpec = NumberParam | EnumParam | BooleanParam | ColorParam;
+/** A named value (options), an address (http(s) URL or a path to a .json file), or '' for none. */
+export interface TextParam extends ParamBase {
+  kind: 'text';
+  options: readonly string[];
+  maxLength: number;
+}
+export type ParamSpec = NumberParam | EnumParam | BooleanParam | ColorParam | TextParam;
 
 export const num = (folder: ParamBase['folder'], label: string, min: number, max: number, step: number): NumberParam => ({
   kind: 'number',

@@ -70,6 +70,8 @@ export const DEFAULT_SETTINGS: Readonly<Settings> = Object.freeze({
   cameraElevation: 0,
   cameraDistance: 3.6,
   background: '#4275fa',
+  lesson: '',
+  lessonStep: 1,
 });
 
 /** The student's choices: one lambda for both uses, G in Blinn-Phong only, his curvature. */

@@ -87,4 +87,7 @@ export const SETTINGS_HELP: { readonly [K in ParameterKey]: string } = {
     'Exaggerated shading: the weight of scale i is k_i proportional to sigma_i^b, normalised to sum 1. 0 = all scales alike; negative b favours fine detail, positive the overall shape (the paper shows b = 1, 0, -1, -2).',
   exaggeration:
     'Exaggerated shading: the contrast a in 0.5 + 0.5 sum_i k_i clamp(a n_i . l_i, -1, 1); large a turns each scale into a two-tone step. 0 = flat grey.',
+  lesson:
+    'A guided lesson: method (the paper step by step), curvature (how it is estimated), methods (the paper against its peers), or the address of a lesson file (docs/lessons.md). Each step sets the view; Esc leaves it and keeps the picture.',
+  lessonStep: "The lesson's step, from 1: opening one applies exactly its settings.",
 };

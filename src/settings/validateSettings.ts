@@ -79,7 +79,18 @@ export function parseSettingValue(key: string, raw: unknown, warn: Warn): Settin
       warn(`setting "${key}": ${describeValue(raw)} is not a #rrggbb colour; ignored`);
       return undefined;
     }
+    case 'text': {
+      if (typeof raw === 'string' && raw.length <= spec.maxLength && (raw === '' || spec.options.includes(raw) || isAddress(raw)))
+        return raw;
+      warn(`setting "${key}": ${describeValue(raw)} is not one of ${spec.options.join(', ')}, nor the address of a .json file; ignored`);
+      return undefined;
+    }
   }
+}
+
+/** An http(s) URL, or a relative path to a .json file (checked again, and fetched, where it is used). */
+function isAddress(raw: string): boolean {
+  return /^https?:\/\/\S+$/i.test(raw) || /^[\w./-]+\.json$/i.test(raw);
 }
 
 /** The valid part of an untrusted patch. */

@@ -176,6 +176,15 @@ export class ControlPanel {
     this.update(this.latest);
   }
 
+  /** A lesson step's controls: marked, their folders opened (an empty list clears the marks). */
+  highlight(keys: readonly string[]): void {
+    for (const [key, controller] of this.controllers) {
+      const marked = keys.includes(key);
+      controller.domElement.classList.toggle('lesson-highlight', marked);
+      if (marked) controller.parent.open();
+    }
+  }
+
   /** Shows settings changed elsewhere (URL, API, keys, orbit). */
   update(settings: Settings): void {
     this.latest = settings;
@@ -240,6 +249,8 @@ export class ControlPanel {
         return folder.add(this.values, key);
       case 'color':
         return folder.addColor(this.values, key);
+      case 'text':
+        return folder.add(this.values, key, { '(none)': '', ...Object.fromEntries(spec.options.map((id) => [id, id])) });
     }
   }
 }
