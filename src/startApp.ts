@@ -55,7 +55,9 @@ export function start(): void {
     void loadUi().then((loaded) => loaded.dropped(files, uriList));
   };
   for (const type of ['dragenter', 'dragover', 'drop'] as const) window.addEventListener(type, earlyDrop);
-  window.shading = createAutomationApi(app, warn, loadUi);
+  // a lesson is the UI's: waited for only while one is named (or the UI is here to close it)
+  const lessons = () => (app.get().lesson === '' && !attached ? Promise.resolve() : loadUi().then((loaded) => loaded.lessonsSettled()));
+  window.shading = createAutomationApi(app, warn, loadUi, lessons);
   // a host page talks to an embed over postMessage from the start; a page of its own has no host
   const framed = window.parent !== window;
   const messaging = () =>
@@ -65,8 +67,8 @@ export function start(): void {
       }),
     );
   if (framed) void messaging();
-  // a model named by URL is loaded by the UI's loader: at once; else after the first frame
-  if (modelUrlFromQuery(window.location.search) !== null) void loadUi();
+  // a model named by URL is loaded by the UI's loader, a lesson opened by the UI: at once; else after the first frame
+  if (modelUrlFromQuery(window.location.search) !== null || initial.lesson !== '') void loadUi();
   void app.ready().then(() =>
     window.setTimeout(() => {
       void loadUi();

@@ -65,6 +65,8 @@ export function createAutomationApi(
   warn: (message: string) => void,
   /** The page's UI (src/ui/attachUi.ts: exports, the pixel probe), loaded on first use. */
   ui: () => Promise<AttachedUi>,
+  /** Resolves once an open lesson (a lazy chunk) has caught up with the settings and drawn its step. */
+  lessons: () => Promise<void> = () => Promise.resolve(),
 ): ShadingApi {
   const frames = { rendered: 0, still: 0 };
   // Chromium's DevTools protocol (Playwright's evaluate) holds an awaited promise only weakly:
@@ -81,9 +83,9 @@ export function createAutomationApi(
     if (still) frames.still++;
   });
   return {
-    ready: () => kept(app.ready()),
+    ready: () => kept(app.ready().then(lessons)),
     get: () => app.get(),
-    set: (patch) => kept(app.set(validatePatch(patch, warn))),
+    set: (patch) => kept(app.set(validatePatch(patch, warn)).then(lessons)),
     frame: () => kept(app.set(FRAME_VIEW)),
     snapshot: () => kept(app.snapshot()),
     measure: (kind, width, height, options = {}) => {

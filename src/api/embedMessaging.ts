@@ -6,6 +6,7 @@
  *   app -> host   { type: 'result', id, value } | { type: 'error', id?, message }
  *                 { type: 'ready', settings } once the first frame is drawn
  *                 { type: 'error', message } when the app reports a problem
+ *                 { type: 'lessonstep', lesson, lessonStep, steps, title } when a lesson's step changes ('' when it is left)
  *
  * Who may talk: the app's own origin, plus the origins listed in `?origins=a,b` (or `*`).
  * Without `origins=`, any origin may read (get, snapshot, the events) but only the app's
@@ -130,5 +131,10 @@ export function installEmbedMessaging(
   });
 
   events.onError((message) => broadcast({ type: 'error', message }));
+  // the lesson's step changes (src/lessons/LessonController.ts): the host follows the student
+  window.addEventListener('shading:lessonstep', (event) => {
+    const { lesson, lessonStep, steps, title } = (event as CustomEvent<Record<string, unknown>>).detail;
+    broadcast({ type: 'lessonstep', lesson, lessonStep, steps, title });
+  });
   void api.ready().then(() => broadcast({ type: 'ready', settings: api.get() }));
 }

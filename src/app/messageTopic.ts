@@ -3,4 +3,4 @@
  * success of the same topic (a model shown, normals smoothed, an export saved) clears the
  * messages of that topic shown before that work started.
  */
-export type MessageTopic = 'model' | 'hard-edges' | 'smoothing' | 'vertex-curvature' | 'export' | 'clipboard';
+export type MessageTopic = 'model' | 'hard-edges' | 'smoothing' | 'vertex-curvature' | 'export' | 'clipboard' | 'lesson';

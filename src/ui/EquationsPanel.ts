@@ -19,6 +19,8 @@ export class EquationsPanel implements Sheet {
   private readonly openListeners: (() => void)[] = [];
   private side: CompareSide = 'right';
   private latest: Settings;
+  /** A lesson step's term: the lines that hold it are marked. */
+  private term: string | null = null;
 
   /** hidden: the whole panel starts hidden (embeds: only the canvas); else it starts folded to its button. */
   constructor(
@@ -79,6 +81,8 @@ export class EquationsPanel implements Sheet {
     const equations = equationsFor(settings, this.side);
     this.title.textContent = equations.title;
     this.list.replaceChildren(...equations.lines.map((line) => lineElement(line)));
+    const term = this.term;
+    for (const item of this.list.children) item.classList.toggle('equation-highlight', term !== null && item.textContent.includes(term));
     this.notes.replaceChildren(
       ...equations.notes.map((note) => {
         const item = document.createElement('li');
@@ -87,6 +91,12 @@ export class EquationsPanel implements Sheet {
       }),
     );
     this.notes.hidden = equations.notes.length === 0;
+  }
+
+  /** Marks the lines holding `term` (a lesson step's), or none. */
+  highlight(term: string | null): void {
+    this.term = term;
+    this.update(this.latest);
   }
 
   private setOpen(open: boolean): void {

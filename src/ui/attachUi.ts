@@ -24,6 +24,7 @@ import { OverlayLayout } from './overlayLayout.ts';
 import { OneSheetAtATime } from './narrowScreen.ts';
 import { installKeyboardShortcuts } from './keyboardShortcuts.ts';
 import { installViewKeys } from './viewKeys.ts';
+import { lessonLoader, linkKeepsItsSettings } from './lessonLoader.ts';
 import { viewDescription, viewLabel } from './viewDescription.ts';
 import { ModelLoader } from '../loaders/ModelLoader.ts';
 import { ModelInput } from './ModelInput.ts';
@@ -36,6 +37,8 @@ import type { ShadingApi } from '../api/automationApi.ts';
 export interface AttachedUi {
   exporter: Exporter;
   probe: ShadingApi['probe'];
+  /** Resolves once an open lesson has caught up with the settings (src/lessons/). */
+  lessonsSettled(): Promise<void>;
   /** A drop the page took before the UI was here. */
   dropped(files: File[], uriList: string): void;
 }
@@ -152,14 +155,16 @@ export function attachUi(
   let loadedModelName: string | null = null;
   let builtinModel = initial.model;
   // A new model, mode or comparison is a history entry (back and forward step through
-  // them); parameter drags and orbiting only rewrite the current entry.
-  let lastEntry = { model: initial.model, mode: initial.mode, compare: initial.compare };
+  // them), in a lesson each step; parameter drags and orbiting only rewrite the current entry.
+  const entryOf = (s: Settings) =>
+    s.lesson !== '' ? { lesson: s.lesson, step: s.lessonStep } : { model: s.model, mode: s.mode, compare: s.compare };
+  let lastEntry: Record<string, unknown> = entryOf(initial);
   let restoringFromHistory = false;
   const writeUrl = (settings = app.get()) => {
     const query = permalinkQuery(settings);
-    const entry = { model: settings.model, mode: settings.mode, compare: settings.compare };
+    const entry: Record<string, unknown> = entryOf(settings);
     const address = query ? `?${query}` : window.location.pathname;
-    const newEntry = !restoringFromHistory && (Object.keys(entry) as (keyof typeof entry)[]).some((key) => entry[key] !== lastEntry[key]);
+    const newEntry = !restoringFromHistory && Object.keys({ ...entry, ...lastEntry }).some((key) => entry[key] !== lastEntry[key]);
     if (newEntry) history.pushState(null, '', address);
     else history.replaceState(null, '', address);
     lastEntry = entry;
@@ -257,5 +262,27 @@ export function attachUi(
   });
   app.on('settingsChanged', () => pixelProbe.refresh());
   if (!embedded) void openPanel();
-  return { exporter, probe: (x, y) => pixelProbe.probeAt(x, y), dropped: (files, uriList) => modelInput?.dropped(files, uriList) };
+  const lessons = lessonLoader(
+    {
+      app,
+      root,
+      stack: layout.stack,
+      canvas,
+      status,
+      equations,
+      panel: () => (embedded ? Promise.resolve(panel) : openPanel()),
+      probe: { at: (x, y) => void pixelProbe.probeAt(x, y), hide: () => pixelProbe.hide() },
+      navigation: new URLSearchParams(window.location.search).get('lessonNav') !== '0',
+    },
+    linkKeepsItsSettings(window.location.search),
+    (message) => status.showError(message, 'lesson'),
+  );
+  app.on('settingsChanged', (settings) => lessons.follow(settings));
+  lessons.follow(app.get());
+  return {
+    exporter,
+    probe: (x, y) => pixelProbe.probeAt(x, y),
+    lessonsSettled: () => lessons.settled(),
+    dropped: (files, uriList) => modelInput?.dropped(files, uriList),
+  };
 }
