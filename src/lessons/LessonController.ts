@@ -150,9 +150,9 @@ export class LessonController {
       if (controls) panel.gui.open();
       panel.highlight(step.controls);
     }
-    equations.highlight(step.equation);
     if (step.equation !== null && !equations.open) equations.toggle();
     else if (step.equation === null) equations.close();
+    equations.highlight(step.equation); // once open, so that its line can scroll into view
     if (step.probe) probe.at(step.probe.x * canvas.clientWidth, step.probe.y * canvas.clientHeight);
     else probe.hide();
   }

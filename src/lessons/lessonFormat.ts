@@ -125,7 +125,7 @@ function checkSettings(raw: unknown, camera: unknown, where: string, problem: (m
       return;
     }
     const parsed = parseSettingValue(key, value, (message) =>
-      problem(`${where} "${field}": ${message.replace(/; (ignored|clamped to .*)$/, '')}`),
+      problem(`${where} "${field}": ${message.replace(/^setting "[^"]*": /, '').replace(/;? (ignored|clamped to .*)$/, '')}`),
     );
     if (parsed !== undefined && Object.hasOwn(patch, key) === false) patch[key] = parsed;
   };

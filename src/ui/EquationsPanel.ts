@@ -97,6 +97,7 @@ export class EquationsPanel implements Sheet {
   highlight(term: string | null): void {
     this.term = term;
     this.update(this.latest);
+    this.list.querySelector('.equation-highlight')?.scrollIntoView({ block: 'nearest' });
   }
 
   private setOpen(open: boolean): void {
