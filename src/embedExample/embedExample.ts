@@ -13,6 +13,8 @@ function appUrl(): URL {
   url.searchParams.set('embed', '1');
   // allow this page to set values, not only read them (?trust=0 leaves the app's own origins=)
   if (new URLSearchParams(location.search).get('trust') !== '0') url.searchParams.set('origins', location.origin);
+  // ?lessonNav=1: this page drives the lesson, the embed hides its own lesson buttons
+  if (new URLSearchParams(location.search).get('lessonNav') === '1') url.searchParams.set('lessonNav', '0');
   return url;
 }
 
@@ -28,6 +30,7 @@ window.addEventListener('message', (event: MessageEvent<Reply>) => {
   if (event.origin !== app.origin || event.source !== frame.contentWindow) return;
   const reply = event.data;
   log.textContent += `${JSON.stringify(reply).slice(0, 160)}\n`;
+  if (reply.type === 'lessonstep') showLessonStep(reply as unknown as LessonStep);
   if (reply.id !== undefined && pending.has(reply.id)) {
     pending.get(reply.id)!(reply);
     pending.delete(reply.id);
@@ -46,6 +49,20 @@ function send(message: Record<string, unknown>): Promise<Reply> {
 
 for (const button of document.querySelectorAll<HTMLButtonElement>('button[data-mode]')) {
   button.addEventListener('click', () => void send({ type: 'set', patch: { mode: button.dataset.mode } }));
+}
+// the lesson as the student moves through it (the app's lessonstep events)
+type LessonStep = { lesson: string; lessonStep: number; steps: number; title: string };
+const stepShown = document.getElementById('lesson-step') as HTMLOutputElement;
+let lessonStep = 0;
+function showLessonStep(step: LessonStep): void {
+  lessonStep = step.lesson === '' ? 0 : step.lessonStep;
+  stepShown.textContent = step.lesson === '' ? 'no lesson' : `${step.lessonStep} / ${step.steps}: ${step.title}`;
+}
+for (const button of document.querySelectorAll<HTMLButtonElement>('button[data-lesson-step]')) {
+  button.addEventListener('click', () => {
+    const next = Math.max(1, lessonStep + Number(button.dataset.lessonStep));
+    void send({ type: 'set', patch: { lesson: 'method', lessonStep: next } });
+  });
 }
 document.getElementById('snapshot')!.addEventListener('click', () => void showSnapshot());
 async function showSnapshot(): Promise<void> {
