@@ -15,6 +15,7 @@ import { applyPatch } from '../settings/validateSettings.ts';
 import type { StatusOverlay } from '../ui/StatusOverlay.ts';
 import type { ControlPanel } from '../ui/ControlPanel.ts';
 import type { EquationsPanel } from '../ui/EquationsPanel.ts';
+import { NARROW_SCREEN } from '../ui/narrowScreen.ts';
 import { BUILTIN_LESSONS, isBuiltinLesson } from './builtinLessons.ts';
 import { checkLesson, parseLesson, type Lesson, type LessonStep } from './lessonFormat.ts';
 import { downloadLesson } from './downloadLesson.ts';
@@ -147,7 +148,8 @@ export class LessonController {
     const panel = await this.host.panel();
     if (panel) {
       panel.gui.show(controls);
-      if (controls) panel.gui.open();
+      // on a phone it stays folded to its title bar: opened, it would cover the step's text
+      if (controls && !window.matchMedia(NARROW_SCREEN).matches) panel.gui.open();
       panel.highlight(step.controls);
     }
     if (step.equation !== null && !equations.open) equations.toggle();

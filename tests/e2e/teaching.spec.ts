@@ -181,7 +181,7 @@ interface LayoutFacts {
 async function layoutFacts(frame: Page | Frame): Promise<LayoutFacts> {
   return frame.evaluate(() => {
     const OVERLAYS =
-      '.equations-panel__toggle, .equations-panel__body, .pixel-probe, .curvature-legend, .model-status, .compare-label, .lil-gui.lil-root, .shortcut-help, .status-progress, .status-message, .status-notice, .panel-toggle';
+      '.lesson, .equations-panel__toggle, .equations-panel__body, .pixel-probe, .curvature-legend, .model-status, .compare-label, .lil-gui.lil-root, .shortcut-help, .status-progress, .status-message, .status-notice, .panel-toggle';
     const shown = (e: Element) => e.getClientRects().length > 0 && getComputedStyle(e).visibility !== 'hidden';
     const box = (e: Element, name: string) => {
       const r = e.getBoundingClientRect();
@@ -407,6 +407,63 @@ test('layout in a 320-px iframe: the app and the embed both fit the frame', asyn
     const walk = await walkThroughStates(page, frame, `iframe ${query}`);
     problems.push(...walk.problems);
     expect(walk.smallestText, walk.smallestAt).toBeGreaterThanOrEqual(12);
+  }
+  expect(problems).toEqual([]);
+});
+
+/** WCAG contrast of each text colour in the lesson card against its background composited over white (the worst case for light text). */
+async function lessonContrast(page: Page): Promise<{ lowest: number; text: string; textSize: number }> {
+  return page.evaluate(() => {
+    const rgba = (css: string) => (css.match(/[\d.]+/g) ?? []).map(Number);
+    const luminance = ([r, g, b]: number[]) => {
+      const lin = (c: number) => ((c /= 255) <= 0.03928 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4);
+      return 0.2126 * lin(r) + 0.7152 * lin(g) + 0.0722 * lin(b);
+    };
+    const card = document.querySelector('.lesson')!;
+    const [br, bg, bb, ba = 1] = rgba(getComputedStyle(card).backgroundColor);
+    const background = [br, bg, bb].map((c) => c * ba + 255 * (1 - ba));
+    let lowest = { lowest: Infinity, text: '' };
+    for (const element of card.querySelectorAll('*')) {
+      if (!element.getClientRects().length || !element.textContent?.trim()) continue;
+      const own = getComputedStyle(element).backgroundColor;
+      const [r, g, b, a = 1] = rgba(own);
+      const behind = a > 0 && own !== 'rgba(0, 0, 0, 0)' ? [r, g, b].map((c, i) => c * a + background[i] * (1 - a)) : background;
+      const [L1, L2] = [luminance(rgba(getComputedStyle(element).color)), luminance(behind)].sort((x, y) => y - x);
+      const ratio = (L1 + 0.05) / (L2 + 0.05);
+      if (ratio < lowest.lowest) lowest = { lowest: ratio, text: element.textContent.trim().slice(0, 30) };
+    }
+    return { ...lowest, textSize: parseFloat(getComputedStyle(document.querySelector('.lesson__text')!).fontSize) };
+  });
+}
+
+test('a lesson on a 1080p projector and a 375-px phone: step text >= 24 px on the projector, AA contrast, nothing overlaps at any step', async ({
+  browser,
+}) => {
+  test.setTimeout(240_000);
+  const problems: string[] = [];
+  for (const viewport of [
+    { width: 1920, height: 1080 },
+    { width: 375, height: 667 },
+  ]) {
+    const page = await browser.newPage({ viewport, ...(viewport.width < 640 ? { isMobile: true, hasTouch: true } : {}) });
+    await openApp(page, 'lesson=method');
+    const steps = Number((await page.locator('.lesson__counter').textContent())!.split('/')[1]);
+    for (let step = 1; step <= steps; step++) {
+      if (step > 1) await page.keyboard.press('PageDown');
+      await expect(page.locator('.lesson')).toHaveAttribute('data-step', String(step));
+      await page.evaluate(() => window.shading.ready());
+      await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+      await expect(page.locator('.lil-gui.lil-root')).not.toHaveClass(/lil-transition/);
+      const label = `${viewport.width}x${viewport.height} step ${step}`;
+      problems.push(...layoutProblems(await layoutFacts(page), label));
+      const contrast = await lessonContrast(page);
+      expect(contrast.lowest, `${label}: contrast of "${contrast.text}"`).toBeGreaterThanOrEqual(4.5);
+      expect(contrast.textSize, label).toBeGreaterThanOrEqual(viewport.width === 1920 ? 24 : 16);
+      // the panel only where the step shows controls
+      const controls = await page.evaluate(() => document.getElementById('app')!.classList.contains('lesson-controls'));
+      await expect(page.locator('.lil-gui.lil-root'), label).toBeVisible({ visible: controls });
+    }
+    await page.close();
   }
   expect(problems).toEqual([]);
 });
