@@ -51,6 +51,7 @@ export class LessonPanel {
     this.next.addEventListener('click', () => actions.go(this.step + 1));
     this.fullScreen.addEventListener('click', () => void toggleFullScreen());
     this.fullScreen.hidden = !document.fullscreenEnabled;
+    this.fullScreen.classList.add('lesson__fullscreen');
     document.addEventListener('fullscreenchange', () => {
       this.fullScreen.textContent = document.fullscreenElement ? 'Exit full screen' : 'Full screen';
     });
