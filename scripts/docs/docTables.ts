@@ -25,7 +25,7 @@ export function formatNumber(value: number): string {
 
 function formatValue(value: unknown): string {
   if (typeof value === 'number') return formatNumber(value);
-  if (typeof value === 'string') return code(value);
+  if (typeof value === 'string') return code(value === '' ? "''" : value);
   return code(String(value));
 }
 
