@@ -50,7 +50,10 @@ const colorFacts = (page: Page): Promise<ColorFacts> =>
         let around = 0;
         for (let dy = -1; dy <= 1; dy++) for (let dx = -1; dx <= 1; dx++) if (dx || dy) around += lum[(y + dy) * width + x + dx];
         const value = Math.abs(lum[y * width + x] - around / 8);
-        if (Number.isFinite(value)) ((contrast += value), counted++);
+        if (Number.isFinite(value)) {
+          contrast += value;
+          counted++;
+        }
       }
     const n = Math.max(1, covered);
     return {

@@ -68,7 +68,9 @@ test('for every mode, the enhancement controls shown are exactly what its shader
           defines.includes(name),
         ),
       );
-      expect(shown('lightAzimuth'), label).toBe(!defines.includes('STYLE_NORMAL_VIEW') && !defines.includes('STYLE_CURVATURE_VIEW'));
+      expect(shown('lightAzimuth'), label).toBe(
+        ['STYLE_NORMAL_VIEW', 'STYLE_CURVATURE_VIEW', 'STYLE_MASK_VIEW'].every((name) => !defines.includes(name)),
+      );
     }
   }
 });

@@ -57,7 +57,7 @@ test('every parameter has a row with its label, range, default and help', () => 
     expect(cells[1], key).toBe(spec.label);
     if (spec.kind === 'number') expect(cells[2], key).toBe(`${formatNumber(spec.min)} .. ${formatNumber(spec.max)}`);
     const fallback = DEFAULT_SETTINGS[key];
-    expect(cells[3], key).toBe(typeof fallback === 'number' ? formatNumber(fallback) : `\`${String(fallback)}\``);
+    expect(cells[3], key).toBe(typeof fallback === 'number' ? formatNumber(fallback) : `\`${fallback === '' ? "''" : String(fallback)}\``);
     expect(cells[4].replace(/\\\|/g, '|'), key).toBe(SETTINGS_HELP[key]);
   }
   expect(formatNumber(1_000_000)).toBe('1e6');
