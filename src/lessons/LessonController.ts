@@ -20,6 +20,7 @@ import { BUILTIN_LESSONS, isBuiltinLesson } from './builtinLessons.ts';
 import { checkLesson, parseLesson, type Lesson, type LessonStep } from './lessonFormat.ts';
 import { downloadLesson } from './downloadLesson.ts';
 import { LessonPanel } from './LessonPanel.ts';
+import { buildHandout } from './lessonHandout.ts';
 
 /** The page event a step change dispatches on window (the embed forwards it as `lessonstep`). */
 export const LESSON_STEP_EVENT = 'shading:lessonstep';
@@ -50,11 +51,14 @@ export class LessonController {
   private panel: LessonPanel | null = null;
   private shownStep = 0;
   private work: Promise<void> = Promise.resolve();
+  private handoutPage: HTMLElement | null = null;
+  /** `?handout=1`: the handout of the first lesson opened. */
+  private handoutAsked = new URLSearchParams(window.location.search).get('handout') === '1';
 
-  /** keepFirst: the link holds settings of its own beyond the step (a permalink): the first step shown keeps them. */
+  /** keepFirst: the settings the page's link names beside the step (ui/lessonLoader.ts): the first step shown keeps them. */
   constructor(
     private readonly host: LessonHost,
-    private keepFirst: boolean,
+    private keepFirst: readonly string[],
   ) {
     window.addEventListener('keydown', (event) => this.key(event));
   }
@@ -89,7 +93,8 @@ export class LessonController {
       this.panel?.remove();
       this.lesson = { address, data };
       this.shownStep = 0;
-      this.panel = new LessonPanel(this.host.stack, data, { go: (step) => this.go(step), close: () => this.leave() }, this.host.navigation);
+      const actions = { go: (step: number) => this.go(step), close: () => this.leave(), handout: () => this.handout() };
+      this.panel = new LessonPanel(this.host.stack, data, actions, this.host.navigation);
       this.host.root.classList.add('lesson-open');
       this.panel.element.focus({ preventScroll: true });
     }
@@ -100,6 +105,36 @@ export class LessonController {
       step = count;
     }
     if (step !== this.shownStep || app.get().lessonStep !== step) await this.open(step);
+    if (this.handoutAsked) {
+      this.handoutAsked = false;
+      this.handout();
+    }
+  }
+
+  /** The handout: each step drawn from its own settings (the lesson keys kept, so no step opens), then the shown step again. */
+  private handout(): void {
+    this.work = this.work.then(async () => {
+      const { app, root } = this.host;
+      if (!this.lesson || this.handoutPage) return;
+      const { address, data } = this.lesson;
+      const keys = { lesson: address, lessonStep: this.shownStep };
+      const settingsOf = (step: number) => applyPatch(applyPatch({ ...DEFAULT_SETTINGS }, data.steps[step - 1].settings), keys);
+      const shown = app.get();
+      const page = await buildHandout(
+        data,
+        async (step) => {
+          await app.set(settingsOf(step));
+          return app.snapshot();
+        },
+        () => {
+          page.remove();
+          this.handoutPage = null;
+        },
+      );
+      await app.set(shown);
+      this.handoutPage = page;
+      root.append(page);
+    });
   }
 
   private async load(address: string): Promise<Lesson | null> {
@@ -123,18 +158,18 @@ export class LessonController {
     return check.lesson;
   }
 
-  /** Opens a step: exactly its settings over the defaults (or, for a permalink's first step, the link's own). */
+  /** Opens a step: exactly its settings over the defaults (the first one shown: and the settings its link names). */
   private async open(step: number): Promise<void> {
     const { app } = this.host;
     const lesson = this.lesson!;
     const shown = lesson.data.steps[step - 1];
     this.shownStep = step; // before set(): the change it announces is this one
     this.panel?.show(step);
-    const keep = this.keepFirst;
-    this.keepFirst = false;
-    const settings: Settings = keep
-      ? { ...app.get(), lessonStep: step }
-      : applyPatch(applyPatch({ ...DEFAULT_SETTINGS }, shown.settings), { lesson: lesson.address, lessonStep: step });
+    const current = app.get() as unknown as Record<string, unknown>;
+    const linked = Object.fromEntries(this.keepFirst.map((key) => [key, current[key]])) as Partial<Settings>;
+    this.keepFirst = [];
+    const stepSettings = applyPatch(applyPatch({ ...DEFAULT_SETTINGS }, shown.settings), linked);
+    const settings: Settings = applyPatch(stepSettings, { lesson: lesson.address, lessonStep: step });
     await app.set(settings);
     await this.decorate(shown);
     this.announce();
@@ -170,6 +205,8 @@ export class LessonController {
   private leave(): void {
     const { app, root, equations } = this.host;
     this.panel?.remove();
+    this.handoutPage?.remove();
+    this.handoutPage = null;
     this.panel = null;
     this.lesson = null;
     this.shownStep = 0;

@@ -11,6 +11,7 @@ import './lesson.css';
 export interface LessonPanelActions {
   go(step: number): void;
   close(): void;
+  handout(): void;
 }
 
 export class LessonPanel {
@@ -24,6 +25,7 @@ export class LessonPanel {
   private readonly back = button('‹ Back', 'previous step (Left, Page Up)');
   private readonly next = button('Next ›', 'next step (Right, Page Down)');
   private readonly fullScreen = button('Full screen', 'show the page on the whole screen');
+  private readonly print = button('Print lesson', "every step's picture and text on one printable page");
   private step = 1;
 
   constructor(
@@ -50,13 +52,15 @@ export class LessonPanel {
     this.back.addEventListener('click', () => actions.go(this.step - 1));
     this.next.addEventListener('click', () => actions.go(this.step + 1));
     this.fullScreen.addEventListener('click', () => void toggleFullScreen());
+    this.print.addEventListener('click', actions.handout);
+    this.print.classList.add('lesson__print');
     this.fullScreen.hidden = !document.fullscreenEnabled;
     this.fullScreen.classList.add('lesson__fullscreen');
     document.addEventListener('fullscreenchange', () => {
       this.fullScreen.textContent = document.fullscreenElement ? 'Exit full screen' : 'Full screen';
     });
     const close = closeButton('leave the lesson (Esc); the picture stays', actions.close);
-    bar.append(this.name, this.counter, this.back, this.next, this.fullScreen, close);
+    bar.append(this.name, this.counter, this.back, this.next, this.fullScreen, this.print, close);
     // driven by a host page (lessonNav=0): its own buttons go, the counter stays
     for (const element of [this.back, this.next, close]) element.hidden ||= !navigation;
     this.element.append(bar, this.title, this.text, this.tryThis, this.link);
@@ -97,7 +101,8 @@ function button(label: string, help: string): HTMLButtonElement {
   return element;
 }
 
-function setNotation(element: HTMLElement, text: string): void {
+/** Text with inline maths (inlineNotation.ts) as text nodes and <sub>/<sup> elements. */
+export function setNotation(element: HTMLElement, text: string): void {
   element.replaceChildren(
     ...inlineNotation(text).map((segment) => {
       if (typeof segment === 'string') return document.createTextNode(segment);

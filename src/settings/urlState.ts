@@ -9,7 +9,7 @@ import { PRESETS, type PresetId } from './presets.ts';
 import { applyPatch, describeValue, validatePatch, type Warn } from './validateSettings.ts';
 
 /** Keys that are not settings but are understood in the query. */
-const NON_SETTING_KEYS = new Set(['v', 'preset', 'embed', 'origins', 'lessonNav']);
+const NON_SETTING_KEYS = new Set(['v', 'preset', 'embed', 'origins', 'lessonNav', 'handout']);
 
 /**
  * The version of the link format; links carry it as `v=`. A link without one is read as the

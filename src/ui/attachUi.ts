@@ -24,7 +24,7 @@ import { OverlayLayout } from './overlayLayout.ts';
 import { OneSheetAtATime } from './narrowScreen.ts';
 import { installKeyboardShortcuts } from './keyboardShortcuts.ts';
 import { installViewKeys } from './viewKeys.ts';
-import { lessonLoader, linkKeepsItsSettings } from './lessonLoader.ts';
+import { lessonLoader, settingsTheLinkNames } from './lessonLoader.ts';
 import { viewDescription, viewLabel } from './viewDescription.ts';
 import { ModelLoader } from '../loaders/ModelLoader.ts';
 import { ModelInput } from './ModelInput.ts';
@@ -274,7 +274,7 @@ export function attachUi(
       probe: { at: (x, y) => void pixelProbe.probeAt(x, y), hide: () => pixelProbe.hide() },
       navigation: new URLSearchParams(window.location.search).get('lessonNav') !== '0',
     },
-    linkKeepsItsSettings(window.location.search),
+    settingsTheLinkNames(window.location.search),
     (message) => status.showError(message, 'lesson'),
   );
   app.on('settingsChanged', (settings) => lessons.follow(settings));

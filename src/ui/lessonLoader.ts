@@ -3,7 +3,7 @@
  * time the settings name a lesson, and hands it every settings change after that.
  */
 import type { LessonController, LessonHost } from '../lessons/LessonController.ts';
-import type { Settings } from '../settings/Settings.ts';
+import { SETTINGS_SCHEMA, type Settings } from '../settings/Settings.ts';
 
 export interface LessonLoader {
   follow(settings: Settings): void;
@@ -11,7 +11,7 @@ export interface LessonLoader {
   settled(): Promise<void>;
 }
 
-export function lessonLoader(host: LessonHost, keepFirst: boolean, problem: (message: string) => void): LessonLoader {
+export function lessonLoader(host: LessonHost, keepFirst: readonly string[], problem: (message: string) => void): LessonLoader {
   let controller: Promise<LessonController> | null = null;
   const load = () =>
     (controller ??= import('../lessons/LessonController.ts').then(
@@ -38,9 +38,15 @@ export function lessonLoader(host: LessonHost, keepFirst: boolean, problem: (mes
   };
 }
 
-/** Whether a link holds settings beyond its lesson and step (a permalink of a changed step): they are kept. */
-export function linkKeepsItsSettings(search: string): boolean {
+/**
+ * The settings a lesson link names beside its lesson and step (a permalink of a changed
+ * step, or a teacher's variation): the first step shown keeps them over its own.
+ */
+export function settingsTheLinkNames(search: string): string[] {
   const params = new URLSearchParams(search);
-  const ownKeys = new Set(['lesson', 'lessonStep', 'v', 'embed', 'origins', 'lessonNav']);
-  return params.has('lesson') && [...params.keys()].some((key) => !ownKeys.has(key));
+  if (!params.has('lesson')) return [];
+  const keys = [...params.keys()].map((key) => (key.startsWith('left.') ? 'left' : key));
+  return [...new Set(keys)].filter(
+    (key) => key !== 'lesson' && key !== 'lessonStep' && (key === 'left' || Object.hasOwn(SETTINGS_SCHEMA, key)),
+  );
 }

@@ -73,6 +73,30 @@ test("a step's picture is the same whatever came before it, and its close button
   expect(await page.evaluate(() => window.shading.get().mode)).toBe('enhanced-blinn-phong');
 });
 
+test("a link's own settings go over its step's: a changed step's permalink reopens as it was", async ({ page }) => {
+  await openApp(page, 'lesson=method&lessonStep=4&sigma=5');
+  await shown(page, 4, 10);
+  expect(await page.evaluate(() => window.shading.get())).toMatchObject({ mode: 'mask', sigma: 5, lessonStep: 4 });
+  await press(page, 'PageDown', 5); // the next step is its own again
+  expect(await page.evaluate(() => window.shading.get())).toMatchObject({ mode: 'enhanced-normal', sigma: 2.8 });
+});
+
+test("the handout: every step's picture, drawn from its own settings, with its text; the lesson's state stays", async ({ page }) => {
+  const log = await openApp(page, 'lesson=methods&lessonStep=2&handout=1');
+  const figures = page.locator('.lesson-handout figure');
+  await expect(figures).toHaveCount(5);
+  await expect(figures.nth(4)).toContainText('5. What changed, exactly');
+  const sources = await page.locator('.lesson-handout img').evaluateAll((images) => images.map((image) => (image as HTMLImageElement).src));
+  expect(sources.every((src) => src.startsWith('data:image/png'))).toBe(true);
+  expect(new Set(sources).size, 'each step its own picture').toBe(5);
+  expect(await page.evaluate(() => window.shading.get())).toMatchObject({ lessonStep: 2, compareLeftMode: 'radiance-scaling' });
+  await page.getByRole('button', { name: 'Back to the lesson' }).click();
+  await expect(page.locator('.lesson-handout')).toHaveCount(0);
+  await page.getByRole('button', { name: /Print lesson/ }).click(); // again, from the card
+  await expect(figures).toHaveCount(5);
+  expectCleanConsole(log);
+});
+
 test('a teacher lesson from an address; bad lessons are refused with a message naming the step, and the state stays', async ({ page }) => {
   const log = await openApp(page, 'lesson=lessons/example.json');
   await shown(page, 1, 3);
