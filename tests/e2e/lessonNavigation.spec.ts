@@ -8,6 +8,8 @@ import { test, expect } from './support/test.ts';
 import { openApp, snapshotPixels, compareImages, expectCleanConsole } from './support/appPage.ts';
 import { serveBuiltApp } from './support/staticServer.ts';
 
+test.use({ viewport: { width: 560, height: 420 } });
+
 const step = (page: Page) => page.evaluate(() => window.shading.get().lessonStep);
 const shown = (page: Page, n: number, of: number) => expect(page.locator('.lesson__counter')).toHaveText(`${n} / ${of}`);
 

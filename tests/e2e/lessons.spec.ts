@@ -13,6 +13,9 @@ import { applyPatch } from '../../src/settings/validateSettings.ts';
 import { settingsFromQuery } from '../../src/settings/urlState.ts';
 import type { Settings } from '../../src/settings/Settings.ts';
 
+// a small view: each step is drawn and read back several times on SwiftShader
+test.use({ viewport: { width: 560, height: 420 } });
+
 const lessonOf = (id: string): Lesson =>
   checkLesson(JSON.parse(readFileSync(new URL(`../../src/lessons/builtin/${id}.json`, import.meta.url), 'utf8'))).lesson!;
 
