@@ -143,12 +143,15 @@ export class LessonController {
     let check;
     try {
       if (isBuiltinLesson(address)) check = checkLesson(await BUILTIN_LESSONS[address]());
-      else check = parseLesson(await downloadLesson(address, (label, fraction) => status.setProgress(label, fraction)));
+      else
+        check = parseLesson(
+          await downloadLesson(address, (label, fraction) => status.setProgress(label, fraction)).finally(() =>
+            status.setProgress('', null),
+          ),
+        );
     } catch (error) {
       this.problem(`Could not open the lesson ${address}: ${error instanceof Error ? error.message : String(error)}`);
       return null;
-    } finally {
-      status.setProgress('', null);
     }
     if (!check.lesson) {
       this.problem(`The lesson ${address} was not opened: ${check.problems.join('; ')}`);

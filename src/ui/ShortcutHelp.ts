@@ -19,7 +19,9 @@ export class ShortcutHelp {
       ['drag, scroll', 'orbit, zoom (touch: one finger, pinch)'],
       ['Tab', 'move the focus: the view, the overlays, then the panel'],
       ['?', 'show or hide this list'],
-      ['Esc', 'close this list and the probe'],
+      ['Esc', 'close this list and the probe; leave a lesson'],
+      ['PageDown / PageUp', 'in a lesson: next / previous step (→ / ← too, but not on the focused view)'],
+      ['Home / End', 'in a lesson: first / last step'],
     ];
     const view: [string, string][] = [
       ['← → ↑ ↓', 'orbit'],

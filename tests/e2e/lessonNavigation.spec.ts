@@ -22,13 +22,14 @@ async function press(page: Page, key: string, expected: number): Promise<void> {
 test('keys: PageDown/PageUp, Right/Left, Home/End; arrows orbit on the view; back keeps the lesson; Esc keeps the picture', async ({
   page,
 }) => {
-  const log = await openApp(page, 'lesson=method&lessonStep=2');
-  await shown(page, 2, 10);
+  // the methods lesson: one light model (the bunny) and one sigma for all its steps
+  const log = await openApp(page, 'lesson=methods&lessonStep=2');
+  await shown(page, 2, 5);
   await press(page, 'PageDown', 3);
   await press(page, 'PageUp', 2);
   await press(page, 'ArrowRight', 3);
   await press(page, 'ArrowLeft', 2);
-  await press(page, 'End', 10);
+  await press(page, 'End', 5);
   await press(page, 'Home', 1);
   await press(page, 'PageUp', 1); // stays at the first step
 
@@ -45,10 +46,10 @@ test('keys: PageDown/PageUp, Right/Left, Home/End; arrows orbit on the view; bac
   await page.goBack();
   await expect(page.locator('.lesson')).toHaveAttribute('data-step', '1');
   await page.evaluate(() => window.shading.ready());
-  expect(await page.evaluate(() => window.shading.get().lesson)).toBe('method');
+  expect(await page.evaluate(() => window.shading.get().lesson)).toBe('methods');
 
   // Esc leaves the lesson and keeps the picture and its settings
-  await press(page, 'End', 10);
+  await press(page, 'End', 5);
   const before = await page.evaluate(() => window.shading.get());
   const picture = await snapshotPixels(page);
   await page.keyboard.press('Escape');
@@ -62,13 +63,13 @@ test('keys: PageDown/PageUp, Right/Left, Home/End; arrows orbit on the view; bac
 });
 
 test("a step's picture is the same whatever came before it, and its close button leaves it", async ({ page }) => {
-  await openApp(page, 'lesson=method&lessonStep=8');
+  await openApp(page, 'lesson=methods&lessonStep=3');
   const direct = await snapshotPixels(page);
   await press(page, 'Home', 1);
-  await page.evaluate(() => window.shading.set({ sigma: 7, mode: 'toon' })); // a student's own changes
-  await press(page, 'End', 10);
-  await press(page, 'PageUp', 9);
-  await press(page, 'PageUp', 8);
+  await page.evaluate(() => window.shading.set({ splitPosition: 0.2, mode: 'toon', lambdaSharp: 4 })); // a student's own changes
+  await press(page, 'End', 5);
+  await press(page, 'PageUp', 4);
+  await press(page, 'PageUp', 3);
   expect(compareImages(direct, await snapshotPixels(page), 2).differingFraction).toBeLessThan(0.001);
   await page.getByRole('button', { name: /leave the lesson/ }).click();
   await expect(page.locator('.lesson')).toHaveCount(0);
@@ -84,6 +85,7 @@ test("a link's own settings go over its step's: a changed step's permalink reope
 });
 
 test("the handout: every step's picture, drawn from its own settings, with its text; the lesson's state stays", async ({ page }) => {
+  await page.setViewportSize({ width: 800, height: 600 }); // Print lesson is not offered on a phone
   const log = await openApp(page, 'lesson=methods&lessonStep=2&handout=1');
   const figures = page.locator('.lesson-handout figure');
   await expect(figures).toHaveCount(5);
