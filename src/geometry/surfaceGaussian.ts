@@ -28,8 +28,11 @@ const RING_SCALE_CAP = 4;
 // mesh this big, costing this many vertex-products (about a second here): below, the
 // series is affordable (the wave at 640k triangles and the default sigma: 16.7M, ~0.5 s)
 // and exact, and the two-level path differs from it by 0.1-0.3 degrees, 1 at a border.
+// Below 100k vertices the series stays under that cost even at the slider's largest sigma
+// (a 321k-vertex mesh needs ~190 products there, and the degree grows as the square root
+// of the vertex count), so the default scene (41k vertices) never fetches the path's code.
 const COARSE_FROM_DEGREE = 24;
-const COARSE_FROM_VERTICES = 32768;
+const COARSE_FROM_VERTICES = 100_000;
 const COARSE_FROM_WORK = 32_000_000;
 // Cells of at least this many RMS edges (a cluster of ~6-10 vertices), and sigma spans 2.5-5 of
 // them: the coarse series' degree then stays about the same whatever sigma / edge is.
@@ -65,8 +68,8 @@ export interface SurfaceGaussianOperator {
   cellUnit?: number;
   /** The mesh's positions (not a copy), for the two-level path; without them (or detached) the series runs on the mesh. */
   positions?: Float32Array;
-  /** The series' cost (products x vertices) from which the two-level path is taken, if not COARSE_FROM_WORK (tests take it on smaller meshes). */
-  twoLevelFromWork?: number;
+  /** The series' cost (products x vertices) and the mesh size from which the two-level path is taken, if not COARSE_FROM_WORK and COARSE_FROM_VERTICES (tests take it on smaller meshes). */
+  twoLevelFrom?: { work: number; vertices: number };
   /** The last coarse grid and its operator, kept for the next sigma of the same octave. */
   coarse?: { grid: CoarseGrid; operator: CoarseOperator };
 }
@@ -156,8 +159,8 @@ function twoLevelCell(operator: SurfaceGaussianOperator, sigma: number, fineDegr
   const smallest = CELL_EDGES * (operator.cellUnit ?? operator.lengthUnit);
   if (
     fineDegree <= COARSE_FROM_DEGREE ||
-    vertexCount < COARSE_FROM_VERTICES ||
-    fineDegree * vertexCount < (operator.twoLevelFromWork ?? COARSE_FROM_WORK) ||
+    vertexCount < (operator.twoLevelFrom?.vertices ?? COARSE_FROM_VERTICES) ||
+    fineDegree * vertexCount < (operator.twoLevelFrom?.work ?? COARSE_FROM_WORK) ||
     sigma < SIGMA_CELLS * smallest ||
     !twoLevelPath ||
     !positions ||

@@ -11,7 +11,7 @@
  *     implementation it replaced (tests/unit/referenceVertexCurvature.ts), one field each;
  *   - weldSoup: weldVertices of the soup, for scale (the app pays it for every model anyway);
  *   - sigma1 / sigma2 / sigma4: one sigma change as the Worker makes it: recomputeSmoothedNormals
- *     (adjacency cached; the two-level path loaded, as the Worker loads it for 32k vertices or
+ *     (adjacency cached; the two-level path loaded, as the Worker loads it for 100k vertices or
  *     more), then K(n_s) from the MeanCurvatureOperator kept since load (the Worker keeps
  *     one below 500k faces); the parts are timed separately as well, and K(n_s) also by
  *     computeMeanCurvatures, which a mesh above 500k faces pays instead.

@@ -208,3 +208,19 @@ test('the default scene draws only its plain and its requested variant before re
     'the requested variant was drawn',
   ).toBe(true);
 });
+
+test('before ready(), the default scene fetches none of the code other scenes need: the two-level smoothing, the test surfaces, the bunny, the lessons', async ({
+  page,
+}) => {
+  const fetched: string[] = [];
+  page.on('request', (request) => fetched.push(new URL(request.url()).pathname));
+  await page.goto('./');
+  await page.waitForFunction(() => window.shading !== undefined);
+  await page.evaluate(() => window.shading.ready());
+  const before = [...fetched];
+  expect(
+    before.some((path) => /geometryWorker-.*\.js$/.test(path)),
+    'the geometry Worker is among them',
+  ).toBe(true);
+  expect(before.filter((path) => /twoLevelGaussian|curvatureTestSurfaces|bunny|[Ll]esson/.test(path))).toEqual([]);
+});

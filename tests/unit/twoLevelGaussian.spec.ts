@@ -39,11 +39,11 @@ function createGrid(n: number, height: (x: number, y: number) => number = () => 
 
 test.beforeAll(loadTwoLevelPath);
 
-// The app takes the two-level path from 32M vertex-products of the series (a 640k-triangle
-// mesh at the default sigma stays on the series); these meshes are smaller, to stay quick.
+// The app takes the two-level path from 32M vertex-products of the series and 100k vertices
+// (a 640k-triangle mesh at the default sigma stays on the series); these meshes are smaller, to stay quick.
 const operatorOf = (mesh: IndexedMesh): SurfaceGaussianOperator => ({
   ...surfaceGaussianOperator(mesh.positions, buildVertexAdjacency(mesh)),
-  twoLevelFromWork: 0,
+  twoLevelFrom: { work: 0, vertices: 0 },
 });
 /** The same operator without the positions: the series on the mesh. */
 const fineOnly = (operator: SurfaceGaussianOperator): SurfaceGaussianOperator => ({ ...operator, positions: undefined, coarse: undefined });
@@ -205,7 +205,7 @@ test('degenerate inputs on the two-level path: unit, finite normals; progress ri
 });
 
 test('a big mesh smoothed on the two-level path without its adjacency gives what a recompute with the adjacency gives', () => {
-  const torus = createTorus(1, 0.4, 800, 800); // 640k vertices: as the app chooses, without twoLevelFromWork
+  const torus = createTorus(1, 0.4, 800, 800); // 640k vertices: as the app chooses, without twoLevelFrom
   const setting = { sigma: 10, detailSigma: 0 }; // per cent of the radius: 19 RMS edges
   const prepared = prepareMesh(torus.positions, torus.indices, setting, undefined, undefined, undefined, false, 1);
   const sigma = smoothingWidths(setting, prepared.radius).sigma;
