@@ -3,7 +3,7 @@
  * (no curvature or derivatives in plain styles, no smoothed normal unless sharpening,
  * no depth-gradient pass unless the hessian estimator is in use).
  */
-import { MAX_EXAGGERATED_SCALES, modeInfo, modeNeeds, scalesReflectance, type ShadingStyle } from '../settings/modes.ts';
+import { MAX_EXAGGERATED_SCALES, modeNeeds, scalesReflectance, styleOf } from '../settings/modes.ts';
 import type { CurvatureMethod, Settings } from '../settings/Settings.ts';
 import type { TestSurfaceId } from '../models/curvatureTestSurfaces.ts';
 
@@ -30,18 +30,6 @@ export interface ShaderVariant {
   /** Exaggerated shading: how many scales of normals it reads, from which side's attributes (scaleNormal0.. or scaleNormalLeft0..). */
   scaleNormals: { count: number; side: 'right' | 'left' } | null;
 }
-
-const STYLE_DEFINES: Record<ShadingStyle, string> = {
-  lambert: 'STYLE_LAMBERT',
-  'blinn-phong': 'STYLE_BLINN_PHONG',
-  toon: 'STYLE_TOON',
-  gooch: 'STYLE_GOOCH',
-  'normal-view': 'STYLE_NORMAL_VIEW',
-  'curvature-view': 'STYLE_CURVATURE_VIEW',
-  'radiance-scaling': 'STYLE_RADIANCE_SCALING',
-  'screen-space-cavity': 'STYLE_SCREEN_SPACE_CAVITY',
-  'exaggerated-shading': 'STYLE_EXAGGERATED_SHADING',
-};
 
 const METHOD_DEFINES: Record<CurvatureMethod, string[]> = {
   'shape-operator': [],
@@ -86,15 +74,16 @@ export interface VariantOptions {
 }
 
 export function shaderVariant(settings: VariantSettings, measurement?: Measurement, options: VariantOptions = {}): ShaderVariant {
-  const { style } = modeInfo(settings.mode);
+  // the style's folder declares its #define and what it reads (src/modes/<style>/mode.ts)
+  const style = styleOf(settings.mode);
   const probe = measurement === 'probe';
   // the probe reports n_s, n', P and G whatever the mode shades with
   const needs = probe ? { smoothedNormal: true, curvature: true, reflectanceScaling: true } : modeNeeds(settings.mode);
   const scalingHere = probe || scalesReflectance(settings.mode, settings.reflectanceScaling);
-  const curvature = style === 'curvature-view' || scalingHere || measurement === 'curvature';
+  const curvature = style.showsCurvature === true || scalingHere || measurement === 'curvature';
   const analytic = curvature && options.analyticSurface !== undefined;
   const methodDefines = !curvature ? [] : analytic ? ['CURVATURE_METHOD_ANALYTIC'] : METHOD_DEFINES[settings.curvatureMethod];
-  const names = [STYLE_DEFINES[style]];
+  const names = [`STYLE_${style.style.toUpperCase().replaceAll('-', '_')}`];
   if (analytic) names.push(`ANALYTIC_${options.analyticSurface!.toUpperCase()}`);
   const leftSmoothed = needs.smoothedNormal && options.leftSmoothedNormal === true;
   if (needs.smoothedNormal) names.push('USE_SHARPENING');
@@ -111,14 +100,12 @@ export function shaderVariant(settings: VariantSettings, measurement?: Measureme
   if (measurement === 'curvature') names.push('MEASURE_CURVATURE');
   if (measurement === 'position') names.push('MEASURE_POSITION');
   if (probe) names.push('MEASURE_PROBE');
-  const scaleNormals =
-    style === 'exaggerated-shading'
-      ? { count: clampScales(settings.exaggeratedScales ?? 1), side: options.leftSide ? ('left' as const) : ('right' as const) }
-      : null;
+  const scaleNormals = style.scaleNormals
+    ? { count: clampScales(settings.exaggeratedScales ?? 1), side: options.leftSide ? ('left' as const) : ('right' as const) }
+    : null;
   if (scaleNormals) names.push(`EXAGGERATED_SCALES ${scaleNormals.count}`, ...(scaleNormals.side === 'left' ? ['EXAGGERATED_LEFT'] : []));
   const hessian = methodDefines.includes('CURVATURE_METHOD_HESSIAN');
-  const peerBuffer =
-    style === 'radiance-scaling' ? 'NORMAL_BUFFER_RADIANCE_SCALING' : style === 'screen-space-cavity' ? 'NORMAL_BUFFER_VIEW_NORMAL' : null;
+  const peerBuffer = style.normalBuffer ?? null;
   const depthGradientPass =
     hessian || peerBuffer
       ? variantOf(

@@ -1,38 +1,16 @@
 /**
- * The display modes: the paper's eleven in the seed's order, then the peer methods users
- * compare it with (docs/methods-compared.md). The ids are a public contract: URLs, tests
- * and embedders use them.
+ * The display modes, as the style folders declare them (src/modes/index.ts): the paper's
+ * eleven in the seed's order, then the peer methods users compare it with
+ * (docs/methods-compared.md). The ids are a public contract: URLs, tests and embedders use them.
  */
+import { STYLES } from '../modes/index.ts';
+import type { StyleDeclaration } from '../modes/modeDeclaration.ts';
 
-export const MODE_IDS = [
-  'lambert',
-  'blinn-phong',
-  'enhanced-blinn-phong',
-  'toon',
-  'enhanced-toon',
-  'gooch',
-  'enhanced-gooch',
-  'normal',
-  'enhanced-normal',
-  'curvature',
-  'enhanced-curvature',
-  'radiance-scaling',
-  'screen-space-cavity',
-  'exaggerated-shading',
-] as const;
+type Declared = (typeof STYLES)[number];
+export type ModeId = Declared['modes'][number]['id'];
+export type ShadingStyle = Declared['style'];
 
-export type ModeId = (typeof MODE_IDS)[number];
-
-export type ShadingStyle =
-  | 'lambert'
-  | 'blinn-phong'
-  | 'toon'
-  | 'gooch'
-  | 'normal-view'
-  | 'curvature-view'
-  | 'radiance-scaling'
-  | 'screen-space-cavity'
-  | 'exaggerated-shading';
+export { MAX_EXAGGERATED_SCALES } from '../modes/exaggerated-shading/parameters.ts';
 
 export interface ModeInfo {
   id: ModeId;
@@ -44,32 +22,12 @@ export interface ModeInfo {
   enhanced: boolean;
 }
 
-export const MODES: readonly ModeInfo[] = [
-  { id: 'lambert', label: 'Lambert', key: 'l', style: 'lambert', enhanced: false },
-  { id: 'blinn-phong', label: 'Blinn-Phong', key: '0', style: 'blinn-phong', enhanced: false },
-  { id: 'enhanced-blinn-phong', label: 'Enhanced Blinn-Phong', key: '1', style: 'blinn-phong', enhanced: true },
-  { id: 'toon', label: 'Toon', key: '2', style: 'toon', enhanced: false },
-  { id: 'enhanced-toon', label: 'Enhanced toon', key: '3', style: 'toon', enhanced: true },
-  { id: 'gooch', label: 'Gooch', key: '4', style: 'gooch', enhanced: false },
-  { id: 'enhanced-gooch', label: 'Enhanced Gooch', key: '5', style: 'gooch', enhanced: true },
-  { id: 'normal', label: 'Normals', key: '8', style: 'normal-view', enhanced: false },
-  { id: 'enhanced-normal', label: 'Enhanced normals', key: '9', style: 'normal-view', enhanced: true },
-  { id: 'curvature', label: 'Curvature', key: '6', style: 'curvature-view', enhanced: false },
-  { id: 'enhanced-curvature', label: 'Enhanced curvature', key: '7', style: 'curvature-view', enhanced: true },
-  // Peer methods: they shade n itself; their buffers come from a screen-space pre-pass.
-  { id: 'radiance-scaling', label: 'Radiance scaling (Vergne 2010)', key: 'r', style: 'radiance-scaling', enhanced: false },
-  { id: 'screen-space-cavity', label: 'Screen-space cavity (Blender)', key: 'c', style: 'screen-space-cavity', enhanced: false },
-  // per-vertex normals at several scales instead of a screen-space buffer
-  { id: 'exaggerated-shading', label: 'Exaggerated shading (Rusinkiewicz 2006)', key: 'x', style: 'exaggerated-shading', enhanced: false },
-];
+export const MODES: readonly ModeInfo[] = STYLES.flatMap(({ style, modes }) =>
+  modes.map(({ id, label, key, enhanced }): ModeInfo => ({ id, label, key, style, enhanced })),
+);
+export const MODE_IDS: readonly ModeId[] = MODES.map((mode) => mode.id);
 
-/**
- * Exaggerated shading reads one normal attribute and one varying per scale. Its pixel-probe
- * variant also reads position, normal, n_s and two vertex curvatures (13 attributes of
- * WebGL2's guaranteed 16 at 8 scales) and passes 5 more varying vectors (13 of 15); more
- * scales are clamped to this.
- */
-export const MAX_EXAGGERATED_SCALES = 8;
+const STYLE_OF: ReadonlyMap<string, StyleDeclaration> = new Map(STYLES.map((style) => [style.style, style]));
 
 export function modeInfo(id: ModeId): ModeInfo {
   const info = MODES.find((m) => m.id === id);
@@ -77,17 +35,23 @@ export function modeInfo(id: ModeId): ModeInfo {
   return info;
 }
 
+/** The declaration of a mode's style (src/modes/<style>/mode.ts). */
+export function styleOf(id: ModeId): StyleDeclaration {
+  return STYLE_OF.get(modeInfo(id).style)!;
+}
+
 /** The plain style of an enhanced mode (enhanced-gooch -> gooch); a plain mode is its own. */
 export function plainCounterpart(id: ModeId): ModeId {
-  return id.startsWith('enhanced-') ? (id.slice('enhanced-'.length) as ModeId) : id;
+  const info = modeInfo(id);
+  return info.enhanced ? (MODES.find((m) => m.style === info.style && !m.enhanced)?.id ?? id) : id;
+}
+
+/** Whether G scales this mode's shading: an enhanced shading style within the chosen scope. */
+export function scalesReflectance(id: ModeId, scope: 'all-styles' | 'blinn-phong-only'): boolean {
+  return modeNeeds(id).reflectanceScaling && (scope === 'all-styles' || styleOf(id).seedScaled === true);
 }
 
 /** What a mode's shader needs: drives the #defines and which data exist. */
-/** Whether G scales this mode's shading: an enhanced shading style within the chosen scope. */
-export function scalesReflectance(id: ModeId, scope: 'all-styles' | 'blinn-phong-only'): boolean {
-  return modeNeeds(id).reflectanceScaling && (scope === 'all-styles' || modeInfo(id).style === 'blinn-phong');
-}
-
 export function modeNeeds(id: ModeId): {
   smoothedNormal: boolean;
   curvature: boolean;
@@ -95,18 +59,17 @@ export function modeNeeds(id: ModeId): {
   /** A screen-space pre-pass of the view normal and depth (the peer methods). */
   normalBuffer: boolean;
 } {
-  const { style, enhanced } = modeInfo(id);
-  const shades = style !== 'normal-view' && style !== 'curvature-view';
+  const { enhanced } = modeInfo(id);
+  const style = styleOf(id);
   return {
     smoothedNormal: enhanced,
-    curvature: style === 'curvature-view' || (enhanced && shades),
-    reflectanceScaling: enhanced && shades,
-    normalBuffer: style === 'radiance-scaling' || style === 'screen-space-cavity',
+    curvature: style.showsCurvature === true || (enhanced && style.lit),
+    reflectanceScaling: enhanced && style.lit,
+    normalBuffer: style.normalBuffer !== undefined,
   };
 }
 
 /** A method from another paper or tool, not the paper's (no n', no G). */
 export function isPeerMethod(id: ModeId): boolean {
-  const { style } = modeInfo(id);
-  return style === 'radiance-scaling' || style === 'screen-space-cavity' || style === 'exaggerated-shading';
+  return styleOf(id).peer === true;
 }

@@ -1,12 +1,26 @@
 /**
- * How SETTINGS_SCHEMA describes one parameter: its kind, range or options, panel folder and
- * label. The GUI, the URL, the API and the docs tables read these; what it means is in
- * settingsHelp.ts.
+ * How a parameter is declared, once: its kind, range or options, panel folder, label and
+ * unit, its default, the seed student's value, and whether each side of a comparison has its
+ * own. SETTINGS_SCHEMA (Settings.ts) is these declarations; the defaults, the seed preset,
+ * the per-side keys, the URL, set() validation and the docs tables read them. Its tooltip
+ * and when it acts on the picture are the panel's part (parameterPanel.ts), in a file of its
+ * own beside it, so that the viewer's first download carries no texts (issue 14).
  */
 
+/** The panel's folders, in the panel's (and the schema's) order. */
+export const FOLDERS = ['Model', 'Compare', 'Enhancement', 'Peer methods', 'Blinn-Phong', 'Toon', 'Gooch', 'Light & view'] as const;
+export type Folder = (typeof FOLDERS)[number];
+
+/** A colour as '#rrggbb', used as display values (no colour management, like the seed). */
+export type HexColor = string;
+
 export interface ParamBase {
+  /** The panel's label, the unit in parentheses when it has one. */
   label: string;
-  folder: 'Model' | 'Compare' | 'Enhancement' | 'Peer methods' | 'Blinn-Phong' | 'Toon' | 'Gooch' | 'Light & view';
+  folder: Folder;
+  unit?: string;
+  /** Each side of a comparison has its own value (`left.<key>` in the URL). */
+  perSide?: true;
 }
 export interface NumberParam extends ParamBase {
   kind: 'number';
@@ -14,9 +28,9 @@ export interface NumberParam extends ParamBase {
   max: number;
   step: number;
 }
-export interface EnumParam extends ParamBase {
+export interface EnumParam<O extends readonly string[] = readonly string[]> extends ParamBase {
   kind: 'enum';
-  options: readonly string[];
+  options: O;
 }
 export interface BooleanParam extends ParamBase {
   kind: 'boolean';
@@ -26,12 +40,47 @@ export interface ColorParam extends ParamBase {
 }
 export type ParamSpec = NumberParam | EnumParam | BooleanParam | ColorParam;
 
-export const num = (folder: ParamBase['folder'], label: string, min: number, max: number, step: number): NumberParam => ({
-  kind: 'number',
-  folder,
-  label,
-  min,
-  max,
-  step,
-});
-export const color = (folder: ParamBase['folder'], label: string): ColorParam => ({ kind: 'color', folder, label });
+/** The value a parameter of this declaration holds. */
+export type ValueOf<D> = D extends { kind: 'number' }
+  ? number
+  : D extends { kind: 'boolean' }
+    ? boolean
+    : D extends { kind: 'color' }
+      ? HexColor
+      : D extends { options: readonly (infer O)[] }
+        ? O
+        : never;
+
+/**
+ * The facts beside the range. `seed`: the seed student's value (the `seed` preset sets it);
+ * `fromSeed`: the default is the seed's value, and the preset sets it back.
+ */
+export interface Facts<V> {
+  default: V;
+  seed?: V;
+  fromSeed?: true;
+  unit?: string;
+  perSide?: true;
+}
+
+export type Declared<P extends ParamSpec, V> = P & { default: V; seed?: V; fromSeed?: true };
+export type ParameterDeclaration = Declared<ParamSpec, unknown>;
+
+/** The spec with the facts; a unit is shown in the label. The facts' literal types stay (perSide: true). */
+function declared<P extends ParamSpec, F extends Facts<unknown>>(spec: P, facts: F): P & Omit<F, 'unit'> {
+  const { unit, ...rest } = facts;
+  return { ...spec, ...(unit === undefined ? {} : { label: `${spec.label} (${unit})`, unit }), ...rest };
+}
+
+export const num = <const F extends Facts<number>>(folder: Folder, label: string, min: number, max: number, step: number, facts: F) =>
+  declared({ kind: 'number' as const, folder, label, min, max, step }, facts);
+export const choice = <const O extends readonly string[], const F extends Facts<O[number]>>(
+  folder: Folder,
+  label: string,
+  options: O,
+  facts: F,
+) => declared({ kind: 'enum' as const, folder, label, options }, facts);
+export const flag = <const F extends Facts<boolean>>(folder: Folder, label: string, facts: F) =>
+  declared({ kind: 'boolean' as const, folder, label }, facts);
+export const color = <const F extends Facts<HexColor>>(folder: Folder, label: string, facts: F) =>
+  declared({ kind: 'color' as const, folder, label }, facts);

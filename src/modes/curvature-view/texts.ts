@@ -1,0 +1,11 @@
+/**
+ * The curvature view's texts, which the first frame does not need (src/modes/texts.ts): where it
+ * comes from, and its parameters' tooltips and when they act (settings/parameterPanel.ts).
+ */
+import type { StyleTexts } from '../modeDeclaration.ts';
+
+export const CURVATURE_VIEW_TEXTS: StyleTexts = {
+  style: 'curvature-view',
+  source: 'the seed (a diagnostic view of Eq. 7)',
+  parameters: {},
+};

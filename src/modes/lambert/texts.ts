@@ -1,0 +1,13 @@
+/**
+ * Lambert's texts, which the first frame does not need (src/modes/texts.ts): where it
+ * comes from, and its parameters' tooltips and when they act (settings/parameterPanel.ts).
+ */
+import type { StyleTexts } from '../modeDeclaration.ts';
+
+export const LAMBERT_TEXTS: StyleTexts = {
+  style: 'lambert',
+  source: 'the seed (Lambert 1760)',
+  // Blinn-Phong's parameters it reads, so the panel shows them
+  uses: ['ka', 'kd', 'ambientColor', 'diffuseColor'],
+  parameters: {},
+};

@@ -1,0 +1,11 @@
+/**
+ * The normal view's texts, which the first frame does not need (src/modes/texts.ts): where it
+ * comes from, and its parameters' tooltips and when they act (settings/parameterPanel.ts).
+ */
+import type { StyleTexts } from '../modeDeclaration.ts';
+
+export const NORMAL_VIEW_TEXTS: StyleTexts = {
+  style: 'normal-view',
+  source: 'the seed (a diagnostic view)',
+  parameters: {},
+};

@@ -1,0 +1,26 @@
+/**
+ * The style folders' texts (texts.ts: source, tooltips, when each parameter acts), one line
+ * per folder, in index.ts's order. Apart from index.ts because the viewer's first download
+ * carries no texts: only the panel and the docs import this (issue 14).
+ */
+import { LAMBERT_TEXTS } from './lambert/texts.ts';
+import { BLINN_PHONG_TEXTS } from './blinn-phong/texts.ts';
+import { TOON_TEXTS } from './toon/texts.ts';
+import { GOOCH_TEXTS } from './gooch/texts.ts';
+import { NORMAL_VIEW_TEXTS } from './normal-view/texts.ts';
+import { CURVATURE_VIEW_TEXTS } from './curvature-view/texts.ts';
+import { RADIANCE_SCALING_TEXTS } from './radiance-scaling/texts.ts';
+import { SCREEN_SPACE_CAVITY_TEXTS } from './screen-space-cavity/texts.ts';
+import { EXAGGERATED_SHADING_TEXTS } from './exaggerated-shading/texts.ts';
+
+export const STYLE_TEXTS = [
+  LAMBERT_TEXTS,
+  BLINN_PHONG_TEXTS,
+  TOON_TEXTS,
+  GOOCH_TEXTS,
+  NORMAL_VIEW_TEXTS,
+  CURVATURE_VIEW_TEXTS,
+  RADIANCE_SCALING_TEXTS,
+  SCREEN_SPACE_CAVITY_TEXTS,
+  EXAGGERATED_SHADING_TEXTS,
+] as const;
