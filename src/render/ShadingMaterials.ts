@@ -6,7 +6,7 @@
  * two sides' materials of a variant have the same source, so three.js links one program.
  */
 import * as THREE from 'three';
-import type { Settings } from '../settings/Settings.ts';
+import { SETTINGS_SCHEMA, SIDE_PARAMETER_KEYS, type Settings } from '../settings/Settings.ts';
 import type { CompareSide } from '../settings/compareSides.ts';
 import { shadingStages } from './shaderSource.ts';
 import type { ShaderVariant } from './shaderVariant.ts';
@@ -35,46 +35,21 @@ function sharedUniforms(): UniformMap {
   };
 }
 
+/** How each per-side parameter reaches the shader, as its declaration says (parameterSpec.ts ShaderUniform). */
+const SIDE_UNIFORMS = SIDE_PARAMETER_KEYS.flatMap((key) => {
+  const spec = SETTINGS_SCHEMA[key];
+  const how = spec.uniform ?? (spec.kind === 'number' ? 'float' : spec.kind === 'color' ? 'vec3' : 'none');
+  return how === 'none' ? [] : [{ key, how }];
+});
+
 /** The uniforms update() writes from a side's settings. */
 function settingUniforms(): UniformMap {
-  return {
-    lambdaSharp: { value: 0 },
-    lambdaCurv: { value: 0 },
-    alpha: { value: 1 },
-    curvatureRange: { value: 1 },
-    hessianForeshortening: { value: 0 },
-    radianceEnhancement: { value: 0 },
-    radianceInvert: { value: 1 },
-    radianceLitSpheres: { value: 0 },
-    radianceTransition: { value: 0 },
-    cavityRidge: { value: 0 },
-    cavityValley: { value: 0 },
-    exaggeration: { value: 0 },
-    exaggeratedContribution: { value: 0 },
-    exaggeratedSigma0: { value: 0 },
-    ka: { value: 0 },
-    kd: { value: 0 },
-    ks: { value: 0 },
-    shininess: { value: 1 },
-    ambientColor: { value: new THREE.Vector3() },
-    diffuseColor: { value: new THREE.Vector3() },
-    specularColor: { value: new THREE.Vector3() },
-    toonQ: { value: 1 },
-    toonR: { value: 1 },
-    toonAmbientWeight: { value: 0 },
-    toonDiffuseWeight: { value: 0 },
-    toonBands: { value: new THREE.Vector3() },
-    toonColor1: { value: new THREE.Vector3() },
-    toonColor2: { value: new THREE.Vector3() },
-    toonColor3: { value: new THREE.Vector3() },
-    toonColor4: { value: new THREE.Vector3() },
-    goochSurface: { value: new THREE.Vector3() },
-    goochWarm: { value: new THREE.Vector3() },
-    goochCool: { value: new THREE.Vector3() },
-    goochA: { value: 0 },
-    goochB: { value: 0 },
-    goochWarmOnLit: { value: true },
-  };
+  const uniforms: UniformMap = {};
+  for (const { key, how } of SIDE_UNIFORMS) {
+    if (typeof how === 'object') uniforms[how.vector] ??= { value: new THREE.Vector3() };
+    else uniforms[key] = { value: how === 'vec3' ? new THREE.Vector3() : 0 };
+  }
+  return uniforms;
 }
 
 export class ShadingMaterials {
@@ -136,42 +111,12 @@ export class ShadingMaterials {
     if (this.written[side] === settings) return;
     this.written[side] = settings;
     const u = this.sides[side];
-    u.lambdaSharp.value = settings.lambdaSharp;
-    u.lambdaCurv.value = settings.lambdaCurv;
-    u.alpha.value = settings.alpha;
-    u.curvatureRange.value = settings.curvatureRange;
-    u.hessianForeshortening.value = settings.hessianForeshortening;
-    u.radianceEnhancement.value = settings.radianceEnhancement;
-    u.radianceInvert.value = settings.radianceInvert ? -1 : 1;
-    u.radianceLitSpheres.value = settings.radianceLitSpheres ? 1 : 0;
-    u.radianceTransition.value = settings.radianceTransition;
-    u.cavityRidge.value = settings.cavityRidge;
-    u.cavityValley.value = settings.cavityValley;
-    u.exaggeration.value = settings.exaggeration;
-    u.exaggeratedContribution.value = settings.exaggeratedContribution;
-    u.exaggeratedSigma0.value = settings.exaggeratedSigma0;
-    u.ka.value = settings.ka;
-    u.kd.value = settings.kd;
-    u.ks.value = settings.ks;
-    u.shininess.value = settings.shininess;
-    hexToVector(settings.ambientColor, u.ambientColor.value);
-    hexToVector(settings.diffuseColor, u.diffuseColor.value);
-    hexToVector(settings.specularColor, u.specularColor.value);
-    u.toonQ.value = settings.toonQ;
-    u.toonR.value = settings.toonR;
-    u.toonAmbientWeight.value = settings.toonAmbientWeight;
-    u.toonDiffuseWeight.value = settings.toonDiffuseWeight;
-    u.toonBands.value.set(settings.toonBand1, settings.toonBand2, settings.toonBand3);
-    hexToVector(settings.toonColor1, u.toonColor1.value);
-    hexToVector(settings.toonColor2, u.toonColor2.value);
-    hexToVector(settings.toonColor3, u.toonColor3.value);
-    hexToVector(settings.toonColor4, u.toonColor4.value);
-    hexToVector(settings.goochSurface, u.goochSurface.value);
-    hexToVector(settings.goochWarm, u.goochWarm.value);
-    hexToVector(settings.goochCool, u.goochCool.value);
-    u.goochA.value = settings.goochA;
-    u.goochB.value = settings.goochB;
-    u.goochWarmOnLit.value = settings.goochWarmOnLit;
+    for (const { key, how } of SIDE_UNIFORMS) {
+      const value = settings[key];
+      if (typeof how === 'object') (u[how.vector].value as THREE.Vector3).setComponent(how.component, value as number);
+      else if (how === 'vec3') hexToVector(value as string, u[key].value);
+      else u[key].value = how === 'sign' ? (value ? -1 : 1) : how === 'float' ? Number(value) : value;
+    }
   }
 
   dispose(): void {

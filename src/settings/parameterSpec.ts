@@ -21,7 +21,15 @@ export interface ParamBase {
   unit?: string;
   /** Each side of a comparison has its own value (`left.<key>` in the URL). */
   perSide?: true;
+  /** How a per-side parameter reaches the shader (ShadingMaterials); see ShaderUniform. */
+  uniform?: ShaderUniform;
 }
+/**
+ * A per-side number is the float uniform of its name, a colour the vec3 of its name; 'none'
+ * for one the shader does not read (it chooses a define or the geometry). A boolean says how:
+ * 'bool', 'float' (1 or 0) or 'sign' (-1 when true); `{ vector, component }` packs it into a vec3.
+ */
+export type ShaderUniform = 'none' | 'bool' | 'float' | 'sign' | { vector: string; component: 0 | 1 | 2 };
 export interface NumberParam extends ParamBase {
   kind: 'number';
   min: number;
@@ -61,6 +69,7 @@ export interface Facts<V> {
   fromSeed?: true;
   unit?: string;
   perSide?: true;
+  uniform?: ShaderUniform;
 }
 
 export type Declared<P extends ParamSpec, V> = P & { default: V; seed?: V; fromSeed?: true };

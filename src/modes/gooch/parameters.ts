@@ -9,5 +9,5 @@ export const GOOCH_PARAMETERS = {
   goochCool: color('Gooch', 'cool k_blue', { default: '#00008c', ...seed }),
   goochA: num('Gooch', 'a (cool)', 0, 1, 0.01, { default: 0.25, ...seed }),
   goochB: num('Gooch', 'b (warm)', 0, 1, 0.01, { default: 0.5, ...seed }),
-  goochWarmOnLit: flag('Gooch', 'warm on lit side', { default: true, ...seed }),
+  goochWarmOnLit: flag('Gooch', 'warm on lit side', { default: true, uniform: 'bool', ...seed }),
 } as const;
