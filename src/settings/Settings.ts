@@ -6,7 +6,7 @@
  * derived from it; what each parameter means and when it acts is parameterPanel.ts's.
  */
 import { STYLES } from '../modes/index.ts';
-import { FOLDERS, type ParamSpec, type ValueOf } from './parameterSpec.ts';
+import { folderRank, type ParamSpec, type ValueOf } from './parameterSpec.ts';
 import { MODEL_PARAMETERS } from './parameters/model.ts';
 import { COMPARE_PARAMETERS } from './parameters/compare.ts';
 import { ENHANCEMENT_PARAMETERS } from './parameters/enhancement.ts';
@@ -39,10 +39,10 @@ export type Settings = { [K in ParameterKey]: ValueOf<Declarations[K]> } & {
   left: SideOverrides;
 };
 
-const folderRank = (spec: ParamSpec): number => FOLDERS.indexOf(spec.folder);
-
 /** In the panel's folder order, each folder's parameters in the order they are declared. */
-export const SETTING_KEYS = (Object.keys(DECLARED) as ParameterKey[]).sort((a, b) => folderRank(DECLARED[a]) - folderRank(DECLARED[b]));
+export const SETTING_KEYS = (Object.keys(DECLARED) as ParameterKey[]).sort(
+  (a, b) => folderRank(DECLARED[a].folder) - folderRank(DECLARED[b].folder),
+);
 
 export const SETTINGS_SCHEMA: { readonly [K in ParameterKey]: Declarations[K] & ParamSpec } = Object.fromEntries(
   SETTING_KEYS.map((key) => [key, DECLARED[key]]),

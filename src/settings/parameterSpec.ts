@@ -7,9 +7,18 @@
  * own beside it, so that the viewer's first download carries no texts (issue 14).
  */
 
-/** The panel's folders, in the panel's (and the schema's) order. */
+/**
+ * The panel's folders, in the panel's (and the schema's) order. A style folder may name a
+ * panel folder of its own: it comes after these, before 'Light & view' (folderRank).
+ */
 export const FOLDERS = ['Model', 'Compare', 'Enhancement', 'Peer methods', 'Blinn-Phong', 'Toon', 'Gooch', 'Light & view'] as const;
-export type Folder = (typeof FOLDERS)[number];
+export type Folder = (typeof FOLDERS)[number] | (string & {});
+
+/** A folder's place in the panel: the listed ones in order, others before the last ('Light & view'). */
+export function folderRank(folder: Folder): number {
+  const index = (FOLDERS as readonly string[]).indexOf(folder);
+  return index < 0 ? FOLDERS.length - 1.5 : index;
+}
 
 /** A colour as '#rrggbb', used as display values (no colour management, like the seed). */
 export type HexColor = string;

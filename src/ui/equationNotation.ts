@@ -5,9 +5,9 @@
  */
 import { SETTINGS_SCHEMA, type ParameterKey } from '../settings/Settings.ts';
 
-/** Plain text, or a subscript / superscript run. */
-export type Segment = string | { sub: string } | { sup: string };
-export type EquationLine = Segment[];
+import type { Segment, EquationLine } from '../modes/modeDeclaration.ts';
+
+export type { Segment, EquationLine } from '../modes/modeDeclaration.ts';
 
 export const sub = (text: string): Segment => ({ sub: text });
 export const sup = (text: string): Segment => ({ sup: text });

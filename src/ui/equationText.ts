@@ -9,6 +9,7 @@ import { modeInfo, modeNeeds, scalesReflectance } from '../settings/modes.ts';
 import { sideSettings, type CompareSide } from '../settings/compareSides.ts';
 import { MINUS, formatValue, sub, sup, type EquationLine } from './equationNotation.ts';
 import { peerMethodEquations } from './peerEquationText.ts';
+import { STYLE_TEXTS } from '../modes/texts.ts';
 
 export { formatValue, lineText, type EquationLine, type Segment } from './equationNotation.ts';
 
@@ -166,6 +167,22 @@ export function equationsFor(all: Settings, side: CompareSide = 'right'): Equati
       lines.push(...peer.lines);
       notes.push(...peer.notes);
       break;
+    }
+    default: {
+      // a style whose folder writes its own formula (src/modes/<style>/texts.ts)
+      const own = STYLE_TEXTS.find((texts) => texts.style === info.style)?.equations?.(settings, {
+        v: (key) => v(key as ParameterKey),
+        sub,
+        sup,
+        MINUS,
+        n,
+        rhoD,
+        rhoS,
+      });
+      if (own) {
+        lines.push(...own.lines);
+        notes.push(...own.notes);
+      }
     }
   }
 

@@ -4,22 +4,12 @@
  * attachUi.ts writes it into the canvas's label and description on every change.
  */
 import type { Settings } from '../settings/Settings.ts';
-import { modeInfo, type ShadingStyle } from '../settings/modes.ts';
-import { sideSettings } from '../settings/compareSides.ts';
+import { modeInfo } from '../settings/modes.ts';
+import { STYLE_TEXTS } from '../modes/texts.ts';
 
-const COLOURS: Record<ShadingStyle, (settings: Settings) => string> = {
-  lambert: () => 'grey diffuse shading: brighter where the surface faces the light',
-  'blinn-phong': () =>
-    'diffuse shading with highlights: brighter where the surface faces the light, white highlights where it mirrors the light to you',
-  toon: (s) => `cartoon shading: ${s.toonQ} flat bands of colour, lighter where the surface faces the light`,
-  gooch: () => 'Gooch shading: warm colour where the surface faces the light, cool colour where it turns away',
-  'normal-view': () => 'the surface direction as colour: red for right, green for up, blue towards you',
-  'curvature-view': (s) =>
-    `curvature on a diverging map: red convex, blue concave, grey flat (mean curvature × model radius, full colour at ±${Number(s.curvatureRange.toPrecision(3))})`,
-  'radiance-scaling': () => 'shading made brighter on convex and darker in concave parts (radiance scaling)',
-  'screen-space-cavity': () => 'ridges lightened and cavities darkened from the on-screen normals (cavity shading)',
-  'exaggerated-shading': () => 'light exaggerated at several scales of detail, so small relief shows (exaggerated shading)',
-};
+/** What each style's colours mean, as its folder says (src/modes/<style>/texts.ts). */
+const COLOURS = new Map<string, (settings: Settings) => string>(STYLE_TEXTS.map((texts) => [texts.style, texts.colours]));
+import { sideSettings } from '../settings/compareSides.ts';
 
 function side(settings: Settings): string {
   const info = modeInfo(settings.mode);
@@ -28,7 +18,7 @@ function side(settings: Settings): string {
       ? ', of the sharpened normals'
       : '; enhanced: the sharpened normals and curvature-scaled reflectance make ridges and valleys stand out'
     : '';
-  return `${info.label}: ${COLOURS[info.style](settings)}${enhanced}`;
+  return `${info.label}: ${COLOURS.get(info.style)!(settings)}${enhanced}`;
 }
 
 const round = (value: number) => Math.round(value);

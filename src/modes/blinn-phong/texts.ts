@@ -8,6 +8,8 @@ import type { BLINN_PHONG_PARAMETERS } from './parameters.ts';
 export const BLINN_PHONG_TEXTS: StyleTexts<typeof BLINN_PHONG_PARAMETERS> = {
   style: 'blinn-phong',
   source: 'Eq. 12 of the paper (Blinn 1977)',
+  colours: () =>
+    'diffuse shading with highlights: brighter where the surface faces the light, white highlights where it mirrors the light to you',
   parameters: {
     ka: {
       help: 'Ambient weight K_a in Eq. 12: I = K_a G L_a + K_d G(rho_d) L_d + K_s G(rho_s) L_s (G only in the enhanced modes).',

@@ -7,5 +7,7 @@ import type { StyleTexts } from '../modeDeclaration.ts';
 export const CURVATURE_VIEW_TEXTS: StyleTexts = {
   style: 'curvature-view',
   source: 'the seed (a diagnostic view of Eq. 7)',
+  colours: (s) =>
+    `curvature on a diverging map: red convex, blue concave, grey flat (mean curvature × model radius, full colour at ±${Number(s.curvatureRange.toPrecision(3))})`,
   parameters: {},
 };

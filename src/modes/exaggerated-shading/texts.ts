@@ -8,6 +8,7 @@ import { MAX_EXAGGERATED_SCALES, type EXAGGERATED_SHADING_PARAMETERS } from './p
 export const EXAGGERATED_SHADING_TEXTS: StyleTexts<typeof EXAGGERATED_SHADING_PARAMETERS> = {
   style: 'exaggerated-shading',
   source: 'Rusinkiewicz, Burns & DeCarlo 2006',
+  colours: () => 'light exaggerated at several scales of detail, so small relief shows (exaggerated shading)',
   // its colour is its shade times L_d
   uses: ['diffuseColor'],
   parameters: {

@@ -8,6 +8,7 @@ import type { GOOCH_PARAMETERS } from './parameters.ts';
 export const GOOCH_TEXTS: StyleTexts<typeof GOOCH_PARAMETERS> = {
   style: 'gooch',
   source: 'Eq. 14 of the paper (Gooch et al. 1998)',
+  colours: () => 'Gooch shading: warm colour where the surface faces the light, cool colour where it turns away',
   // Blinn-Phong's parameters it reads, so the panel shows them
   uses: ['ks', 'specularColor', 'shininess'],
   parameters: {

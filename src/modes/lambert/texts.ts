@@ -7,6 +7,7 @@ import type { StyleTexts } from '../modeDeclaration.ts';
 export const LAMBERT_TEXTS: StyleTexts = {
   style: 'lambert',
   source: 'the seed (Lambert 1760)',
+  colours: () => 'grey diffuse shading: brighter where the surface faces the light',
   // Blinn-Phong's parameters it reads, so the panel shows them
   uses: ['ka', 'kd', 'ambientColor', 'diffuseColor'],
   parameters: {},

@@ -7,5 +7,6 @@ import type { StyleTexts } from '../modeDeclaration.ts';
 export const NORMAL_VIEW_TEXTS: StyleTexts = {
   style: 'normal-view',
   source: 'the seed (a diagnostic view)',
+  colours: () => 'the surface direction as colour: red for right, green for up, blue towards you',
   parameters: {},
 };

@@ -8,6 +8,7 @@ import type { RADIANCE_SCALING_PARAMETERS } from './parameters.ts';
 export const RADIANCE_SCALING_TEXTS: StyleTexts<typeof RADIANCE_SCALING_PARAMETERS> = {
   style: 'radiance-scaling',
   source: 'Vergne et al. 2010, MeshLab',
+  colours: () => 'shading made brighter on convex and darker in concave parts (radiance scaling)',
   // Blinn-Phong's parameters it reads, so the panel shows them
   uses: ['ka', 'kd', 'ambientColor', 'diffuseColor'],
   parameters: {

@@ -8,6 +8,7 @@ import type { SCREEN_SPACE_CAVITY_PARAMETERS } from './parameters.ts';
 export const SCREEN_SPACE_CAVITY_TEXTS: StyleTexts<typeof SCREEN_SPACE_CAVITY_PARAMETERS> = {
   style: 'screen-space-cavity',
   source: "Blender's Workbench curvature",
+  colours: () => 'ridges lightened and cavities darkened from the on-screen normals (cavity shading)',
   // Blinn-Phong's parameters it reads, so the panel shows them
   uses: ['ka', 'kd', 'ambientColor', 'diffuseColor', 'ks', 'specularColor', 'shininess'],
   parameters: {

@@ -8,6 +8,7 @@ import type { TOON_PARAMETERS } from './parameters.ts';
 export const TOON_TEXTS: StyleTexts<typeof TOON_PARAMETERS> = {
   style: 'toon',
   source: 'Eq. 13 of the paper (cartoon shading)',
+  colours: (s) => `cartoon shading: ${s.toonQ} flat bands of colour, lighter where the surface faces the light`,
   // Blinn-Phong's parameters it reads, so the panel shows them
   uses: ['shininess'],
   parameters: {
