@@ -12,17 +12,11 @@ export interface ProbeLine {
   value: string;
 }
 
-const DELTA_NAMES = {
-  lambert: 'ρ_d = n·l',
-  'blinn-phong': 'ρ_d = n·l',
+// what delta is in a style, where it is not rho_d = n.l
+const DELTA_NAMES: Readonly<Record<string, string>> = {
   toon: 'δ_d, quantised',
   gooch: 't = (1 + n·l)/2',
-  'normal-view': 'ρ_d = n·l',
-  'curvature-view': 'ρ_d = n·l',
-  'radiance-scaling': 'ρ_d = n·l',
-  'screen-space-cavity': 'ρ_d = n·l',
-  'exaggerated-shading': 'ρ_d = n·l',
-} as const;
+};
 
 /** `settings` are the app's; a reading from the left side is labelled with that side's own values. */
 export function probeLines(reading: ProbeReading, appSettings: Settings): ProbeLine[] {
@@ -30,7 +24,7 @@ export function probeLines(reading: ProbeReading, appSettings: Settings): ProbeL
   const info = modeInfo(reading.mode);
   const side = reading.side ? ` (${reading.side} side)` : '';
   if (!reading.covered) return [{ label: info.label + side, value: 'background: no surface here' }];
-  const delta = DELTA_NAMES[info.style];
+  const delta = DELTA_NAMES[info.style] ?? 'ρ_d = n·l';
   const lambdaCurv = settings.linkLambdas ? settings.lambdaSharp : settings.lambdaCurv;
   const gUsed = scalesReflectance(reading.mode, settings.reflectanceScaling);
   const hessian = settings.curvatureMethod === 'hessian';
