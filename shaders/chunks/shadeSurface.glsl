@@ -39,6 +39,8 @@
 #elif defined(STYLE_EXAGGERATED_SHADING)
 #include "chunks/blinnPhong.glsl"
 #include "chunks/exaggeratedShading.glsl"
+#elif defined(STYLE_MATCAP)
+#include "chunks/matcap.glsl"
 #endif
 
 struct SurfaceShading {
@@ -150,6 +152,8 @@ SurfaceShading shadeSurface(vec3 interpolatedNormal, vec3 interpolatedSmoothNorm
   surface.peerCurvature = shade.x; // the shade c
   surface.peerFactor = shade.y;    // n_0 . l_0
   surface.color = shade.x * diffuseColor;
+#elif defined(STYLE_MATCAP)
+  surface.color = matcapShading(n);
 #endif
   return surface;
 }

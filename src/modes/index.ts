@@ -12,6 +12,7 @@ import { CURVATURE_VIEW } from './curvature-view/mode.ts';
 import { RADIANCE_SCALING } from './radiance-scaling/mode.ts';
 import { SCREEN_SPACE_CAVITY } from './screen-space-cavity/mode.ts';
 import { EXAGGERATED_SHADING } from './exaggerated-shading/mode.ts';
+import { MATCAP } from './matcap/mode.ts';
 
 export const STYLES = [
   LAMBERT,
@@ -23,4 +24,5 @@ export const STYLES = [
   RADIANCE_SCALING,
   SCREEN_SPACE_CAVITY,
   EXAGGERATED_SHADING,
+  MATCAP,
 ] as const;

@@ -12,6 +12,7 @@ import { CURVATURE_VIEW_TEXTS } from './curvature-view/texts.ts';
 import { RADIANCE_SCALING_TEXTS } from './radiance-scaling/texts.ts';
 import { SCREEN_SPACE_CAVITY_TEXTS } from './screen-space-cavity/texts.ts';
 import { EXAGGERATED_SHADING_TEXTS } from './exaggerated-shading/texts.ts';
+import { MATCAP_TEXTS } from './matcap/texts.ts';
 
 export const STYLE_TEXTS = [
   LAMBERT_TEXTS,
@@ -23,4 +24,5 @@ export const STYLE_TEXTS = [
   RADIANCE_SCALING_TEXTS,
   SCREEN_SPACE_CAVITY_TEXTS,
   EXAGGERATED_SHADING_TEXTS,
+  MATCAP_TEXTS,
 ] as const;

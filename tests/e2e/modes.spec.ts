@@ -36,3 +36,41 @@ for (const model of ['sphere', 'bumpy'] as const) {
     }
   });
 }
+
+test('MatCap: the sphere facing the camera takes the centre colour, its silhouette the rim colour, and the light does not act', async ({
+  page,
+}) => {
+  const log = await openApp(page, 'model=sphere');
+  const centre = [32, 192, 64];
+  const rim = [192, 32, 32];
+  // falloff 8: t = n.z^8 is ~0 where n turns away (n.z <= 0.3 at a perspective silhouette), 1 facing the camera
+  await page.evaluate(() =>
+    window.shading.set({ mode: 'matcap', matcapCentre: '#20c040', matcapRim: '#c02020', matcapFalloff: 8, matcapHighlight: 0 }),
+  );
+  const pixels = await snapshotPixels(page);
+  const at = (x: number, y: number) => [...pixels.data.subarray(4 * (y * pixels.width + x), 4 * (y * pixels.width + x) + 3)];
+  const [cx, cy] = [Math.floor(pixels.width / 2), Math.floor(pixels.height / 2)];
+  const near = (value: number[], expected: number[], tolerance: number) => value.every((c, i) => Math.abs(c - expected[i]) <= tolerance);
+  expect(near(at(cx, cy), centre, 1), `centre pixel ${at(cx, cy)}`).toBe(true);
+  // walk left from the centre to the background; two pixels inside the silhouette is the rim
+  const background = at(0, cy);
+  let edge = cx;
+  while (edge > 0 && !near(at(edge, cy), background, 2)) edge--;
+  expect(edge, 'the sphere ends inside the canvas').toBeGreaterThan(0);
+  expect(near(at(edge + 3, cy), rim, 3), `silhouette pixel ${at(edge + 3, cy)}`).toBe(true);
+
+  // view-locked: turning the light changes nothing; the highlight brightens up and to the left of the centre
+  const before = await snapshotPixels(page);
+  await page.evaluate(() => window.shading.set({ lightAzimuth: -120, lightElevation: -30, lightFollowsCamera: false }));
+  expect(compareImages(before, await snapshotPixels(page), 0).differingFraction).toBe(0);
+  const upLeft = [cx - Math.round((cx - edge) * 0.3), cy - Math.round((cx - edge) * 0.37)];
+  const plain = at(upLeft[0], upLeft[1]);
+  await page.evaluate(() => window.shading.set({ matcapHighlight: 1 }));
+  const lit = await snapshotPixels(page);
+  const litAt = [...lit.data.subarray(4 * (upLeft[1] * lit.width + upLeft[0]), 4 * (upLeft[1] * lit.width + upLeft[0]) + 3)];
+  expect(
+    litAt.every((c, i) => c >= plain[i] + 40 || c === 255),
+    `highlight ${plain} -> ${litAt}`,
+  ).toBe(true);
+  expectCleanConsole(log);
+});

@@ -391,6 +391,8 @@ test.describe('normals, sharpening, light and view through the real style chunks
       ]);
       return Math.max(...tones) + ks * max('specularColor');
     }
+    // the painted sphere: its brighter colour plus the highlight's weight
+    if (mode === 'matcap') return Math.max(max('matcapCentre'), max('matcapRim')) + (u.matcapHighlight as number);
     return 1; // normal view 0.5 n + 0.5 and the colour map
   }
 

@@ -68,7 +68,11 @@ test('for every mode, the enhancement controls shown are exactly what its shader
           defines.includes(name),
         ),
       );
-      expect(shown('lightAzimuth'), label).toBe(!defines.includes('STYLE_NORMAL_VIEW') && !defines.includes('STYLE_CURVATURE_VIEW'));
+      // the views and the MatCap (fixed to the view) read no light
+      expect(shown('lightAzimuth'), label).toBe(
+        !['STYLE_NORMAL_VIEW', 'STYLE_CURVATURE_VIEW', 'STYLE_MATCAP'].some((name) => defines.includes(name)),
+      );
+      expect(shown('matcapRim'), label).toBe(defines.includes('STYLE_MATCAP'));
     }
   }
 });

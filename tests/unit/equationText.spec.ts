@@ -30,6 +30,7 @@ test('every mode: its own formula; the enhanced ones add the sharpening with lam
     'radiance-scaling': /I = 0\.\d\d·L_a \+ 0\.\d\d·ρ_d·σ\(ρ_d,c\)·L_d/,
     'screen-space-cavity': /I = \(.*ρ_s·L_s\)·\(c \+ 1\)/,
     'exaggerated-shading': /c = 0\.5 \+ 0\.5·Σ_ik_i·clamp\(8\.0·n_i·l_i, −1, 1\)/,
+    matcap: /I = mix\(rim, centre, t\) \+ 0\.30·max\(n·h, 0\)\^40/,
   };
   const titles = new Set<string>();
   const problems: string[] = [];
