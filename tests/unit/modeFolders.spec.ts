@@ -1,0 +1,134 @@
+/**
+ * A mode is one folder (issue 27): a style's mode ids, its style id and its parameters' keys
+ * are named only in its folder (src/modes/<style>/), its GLSL chunks
+ * (shaders/chunks/<styleInCamelCase>*.glsl), and the registries that list the folders. The
+ * files that still name an older style from outside are listed in KNOWN, and the list may only
+ * shrink: a new file naming a style, or a new style named anywhere outside its folder, fails.
+ */
+import { test, expect } from '@playwright/test';
+import { readdirSync, readFileSync } from 'node:fs';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { STYLES } from '../../src/modes/index.ts';
+import { STYLE_TEXTS } from '../../src/modes/texts.ts';
+
+const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
+const filesUnder = (folder: string, ending: RegExp): string[] =>
+  readdirSync(join(root, folder), { recursive: true, encoding: 'utf8' })
+    .filter((name) => ending.test(name))
+    .map((name) => `${folder}/${name}`);
+const sources = [...filesUnder('src', /\.ts$/), ...filesUnder('shaders', /\.glsl$/)];
+
+/** The registries: the folder lists, and the fragment stage's #if chain of the styles' chunks (not derived yet). */
+const REGISTRIES = ['src/modes/index.ts', 'src/modes/texts.ts', 'shaders/chunks/shadeSurface.glsl'];
+
+// 'normal' and 'curvature' are also a measurement's and an attribute's names: not told apart here
+const AMBIGUOUS_IDS = new Set(['normal', 'curvature']);
+
+const camel = (id: string) => id.replace(/-([a-z])/g, (_, letter: string) => letter.toUpperCase());
+
+/**
+ * Files outside their folder that still name an older style: its equations, probe lines and
+ * figure rows, the reports' and benches' choices, the exaggerated scales the Worker and the
+ * links read, and a few words that are also local names (vertexCurvature.ts's kd). To move, or to keep.
+ */
+const KNOWN: Record<string, readonly string[]> = {
+  lambert: ['src/app/VariantChooser.ts', 'src/ui/equationText.ts'],
+  'blinn-phong': [
+    'src/bench/bigMeshFloorPage.ts',
+    'src/bench/floorPage.ts',
+    'src/export/figureLayout.ts',
+    'src/geometry/vertexCurvature.ts',
+    'src/report/pictureQualityDocument.ts',
+    'src/report/pictureQualitySweep.ts',
+    'src/report/scaleSweep.ts',
+    'src/settings/presets.ts',
+    'src/ui/equationText.ts',
+    'src/ui/peerEquationText.ts',
+    'src/settings/parameters/model.ts',
+    'shaders/chunks/specularLobe.glsl',
+  ],
+  toon: ['src/export/figureLayout.ts', 'src/ui/equationText.ts', 'shaders/chunks/pixelProbe.glsl'],
+  gooch: ['src/export/figureLayout.ts', 'src/ui/equationText.ts'],
+  'normal-view': ['src/ui/equationText.ts', 'src/ui/probeText.ts', 'src/ui/viewDescription.ts'],
+  'curvature-view': ['src/ui/CurvatureLegend.ts', 'src/ui/equationText.ts', 'src/ui/probeText.ts', 'src/ui/viewDescription.ts'],
+  'radiance-scaling': [
+    'src/export/figureLayout.ts',
+    'src/report/pictureQualitySweep.ts',
+    'src/settings/presets.ts',
+    'src/ui/equationText.ts',
+    'src/ui/peerEquationText.ts',
+    'src/ui/probeText.ts',
+  ],
+  'screen-space-cavity': [
+    'src/export/figureLayout.ts',
+    'src/report/pictureQualitySweep.ts',
+    'src/ui/equationText.ts',
+    'src/ui/peerEquationText.ts',
+    'src/ui/probeText.ts',
+  ],
+  'exaggerated-shading': [
+    'src/app/VariantChooser.ts',
+    'src/app/legacyLink.ts',
+    'src/export/figureLayout.ts',
+    'src/modes/modeDeclaration.ts',
+    'src/render/shaderVariant.ts',
+    'src/report/pictureQualitySweep.ts',
+    'src/settings/urlState.ts',
+    'src/ui/equationText.ts',
+    'src/ui/peerEquationText.ts',
+    'src/ui/probeText.ts',
+  ],
+};
+
+function namesOf(style: (typeof STYLES)[number]): { quoted: string[]; words: string[] } {
+  const ids = [style.style, ...style.modes.map((mode) => mode.id)].filter((id) => !AMBIGUOUS_IDS.has(id));
+  return { quoted: [...new Set(ids)], words: Object.keys(style.parameters) };
+}
+
+const inFolderOf = (file: string, style: string) =>
+  file.startsWith(`src/modes/${style}/`) || file.startsWith(`shaders/chunks/${camel(style)}`) || REGISTRIES.includes(file);
+
+/** A parameter key may also be named by the styles that read it (their texts' `uses`), in their folders and chunks. */
+const readers = (key: string): string[] => STYLE_TEXTS.filter((texts) => texts.uses?.includes(key)).map((texts) => texts.style);
+
+function filesNaming(style: (typeof STYLES)[number]): Map<string, string[]> {
+  const { quoted, words } = namesOf(style);
+  const found = new Map<string, string[]>();
+  for (const file of sources.filter((file) => !inFolderOf(file, style.style))) {
+    const text = readFileSync(join(root, file), 'utf8');
+    const named = [
+      ...quoted.filter((id) => new RegExp(`['"\`]${id}['"\`]`).test(text)),
+      ...words.filter((key) => !readers(key).some((reader) => inFolderOf(file, reader)) && new RegExp(`\\b${key}\\b`).test(text)),
+    ];
+    if (named.length > 0) found.set(file, named);
+  }
+  return found;
+}
+
+test('every style folder declares its modes and parameters, and its folder is named after its style', () => {
+  expect(STYLES.length).toBeGreaterThanOrEqual(10);
+  const folders = readdirSync(join(root, 'src/modes'), { withFileTypes: true }).filter((entry) => entry.isDirectory());
+  expect(folders.map((entry) => entry.name).sort()).toEqual(STYLES.map((style) => style.style).sort());
+});
+
+test("a style's ids and parameter keys are named only in its folder, its chunks and the registries (the older styles' remaining files listed)", () => {
+  const problems: string[] = [];
+  for (const style of STYLES) {
+    const found = filesNaming(style);
+    const known = KNOWN[style.style] ?? [];
+    for (const [file, names] of found)
+      if (!known.includes(file)) problems.push(`${file} names ${style.style}'s ${names.join(', ')} outside src/modes/${style.style}/`);
+    for (const file of known) if (!found.has(file)) problems.push(`${file} no longer names ${style.style}: take it off KNOWN`);
+  }
+  expect(problems).toEqual([]);
+});
+
+test('the scan sees a name outside its folder (it can fail)', () => {
+  const matcap = STYLES.find((style) => style.style === 'matcap')!;
+  const text = "mode: 'matcap', matcapRim";
+  expect(namesOf(matcap).quoted.some((id) => new RegExp(`['"\`]${id}['"\`]`).test(text))).toBe(true);
+  expect(namesOf(matcap).words.some((key) => new RegExp(`\\b${key}\\b`).test(text))).toBe(true);
+  // and the older styles' listed files are found by the same scan
+  expect(filesNaming(STYLES.find((style) => style.style === 'screen-space-cavity')!).has('src/ui/peerEquationText.ts')).toBe(true);
+});
