@@ -5,9 +5,9 @@
  */
 import { SETTINGS_SCHEMA, type ParameterKey } from '../settings/Settings.ts';
 
-import type { Segment, EquationLine } from '../modes/modeDeclaration.ts';
+import type { Segment, EquationLine } from '../modes/styleTexts.ts';
 
-export type { Segment, EquationLine } from '../modes/modeDeclaration.ts';
+export type { Segment, EquationLine } from '../modes/styleTexts.ts';
 
 export const sub = (text: string): Segment => ({ sub: text });
 export const sup = (text: string): Segment => ({ sup: text });

@@ -2,7 +2,7 @@
  * Blinn-Phong's texts, which the first frame does not need (src/modes/texts.ts): where it
  * comes from, and its parameters' tooltips and when they act (settings/parameterPanel.ts).
  */
-import type { StyleTexts } from '../modeDeclaration.ts';
+import type { StyleTexts } from '../styleTexts.ts';
 import type { BLINN_PHONG_PARAMETERS } from './parameters.ts';
 
 export const BLINN_PHONG_TEXTS: StyleTexts<typeof BLINN_PHONG_PARAMETERS> = {

@@ -2,7 +2,7 @@
  * Exaggerated shading's texts, which the first frame does not need (src/modes/texts.ts): where it
  * comes from, and its parameters' tooltips and when they act (settings/parameterPanel.ts).
  */
-import type { StyleTexts } from '../modeDeclaration.ts';
+import type { StyleTexts } from '../styleTexts.ts';
 import { MAX_EXAGGERATED_SCALES, type EXAGGERATED_SHADING_PARAMETERS } from './parameters.ts';
 
 export const EXAGGERATED_SHADING_TEXTS: StyleTexts<typeof EXAGGERATED_SHADING_PARAMETERS> = {

@@ -2,7 +2,7 @@
  * Lambert's texts, which the first frame does not need (src/modes/texts.ts): where it
  * comes from, and its parameters' tooltips and when they act (settings/parameterPanel.ts).
  */
-import type { StyleTexts } from '../modeDeclaration.ts';
+import type { StyleTexts } from '../styleTexts.ts';
 
 export const LAMBERT_TEXTS: StyleTexts = {
   style: 'lambert',

@@ -1,5 +1,5 @@
 /** The MatCap's texts (src/modes/texts.ts): its source, what its colours mean, its formula and its parameters' tooltips. */
-import type { StyleTexts } from '../modeDeclaration.ts';
+import type { StyleTexts } from '../styleTexts.ts';
 import type { MATCAP_PARAMETERS } from './parameters.ts';
 
 export const MATCAP_TEXTS: StyleTexts<typeof MATCAP_PARAMETERS> = {

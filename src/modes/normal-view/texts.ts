@@ -2,7 +2,7 @@
  * The normal view's texts, which the first frame does not need (src/modes/texts.ts): where it
  * comes from, and its parameters' tooltips and when they act (settings/parameterPanel.ts).
  */
-import type { StyleTexts } from '../modeDeclaration.ts';
+import type { StyleTexts } from '../styleTexts.ts';
 
 export const NORMAL_VIEW_TEXTS: StyleTexts = {
   style: 'normal-view',

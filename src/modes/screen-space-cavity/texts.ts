@@ -2,7 +2,7 @@
  * The screen-space cavity's texts, which the first frame does not need (src/modes/texts.ts): where it
  * comes from, and its parameters' tooltips and when they act (settings/parameterPanel.ts).
  */
-import type { StyleTexts } from '../modeDeclaration.ts';
+import type { StyleTexts } from '../styleTexts.ts';
 import type { SCREEN_SPACE_CAVITY_PARAMETERS } from './parameters.ts';
 
 export const SCREEN_SPACE_CAVITY_TEXTS: StyleTexts<typeof SCREEN_SPACE_CAVITY_PARAMETERS> = {
