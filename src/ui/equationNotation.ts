@@ -1,7 +1,7 @@
 /**
  * The notation the equation texts are written in: lines of plain text with sub- and
  * superscript runs, and numbers formatted like their sliders. Shared by the paper's
- * formulas (equationText.ts) and the peer methods' (peerEquationText.ts).
+ * formulas (equationText.ts) and, handed in, the style folders' own (src/modes/<style>/texts.ts).
  */
 import { SETTINGS_SCHEMA, type ParameterKey } from '../settings/Settings.ts';
 

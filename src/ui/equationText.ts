@@ -8,7 +8,6 @@ import type { ParameterKey, Settings } from '../settings/Settings.ts';
 import { modeInfo, modeNeeds, scalesReflectance } from '../settings/modes.ts';
 import { sideSettings, type CompareSide } from '../settings/compareSides.ts';
 import { MINUS, formatValue, sub, sup, type EquationLine } from './equationNotation.ts';
-import { peerMethodEquations } from './peerEquationText.ts';
 import { STYLE_TEXTS } from '../modes/texts.ts';
 
 export { formatValue, lineText, type EquationLine, type Segment } from './equationNotation.ts';
@@ -160,16 +159,8 @@ export function equationsFor(all: Settings, side: CompareSide = 'right'): Equati
         `colour = diverging(k / ${v('curvatureRange')}): blue concave ${MINUS}${v('curvatureRange')}, red convex +${v('curvatureRange')}`,
       ]);
       break;
-    case 'radiance-scaling':
-    case 'screen-space-cavity':
-    case 'exaggerated-shading': {
-      const peer = peerMethodEquations(info.style, settings, rhoD, rhoS);
-      lines.push(...peer.lines);
-      notes.push(...peer.notes);
-      break;
-    }
     default: {
-      // a style whose folder writes its own formula (src/modes/<style>/texts.ts)
+      // a style whose folder writes its own formula (src/modes/<style>/texts.ts): the peer methods, the MatCap
       const own = STYLE_TEXTS.find((texts) => texts.style === info.style)?.equations?.(settings, {
         v: (key) => v(key as ParameterKey),
         sub,

@@ -44,7 +44,6 @@ const KNOWN: Record<string, readonly string[]> = {
     'src/report/scaleSweep.ts',
     'src/settings/presets.ts',
     'src/ui/equationText.ts',
-    'src/ui/peerEquationText.ts',
     'src/settings/parameters/model.ts',
     'shaders/chunks/specularLobe.glsl',
   ],
@@ -52,21 +51,8 @@ const KNOWN: Record<string, readonly string[]> = {
   gooch: ['src/export/figureLayout.ts', 'src/ui/equationText.ts'],
   'normal-view': ['src/ui/equationText.ts', 'src/ui/probeText.ts', 'src/ui/viewDescription.ts'],
   'curvature-view': ['src/ui/CurvatureLegend.ts', 'src/ui/equationText.ts', 'src/ui/probeText.ts', 'src/ui/viewDescription.ts'],
-  'radiance-scaling': [
-    'src/export/figureLayout.ts',
-    'src/report/pictureQualitySweep.ts',
-    'src/settings/presets.ts',
-    'src/ui/equationText.ts',
-    'src/ui/peerEquationText.ts',
-    'src/ui/probeText.ts',
-  ],
-  'screen-space-cavity': [
-    'src/export/figureLayout.ts',
-    'src/report/pictureQualitySweep.ts',
-    'src/ui/equationText.ts',
-    'src/ui/peerEquationText.ts',
-    'src/ui/probeText.ts',
-  ],
+  'radiance-scaling': ['src/export/figureLayout.ts', 'src/report/pictureQualitySweep.ts', 'src/settings/presets.ts', 'src/ui/probeText.ts'],
+  'screen-space-cavity': ['src/export/figureLayout.ts', 'src/report/pictureQualitySweep.ts', 'src/ui/probeText.ts'],
   'exaggerated-shading': [
     'src/app/VariantChooser.ts',
     'src/app/legacyLink.ts',
@@ -75,8 +61,6 @@ const KNOWN: Record<string, readonly string[]> = {
     'src/render/shaderVariant.ts',
     'src/report/pictureQualitySweep.ts',
     'src/settings/urlState.ts',
-    'src/ui/equationText.ts',
-    'src/ui/peerEquationText.ts',
     'src/ui/probeText.ts',
   ],
 };
@@ -130,5 +114,5 @@ test('the scan sees a name outside its folder (it can fail)', () => {
   expect(namesOf(matcap).quoted.some((id) => new RegExp(`['"\`]${id}['"\`]`).test(text))).toBe(true);
   expect(namesOf(matcap).words.some((key) => new RegExp(`\\b${key}\\b`).test(text))).toBe(true);
   // and the older styles' listed files are found by the same scan
-  expect(filesNaming(STYLES.find((style) => style.style === 'screen-space-cavity')!).has('src/ui/peerEquationText.ts')).toBe(true);
+  expect(filesNaming(STYLES.find((style) => style.style === 'screen-space-cavity')!).has('src/ui/probeText.ts')).toBe(true);
 });

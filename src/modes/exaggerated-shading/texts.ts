@@ -3,12 +3,14 @@
  * comes from, and its parameters' tooltips and when they act (settings/parameterPanel.ts).
  */
 import type { StyleTexts } from '../styleTexts.ts';
+import { exaggeratedShadingEquations } from './equations.ts';
 import { MAX_EXAGGERATED_SCALES, type EXAGGERATED_SHADING_PARAMETERS } from './parameters.ts';
 
 export const EXAGGERATED_SHADING_TEXTS: StyleTexts<typeof EXAGGERATED_SHADING_PARAMETERS> = {
   style: 'exaggerated-shading',
   source: 'Rusinkiewicz, Burns & DeCarlo 2006',
   colours: () => 'light exaggerated at several scales of detail, so small relief shows (exaggerated shading)',
+  equations: exaggeratedShadingEquations,
   // its colour is its shade times L_d
   uses: ['diffuseColor'],
   parameters: {

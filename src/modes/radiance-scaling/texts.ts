@@ -3,12 +3,14 @@
  * comes from, and its parameters' tooltips and when they act (settings/parameterPanel.ts).
  */
 import type { StyleTexts } from '../styleTexts.ts';
+import { radianceScalingEquations } from './equations.ts';
 import type { RADIANCE_SCALING_PARAMETERS } from './parameters.ts';
 
 export const RADIANCE_SCALING_TEXTS: StyleTexts<typeof RADIANCE_SCALING_PARAMETERS> = {
   style: 'radiance-scaling',
   source: 'Vergne et al. 2010, MeshLab',
   colours: () => 'shading made brighter on convex and darker in concave parts (radiance scaling)',
+  equations: radianceScalingEquations,
   // Blinn-Phong's parameters it reads, so the panel shows them
   uses: ['ka', 'kd', 'ambientColor', 'diffuseColor'],
   parameters: {

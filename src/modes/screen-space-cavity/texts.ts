@@ -3,12 +3,14 @@
  * comes from, and its parameters' tooltips and when they act (settings/parameterPanel.ts).
  */
 import type { StyleTexts } from '../styleTexts.ts';
+import { screenSpaceCavityEquations } from './equations.ts';
 import type { SCREEN_SPACE_CAVITY_PARAMETERS } from './parameters.ts';
 
 export const SCREEN_SPACE_CAVITY_TEXTS: StyleTexts<typeof SCREEN_SPACE_CAVITY_PARAMETERS> = {
   style: 'screen-space-cavity',
   source: "Blender's Workbench curvature",
   colours: () => 'ridges lightened and cavities darkened from the on-screen normals (cavity shading)',
+  equations: screenSpaceCavityEquations,
   // Blinn-Phong's parameters it reads, so the panel shows them
   uses: ['ka', 'kd', 'ambientColor', 'diffuseColor', 'ks', 'specularColor', 'shininess'],
   parameters: {
