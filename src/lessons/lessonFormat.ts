@@ -4,7 +4,7 @@
  * the URL and set(). Built-in and teacher-authored lessons pass the same check; a bad one
  * is refused whole, with problems that name the step and the field.
  */
-import { MAX_LESSON_STEPS, SETTING_KEYS, type Settings } from '../settings/Settings.ts';
+import { MAX_LESSON_STEPS, SETTINGS_SCHEMA, SETTING_KEYS, type Settings } from '../settings/Settings.ts';
 import { describeValue, parseSettingValue } from '../settings/validateSettings.ts';
 
 export const LESSON_FORMAT = 'geometry-shading-lesson';
@@ -129,7 +129,8 @@ function checkSettings(raw: unknown, camera: unknown, where: string, problem: (m
     );
     if (parsed !== undefined && Object.hasOwn(patch, key) === false) patch[key] = parsed;
   };
-  if (!isRecord(raw)) problem(`${where} "settings": must be an object of settings (as in the URL), e.g. { "mode": "blinn-phong" }`);
+  if (!isRecord(raw))
+    problem(`${where} "settings": must be an object of settings (as in the URL), e.g. { "mode": "${SETTINGS_SCHEMA.mode.default}" }`);
   else for (const [key, value] of Object.entries(raw)) one(key, value, `settings.${key}`);
   if (camera !== undefined) {
     if (!isRecord(camera)) problem(`${where} "camera": must be { "azimuth", "elevation", "distance" }`);

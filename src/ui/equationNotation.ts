@@ -1,13 +1,13 @@
 /**
  * The notation the equation texts are written in: lines of plain text with sub- and
  * superscript runs, and numbers formatted like their sliders. Shared by the paper's
- * formulas (equationText.ts) and the peer methods' (peerEquationText.ts).
+ * formulas (equationText.ts) and, handed in, the style folders' own (src/modes/<style>/texts.ts).
  */
 import { SETTINGS_SCHEMA, type ParameterKey } from '../settings/Settings.ts';
 
-/** Plain text, or a subscript / superscript run. */
-export type Segment = string | { sub: string } | { sup: string };
-export type EquationLine = Segment[];
+import type { Segment, EquationLine } from '../modes/styleTexts.ts';
+
+export type { Segment, EquationLine } from '../modes/styleTexts.ts';
 
 export const sub = (text: string): Segment => ({ sub: text });
 export const sup = (text: string): Segment => ({ sup: text });

@@ -68,9 +68,11 @@ test('for every mode, the enhancement controls shown are exactly what its shader
           defines.includes(name),
         ),
       );
+      // the views, the mask and the MatCap (fixed to the view) read no light
       expect(shown('lightAzimuth'), label).toBe(
-        ['STYLE_NORMAL_VIEW', 'STYLE_CURVATURE_VIEW', 'STYLE_MASK_VIEW'].every((name) => !defines.includes(name)),
+        !['STYLE_NORMAL_VIEW', 'STYLE_CURVATURE_VIEW', 'STYLE_MASK_VIEW', 'STYLE_MATCAP'].some((name) => defines.includes(name)),
       );
+      expect(shown('matcapRim'), label).toBe(defines.includes('STYLE_MATCAP'));
     }
   }
 });
