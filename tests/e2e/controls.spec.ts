@@ -60,7 +60,7 @@ test('unknown or out-of-range URL values are ignored or clamped with a warning, 
   }
 });
 
-test('keys 0-9 and L select the modes as in the seed, [ and ] step through them', async ({ page }) => {
+test('keys 0-9 and L select the modes as in the seed, M the mask, A the MatCap, [ and ] step through them', async ({ page }) => {
   await openApp(page, 'model=sphere');
   const cases: [string, string][] = [
     ['0', 'blinn-phong'],
@@ -73,6 +73,9 @@ test('keys 0-9 and L select the modes as in the seed, [ and ] step through them'
     ['7', 'enhanced-curvature'],
     ['8', 'normal'],
     ['9', 'enhanced-normal'],
+    ['m', 'mask'],
+    ['a', 'matcap'],
+    // last: ] and [ step from it
     ['l', 'lambert'],
   ];
   // an empty spot of the canvas (the top left holds the equations button)
