@@ -292,6 +292,14 @@ export async function runSmoke(engine, { appUrl, hostUrl, screenshotDir, referen
     'enhanced-normal': facingCamera('enhanced-normal'),
     curvature: convex('curvature'),
     'enhanced-curvature': convex('enhanced-curvature'),
+    // a sphere has no detail finer than sigma: n_s follows n, and the mask n - n_s is grey on both sides
+    mask: () => {
+      const points = [[cx, cy], lit, unlit].map((p) => sample('mask', p));
+      return {
+        ok: points.every((rgb) => rgb.every((v) => Math.abs(v - 128) <= 8)),
+        detail: `centre ${show(points[0])}, lit side ${show(points[1])}, unlit side ${show(points[2])}: grey, no mask`,
+      };
+    },
     'radiance-scaling': litBrighter('radiance-scaling', 60),
     'screen-space-cavity': litBrighter('screen-space-cavity', 60),
     // the light of each scale lies in the tangent plane of the next coarser one: a sphere's overall shading is gone
