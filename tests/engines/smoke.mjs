@@ -300,6 +300,14 @@ export async function runSmoke(engine, { appUrl, hostUrl, screenshotDir, referen
         detail: `centre ${show(points[0])}, lit side ${show(points[1])}, unlit side ${show(points[2])}: grey, no mask`,
       };
     },
+    // the painted sphere is fixed to the view: its centre colour (#d9c2a7) where n faces the camera, darker towards the rim
+    matcap: () => {
+      const [centre, side] = [sample('matcap', [cx, cy]), sample('matcap', unlit)];
+      return {
+        ok: centre.every((v, i) => Math.abs(v - [217, 194, 167][i]) <= 4) && luma(side) < luma(centre) - 40,
+        detail: `centre ${show(centre)} (the centre colour (217,194,167)), at 0.8 of the radius ${show(side)}`,
+      };
+    },
     'radiance-scaling': litBrighter('radiance-scaling', 60),
     'screen-space-cavity': litBrighter('screen-space-cavity', 60),
     // the light of each scale lies in the tangent plane of the next coarser one: a sphere's overall shading is gone
