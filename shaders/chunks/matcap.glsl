@@ -10,5 +10,6 @@ uniform float matcapHighlight; // its weight; 0 = none
 vec3 matcapShading(vec3 n) {
   float t = pow(max(n.z, 0.0), matcapFalloff);
   float highlight = pow(max(dot(n, normalize(vec3(-0.4, 0.5, 1.0))), 0.0), 40.0);
-  return mix(matcapRim, matcapCentre, t) + matcapHighlight * highlight;
+  // a paint colour: the highlight whitens it, up to white
+  return min(mix(matcapRim, matcapCentre, t) + matcapHighlight * highlight, vec3(1.0));
 }
