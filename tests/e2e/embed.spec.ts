@@ -1,21 +1,14 @@
 import type { Page } from '@playwright/test';
 import { test, expect } from './support/test.ts';
-import { serveBuiltApp } from './support/staticServer.ts';
+import { servedOnSecondOrigin } from './support/secondOrigin.ts';
 
 // The host page (embed-example.html) is served from a second port, so the app in its
 // iframe is cross-origin to its host.
-let HOST = '';
-let closeHost: () => Promise<void> = async () => undefined;
-test.beforeAll(async () => {
-  const server = await serveBuiltApp();
-  HOST = server.origin;
-  closeHost = server.close;
-});
-test.afterAll(() => closeHost());
+const hostServer = servedOnSecondOrigin();
 
 async function openHost(page: Page, baseURL: string, appQuery = ''): Promise<void> {
   const app = new URL(`./index.html${appQuery}`, baseURL).href;
-  await page.goto(`${HOST}/embed-example.html?app=${encodeURIComponent(app)}`);
+  await page.goto(`${hostServer.origin}/embed-example.html?app=${encodeURIComponent(app)}`);
   await page.waitForFunction(
     () => (window as unknown as { embedHost?: { events: { type: string }[] } }).embedHost?.events.some((e) => e.type === 'ready'),
     null,
@@ -81,7 +74,7 @@ test('malformed, oversized and cyclic messages get an error reply, and the app k
 
 test('origins= limits who may talk: unlisted origins get nothing; by default others may read but not set', async ({ page, baseURL }) => {
   const host = (appQuery: string) =>
-    `${HOST}/embed-example.html?trust=0&app=${encodeURIComponent(new URL(`./index.html${appQuery}`, baseURL).href)}`;
+    `${hostServer.origin}/embed-example.html?trust=0&app=${encodeURIComponent(new URL(`./index.html${appQuery}`, baseURL).href)}`;
 
   // Only https://allowed.example may talk: this host hears nothing, not even 'ready'.
   await page.goto(host('?origins=https://allowed.example'));

@@ -6,7 +6,7 @@
 import type { Page } from '@playwright/test';
 import { test, expect } from './support/test.ts';
 import { openApp, snapshotPixels, compareImages, expectCleanConsole } from './support/appPage.ts';
-import { serveBuiltApp } from './support/staticServer.ts';
+import { servedOnSecondOrigin } from './support/secondOrigin.ts';
 
 test.use({ viewport: { width: 560, height: 420 } });
 
@@ -147,14 +147,7 @@ test('a teacher lesson from an address; bad lessons are refused with a message n
   expect(log.errors).toEqual([]);
 });
 
-let HOST = '';
-let closeHost: () => Promise<void> = async () => undefined;
-test.beforeAll(async () => {
-  const server = await serveBuiltApp();
-  HOST = server.origin;
-  closeHost = server.close;
-});
-test.afterAll(() => closeHost());
+const hostServer = servedOnSecondOrigin();
 
 type Reply = { type: string; value?: { lesson: string; lessonStep: number }; lessonStep?: number; steps?: number; title?: string };
 type Host = { send(m: object): Promise<Reply>; events: Reply[] };
@@ -165,7 +158,7 @@ test('an embed: the host starts a lesson at a step, hears lessonstep when the st
 }) => {
   const open = async (hostQuery: string) => {
     const app = new URL('./index.html', baseURL).href;
-    await page.goto(`${HOST}/embed-example.html?app=${encodeURIComponent(app)}${hostQuery}`);
+    await page.goto(`${hostServer.origin}/embed-example.html?app=${encodeURIComponent(app)}${hostQuery}`);
     await page.waitForFunction(() => (window as unknown as { embedHost?: Host }).embedHost?.events.some((e) => e.type === 'ready'), null, {
       timeout: 60_000,
     });
