@@ -14,7 +14,9 @@ out vec3 vObjectPosition;
 #endif
 
 #ifdef CURVATURE_METHOD_VERTEX
+#if !defined(USE_SHARPENING) || defined(MEASURE_PROBE)
 in float vertexCurvature; // K(n): mean curvature x model radius, from the Worker's tensor
+#endif
 #if defined(USE_SHARPENING) && !defined(MEASURE_PROBE)
 // K(n') is combined here, once per vertex, into one varying (see chunks/curvature.glsl)
 #define SHARPENED_CURVATURE_PER_VERTEX
@@ -23,16 +25,17 @@ out float vSharpenedCurvature;
 out float vVertexCurvature;
 #endif
 #ifdef USE_SHARPENING
-// K(n_s), or K(n'_v) for vertex-exact; the left side of a comparison has its own.
+// The pair K(n_b), K(n_s) (n_b: n_d of the detail floor, or n), or K(n), K(n'_v) for
+// vertex-exact; the left side of a comparison has its own.
 #ifdef SHARPENING_CURVATURE_LEFT
-in float sharpeningCurvatureLeft;
+in vec2 sharpeningCurvatureLeft;
 #define SHARPENING_CURVATURE sharpeningCurvatureLeft
 #else
-in float sharpeningCurvature;
+in vec2 sharpeningCurvature;
 #define SHARPENING_CURVATURE sharpeningCurvature
 #endif
 #ifndef SHARPENED_CURVATURE_PER_VERTEX
-out float vSharpeningCurvature;
+out vec2 vSharpeningCurvature;
 #endif
 #endif
 #endif
@@ -76,9 +79,9 @@ void main() {
   vObjectPosition = position;
 #endif
 #if defined(SHARPENED_CURVATURE_PER_VERTEX) && defined(VERTEX_CURVATURE_EXACT)
-  vSharpenedCurvature = lambdaSharp == 0.0 ? vertexCurvature : SHARPENING_CURVATURE;
+  vSharpenedCurvature = lambdaSharp == 0.0 ? SHARPENING_CURVATURE.x : SHARPENING_CURVATURE.y;
 #elif defined(SHARPENED_CURVATURE_PER_VERTEX)
-  vSharpenedCurvature = (1.0 + lambdaSharp) * vertexCurvature - lambdaSharp * SHARPENING_CURVATURE;
+  vSharpenedCurvature = (1.0 + lambdaSharp) * SHARPENING_CURVATURE.x - lambdaSharp * SHARPENING_CURVATURE.y;
 #elif defined(CURVATURE_METHOD_VERTEX)
   vVertexCurvature = vertexCurvature;
 #ifdef USE_SHARPENING

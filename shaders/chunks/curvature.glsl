@@ -24,14 +24,16 @@ struct CurvatureEstimate {
 // Per-vertex tensors, interpolated: no 2x2-quad or per-triangle steps. The tensor fit is
 // linear in the normal field, so unsharp masking of n carries over to its curvature:
 // K(n + lambda (n - n_s)) = (1 + lambda) K(n) - lambda K(n_s), up to the normalisation.
-// That combination is linear too, so unless the probe needs K(n) apart, the vertex stage
-// forms it per vertex (lambda = lambdaSharp) and one varying carries K(n') itself.
+// With a detail floor, n_d stands for n (K(n_d + lambda (n_d - n_s))): detail finer than
+// sigma_0 is left out of the curvature as it is out of the mask (issue 24). That combination
+// is linear too, so unless the probe needs K(n) apart, the vertex stage forms it per vertex
+// (lambda = lambdaSharp) and one varying carries K(n') itself.
 #if defined(USE_SHARPENING) && !defined(MEASURE_PROBE)
 in float vSharpenedCurvature; // K(n'), sharpened with lambdaSharp (shading.vert.glsl)
 #else
 in float vVertexCurvature; // K(n)
 #ifdef USE_SHARPENING
-in float vSharpeningCurvature; // K(n_s); with VERTEX_CURVATURE_EXACT, K(n'_v) itself
+in vec2 vSharpeningCurvature; // K(n_b), K(n_s); with VERTEX_CURVATURE_EXACT, K(n), K(n'_v)
 #endif
 #endif
 
@@ -40,9 +42,9 @@ float vertexCurvatureOf(float sharpening) {
 #if defined(USE_SHARPENING) && !defined(MEASURE_PROBE)
   return vSharpenedCurvature;
 #elif defined(USE_SHARPENING) && defined(VERTEX_CURVATURE_EXACT)
-  return sharpening == 0.0 ? vVertexCurvature : vSharpeningCurvature;
+  return sharpening == 0.0 ? vVertexCurvature : vSharpeningCurvature.y;
 #elif defined(USE_SHARPENING)
-  return (1.0 + sharpening) * vVertexCurvature - sharpening * vSharpeningCurvature;
+  return sharpening == 0.0 ? vVertexCurvature : (1.0 + sharpening) * vSharpeningCurvature.x - sharpening * vSharpeningCurvature.y;
 #else
   return vVertexCurvature;
 #endif

@@ -4,8 +4,9 @@
  * parameters:
  * - n_s, the smoothed normals of a side's sigma and detail floor (the right side's come with the mesh);
  * - K(n), the per-vertex mean curvature of the shading normals, once per mesh;
- * - K(n_s) of a side's smoothed normals (the vertex estimator's n' = (1 + lambda) K(n) - lambda K(n_s));
- * - K(n'_v) of a side's sharpened vertex normals normalize(n + lambda (n - n_s)) (vertex-exact);
+ * - per vertex K(n_b) and K(n_s) of a side's smoothed normals and detail floor (the vertex
+ *   estimator's K(n') = (1 + lambda) K(n_b) - lambda K(n_s), n_b = n_d, or n without a floor);
+ * - K(n) and K(n'_v) of a side's sharpened vertex normals normalize(n + lambda (n - n_s)) (vertex-exact);
  * - exaggerated shading's normals at several scales, of a side's sigma_0 and count.
  * A request fills a slot (its kind and side). While new parameters are computed the slot
  * still shows its previous values, so dragging sigma or lambda never falls back to another
@@ -29,7 +30,7 @@ import { syncGeometryAttributes } from './geometryAttributes.ts';
 export type MeshAttributeRequest =
   | { kind: 'smoothedNormal'; side: CompareSide | 'probe'; smoothing: SmoothingSetting }
   | { kind: 'shadingCurvature' }
-  | { kind: 'smoothedCurvature'; side: CompareSide; smoothedNormals: Float32Array }
+  | { kind: 'smoothedCurvature'; side: CompareSide; smoothedNormals: Float32Array; detailSigma: number }
   | { kind: 'sharpenedCurvature'; side: CompareSide; smoothedNormals: Float32Array; lambda: number }
   /** Exaggerated shading's normals at sigma_i = 2^i sigma0, i < count, concatenated. */
   | { kind: 'scaleNormals'; side: CompareSide; sigma0: number; count: number };
@@ -188,25 +189,28 @@ export class MeshResources {
   }
 
   /**
-   * K(n) and the curvature a vertex-estimator variant needs for n' (K(n_s), or K(n'_v) for
-   * vertex-exact, of the side it draws); null while any is missing (its computation is then started).
+   * The per-vertex curvatures a vertex-estimator variant reads: K(n) where it reads it, and
+   * for n' its side's pair (K(n_b), K(n_s)), or (K(n), K(n'_v)) for vertex-exact; null while
+   * any is missing (its computation is then started).
    */
-  vertexCurvatures(variant: ShaderVariant, settings: Settings): { shading: Float32Array; sharpening: Float32Array | null } | null {
+  vertexCurvatures(variant: ShaderVariant, settings: Settings): { shading: Float32Array | null; sharpening: Float32Array | null } | null {
     if (!this.shown || !variant.needsVertexCurvature) return null;
-    const shading = this.current({ kind: 'shadingCurvature' });
+    const shading = variant.readsShadingCurvature ? this.current({ kind: 'shadingCurvature' }) : null;
+    if (variant.readsShadingCurvature && !shading) return null;
     let sharpening: Float32Array | null = null;
     if (variant.sharpeningCurvature) {
       const side: CompareSide = variant.readsLeftSharpeningCurvature ? 'left' : 'right';
-      const smoothedNormals = this.smoothedNormals(variant.readsLeftSmoothedNormal ? 'left' : 'right')?.normals;
-      if (!smoothedNormals) return null;
+      const smoothed = this.smoothedNormals(variant.readsLeftSmoothedNormal ? 'left' : 'right');
+      if (!smoothed) return null;
+      const smoothedNormals = smoothed.normals;
       sharpening = this.current(
         variant.sharpeningCurvature === 'smoothed'
-          ? { kind: 'smoothedCurvature', side, smoothedNormals }
+          ? { kind: 'smoothedCurvature', side, smoothedNormals, detailSigma: smoothed.smoothing.detailSigma }
           : { kind: 'sharpenedCurvature', side, smoothedNormals, lambda: sideSettings(settings, side).lambdaSharp },
       );
       if (!sharpening) return null;
     }
-    return shading ? { shading, sharpening } : null;
+    return { shading, sharpening };
   }
 
   /**
@@ -223,7 +227,7 @@ export class MeshResources {
         ? (this.smoothedNormals('right')?.normals ?? null)
         : null,
       smoothNormalLeft: variants.some((v) => v.readsLeftSmoothedNormal) ? (this.smoothedNormals('left')?.normals ?? null) : null,
-      vertexCurvature: vertexData.find(({ data }) => data)?.data?.shading ?? null,
+      vertexCurvature: vertexData.find(({ data }) => data?.shading)?.data?.shading ?? null,
       sharpeningCurvature: sharpeningFor(false),
       sharpeningCurvatureLeft: sharpeningFor(true),
       scaleNormals: this.scalesRead(variants, 'right'),
@@ -297,7 +301,7 @@ export class MeshResources {
       case 'shadingCurvature':
         return [this.shown?.shadingNormals];
       case 'smoothedCurvature':
-        return [request.smoothedNormals];
+        return [request.smoothedNormals, request.detailSigma];
       case 'sharpenedCurvature':
         return [request.smoothedNormals, request.lambda];
       case 'scaleNormals':
@@ -372,7 +376,7 @@ export class MeshResources {
     const { curvature, milliseconds } = await (request.kind === 'shadingCurvature'
       ? this.worker.vertexCurvature()
       : request.kind === 'smoothedCurvature'
-        ? this.worker.vertexCurvature(request.smoothedNormals, `smoothed-${request.side}`)
+        ? this.worker.vertexCurvature(request.smoothedNormals, `smoothed-${request.side}`, request.detailSigma)
         : this.worker.vertexCurvature(await sharpened(request.smoothedNormals, request.lambda), `sharpened-${request.side}`));
     if (request.kind === 'shadingCurvature') this.shadingCurvatureMilliseconds = milliseconds;
     else this.sharpeningCurvatureMilliseconds = milliseconds;

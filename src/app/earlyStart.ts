@@ -40,12 +40,13 @@ const keyOf = (model: ModelId, tessellation: number, smoothing: SmoothingSetting
   ]);
 
 /**
- * The curvatures the Worker computes right after preparing a mesh for these settings: K(n)
- * and K(n_s) when the mode draws with the vertex estimator (its first frame needs both).
+ * The curvatures the Worker computes right after preparing a mesh for these settings, when
+ * the mode draws with the vertex estimator: K(n) where the variant reads it, and the pairs
+ * of K(n_s) for its n' (its first frame needs them).
  */
 export function curvaturesFor(settings: Settings): Curvatures {
   const variant = shaderVariant(settings);
-  return { shading: variant.needsVertexCurvature, smoothed: variant.needsVertexCurvature && variant.sharpeningCurvature === 'smoothed' };
+  return { shading: variant.readsShadingCurvature, smoothed: variant.needsVertexCurvature && variant.sharpeningCurvature === 'smoothed' };
 }
 
 /** Starts the Worker and the preparation of a built-in model now. */

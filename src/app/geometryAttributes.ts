@@ -14,6 +14,7 @@ export interface DerivedAttributes {
   smoothNormal: Float32Array | null;
   smoothNormalLeft: Float32Array | null;
   vertexCurvature: Float32Array | null;
+  /** Per vertex the pair K(n_b), K(n_s) (or K(n), K(n'_v)) a side's n' reads. */
   sharpeningCurvature: Float32Array | null;
   sharpeningCurvatureLeft: Float32Array | null;
   /** Exaggerated shading's normals per scale (scaleNormal0.., scaleNormalLeft0..); empty when not shown. */
@@ -56,13 +57,16 @@ export function syncGeometryAttributes(
     }
     if (!array) continue;
     const sharing = Object.values(geometry.attributes).find((attribute) => attribute.array === array);
-    geometry.setAttribute(
-      name,
-      sharing ?? new THREE.BufferAttribute(array, name.startsWith('smoothNormal') || name.startsWith('scaleNormal') ? 3 : 1),
-    );
+    geometry.setAttribute(name, sharing ?? new THREE.BufferAttribute(array, itemSizeOf(name)));
   }
   for (const attribute of Object.values(geometry.attributes)) removed.delete(attribute); // still read under another name
   if (removed.size > 0) freeAttributeBuffers(geometry, [...removed]);
+}
+
+/** Normals are xyz; the sharpening curvatures are pairs (MeshResources.vertexCurvatures); K(n) is one value. */
+function itemSizeOf(name: string): number {
+  if (name.startsWith('smoothNormal') || name.startsWith('scaleNormal')) return 3;
+  return name.startsWith('sharpeningCurvature') ? 2 : 1;
 }
 
 /**

@@ -13,7 +13,7 @@ import type { IndexedMesh } from './IndexedMesh.ts';
 import { weldVertices } from './weldVertices.ts';
 import { computeOneRingNormals, computeShadingNormals } from './vertexNormals.ts';
 import { buildVertexAdjacency, type VertexAdjacency } from './vertexAdjacency.ts';
-import { computeSmoothedNormals, type SmoothingWidths } from './smoothedNormals.ts';
+import { computeDetailNormals, computeSmoothedNormals, type SmoothingWidths } from './smoothedNormals.ts';
 import {
   cornerOperator,
   releaseSurfaceGaussianOperator,
@@ -171,17 +171,20 @@ export function prepareMesh(
   }
 
   onProgress?.(SMOOTHING_START, 'smoothed normals');
+  let detailNormals: Float32Array | null = null;
   const smoothedNormals = computeSmoothedNormals(mesh, smoothingWidths(smoothing, unsmoothed.radius), {
     operator,
     oneRingNormals,
     shadingNormals: kept ? kept.shadingNormals : shadingNormals,
     onProgress: (fraction) => onProgress?.(SMOOTHING_START * (1 - fraction) + SMOOTHING_END * fraction, 'smoothed normals'),
     ...(keepSmoothingInputs ? {} : { consumeOneRingNormals: { fallbackNormals: shadingNormals } }),
+    onDetailNormals: (normals) => (detailNormals = normals),
   });
   // its indices are the mesh's
   if (!keepSmoothingInputs) releaseSurfaceGaussianOperator(operator);
 
   const prepared: PreparedMesh = { ...unsmoothed, smoothedNormals };
+  if (detailNormals) detailNormalsMade.set(prepared, { detailSigma: smoothing.detailSigma, normals: detailNormals });
   onProgress?.(1, 'done');
   return prepared;
 }
@@ -189,15 +192,15 @@ export function prepareMesh(
 /**
  * The operator of a mesh's first smoothing, built the cheaper way: from its triangles alone
  * when that smoothing takes the two-level path, which needs no adjacency (0.5 s on 2M
- * triangles); else from its adjacency. The detail floor runs the series: adjacency.
+ * triangles); else from its adjacency. The detail floor's short series then runs on the
+ * triangles' operator too: the same one-ring walk away from borders, which the adjacency
+ * corrects (surfaceGaussian.ts).
  */
 export function smoothingOperator(mesh: IndexedMesh, smoothing: SmoothingSetting): SurfaceGaussianOperator {
-  const { sigma, detailSigma } = smoothingWidths(smoothing, modelRadius(mesh.positions));
-  if (detailSigma === 0) {
-    const fromTriangles = cornerOperator(mesh.positions, mesh.indices, mesh.positions.length / 3);
-    if (takesTwoLevel(fromTriangles, sigma)) return fromTriangles;
-    releaseSurfaceGaussianOperator(fromTriangles);
-  }
+  const { sigma } = smoothingWidths(smoothing, modelRadius(mesh.positions));
+  const fromTriangles = cornerOperator(mesh.positions, mesh.indices, mesh.positions.length / 3);
+  if (takesTwoLevel(fromTriangles, sigma)) return fromTriangles;
+  releaseSurfaceGaussianOperator(fromTriangles);
   return surfaceGaussianOperator(mesh.positions, buildVertexAdjacency(mesh));
 }
 
@@ -258,10 +261,30 @@ function smoothingInputs(prepared: PreparedMesh): SmoothingInputs {
   return inputs;
 }
 
+/** n_d of the last smoothing with a detail floor, until detailNormalsOf takes it. */
+const detailNormalsMade = new WeakMap<PreparedMesh, { detailSigma: number; normals: Float32Array }>();
+
+/**
+ * n_d = normalize(G_sigma0 * n) for a detail floor (per cent of the model radius): the one
+ * the mesh's first smoothing made, handed over once, else computed from the kept inputs.
+ */
+export function detailNormalsOf(prepared: PreparedMesh, detailSigma: number): Float32Array {
+  const made = detailNormalsMade.get(prepared);
+  detailNormalsMade.delete(prepared);
+  if (made && made.detailSigma === detailSigma) return made.normals;
+  const { operator, shadingNormals } = smoothingInputs(prepared);
+  return computeDetailNormals(shadingNormals, operator, (detailSigma / 100) * prepared.radius);
+}
+
 /** New smoothed normals for other widths, reusing the welded mesh (and cached operator). */
 export function recomputeSmoothedNormals(prepared: PreparedMesh, smoothing: SmoothingSetting): Float32Array {
   const { operator, oneRingNormals, shadingNormals } = smoothingInputs(prepared);
-  return computeSmoothedNormals(prepared, smoothingWidths(smoothing, prepared.radius), { operator, oneRingNormals, shadingNormals });
+  return computeSmoothedNormals(prepared, smoothingWidths(smoothing, prepared.radius), {
+    operator,
+    oneRingNormals,
+    shadingNormals,
+    onDetailNormals: (normals) => detailNormalsMade.set(prepared, { detailSigma: smoothing.detailSigma, normals }),
+  });
 }
 
 /**

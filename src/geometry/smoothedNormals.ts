@@ -39,6 +39,8 @@ export interface SmoothedNormalOptions {
   shadingNormals?: Float32Array;
   /** Called with the fraction done (ends with 1). */
   onProgress?: (fraction: number) => void;
+  /** Takes n_d of a detail floor (the vertex curvature of the band reads it); it is freed otherwise. */
+  onDetailNormals?: (detailNormals: Float32Array) => void;
   /**
    * The smoothing may overwrite `oneRingNormals` (one array fewer); a vertex whose sum
    * cancels then falls back to its normal in `fallbackNormals` instead of its one-ring normal.
@@ -71,15 +73,39 @@ export function computeSmoothedNormals(mesh: IndexedMesh, widths: SmoothingWidth
   if (!detail) return smoothed;
 
   const shadingNormals = options.shadingNormals ?? computeShadingNormals(mesh);
-  const detailSmoothed = applySurfaceGaussian(shadingNormals, operator, widths.detailSigma, (f) =>
+  const detailNormals = computeDetailNormals(shadingNormals, operator, widths.detailSigma, (f) =>
     options.onProgress?.(share + (1 - share) * f),
   );
-  normaliseOrFallBack(detailSmoothed, shadingNormals);
-  for (let i = 0; i < smoothed.length; i++) detailSmoothed[i] = shadingNormals[i] - detailSmoothed[i] + smoothed[i];
-  normaliseOrFallBack(detailSmoothed, smoothed);
-  smoothed.set(detailSmoothed);
-  releaseBuffers(detailSmoothed);
+  toBandSmoothedNormals(smoothed, shadingNormals, detailNormals);
+  if (options.onDetailNormals) options.onDetailNormals(detailNormals);
+  else releaseBuffers(detailNormals);
   return smoothed;
+}
+
+/** n_s becomes normalize(n - n_d + n_s) in place; a sum that cancels keeps n_s. */
+function toBandSmoothedNormals(smoothed: Float32Array, shadingNormals: Float32Array, detailNormals: Float32Array): void {
+  for (let v = 0; v < smoothed.length; v += 3) {
+    const x = shadingNormals[v] - detailNormals[v] + smoothed[v],
+      y = shadingNormals[v + 1] - detailNormals[v + 1] + smoothed[v + 1],
+      z = shadingNormals[v + 2] - detailNormals[v + 2] + smoothed[v + 2];
+    const length = Math.sqrt(x * x + y * y + z * z);
+    if (!(length > 1e-6)) continue;
+    smoothed[v] = x / length;
+    smoothed[v + 1] = y / length;
+    smoothed[v + 2] = z / length;
+  }
+}
+
+/** n_d = normalize(G_detailSigma * n): n with the detail finer than the floor smoothed away. */
+export function computeDetailNormals(
+  shadingNormals: Float32Array,
+  operator: SurfaceGaussianOperator,
+  detailSigma: number,
+  onProgress?: (fraction: number) => void,
+): Float32Array {
+  const detailNormals = applySurfaceGaussian(shadingNormals, operator, detailSigma, onProgress);
+  normaliseOrFallBack(detailNormals, shadingNormals);
+  return detailNormals;
 }
 
 /** Normalises xyz triples in place; a (near) zero one takes the fallback's. */

@@ -14,11 +14,14 @@ export interface ShaderVariant {
   needsSmoothedNormal: boolean;
   /** Reads the left side's own smoothed normals (attribute smoothNormalLeft) instead of smoothNormal. */
   readsLeftSmoothedNormal: boolean;
-  /** The per-vertex curvature K(n) attribute (vertex estimators). */
+  /** Vertex estimators: per-vertex curvatures from the Worker. */
   needsVertexCurvature: boolean;
+  /** Of those, K(n) itself (attribute vertexCurvature): where there is no n', and for the probe. */
+  readsShadingCurvature: boolean;
   /**
-   * The second per-vertex curvature the vertex estimators need for n': K(n_s) ('smoothed',
-   * combined per fragment) or K(n'_v) ('sharpened', vertex-exact). Null when not sharpening.
+   * The pair of per-vertex curvatures the vertex estimators read for n': K(n_b) and K(n_s)
+   * ('smoothed'; n_b is n, or n_d of a detail floor) or K(n) and K(n'_v) ('sharpened',
+   * vertex-exact). Null when not sharpening.
    */
   sharpeningCurvature: 'smoothed' | 'sharpened' | null;
   /** That curvature comes from the left side's attribute (sharpeningCurvatureLeft). */
@@ -119,6 +122,7 @@ export function shaderVariant(settings: VariantSettings, measurement?: Measureme
             needsSmoothedNormal: needs.smoothedNormal,
             readsLeftSmoothedNormal: leftSmoothed,
             needsVertexCurvature: false,
+            readsShadingCurvature: false,
             sharpeningCurvature: null,
             readsLeftSharpeningCurvature: false,
             depthGradientPass: null,
@@ -132,6 +136,7 @@ export function shaderVariant(settings: VariantSettings, measurement?: Measureme
       needsSmoothedNormal: needs.smoothedNormal,
       readsLeftSmoothedNormal: leftSmoothed,
       needsVertexCurvature: vertexMethod,
+      readsShadingCurvature: vertexMethod && (sharpeningCurvature === null || probe),
       sharpeningCurvature,
       readsLeftSharpeningCurvature: leftSharpening,
       depthGradientPass,

@@ -79,15 +79,16 @@ export class GeometryWorkerClient {
    */
   private givenMesh: { meshJob: number; geometry: UnsmoothedGeometry } | null = null;
   /**
-   * The K(n) and K(n_s) the newest prepare answers unasked (prepare's `curvatures`), handed
-   * to the first vertexCurvature() that asks for them; `smoothedNormals` is the n_s the
-   * app got, by which it asks for K(n_s).
+   * The K(n) and the pairs of K(n_s) the newest prepare answers unasked (prepare's
+   * `curvatures`), handed to the first vertexCurvature() that asks for them;
+   * `smoothedNormals` is the n_s the app got, by which (and its detail floor) it asks for them.
    */
   private eager: {
     prepareJob: number;
     shading: { jobId: number; response: Promise<GeometryResponse> } | null;
     smoothed: { jobId: number; response: Promise<GeometryResponse> } | null;
     smoothedNormals: Float32Array | null;
+    detailSigma: number;
   } | null = null;
 
   constructor() {
@@ -172,13 +173,18 @@ export class GeometryWorkerClient {
 
   /**
    * Mean curvature x model radius per vertex of the last prepared mesh, and its CPU cost:
-   * of its shading normals, or of `normals` (sent as a copy). A newer request on the same
-   * channel supersedes this one.
+   * K(n) of its shading normals; or, given `normals` (sent as a copy), the pairs the vertex
+   * estimator's n' reads ('sharpeningCurvatures', with the side's detail floor). A newer
+   * request on the same channel supersedes this one.
    */
-  async vertexCurvature(normals?: Float32Array, channel = 'shading'): Promise<{ curvature: Float32Array; milliseconds: number }> {
+  async vertexCurvature(
+    normals?: Float32Array,
+    channel = 'shading',
+    detailSigma = 0,
+  ): Promise<{ curvature: Float32Array; milliseconds: number }> {
     const preparedWith = this.latestPrepare;
     const key = `curvature:${channel}`;
-    const eager = this.takeEager(normals);
+    const eager = this.takeEager(normals, detailSigma);
     const jobId = eager?.jobId ?? this.nextJobId++;
     this.latestSmooth.set(key, jobId);
     const copy = eager ? undefined : normals?.slice();
@@ -187,7 +193,7 @@ export class GeometryWorkerClient {
     try {
       response = await (eager?.response ??
         this.request(
-          copy ? { type: 'curvatureOfNormals', jobId, normals: copy } : { type: 'vertexCurvature', jobId },
+          copy ? { type: 'sharpeningCurvatures', jobId, normals: copy, detailSigma } : { type: 'vertexCurvature', jobId },
           copy ? [copy.buffer] : [],
         ));
     } catch (error) {
@@ -232,7 +238,7 @@ export class GeometryWorkerClient {
   }
 
   /** The curvature a prepare answered unasked for these normals (none: K(n); n_s: K(n_s)), once. */
-  private takeEager(normals: Float32Array | undefined): { jobId: number; response: Promise<GeometryResponse> } | null {
+  private takeEager(normals: Float32Array | undefined, detailSigma: number): { jobId: number; response: Promise<GeometryResponse> } | null {
     const eager = this.eager;
     if (!eager || eager.prepareJob !== this.latestPrepare) return null;
     if (!normals) {
@@ -240,7 +246,7 @@ export class GeometryWorkerClient {
       eager.shading = null;
       return taken;
     }
-    if (normals !== eager.smoothedNormals) return null;
+    if (normals !== eager.smoothedNormals || detailSigma !== eager.detailSigma) return null;
     const taken = eager.smoothed;
     eager.smoothed = null;
     return taken;
@@ -269,7 +275,8 @@ export class GeometryWorkerClient {
     this.preparing = jobId;
     const shading = curvatures.shading ? this.expect() : null;
     const smoothed = curvatures.smoothed ? this.expect() : null;
-    this.eager = shading || smoothed ? { prepareJob: jobId, shading, smoothed, smoothedNormals: null } : null;
+    this.eager =
+      shading || smoothed ? { prepareJob: jobId, shading, smoothed, smoothedNormals: null, detailSigma: smoothing.detailSigma } : null;
     const curvatureJobs: CurvatureJobs = { shading: shading?.jobId, smoothed: smoothed?.jobId };
     if (source.kind !== 'shown') this.preparingModel = jobId;
     const transfer = source.kind === 'triangles' ? [source.positions.buffer, ...(source.indices ? [source.indices.buffer] : [])] : [];

@@ -37,8 +37,12 @@ export type GeometryRequest =
   /** Exaggerated shading's normals at each sigma (per cent of the model radius), concatenated (multiScaleNormals.ts). */
   | { type: 'scaleNormals'; jobId: number; sigmas: number[] }
   | { type: 'vertexCurvature'; jobId: number }
-  /** Mean curvature of another normal field on the same mesh (n_s, or the sharpened vertex normals). */
-  | { type: 'curvatureOfNormals'; jobId: number; normals: Float32Array }
+  /**
+   * What the vertex estimator's n' reads of a side, per vertex interleaved: K(n_b), and K of
+   * `normals` (n_s, or the sharpened vertex normals) as if n_b were n; n_b is n_d of the detail
+   * floor detailSigma (per cent of the model radius), n without one (geometryWorker.ts).
+   */
+  | { type: 'sharpeningCurvatures'; jobId: number; normals: Float32Array; detailSigma: number }
   /** A fresh Worker (after a cancel) takes over the mesh the app shows (prepared by job `meshJob`), for later re-smoothing. No reply. */
   | { type: 'adopt'; jobId: number; meshJob: number; geometry: PreparedGeometry };
 
@@ -88,6 +92,6 @@ export type GeometryResponse =
   | { type: 'prepared'; jobId: number; smoothedNormals: Float32Array; prepareMilliseconds: number }
   | { type: 'smoothed'; jobId: number; smoothing: SmoothingSetting; smoothedNormals: Float32Array; milliseconds: number }
   | { type: 'scaleNormals'; jobId: number; normals: Float32Array; milliseconds: number }
-  /** Mean curvature x model radius per vertex, from the Rusinkiewicz tensor. */
+  /** Mean curvature x model radius per vertex, from the Rusinkiewicz tensor (pairs per vertex for 'sharpeningCurvatures'). */
   | { type: 'vertexCurvature'; jobId: number; curvature: Float32Array; milliseconds: number }
   | { type: 'error'; jobId: number; message: string };

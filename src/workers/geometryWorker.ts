@@ -7,6 +7,7 @@
  */
 /// <reference lib="webworker" />
 import {
+  detailNormalsOf,
   holdsMeshArrays,
   holdsSmoothingInputs,
   prepareMesh,
@@ -24,6 +25,7 @@ import {
   meanCurvatureOperator,
   type MeanCurvatureOperator,
 } from '../geometry/meanCurvature.ts';
+import { sharpeningCurvaturePairs } from '../geometry/sharpeningCurvatures.ts';
 import type { GeometryRequest, GeometryResponse, MeshReply } from './geometryProtocol.ts';
 
 declare const self: DedicatedWorkerGlobalScope;
@@ -98,20 +100,35 @@ async function creaseCurvatureOf(mesh: PreparedMesh): Promise<Float32Array | nul
   return creaseCurvatures.get(mesh) ?? null;
 }
 
-/** K of each field on `mesh` (mean curvature x model radius, the creases' bend added), as 'vertexCurvature' replies in order. */
-async function replyCurvatures(mesh: PreparedMesh, jobs: { jobId: number; normals: Float32Array }[]): Promise<void> {
+/** A curvature job: K of one normal field, or, `paired`, the pairs of K(n_b), K(n_s) the vertex estimator's n' reads. */
+interface CurvatureJob {
+  jobId: number;
+  normals: Float32Array;
+  paired?: { detailSigma: number };
+}
+
+/** K of each job on `mesh` (mean curvature x model radius, the creases' bend added), as 'vertexCurvature' replies in order. */
+async function replyCurvatures(mesh: PreparedMesh, jobs: CurvatureJob[]): Promise<void> {
   if (jobs.length === 0) return;
   try {
     const start = performance.now();
-    const curvatures = meanCurvaturesOf(
-      mesh,
-      jobs.map((job) => job.normals),
-    );
+    const fields = jobs.map((job) => job.normals);
+    const floors = [...new Set(jobs.map((job) => job.paired?.detailSigma ?? 0).filter((floor) => floor > 0))];
+    const paired = jobs.some((job) => job.paired);
+    if (paired) fields.push(mesh.shadingNormals);
+    for (const floor of floors) fields.push(detailNormalsOf(mesh, floor));
+    const curvatures = meanCurvaturesOf(mesh, fields);
     const creases = await creaseCurvatureOf(mesh);
-    const milliseconds = (performance.now() - start) / jobs.length;
-    jobs.forEach(({ jobId }, k) => {
-      const curvature = curvatures[k];
+    for (const curvature of curvatures)
       for (let i = 0; i < curvature.length; i++) curvature[i] = (curvature[i] + (creases ? creases[i] : 0)) * mesh.radius;
+    const ofShading = paired ? curvatures[jobs.length] : null;
+    const milliseconds = (performance.now() - start) / jobs.length;
+    jobs.forEach(({ jobId, paired }, k) => {
+      const ofField = curvatures[k];
+      const floor = paired ? floors.indexOf(paired.detailSigma) : -1;
+      const curvature = paired
+        ? sharpeningCurvaturePairs(ofShading!, ofField, floor >= 0 ? curvatures[jobs.length + 1 + floor] : null)
+        : ofField;
       reply({ type: 'vertexCurvature', jobId, curvature, milliseconds }, [curvature.buffer]);
     });
   } catch (error) {
@@ -185,15 +202,20 @@ async function handle(request: GeometryRequest): Promise<void> {
       if (heldBack && wantsCurvatures) reply({ type: 'progress', jobId, stage: 'vertex curvature', fraction: 1 });
       await replyCurvatures(prepared, [
         ...(jobs.shading ? [{ jobId: jobs.shading, normals: prepared.shadingNormals }] : []),
-        ...(jobs.smoothed ? [{ jobId: jobs.smoothed, normals: prepared.smoothedNormals }] : []),
+        ...(jobs.smoothed
+          ? [{ jobId: jobs.smoothed, normals: prepared.smoothedNormals, paired: { detailSigma: request.smoothing.detailSigma } }]
+          : []),
       ]);
       if (heldBack) handOver(heldBack);
       reply({ type: 'prepared', jobId, smoothedNormals: prepared.smoothedNormals, prepareMilliseconds }, [prepared.smoothedNormals.buffer]);
-    } else if (request.type === 'vertexCurvature' || request.type === 'curvatureOfNormals') {
+    } else if (request.type === 'vertexCurvature') {
       const mesh = await shownMesh(jobId);
-      const normals = request.type === 'curvatureOfNormals' ? request.normals : mesh.shadingNormals;
-      if (normals.length !== mesh.positions.length) throw new Error('the normals belong to another mesh');
-      await replyCurvatures(mesh, [{ jobId, normals }]);
+      await replyCurvatures(mesh, [{ jobId, normals: mesh.shadingNormals }]);
+    } else if (request.type === 'sharpeningCurvatures') {
+      const mesh = await shownMesh(jobId);
+      if (request.normals.length !== mesh.positions.length) throw new Error('the normals belong to another mesh');
+      if (request.detailSigma > 0 && mayTakeTwoLevel(mesh.vertexCount)) await loadTwoLevelPath();
+      await replyCurvatures(mesh, [{ jobId, normals: request.normals, paired: { detailSigma: request.detailSigma } }]);
     } else if (request.type === 'scaleNormals') {
       if (!current) throw new Error('no mesh prepared yet');
       const start = performance.now();

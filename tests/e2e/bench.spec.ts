@@ -43,9 +43,9 @@ function checkFrames(block: { timing: string; cases: FrameCase[] }) {
   expect(byLabel['flat-colour floor'].attributes).toEqual(['position']);
   expect(byLabel['blinn-phong'].attributes).not.toContain('smoothNormal');
   expect(byLabel['enhanced-blinn-phong'].attributes).toContain('smoothNormal');
-  expect(byLabel['enhanced-blinn-phong'].attributes).toContain('vertexCurvature');
+  expect(byLabel['enhanced-blinn-phong'].attributes).toContain('sharpeningCurvature');
   expect(byLabel['enhanced-blinn-phong/shape-operator'].attributes).toContain('smoothNormal');
-  expect(byLabel['enhanced-blinn-phong/shape-operator'].attributes).not.toContain('vertexCurvature');
+  expect(byLabel['enhanced-blinn-phong/shape-operator'].attributes).not.toContain('sharpeningCurvature');
 }
 
 test('npm run bench --quick runs end to end and writes sane results', async ({ baseURL }) => {

@@ -19,9 +19,9 @@ test('data exist only while a mode needs them: smoothed normals, vertex curvatur
   expect(plain.attributes).toEqual(['normal', 'position']);
   expect(plain.depthGradientPass).toBe(false);
 
-  // the default vertex estimator: K(n) and K(n_s) beside n_s
+  // the default vertex estimator: the pair K(n_b), K(n_s) of n' beside n_s (K(n) alone is not read)
   const sharpened = await at({ mode: 'enhanced-blinn-phong' });
-  expect(sharpened.attributes).toEqual(['normal', 'position', 'sharpeningCurvature', 'smoothNormal', 'vertexCurvature']);
+  expect(sharpened.attributes).toEqual(['normal', 'position', 'sharpeningCurvature', 'smoothNormal']);
 
   const screenSpace = await at({ curvatureMethod: 'shape-operator' });
   expect(screenSpace.attributes).toEqual(['normal', 'position', 'smoothNormal']);

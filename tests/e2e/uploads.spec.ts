@@ -37,7 +37,7 @@ test('a probe or a mode switch uploads only the derived attributes it needs, and
   expect(await page.evaluate(() => window.shading.resources().attributes)).toEqual(['normal', 'position']);
 
   // a mode that draws n_s and back: n_s (and the vertex curvatures) come and go, the mesh stays
-  const needed = (3 + 1 + 1) * 4 * V; // n_s (3 floats), K(n) and K(n_s) (1 float each)
+  const needed = (3 + 2) * 4 * V; // n_s (3 floats), the pair K(n_b), K(n_s) of n' (2 floats)
   const before = await uploads(page);
   await page.evaluate(() => window.shading.set({ mode: 'enhanced-blinn-phong' }));
   expect(await page.evaluate(() => window.shading.resources().attributes)).toEqual([
@@ -45,20 +45,20 @@ test('a probe or a mode switch uploads only the derived attributes it needs, and
     'position',
     'sharpeningCurvature',
     'smoothNormal',
-    'vertexCurvature',
   ]);
   const added = since(before, await uploads(page));
   expect(added.indexBytes).toBe(0);
   expect(added.vertexBytes).toBeLessThanOrEqual(needed);
-  expect(added.liveBuffers).toBe(3);
+  expect(added.liveBuffers).toBe(2);
   await page.evaluate(() => window.shading.set({ mode: 'blinn-phong' }));
   const back = since(before, await uploads(page));
   expect(back.indexBytes).toBe(0);
   expect(back.vertexBytes).toBe(added.vertexBytes); // removing uploads nothing
   expect(back.liveBuffers).toBe(0);
 
-  // the probe reads n_s, K(n) and K(n_s), which blinn-phong does not draw (the page's probe
+  // the probe reads n_s, K(n) and the pair, which blinn-phong does not draw (the page's probe
   // then stays open and re-reads after each settings change, so it comes after the switch)
+  const probeNeeded = (3 + 1 + 2) * 4 * V;
   for (let probe = 0; probe < 2; probe++) {
     const before = await uploads(page);
     const reading = await page.evaluate(() => window.shading.probe(400, 300));
@@ -66,7 +66,7 @@ test('a probe or a mode switch uploads only the derived attributes it needs, and
     expect(reading!.smoothedNormal.some((c) => c !== 0)).toBe(true);
     const step = since(before, await uploads(page));
     expect(step.indexBytes, `probe ${probe + 1}: index re-uploaded`).toBe(0);
-    expect(step.vertexBytes, `probe ${probe + 1}: vertex bytes uploaded`).toBeLessThanOrEqual(needed);
+    expect(step.vertexBytes, `probe ${probe + 1}: vertex bytes uploaded`).toBeLessThanOrEqual(probeNeeded);
     expect(
       step.calls.filter((c) => c.bytes === 12 * V),
       'only n_s of the 12-bytes-a-vertex arrays',
