@@ -3,24 +3,27 @@
  * interleaved, where n_b is n_d = normalize(G_sigma0 * n) of the detail floor, or n without
  * one. The shader forms K(n') = (1 + lambda) K(n_b) - lambda K(n_s), the curvature of
  * n_b + lambda (n_b - n_s): the floor keeps the detail finer than sigma_0 out of the curvature
- * as it keeps it out of the mask. The smoothed normal the app holds with a floor is the band
- * form m = normalize(n - n_d + n_s) (smoothedNormals.ts); the tensor fit is linear in the
- * normal field, so K(n_s) = K(m) - K(n) + K(n_d), up to m's normalisation.
+ * as it keeps it out of the mask. With a floor the app holds the band form
+ * m = normalize(n - n_d + n_s) (smoothedNormals.ts); the tensor fit is linear in the normal
+ * field, so K(n_s) is K of m - n + n_d, up to m's normalisation.
  */
 
-/**
- * @param ofShading K(n) per vertex.
- * @param ofField K of the side's smoothed normals m (or of the sharpened vertex normals, vertex-exact, with no floor).
- * @param ofDetail K(n_d) of the floor, null without one.
- */
-export function sharpeningCurvaturePairs(ofShading: Float32Array, ofField: Float32Array, ofDetail: Float32Array | null): Float32Array {
-  if (ofShading.length !== ofField.length || (ofDetail && ofDetail.length !== ofField.length))
-    throw new RangeError('sharpeningCurvaturePairs: the curvatures belong to different meshes');
-  const pairs = new Float32Array(2 * ofField.length);
-  for (let i = 0; i < ofField.length; i++) {
-    const base = ofDetail ? ofDetail[i] : ofShading[i];
-    pairs[2 * i] = base;
-    pairs[2 * i + 1] = ofDetail ? ofField[i] - ofShading[i] + base : ofField[i];
+/** n_s recovered from the band form m: m - n + n_d per component (not normalised: K is linear). */
+export function smoothedNormalsOfBand(bandSmoothed: Float32Array, shadingNormals: Float32Array, detailNormals: Float32Array): Float32Array {
+  if (bandSmoothed.length !== shadingNormals.length || detailNormals.length !== shadingNormals.length)
+    throw new RangeError('smoothedNormalsOfBand: the normals belong to different meshes');
+  const smoothed = new Float32Array(bandSmoothed.length);
+  for (let i = 0; i < smoothed.length; i++) smoothed[i] = bandSmoothed[i] - shadingNormals[i] + detailNormals[i];
+  return smoothed;
+}
+
+/** Per vertex K(n_b), K(n_s), interleaved. */
+export function curvaturePairs(ofBase: Float32Array, ofSmoothed: Float32Array): Float32Array {
+  if (ofBase.length !== ofSmoothed.length) throw new RangeError('curvaturePairs: the curvatures belong to different meshes');
+  const pairs = new Float32Array(2 * ofBase.length);
+  for (let i = 0; i < ofBase.length; i++) {
+    pairs[2 * i] = ofBase[i];
+    pairs[2 * i + 1] = ofSmoothed[i];
   }
   return pairs;
 }

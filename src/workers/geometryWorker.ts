@@ -25,7 +25,7 @@ import {
   meanCurvatureOperator,
   type MeanCurvatureOperator,
 } from '../geometry/meanCurvature.ts';
-import { sharpeningCurvaturePairs } from '../geometry/sharpeningCurvatures.ts';
+import { curvaturePairs, smoothedNormalsOfBand } from '../geometry/sharpeningCurvatures.ts';
 import type { GeometryRequest, GeometryResponse, MeshReply } from './geometryProtocol.ts';
 
 declare const self: DedicatedWorkerGlobalScope;
@@ -100,7 +100,10 @@ async function creaseCurvatureOf(mesh: PreparedMesh): Promise<Float32Array | nul
   return creaseCurvatures.get(mesh) ?? null;
 }
 
-/** A curvature job: K of one normal field, or, `paired`, the pairs of K(n_b), K(n_s) the vertex estimator's n' reads. */
+/**
+ * A curvature job: K of one normal field, or, `paired`, the pairs the vertex estimator's n'
+ * reads (sharpeningCurvatures.ts): K(n), K(field) without a floor; K(n_d), K(n_s) with one.
+ */
 interface CurvatureJob {
   jobId: number;
   normals: Float32Array;
@@ -112,23 +115,27 @@ async function replyCurvatures(mesh: PreparedMesh, jobs: CurvatureJob[]): Promis
   if (jobs.length === 0) return;
   try {
     const start = performance.now();
-    const fields = jobs.map((job) => job.normals);
-    const floors = [...new Set(jobs.map((job) => job.paired?.detailSigma ?? 0).filter((floor) => floor > 0))];
-    const paired = jobs.some((job) => job.paired);
-    if (paired) fields.push(mesh.shadingNormals);
-    for (const floor of floors) fields.push(detailNormalsOf(mesh, floor));
+    // each job's fields: one, or the two of its pair (all in one pass over the faces)
+    const fields: Float32Array[] = [];
+    const firstField = jobs.map((job) => {
+      const first = fields.length;
+      const floor = job.paired?.detailSigma ?? 0;
+      if (!job.paired) fields.push(job.normals);
+      else if (floor === 0) fields.push(mesh.shadingNormals, job.normals);
+      else {
+        const detailNormals = detailNormalsOf(mesh, floor);
+        fields.push(detailNormals, smoothedNormalsOfBand(job.normals, mesh.shadingNormals, detailNormals));
+      }
+      return first;
+    });
     const curvatures = meanCurvaturesOf(mesh, fields);
     const creases = await creaseCurvatureOf(mesh);
     for (const curvature of curvatures)
       for (let i = 0; i < curvature.length; i++) curvature[i] = (curvature[i] + (creases ? creases[i] : 0)) * mesh.radius;
-    const ofShading = paired ? curvatures[jobs.length] : null;
     const milliseconds = (performance.now() - start) / jobs.length;
     jobs.forEach(({ jobId, paired }, k) => {
-      const ofField = curvatures[k];
-      const floor = paired ? floors.indexOf(paired.detailSigma) : -1;
-      const curvature = paired
-        ? sharpeningCurvaturePairs(ofShading!, ofField, floor >= 0 ? curvatures[jobs.length + 1 + floor] : null)
-        : ofField;
+      const first = firstField[k];
+      const curvature = paired ? curvaturePairs(curvatures[first], curvatures[first + 1]) : curvatures[first];
       reply({ type: 'vertexCurvature', jobId, curvature, milliseconds }, [curvature.buffer]);
     });
   } catch (error) {

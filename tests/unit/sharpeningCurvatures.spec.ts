@@ -6,7 +6,7 @@
 import { test, expect } from '@playwright/test';
 import { detailNormalsOf, prepareMesh, type PreparedMesh } from '../../src/geometry/prepareMesh.ts';
 import { computeMeanCurvatures } from '../../src/geometry/meanCurvature.ts';
-import { sharpeningCurvaturePairs } from '../../src/geometry/sharpeningCurvatures.ts';
+import { curvaturePairs, smoothedNormalsOfBand } from '../../src/geometry/sharpeningCurvatures.ts';
 import { TEST_SURFACES } from '../../src/models/curvatureTestSurfaces.ts';
 import { displaceAlongNormals } from '../../src/models/surfaceNoise.ts';
 import { modelRadius } from '../../src/geometry/meshMetrics.ts';
@@ -16,23 +16,21 @@ const SIGMA = 2.8; // the default sigma, per cent of the radius
 
 /** K(n') per vertex as the shader forms it, with the floor detailSigma (per cent of the radius). */
 function sharpenedCurvature(prepared: PreparedMesh, detailSigma: number): Float32Array {
-  const fields = [prepared.shadingNormals, prepared.smoothedNormals];
-  if (detailSigma > 0) fields.push(detailNormalsOf(prepared, detailSigma));
-  const [ofShading, ofField, ofDetail] = computeMeanCurvatures(prepared, fields);
-  const pairs = sharpeningCurvaturePairs(ofShading, ofField, ofDetail ?? null);
+  const n = prepared.shadingNormals;
+  const detail = detailSigma > 0 ? detailNormalsOf(prepared, detailSigma) : null;
+  const fields = detail ? [detail, smoothedNormalsOfBand(prepared.smoothedNormals, n, detail)] : [n, prepared.smoothedNormals];
+  const pairs = curvaturePairs(...(computeMeanCurvatures(prepared, fields) as [Float32Array, Float32Array]));
   return Float32Array.from({ length: pairs.length / 2 }, (_, i) => (1 + LAMBDA) * pairs[2 * i] - LAMBDA * pairs[2 * i + 1]);
 }
 
 const rms = (a: Float32Array, b?: Float32Array) =>
   Math.sqrt(a.reduce((sum, value, i) => sum + (value - (b ? b[i] : 0)) ** 2, 0) / a.length);
 
-test('without a floor the pair is K(n), K(n_s), unchanged', () => {
-  const ofShading = Float32Array.of(1, 2, 3);
-  const ofField = Float32Array.of(4, 5, 6);
-  expect([...sharpeningCurvaturePairs(ofShading, ofField, null)]).toEqual([1, 4, 2, 5, 3, 6]);
-  // with one: K(n_d) and K(m) - K(n) + K(n_d)
-  expect([...sharpeningCurvaturePairs(ofShading, ofField, Float32Array.of(0.5, 1, 1.5))]).toEqual([0.5, 3.5, 1, 4, 1.5, 4.5]);
-  expect(() => sharpeningCurvaturePairs(ofShading, Float32Array.of(1), null)).toThrow(/different meshes/);
+test('the pair interleaves per vertex; n_s comes back from its band form m as m - n + n_d', () => {
+  expect([...curvaturePairs(Float32Array.of(1, 2, 3), Float32Array.of(4, 5, 6))]).toEqual([1, 4, 2, 5, 3, 6]);
+  expect([...smoothedNormalsOfBand(Float32Array.of(1, 0, 0), Float32Array.of(0, 1, 0), Float32Array.of(0, 0, 1))]).toEqual([1, -1, 1]);
+  expect(() => curvaturePairs(Float32Array.of(1), Float32Array.of(1, 2))).toThrow(/different meshes/);
+  expect(() => smoothedNormalsOfBand(Float32Array.of(1), Float32Array.of(1, 2, 3), Float32Array.of(1, 2, 3))).toThrow(/different meshes/);
 });
 
 test('on a noisy wave the floor keeps vertex noise out of K(n) and keeps the shape in', () => {
