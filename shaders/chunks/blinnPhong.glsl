@@ -22,3 +22,12 @@ vec3 blinnPhongShading(vec3 normal, vec3 lightDirection, vec3 viewDirection, flo
   float rhoS = blinnSpecular(normal, lightDirection, viewDirection);
   return ka * ambientColor + kd * SCALED(rhoD, expP) * diffuseColor + ks * SCALED(rhoS, expP) * specularColor;
 }
+
+// The styles' colours (shadeSurface.glsl calls the one of the variant's style).
+void shadeLambert(inout SurfaceShading surface, StyleInputs inputs) {
+  surface.color = lambertShading(surface.shadedNormal, inputs.lightDir);
+}
+
+void shadeBlinnPhong(inout SurfaceShading surface, StyleInputs inputs) {
+  surface.color = blinnPhongShading(surface.shadedNormal, inputs.lightDir, inputs.viewDirection, inputs.expP);
+}

@@ -51,3 +51,12 @@ vec2 exaggeratedShade(vec3 normals[EXAGGERATED_SCALES], vec3 l) {
   }
   return vec2(0.5 + 0.5 * total / weights, finest);
 }
+
+void shadeExaggeratedShading(inout SurfaceShading surface, StyleInputs inputs) {
+  vec3 scaleNormals[EXAGGERATED_SCALES];
+  exaggeratedNormals(scaleNormals, surface.shadedNormal, inputs.interpolatedSmoothNormal, inputs.facing);
+  vec2 shade = exaggeratedShade(scaleNormals, inputs.lightDir);
+  surface.peerCurvature = shade.x; // the shade c
+  surface.peerFactor = shade.y;    // n_0 . l_0
+  surface.color = shade.x * diffuseColor;
+}

@@ -23,3 +23,7 @@ vec3 goochShading(vec3 normal, vec3 lightDirection, vec3 viewDirection, float ex
   float rhoS = blinnSpecular(normal, lightDirection, viewDirection);
   return mix(unlitTone, litTone, SCALED(litness, expP)) + ks * SCALED(rhoS, expP) * specularColor;
 }
+
+void shadeGooch(inout SurfaceShading surface, StyleInputs inputs) {
+  surface.color = goochShading(surface.shadedNormal, inputs.lightDir, inputs.viewDirection, inputs.expP);
+}

@@ -13,3 +13,7 @@ vec3 matcapShading(vec3 n) {
   // a paint colour: the highlight whitens it, up to white
   return min(mix(matcapRim, matcapCentre, t) + matcapHighlight * highlight, vec3(1.0));
 }
+
+void shadeMatcap(inout SurfaceShading surface, StyleInputs inputs) {
+  surface.color = matcapShading(surface.shadedNormal);
+}

@@ -79,3 +79,18 @@ vec3 radianceLitSphereBlend(vec3 normal, vec3 lightDirection, RadianceCurvature 
   float blend = smoothstep(0.3, 0.7, radianceCompressed(raw, radianceTransition) * 0.5 + 0.5);
   return mix(concave, convex, blend);
 }
+
+// c, its warp sigma(rho_d, c) and the colour: of the lit spheres, or of Lambert's terms.
+void shadeRadianceScaling(inout SurfaceShading surface, StyleInputs inputs) {
+  vec3 n = surface.shadedNormal;
+  RadianceCurvature radiance = radianceScalingNeighbourhood();
+  surface.peerCurvature = radianceCompressed(radiance, radianceEnhancement);
+  if (radianceLitSpheres > 0.5) {
+    vec3 spheres = radianceLitSphereBlend(n, inputs.lightDir, radiance);
+    surface.peerFactor = radianceWarp(length(spheres), surface.peerCurvature);
+    surface.color = spheres * surface.peerFactor;
+  } else {
+    surface.peerFactor = radianceWarp(max(dot(n, inputs.lightDir), 0.0), surface.peerCurvature);
+    surface.color = radianceScalingShading(n, inputs.lightDir, surface.peerCurvature);
+  }
+}

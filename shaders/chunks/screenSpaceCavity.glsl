@@ -31,3 +31,11 @@ float screenSpaceCavity() {
   if (!(cavityRidge > 0.0)) return 0.0;
   return 2.0 * cavitySoftClamp(difference, 0.5 / (cavityRidge * cavityRidge));
 }
+
+// Blinn-Phong times c + 1.
+void shadeScreenSpaceCavity(inout SurfaceShading surface, StyleInputs inputs) {
+  surface.peerCurvature = screenSpaceCavity();
+  // valleys above 1.19 make c < -1; Blender's framebuffer then clamps the colour to 0, so do we
+  surface.peerFactor = max(surface.peerCurvature + 1.0, 0.0);
+  surface.color = blinnPhongShading(surface.shadedNormal, inputs.lightDir, inputs.viewDirection, inputs.expP) * surface.peerFactor;
+}

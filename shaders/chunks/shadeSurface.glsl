@@ -22,29 +22,6 @@
 #define SCALED(delta, expP) (delta)
 #endif
 
-#if defined(STYLE_LAMBERT) || defined(STYLE_BLINN_PHONG)
-#include "chunks/blinnPhong.glsl"
-#elif defined(STYLE_TOON)
-#include "chunks/toon.glsl"
-#elif defined(STYLE_GOOCH)
-#include "chunks/gooch.glsl"
-#elif defined(STYLE_CURVATURE_VIEW)
-#include "chunks/divergingColormap.glsl"
-#elif defined(STYLE_MASK_VIEW)
-#include "chunks/unsharpMask.glsl"
-#elif defined(STYLE_RADIANCE_SCALING)
-#include "chunks/blinnPhong.glsl"
-#include "chunks/radianceScalingVergne.glsl"
-#elif defined(STYLE_SCREEN_SPACE_CAVITY)
-#include "chunks/blinnPhong.glsl"
-#include "chunks/screenSpaceCavity.glsl"
-#elif defined(STYLE_EXAGGERATED_SHADING)
-#include "chunks/blinnPhong.glsl"
-#include "chunks/exaggeratedShading.glsl"
-#elif defined(STYLE_MATCAP)
-#include "chunks/matcap.glsl"
-#endif
-
 struct SurfaceShading {
   vec3 normal;             // n, turned towards the viewer
   vec3 smoothedNormal;     // n_s (n without sharpening)
@@ -57,6 +34,20 @@ struct SurfaceShading {
   float peerFactor;        // what it scales by: radiance scaling's warp, the cavity's c + 1 (else 1); exaggerated shading's n_0 . l_0
   vec3 color;              // unclamped
 };
+
+// What a style's colour reads besides the surface (all in view space).
+struct StyleInputs {
+  vec3 lightDir;                 // towards the light
+  vec3 viewDirection;            // towards the viewer
+  float expP;                    // exp(P) for SCALED (1: P = 0, no scaling)
+  vec3 interpolatedSmoothNormal; // n_s as interpolated (the test kernel's second scale)
+  float facing;                  // +1 front face, -1 back face
+};
+
+// The style's chunks and its colour, shadeStyle(surface, inputs): the #if chain over
+// STYLE_<STYLE> that src/render/styleChunks.ts writes from the folders' declarations
+// (src/modes/<style>/mode.ts, its `chunks`; each defines shade<Style>).
+#include "styleChunks"
 
 // n, n_s and n': all that the depth-gradient pass needs. n' arrives interpolated from the
 // vertex stage (vertexSharpenedNormal); n and n_s are only formed for the pixel probe.
@@ -117,47 +108,7 @@ SurfaceShading shadeSurface(vec3 interpolatedNormal, vec3 interpolatedSmoothNorm
   expP = expOfCurvatureMapping(surface.curvatureP);
 #endif
 
-  vec3 n = surface.shadedNormal;
-  vec3 viewDirection = safeNormalize(-viewPosition, vec3(0.0, 0.0, 1.0));
-#if defined(STYLE_LAMBERT)
-  surface.color = lambertShading(n, lightDir);
-#elif defined(STYLE_BLINN_PHONG)
-  surface.color = blinnPhongShading(n, lightDir, viewDirection, expP);
-#elif defined(STYLE_TOON)
-  surface.color = toonShading(n, lightDir, viewDirection, expP);
-#elif defined(STYLE_GOOCH)
-  surface.color = goochShading(n, lightDir, viewDirection, expP);
-#elif defined(STYLE_NORMAL_VIEW)
-  surface.color = 0.5 * n + 0.5;
-#elif defined(STYLE_MASK_VIEW)
-  surface.color = maskColor(surface.normal, surface.smoothedNormal);
-#elif defined(STYLE_CURVATURE_VIEW)
-  surface.color = divergingColor(surface.curvature / curvatureRange);
-#elif defined(STYLE_RADIANCE_SCALING)
-  RadianceCurvature radiance = radianceScalingNeighbourhood();
-  surface.peerCurvature = radianceCompressed(radiance, radianceEnhancement);
-  if (radianceLitSpheres > 0.5) {
-    vec3 spheres = radianceLitSphereBlend(n, lightDir, radiance);
-    surface.peerFactor = radianceWarp(length(spheres), surface.peerCurvature);
-    surface.color = spheres * surface.peerFactor;
-  } else {
-    surface.peerFactor = radianceWarp(max(dot(n, lightDir), 0.0), surface.peerCurvature);
-    surface.color = radianceScalingShading(n, lightDir, surface.peerCurvature);
-  }
-#elif defined(STYLE_SCREEN_SPACE_CAVITY)
-  surface.peerCurvature = screenSpaceCavity();
-  // valleys above 1.19 make c < -1; Blender's framebuffer then clamps the colour to 0, so do we
-  surface.peerFactor = max(surface.peerCurvature + 1.0, 0.0);
-  surface.color = blinnPhongShading(n, lightDir, viewDirection, expP) * surface.peerFactor;
-#elif defined(STYLE_EXAGGERATED_SHADING)
-  vec3 scaleNormals[EXAGGERATED_SCALES];
-  exaggeratedNormals(scaleNormals, n, interpolatedSmoothNormal, facing);
-  vec2 shade = exaggeratedShade(scaleNormals, lightDir);
-  surface.peerCurvature = shade.x; // the shade c
-  surface.peerFactor = shade.y;    // n_0 . l_0
-  surface.color = shade.x * diffuseColor;
-#elif defined(STYLE_MATCAP)
-  surface.color = matcapShading(n);
-#endif
+  StyleInputs inputs = StyleInputs(lightDir, safeNormalize(-viewPosition, vec3(0.0, 0.0, 1.0)), expP, interpolatedSmoothNormal, facing);
+  shadeStyle(surface, inputs);
   return surface;
 }

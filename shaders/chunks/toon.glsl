@@ -26,3 +26,7 @@ vec3 toonShading(vec3 normal, vec3 lightDirection, vec3 viewDirection, float exp
   if (intensity > toonBands.z) return toonColor3;
   return toonColor4;
 }
+
+void shadeToon(inout SurfaceShading surface, StyleInputs inputs) {
+  surface.color = toonShading(surface.shadedNormal, inputs.lightDir, inputs.viewDirection, inputs.expP);
+}

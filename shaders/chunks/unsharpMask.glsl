@@ -6,3 +6,7 @@ const float MASK_DISPLAY_GAIN = 4.0;
 vec3 maskColor(vec3 normal, vec3 smoothedNormal) {
   return 0.5 + 0.5 * clamp(MASK_DISPLAY_GAIN * (normal - smoothedNormal), -1.0, 1.0);
 }
+
+void shadeMaskView(inout SurfaceShading surface, StyleInputs inputs) {
+  surface.color = maskColor(surface.normal, surface.smoothedNormal);
+}

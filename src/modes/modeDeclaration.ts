@@ -3,8 +3,8 @@
  * (its modes: id, key, name; what its shader needs; its parameters), and texts.ts, what it
  * does not (where it comes from, its parameters' tooltips and when they act, the shared
  * parameters it reads). src/modes/index.ts and src/modes/texts.ts list the folders; the mode
- * list, the keys, the #defines (STYLE_<STYLE>), the panel and its applicability and the docs
- * tables derive from these (docs/adding-a-mode.md).
+ * list, the keys, the #defines (STYLE_<STYLE>), the #includes of the chunks, the panel and its
+ * applicability and the docs tables derive from these (docs/adding-a-mode.md).
  */
 import type { ParameterDeclaration } from '../settings/parameterSpec.ts';
 
@@ -21,9 +21,15 @@ export interface ModeEntry {
 }
 
 export interface StyleDeclaration {
-  /** The style's id, also its folder's name; its #define is STYLE_<STYLE> (shaders/chunks/shadeSurface.glsl). */
+  /** The style's id, also its folder's name; its #define is STYLE_<STYLE> (src/render/styleChunks.ts). */
   readonly style: string;
   readonly modes: readonly ModeEntry[];
+  /**
+   * Its GLSL, files of shaders/chunks/ in include order: one of them defines its colour,
+   * `void shade<Style>(inout SurfaceShading surface, StyleInputs inputs)` (shade + the style
+   * id in PascalCase: shadeBlinnPhong), which chunks/shadeSurface.glsl calls.
+   */
+  readonly chunks: readonly string[];
   /** Shaded by the light: its enhanced form scales each term by G, and the light acts on it. */
   readonly lit: boolean;
   /** Shows the curvature itself: needs it without G (the curvature view). */

@@ -8,6 +8,7 @@
 import vertexShader from '../../shaders/shading.vert.glsl?raw';
 import fragmentShader from '../../shaders/shading.frag.glsl?raw';
 import { reachedChunks } from './includeReach.ts';
+import { STYLE_CHUNKS_INCLUDE, styleChunkChain } from './styleChunks.ts';
 
 const INITIAL_CHUNKS = import.meta.glob(
   [
@@ -29,6 +30,8 @@ export function addShaderChunks(files: Record<string, string>): void {
   for (const [path, source] of Object.entries(files)) chunks.set(path.replace(/^.*\/shaders\//, ''), source);
 }
 addShaderChunks(INITIAL_CHUNKS);
+// written, not read: the styles' includes, from their declarations
+chunks.set(STYLE_CHUNKS_INCLUDE, styleChunkChain());
 
 const INCLUDE = /^[ \t]*#include\s+"([^"]+)"[ \t]*$/gm;
 

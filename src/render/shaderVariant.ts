@@ -6,6 +6,7 @@
 import { MAX_EXAGGERATED_SCALES, modeNeeds, scalesReflectance, styleOf } from '../settings/modes.ts';
 import type { CurvatureMethod, Settings } from '../settings/Settings.ts';
 import type { TestSurfaceId } from '../models/curvatureTestSurfaces.ts';
+import { styleDefine } from './styleChunks.ts';
 
 export interface ShaderVariant {
   /** Stable id for caching: the sorted define names. */
@@ -83,7 +84,7 @@ export function shaderVariant(settings: VariantSettings, measurement?: Measureme
   const curvature = style.showsCurvature === true || scalingHere || measurement === 'curvature';
   const analytic = curvature && options.analyticSurface !== undefined;
   const methodDefines = !curvature ? [] : analytic ? ['CURVATURE_METHOD_ANALYTIC'] : METHOD_DEFINES[settings.curvatureMethod];
-  const names = [`STYLE_${style.style.toUpperCase().replaceAll('-', '_')}`];
+  const names = [styleDefine(style.style)];
   if (analytic) names.push(`ANALYTIC_${options.analyticSurface!.toUpperCase()}`);
   const leftSmoothed = needs.smoothedNormal && options.leftSmoothedNormal === true;
   if (needs.smoothedNormal) names.push('USE_SHARPENING');

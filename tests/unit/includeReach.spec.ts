@@ -11,12 +11,15 @@ import { fileURLToPath } from 'node:url';
 import { reachedChunks } from '../../src/render/includeReach.ts';
 import { shaderVariant } from '../../src/render/shaderVariant.ts';
 import { DEFAULT_SETTINGS } from '../../src/settings/presets.ts';
-import { MODE_IDS, plainCounterpart } from '../../src/settings/modes.ts';
+import { MODE_IDS, plainCounterpart, styleOf } from '../../src/settings/modes.ts';
 import { CURVATURE_METHODS } from '../../src/settings/Settings.ts';
+import { STYLE_CHUNKS_INCLUDE, styleChunkChain } from '../../src/render/styleChunks.ts';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const chunkNames = readdirSync(resolve(root, 'shaders/chunks')).filter((f) => f.endsWith('.glsl'));
 const allChunks = new Map(chunkNames.map((f) => [`chunks/${f}`, readFileSync(resolve(root, 'shaders/chunks', f), 'utf8')]));
+// the styles' includes, written from their declarations (shaderSource.ts sets it with the first chunks)
+allChunks.set(STYLE_CHUNKS_INCLUDE, styleChunkChain());
 const stage = (name: string) => readFileSync(resolve(root, 'shaders', name), 'utf8');
 const reachedBoth = (defines: Record<string, string>, chunks: ReadonlyMap<string, string> = allChunks) =>
   new Set([...reachedChunks(stage('shading.vert.glsl'), defines, chunks), ...reachedChunks(stage('shading.frag.glsl'), defines, chunks)]);
@@ -66,6 +69,7 @@ const initialChunks = [
     .split(')')[0]
     .matchAll(/'\.\.\/\.\.\/shaders\/(chunks\/[\w.]+\.glsl)'/g),
 ].map((m) => m[1]);
+initialChunks.push(STYLE_CHUNKS_INCLUDE);
 
 test("the default scene's variants reach only the chunks loaded at once, with or without the others loaded", () => {
   expect(initialChunks.length).toBeGreaterThan(3);
@@ -79,18 +83,10 @@ test("the default scene's variants reach only the chunks loaded at once, with or
 });
 
 test('every other mode and estimator reaches the chunks of its style', () => {
-  const style: Record<string, string> = {
-    toon: 'chunks/toon.glsl',
-    gooch: 'chunks/gooch.glsl',
-    curvature: 'chunks/divergingColormap.glsl',
-    'radiance-scaling': 'chunks/radianceScalingVergne.glsl',
-    'screen-space-cavity': 'chunks/screenSpaceCavity.glsl',
-    'exaggerated-shading': 'chunks/exaggeratedShading.glsl',
-  };
-  for (const mode of MODE_IDS) {
-    const wanted = Object.entries(style).find(([prefix]) => mode.replace(/^enhanced-/, '') === prefix)?.[1];
-    if (wanted) expect([...reachedBoth(shaderVariant({ ...DEFAULT_SETTINGS, mode }).defines)], mode).toContain(wanted);
-  }
+  // the chunks each folder declares (mode.ts)
+  const chunksOf = (mode: (typeof MODE_IDS)[number]) => styleOf(mode).chunks.map((chunk) => `chunks/${chunk}`);
+  for (const mode of MODE_IDS)
+    for (const name of chunksOf(mode)) expect([...reachedBoth(shaderVariant({ ...DEFAULT_SETTINGS, mode }).defines)], mode).toContain(name);
   expect([...reachedBoth(shaderVariant({ ...DEFAULT_SETTINGS, mode: 'exaggerated-shading' }).defines)]).toContain(
     'chunks/exaggeratedShadingVertex.glsl',
   );
@@ -102,6 +98,6 @@ test('every other mode and estimator reaches the chunks of its style', () => {
   expect([...reachedBoth(analytic.defines)]).toContain('chunks/analyticCurvature.glsl');
   // no estimator of the enhanced default mode reaches a style of another mode
   for (const curvatureMethod of CURVATURE_METHODS)
-    for (const name of Object.values(style))
+    for (const name of MODE_IDS.flatMap(chunksOf).filter((name) => !initialChunks.includes(name)))
       expect([...reachedBoth(shaderVariant({ ...DEFAULT_SETTINGS, curvatureMethod }).defines)]).not.toContain(name);
 });

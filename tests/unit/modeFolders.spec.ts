@@ -19,8 +19,8 @@ const filesUnder = (folder: string, ending: RegExp): string[] =>
     .map((name) => `${folder}/${name}`);
 const sources = [...filesUnder('src', /\.ts$/), ...filesUnder('shaders', /\.glsl$/)];
 
-/** The registries: the folder lists, and the fragment stage's #if chain of the styles' chunks (not derived yet). */
-const REGISTRIES = ['src/modes/index.ts', 'src/modes/texts.ts', 'shaders/chunks/shadeSurface.glsl'];
+/** The registries: the folder lists (the styles' #include chain is written from them, src/render/styleChunks.ts). */
+const REGISTRIES = ['src/modes/index.ts', 'src/modes/texts.ts'];
 
 // 'normal' and 'curvature' are also a measurement's and an attribute's names: not told apart here
 const AMBIGUOUS_IDS = new Set(['normal', 'curvature']);

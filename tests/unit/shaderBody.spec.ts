@@ -43,19 +43,18 @@ for (const file of ['shading.frag.glsl', 'tests/fragment.glsl']) {
   });
 }
 
-test('the body chunk is where the styles are evaluated', () => {
+test("the body chunk is where the styles are evaluated, each by its own chunks' shade<Style>()", () => {
   const body = code(read('chunks/shadeSurface.glsl'));
-  for (const name of [
-    'meanCurvature',
-    'curvatureMapping',
-    'lambertShading',
-    'blinnPhongShading',
-    'toonShading',
-    'goochShading',
-    'divergingColor',
-  ]) {
-    expect(body).toMatch(new RegExp(`\\b${name}\\s*\\(`));
-  }
+  for (const name of ['meanCurvature', 'curvatureMapping', 'shadeStyle']) expect(body).toMatch(new RegExp(`\\b${name}\\s*\\(`));
+  // the styles' colours are their chunks' (tests/unit/styleChunks.spec.ts)
+  for (const [name, chunk] of [
+    ['lambertShading', 'blinnPhong'],
+    ['blinnPhongShading', 'blinnPhong'],
+    ['toonShading', 'toon'],
+    ['goochShading', 'gooch'],
+    ['divergingColor', 'curvatureView'],
+  ])
+    expect(code(read(`chunks/${chunk}.glsl`)), `chunks/${chunk}.glsl calls ${name}()`).toMatch(new RegExp(`\\b${name}\\s*\\(`));
 });
 
 test("n' is formed once, by chunks/sharpening.glsl, for the vertex stage and the test kernel alike", () => {

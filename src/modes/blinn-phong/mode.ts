@@ -8,6 +8,7 @@ export const BLINN_PHONG = {
     { id: 'blinn-phong', label: 'Blinn-Phong', key: '0', enhanced: false },
     { id: 'enhanced-blinn-phong', label: 'Enhanced Blinn-Phong', key: '1', enhanced: true },
   ],
+  chunks: ['blinnPhong.glsl'],
   lit: true,
   seedScaled: true,
   parameters: BLINN_PHONG_PARAMETERS,

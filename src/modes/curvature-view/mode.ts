@@ -7,6 +7,7 @@ export const CURVATURE_VIEW = {
     { id: 'curvature', label: 'Curvature', key: '6', enhanced: false },
     { id: 'enhanced-curvature', label: 'Enhanced curvature', key: '7', enhanced: true },
   ],
+  chunks: ['divergingColormap.glsl', 'curvatureView.glsl'],
   lit: false,
   showsCurvature: true,
   parameters: {},

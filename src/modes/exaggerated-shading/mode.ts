@@ -5,6 +5,7 @@ import { EXAGGERATED_SHADING_PARAMETERS } from './parameters.ts';
 export const EXAGGERATED_SHADING = {
   style: 'exaggerated-shading',
   modes: [{ id: 'exaggerated-shading', label: 'Exaggerated shading (Rusinkiewicz 2006)', key: 'x', enhanced: false }],
+  chunks: ['blinnPhong.glsl', 'exaggeratedShading.glsl'],
   lit: true,
   peer: true,
   scaleNormals: true,

@@ -8,6 +8,7 @@ export const GOOCH = {
     { id: 'gooch', label: 'Gooch', key: '4', enhanced: false },
     { id: 'enhanced-gooch', label: 'Enhanced Gooch', key: '5', enhanced: true },
   ],
+  chunks: ['gooch.glsl'],
   lit: true,
   parameters: GOOCH_PARAMETERS,
 } as const satisfies StyleDeclaration;

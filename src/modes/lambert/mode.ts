@@ -5,6 +5,7 @@ export const LAMBERT = {
   style: 'lambert',
   // the seed's 11th subroutine: no digit left, so L
   modes: [{ id: 'lambert', label: 'Lambert', key: 'l', enhanced: false }],
+  chunks: ['blinnPhong.glsl'],
   lit: true,
   parameters: {},
 } as const satisfies StyleDeclaration;

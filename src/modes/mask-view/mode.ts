@@ -9,6 +9,7 @@ export const MASK_VIEW = {
   style: 'mask-view',
   modes: [{ id: 'mask', label: 'Unsharp mask n − n_s', key: 'm', enhanced: true, plain: 'normal' }],
   // a diagnostic view: the light does not act on it, so neither does G
+  chunks: ['unsharpMask.glsl'],
   lit: false,
   parameters: {},
 } as const satisfies StyleDeclaration;

@@ -10,6 +10,7 @@ export const MATCAP = {
   style: 'matcap',
   modes: [{ id: 'matcap', label: 'MatCap (lit sphere)', key: 'a', enhanced: false }],
   // view-locked: the light does not act on it, so neither does G
+  chunks: ['matcap.glsl'],
   lit: false,
   parameters: MATCAP_PARAMETERS,
 } as const satisfies StyleDeclaration;

@@ -7,6 +7,7 @@ export const NORMAL_VIEW = {
     { id: 'normal', label: 'Normals', key: '8', enhanced: false },
     { id: 'enhanced-normal', label: 'Enhanced normals', key: '9', enhanced: true },
   ],
+  chunks: ['normalView.glsl'],
   lit: false,
   parameters: {},
 } as const satisfies StyleDeclaration;

@@ -5,6 +5,7 @@ import { SCREEN_SPACE_CAVITY_PARAMETERS } from './parameters.ts';
 export const SCREEN_SPACE_CAVITY = {
   style: 'screen-space-cavity',
   modes: [{ id: 'screen-space-cavity', label: 'Screen-space cavity (Blender)', key: 'c', enhanced: false }],
+  chunks: ['blinnPhong.glsl', 'screenSpaceCavity.glsl'],
   lit: true,
   peer: true,
   normalBuffer: 'NORMAL_BUFFER_VIEW_NORMAL',

@@ -8,6 +8,7 @@ export const TOON = {
     { id: 'toon', label: 'Toon', key: '2', enhanced: false },
     { id: 'enhanced-toon', label: 'Enhanced toon', key: '3', enhanced: true },
   ],
+  chunks: ['toon.glsl'],
   lit: true,
   parameters: TOON_PARAMETERS,
 } as const satisfies StyleDeclaration;
