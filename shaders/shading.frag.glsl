@@ -1,8 +1,10 @@
 // Geometry-based shading: fragment stage. One source, many variants: the #defines set
 // by src/render/shaderVariant.ts choose the style and include only what it needs. The
 // shading itself is chunks/shadeSurface.glsl, which the GPU test kernel runs too.
-//   STYLE_LAMBERT | STYLE_BLINN_PHONG | STYLE_TOON | STYLE_GOOCH | STYLE_NORMAL_VIEW | STYLE_CURVATURE_VIEW
-//   STYLE_MASK_VIEW           the unsharp mask n - n_s itself (a teaching view)
+//   STYLE_<STYLE>             the style (src/modes/<style>/): its chunks and colour come in
+//                             through chunks/shadeSurface.glsl (src/render/styleChunks.ts); the
+//                             peer methods' read the buffer of shaders/depthGradient.frag.glsl
+//   STYLE_MASK_VIEW           also here: the unsharp mask n - n_s reads n and n_s
 //   USE_SHARPENING            unsharp masking (Eq. 6), per vertex: the varying is n'
 //   SMOOTH_NORMAL_LEFT        (vertex stage) the smoothed normal comes from smoothNormalLeft
 //   USE_CURVATURE             screen-space mean curvature
@@ -10,8 +12,6 @@
 //                             (report only) with one ANALYTIC_<surface>: the closed form
 //   VERTEX_CURVATURE_EXACT    (vertex) n' has its own per-vertex tensor, not the combination
 //   SHARPENING_CURVATURE_LEFT (vertex stage) the left side's K(n_s) / K(n'_v) attribute
-//   STYLE_RADIANCE_SCALING | STYLE_SCREEN_SPACE_CAVITY  peer methods, over the buffer of
-//                             shaders/depthGradient.frag.glsl (the Hessian method's pass 1)
 //   USE_REFLECTANCE_SCALING   G(delta, P) on each term (Eq. 8)
 //   CURVATURE_MAPPING_SQUARE | CURVATURE_MAPPING_LINEAR  P without pow for alpha 2 or 1
 //   MEASURE_COLOR             unclamped colour, alpha 1, for float read-back (tests, reports)

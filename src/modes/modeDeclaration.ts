@@ -27,7 +27,7 @@ export interface StyleDeclaration {
   /**
    * Its GLSL, files of shaders/chunks/ in include order: one of them defines its colour,
    * `void shade<Style>(inout SurfaceShading surface, StyleInputs inputs)` (shade + the style
-   * id in PascalCase: shadeBlinnPhong), which chunks/shadeSurface.glsl calls.
+   * id in PascalCase: shadeMyStyle for my-style), which chunks/shadeSurface.glsl calls.
    */
   readonly chunks: readonly string[];
   /** Shaded by the light: its enhanced form scales each term by G, and the light acts on it. */

@@ -21,6 +21,30 @@ export interface Notation {
   n: string;
   rhoD: EquationLine;
   rhoS: EquationLine;
+  /** G(argument, P) where the shader scales this mode's terms, else the argument itself. */
+  G: (argument: EquationLine) => EquationLine;
+  /** Where it scales: how k is estimated, then P and G (Eq. 8); else no line. */
+  scaling: EquationLine[];
+  /** How k is estimated (curvatureMethod), of n' in the enhanced modes. */
+  curvature: EquationLine[];
+}
+
+/** A style's formula for the equations panel. */
+export interface StyleEquations {
+  /** The paper's equation it is, added to the title: 'Eq. 12'. */
+  reference?: string;
+  lines: EquationLine[];
+  notes: string[];
+}
+
+/** What the pixel probe says of a style (ui/probeText.ts), where it is not the paper's lit styles' default. */
+export interface StyleProbe {
+  /** What delta is in it, where it is not rho_d = n.l. */
+  readonly delta?: string;
+  /** A peer method's own quantities: the labels of the reading's peerCurvature and peerFactor. */
+  readonly peer?: { readonly curvature: string; readonly factor: string };
+  /** What "this mode uses" says, where the declaration does not tell it. */
+  readonly uses?: string;
 }
 
 /** texts.ts: what the panel and the docs read, loaded after the first frame. */
@@ -35,6 +59,8 @@ export interface StyleTexts<Parameters = Record<never, never>> {
   readonly parameters: PanelDeclarations<Parameters>;
   /** What its colours mean, for the canvas's text alternative (ui/viewDescription.ts). */
   readonly colours: (settings: Settings) => string;
-  /** Its formula with the live values, for the equations panel (ui/equationText.ts); the paper's styles' are there. */
-  readonly equations?: (settings: Settings, notation: Notation) => { lines: EquationLine[]; notes: string[] };
+  /** What the pixel probe says of it. */
+  readonly probe?: StyleProbe;
+  /** Its formula with the live values, for the equations panel (ui/equationText.ts). */
+  readonly equations: (settings: Settings, notation: Notation) => StyleEquations;
 }

@@ -12,12 +12,12 @@ import type { StyleDeclaration } from '../modes/modeDeclaration.ts';
 /** The include name chunks/shadeSurface.glsl reads the chain under. */
 export const STYLE_CHUNKS_INCLUDE = 'styleChunks';
 
-/** The style's #define: STYLE_BLINN_PHONG. */
+/** The style's #define: STYLE_MY_STYLE for my-style. */
 export function styleDefine(style: string): string {
   return `STYLE_${style.toUpperCase().replaceAll('-', '_')}`;
 }
 
-/** The GLSL function of the style's colour, defined by one of its chunks: shadeBlinnPhong. */
+/** The GLSL function of the style's colour, defined by one of its chunks: shadeMyStyle for my-style. */
 export function styleFunction(style: string): string {
   return `shade${style.replace(/(^|-)([a-z])/g, (_, __: string, letter: string) => letter.toUpperCase())}`;
 }

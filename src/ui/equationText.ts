@@ -9,6 +9,8 @@ import { modeInfo, modeNeeds, scalesReflectance } from '../settings/modes.ts';
 import { sideSettings, type CompareSide } from '../settings/compareSides.ts';
 import { MINUS, formatValue, sub, sup, type EquationLine } from './equationNotation.ts';
 import { STYLE_TEXTS } from '../modes/texts.ts';
+import type { Notation } from '../modes/styleTexts.ts';
+import { specularLine } from '../modes/blinn-phong/equations.ts';
 
 export { formatValue, lineText, type EquationLine, type Segment } from './equationNotation.ts';
 
@@ -18,9 +20,6 @@ export interface Equations {
   /** Short remarks on the settings that change the formula (linked lambdas, where G applies). */
   notes: string[];
 }
-
-// toon colour names with Unicode subscript digits (they exist for digits, not for letters)
-const [sub1, sub2, sub3, sub4] = ['\u2081', '\u2082', '\u2083', '\u2084'];
 
 /** The equations of `side` (the right side, i.e. the settings themselves, unless comparing). */
 export function equationsFor(all: Settings, side: CompareSide = 'right'): Equations {
@@ -40,142 +39,23 @@ export function equationsFor(all: Settings, side: CompareSide = 'right'): Equati
   if (enhanced) lines.push(...sharpeningLines(settings));
 
   const rhoD: EquationLine = ['\u03C1', sub('d'), ` = max(${n}\u00B7l, 0)`];
-  const rhoS: EquationLine = [
-    '\u03C1',
-    sub('s'),
-    ` = (${n}\u00B7h)`,
-    sup(v('shininess')),
-    `, h = normalize(l + v), 0 where ${n}\u00B7l \u2264 0`,
-  ];
-  const G = (argument: EquationLine): EquationLine => (scaled ? ['G(', ...argument, ',P)'] : argument);
-  const rho = (name: string): EquationLine => ['\u03C1', sub(name)];
-  const delta = (name: string): EquationLine => ['\u03B4', sub(name)];
-
-  let title: string = info.label;
-  switch (info.style) {
-    case 'lambert':
-      lines.push(rhoD, ['I = ', v('ka'), '\u00B7L', sub('a'), ' + ', v('kd'), '\u00B7', ...rho('d'), '\u00B7L', sub('d')]);
-      break;
-    case 'blinn-phong':
-      title += ' (Eq. 12)';
-      lines.push(rhoD, rhoS);
-      if (scaled) lines.push(...scalingLines(settings));
-      lines.push([
-        'I = ',
-        v('ka'),
-        '\u00B7',
-        ...G(['1']),
-        '\u00B7L',
-        sub('a'),
-        ' + ',
-        v('kd'),
-        '\u00B7',
-        ...G(rho('d')),
-        '\u00B7L',
-        sub('d'),
-        ' + ',
-        v('ks'),
-        '\u00B7',
-        ...G(rho('s')),
-        '\u00B7L',
-        sub('s'),
-      ]);
-      break;
-    case 'toon':
-      title += ' (Eq. 13)';
-      lines.push(rhoD, rhoS);
-      lines.push([
-        ...delta('a'),
-        ' = 1, ',
-        ...delta('d'),
-        ` = \u230A0.5 + ${v('toonQ')}\u00B7`,
-        ...rho('d'),
-        sup(v('toonR')),
-        `\u230B / ${v('toonQ')}, `,
-        ...delta('s'),
-        ' = ',
-        ...rho('s'),
-      ]);
-      if (scaled) lines.push(...scalingLines(settings));
-      lines.push([
-        'i = ',
-        v('toonAmbientWeight'),
-        '\u00B7',
-        ...G(delta('a')),
-        ' + ',
-        v('toonDiffuseWeight'),
-        '\u00B7',
-        ...G(delta('d')),
-        ' + ',
-        ...G(delta('s')),
-      ]);
-      lines.push([
-        `colour = c${sub1} if i > ${v('toonBand1')}, c${sub2} if i > ${v('toonBand2')}, c${sub3} if i > ${v('toonBand3')}, else c${sub4}`,
-      ]);
-      break;
-    case 'gooch': {
-      title += ' (Eq. 14)';
-      lines.push(['t = (1 + ', n, '\u00B7l) / 2'], rhoS);
-      lines.push([
-        'k',
-        sub('cool'),
-        ' = k',
-        sub('blue'),
-        ` + ${v('goochA')}\u00B7k`,
-        sub('d'),
-        ', k',
-        sub('warm'),
-        ' = k',
-        sub('yellow'),
-        ` + ${v('goochB')}\u00B7k`,
-        sub('d'),
-      ]);
-      if (scaled) lines.push(...scalingLines(settings));
-      // mix(unlit, lit, t): warm on the lit side unless goochWarmOnLit is off
-      const [unlit, lit] = settings.goochWarmOnLit ? ['cool', 'warm'] : ['warm', 'cool'];
-      lines.push([
-        'I = mix(k',
-        sub(unlit),
-        ', k',
-        sub(lit),
-        ', ',
-        ...G(['t']),
-        ') + ',
-        v('ks'),
-        '\u00B7',
-        ...G(rho('s')),
-        '\u00B7L',
-        sub('s'),
-      ]);
-      if (!settings.goochWarmOnLit) notes.push('warm on lit side is off: cool on the lit side, as Eq. 14 reads literally.');
-      break;
-    }
-    case 'normal-view':
-      lines.push([`RGB = 0.5\u00B7${n} + 0.5`, ' (view space)']);
-      break;
-    case 'curvature-view':
-      lines.push(...curvatureLines(settings));
-      lines.push([
-        `colour = diverging(k / ${v('curvatureRange')}): blue concave ${MINUS}${v('curvatureRange')}, red convex +${v('curvatureRange')}`,
-      ]);
-      break;
-    default: {
-      // a style whose folder writes its own formula (src/modes/<style>/texts.ts): the peer methods, the mask, the MatCap
-      const own = STYLE_TEXTS.find((texts) => texts.style === info.style)?.equations?.(settings, {
-        v: (key) => v(key as ParameterKey),
-        sub,
-        sup,
-        MINUS,
-        n,
-        rhoD,
-        rhoS,
-      });
-      if (own) {
-        lines.push(...own.lines);
-        notes.push(...own.notes);
-      }
-    }
-  }
+  const notation: Notation = {
+    v: (key) => v(key as ParameterKey),
+    sub,
+    sup,
+    MINUS,
+    n,
+    rhoD,
+    rhoS: specularLine(n, { v: (key) => v(key as ParameterKey), sub, sup }),
+    G: (argument) => (scaled ? ['G(', ...argument, ',P)'] : argument),
+    scaling: scaled ? scalingLines(settings) : [],
+    curvature: curvatureLines(settings),
+  };
+  // each style writes its own formula (src/modes/<style>/texts.ts)
+  const own = STYLE_TEXTS.find((texts) => texts.style === info.style)!.equations(settings, notation);
+  let title: string = own.reference ? `${info.label} (${own.reference})` : info.label;
+  lines.push(...own.lines);
+  notes.push(...own.notes);
 
   if (needs.reflectanceScaling && !scaled)
     notes.push(

@@ -4,27 +4,28 @@
  */
 import type { ProbeReading } from '../app/probeReading.ts';
 import type { Settings } from '../settings/Settings.ts';
-import { isPeerMethod, modeInfo, scalesReflectance } from '../settings/modes.ts';
+import { isPeerMethod, modeInfo, scalesReflectance, styleOf } from '../settings/modes.ts';
 import { sideSettings } from '../settings/compareSides.ts';
+import { STYLE_TEXTS } from '../modes/texts.ts';
+import type { StyleProbe } from '../modes/styleTexts.ts';
 
 export interface ProbeLine {
   label: string;
   value: string;
 }
 
-// what delta is in a style, where it is not rho_d = n.l
-const DELTA_NAMES: Readonly<Record<string, string>> = {
-  toon: 'δ_d, quantised',
-  gooch: 't = (1 + n·l)/2',
-};
+// what each style's folder says of it (src/modes/<style>/texts.ts)
+const PROBES = new Map<string, StyleProbe>(STYLE_TEXTS.map((texts) => [texts.style, texts.probe ?? {}]));
 
 /** `settings` are the app's; a reading from the left side is labelled with that side's own values. */
 export function probeLines(reading: ProbeReading, appSettings: Settings): ProbeLine[] {
   const settings = reading.side ? sideSettings(appSettings, reading.side) : appSettings;
   const info = modeInfo(reading.mode);
+  const style = styleOf(reading.mode);
+  const probe = PROBES.get(info.style)!;
   const side = reading.side ? ` (${reading.side} side)` : '';
   if (!reading.covered) return [{ label: info.label + side, value: 'background: no surface here' }];
-  const delta = DELTA_NAMES[info.style] ?? 'ρ_d = n·l';
+  const delta = probe.delta ?? 'ρ_d = n·l';
   const lambdaCurv = settings.linkLambdas ? settings.lambdaSharp : settings.lambdaCurv;
   const gUsed = scalesReflectance(reading.mode, settings.reflectanceScaling);
   const hessian = settings.curvatureMethod === 'hessian';
@@ -51,31 +52,22 @@ export function probeLines(reading: ProbeReading, appSettings: Settings): ProbeL
     { label: `P = (${number(lambdaCurv)} |k(n′)|)^${number(settings.alpha)}`, value: number(reading.curvatureMapping) },
     { label: 'G(δ(n′), P)', value: number(reading.reflectanceScale) },
   ];
-  if (info.style === 'radiance-scaling') {
+  if (probe.peer)
     lines.push(
-      { label: 'c, radiance-scaling curvature', value: number(reading.peerCurvature) },
-      { label: 'σ(ρ_d, c), its scaling of ρ_d', value: number(reading.peerFactor) },
+      { label: probe.peer.curvature, value: number(reading.peerCurvature) },
+      { label: probe.peer.factor, value: number(reading.peerFactor) },
     );
-  } else if (info.style === 'screen-space-cavity') {
-    lines.push(
-      { label: 'c, cavity curvature', value: number(reading.peerCurvature) },
-      { label: 'c + 1, its factor on the colour', value: number(reading.peerFactor) },
-    );
-  } else if (info.style === 'exaggerated-shading') {
-    lines.push(
-      { label: 'c = 0.5 + 0.5 Σ k_i clamp(a n_i·l_i), the shade', value: number(reading.peerCurvature) },
-      { label: 'n_0·l_0, the finest scale against its light ⟂ n_1', value: number(reading.peerFactor) },
-    );
-  }
+  // k where the style shows it (the curvature view), G where the light shades it and the scope lets G act
+  const k = style.showsCurvature === true;
   lines.push({
     label: 'this mode uses',
-    value: isPeerMethod(reading.mode)
-      ? info.style === 'exaggerated-shading'
-        ? "its own normals n_i at several scales and c; n_s, n', k, P and G above are the paper's at this pixel, for comparison"
-        : "n and its own screen-space c; n_s, n', k, P and G above are the paper's at this pixel, for comparison"
-      : info.enhanced
-        ? `n′${info.style === 'curvature-view' ? ', k(n′)' : ''}${gUsed ? ' and G' : info.style === 'normal-view' || info.style === 'curvature-view' ? '' : ', not G (G applies to Blinn-Phong only)'}`
-        : `n${info.style === 'curvature-view' ? ' and k(n)' : ' and δ(n)'}; the enhanced values show its enhanced form`,
+    value:
+      probe.uses ??
+      (isPeerMethod(reading.mode)
+        ? "n and its own screen-space c; n_s, n', k, P and G above are the paper's at this pixel, for comparison"
+        : info.enhanced
+          ? `n′${k ? ', k(n′)' : ''}${gUsed ? ' and G' : style.lit ? ', not G (G applies to Blinn-Phong only)' : ''}`
+          : `n${k ? ' and k(n)' : ' and δ(n)'}; the enhanced values show its enhanced form`),
   });
   return lines;
 }

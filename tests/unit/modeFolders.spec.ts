@@ -1,9 +1,10 @@
 /**
- * A mode is one folder (issue 27): a style's mode ids, its style id and its parameters' keys
- * are named only in its folder (src/modes/<style>/), its GLSL chunks
- * (shaders/chunks/<styleInCamelCase>*.glsl), and the registries that list the folders. The
- * files that still name an older style from outside are listed in KNOWN, and the list may only
- * shrink: a new file naming a style, or a new style named anywhere outside its folder, fails.
+ * A mode is one folder (issue 27): a style's mode ids, its style id, its parameters' keys,
+ * its #define (STYLE_<STYLE>) and its GLSL colour (shade<Style>) are named only in its folder
+ * (src/modes/<style>/), its GLSL chunks (shaders/chunks/<styleInCamelCase>*.glsl and those its
+ * mode.ts declares), and the registries that list the folders. The files that still name an
+ * older style from outside are listed in KNOWN, and the list may only shrink: a new file
+ * naming a style, or a new style named anywhere outside its folder, fails.
  */
 import { test, expect } from '@playwright/test';
 import { readdirSync, readFileSync } from 'node:fs';
@@ -11,6 +12,7 @@ import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { STYLES } from '../../src/modes/index.ts';
 import { STYLE_TEXTS } from '../../src/modes/texts.ts';
+import { styleDefine, styleFunction } from '../../src/render/styleChunks.ts';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const filesUnder = (folder: string, ending: RegExp): string[] =>
@@ -22,18 +24,20 @@ const sources = [...filesUnder('src', /\.ts$/), ...filesUnder('shaders', /\.glsl
 /** The registries: the folder lists (the styles' #include chain is written from them, src/render/styleChunks.ts). */
 const REGISTRIES = ['src/modes/index.ts', 'src/modes/texts.ts'];
 
-// 'normal' and 'curvature' are also a measurement's and an attribute's names: not told apart here
+// 'normal' and 'curvature' are also a measurement's and an attribute's names: found only as a mode (mode: 'normal')
 const AMBIGUOUS_IDS = new Set(['normal', 'curvature']);
 
 const camel = (id: string) => id.replace(/-([a-z])/g, (_, letter: string) => letter.toUpperCase());
 
 /**
- * Files outside their folder that still name an older style: its equations, probe lines and
- * figure rows, the reports' and benches' choices, the exaggerated scales the Worker and the
- * links read, and a few words that are also local names (vertexCurvature.ts's kd). To move, or to keep.
+ * Files outside their folder that still name an older style: the figure rows, the reports'
+ * and benches' choices, the exaggerated scales the Worker and the links read, the inputs the
+ * vertex and fragment stages pass the mask view and exaggerated shading, the probe's delta
+ * (pixelProbe.glsl), the curvature view's legend, and a few words that are also local names
+ * (vertexCurvature.ts's kd). To move, or to keep.
  */
 const KNOWN: Record<string, readonly string[]> = {
-  lambert: ['src/app/VariantChooser.ts', 'src/ui/equationText.ts'],
+  lambert: ['src/app/VariantChooser.ts'],
   'blinn-phong': [
     'src/bench/bigMeshFloorPage.ts',
     'src/bench/floorPage.ts',
@@ -43,16 +47,16 @@ const KNOWN: Record<string, readonly string[]> = {
     'src/report/pictureQualitySweep.ts',
     'src/report/scaleSweep.ts',
     'src/settings/presets.ts',
-    'src/ui/equationText.ts',
     'src/settings/parameters/model.ts',
     'shaders/chunks/specularLobe.glsl',
   ],
-  toon: ['src/export/figureLayout.ts', 'src/ui/equationText.ts', 'shaders/chunks/pixelProbe.glsl'],
-  gooch: ['src/export/figureLayout.ts', 'src/ui/equationText.ts'],
-  'normal-view': ['src/ui/equationText.ts', 'src/ui/probeText.ts'],
-  'curvature-view': ['src/ui/CurvatureLegend.ts', 'src/ui/equationText.ts', 'src/ui/probeText.ts'],
-  'radiance-scaling': ['src/export/figureLayout.ts', 'src/report/pictureQualitySweep.ts', 'src/settings/presets.ts', 'src/ui/probeText.ts'],
-  'screen-space-cavity': ['src/export/figureLayout.ts', 'src/report/pictureQualitySweep.ts', 'src/ui/probeText.ts'],
+  toon: ['src/export/figureLayout.ts', 'shaders/chunks/pixelProbe.glsl', 'src/stability/gpuHarness.ts'],
+  gooch: ['src/export/figureLayout.ts', 'shaders/chunks/pixelProbe.glsl'],
+  'normal-view': ['src/report/pictureQualitySweep.ts'],
+  'curvature-view': ['src/ui/CurvatureLegend.ts', 'src/report/reportPage.ts', 'src/report/sweep.ts'],
+  'mask-view': ['shaders/chunks/shadeSurface.glsl', 'shaders/shading.frag.glsl', 'shaders/shading.vert.glsl'],
+  'radiance-scaling': ['src/export/figureLayout.ts', 'src/report/pictureQualitySweep.ts', 'src/settings/presets.ts'],
+  'screen-space-cavity': ['src/export/figureLayout.ts', 'src/report/pictureQualitySweep.ts'],
   'exaggerated-shading': [
     'src/app/VariantChooser.ts',
     'src/app/legacyLink.ts',
@@ -61,29 +65,42 @@ const KNOWN: Record<string, readonly string[]> = {
     'src/render/shaderVariant.ts',
     'src/report/pictureQualitySweep.ts',
     'src/settings/urlState.ts',
-    'src/ui/probeText.ts',
+    'shaders/shading.vert.glsl',
   ],
 };
 
-function namesOf(style: (typeof STYLES)[number]): { quoted: string[]; words: string[] } {
-  const ids = [style.style, ...style.modes.map((mode) => mode.id)].filter((id) => !AMBIGUOUS_IDS.has(id));
-  return { quoted: [...new Set(ids)], words: Object.keys(style.parameters) };
+const quotedAs = (id: string) => new RegExp(`['"\`]${id}['"\`]`);
+// an ambiguous id counts where it is a mode's value: mode: 'curvature', mode === 'normal'
+const modeValue = (id: string) => new RegExp(`\\bmode\\s*(?::|===|!==)\\s*['"\`]${id}['"\`]`);
+const word = (name: string) => new RegExp(`\\b${name}\\b`);
+
+function namesOf(style: (typeof STYLES)[number]): { patterns: [string, RegExp][]; keys: string[] } {
+  const ids = [...new Set([style.style, ...style.modes.map((mode) => mode.id)])];
+  const patterns: [string, RegExp][] = [
+    ...ids.map((id): [string, RegExp] => [id, AMBIGUOUS_IDS.has(id) ? modeValue(id) : quotedAs(id)]),
+    [styleDefine(style.style), word(styleDefine(style.style))],
+    [styleFunction(style.style), word(styleFunction(style.style))],
+  ];
+  return { patterns, keys: Object.keys(style.parameters) };
 }
 
 const inFolderOf = (file: string, style: string) =>
-  file.startsWith(`src/modes/${style}/`) || file.startsWith(`shaders/chunks/${camel(style)}`) || REGISTRIES.includes(file);
+  file.startsWith(`src/modes/${style}/`) ||
+  file.startsWith(`shaders/chunks/${camel(style)}`) ||
+  STYLES.find((declared) => declared.style === style)!.chunks.some((chunk) => file === `shaders/chunks/${chunk}`) ||
+  REGISTRIES.includes(file);
 
 /** A parameter key may also be named by the styles that read it (their texts' `uses`), in their folders and chunks. */
 const readers = (key: string): string[] => STYLE_TEXTS.filter((texts) => texts.uses?.includes(key)).map((texts) => texts.style);
 
 function filesNaming(style: (typeof STYLES)[number]): Map<string, string[]> {
-  const { quoted, words } = namesOf(style);
+  const { patterns, keys } = namesOf(style);
   const found = new Map<string, string[]>();
   for (const file of sources.filter((file) => !inFolderOf(file, style.style))) {
     const text = readFileSync(join(root, file), 'utf8');
     const named = [
-      ...quoted.filter((id) => new RegExp(`['"\`]${id}['"\`]`).test(text)),
-      ...words.filter((key) => !readers(key).some((reader) => inFolderOf(file, reader)) && new RegExp(`\\b${key}\\b`).test(text)),
+      ...patterns.filter(([, pattern]) => pattern.test(text)).map(([name]) => name),
+      ...keys.filter((key) => !readers(key).some((reader) => inFolderOf(file, reader)) && word(key).test(text)),
     ];
     if (named.length > 0) found.set(file, named);
   }
@@ -110,9 +127,20 @@ test("a style's ids and parameter keys are named only in its folder, its chunks 
 
 test('the scan sees a name outside its folder (it can fail)', () => {
   const matcap = STYLES.find((style) => style.style === 'matcap')!;
-  const text = "mode: 'matcap', matcapRim";
-  expect(namesOf(matcap).quoted.some((id) => new RegExp(`['"\`]${id}['"\`]`).test(text))).toBe(true);
-  expect(namesOf(matcap).words.some((key) => new RegExp(`\\b${key}\\b`).test(text))).toBe(true);
+  const seen = (text: string) =>
+    namesOf(matcap)
+      .patterns.filter(([, pattern]) => pattern.test(text))
+      .map(([name]) => name);
+  expect(seen("mode: 'matcap'")).toEqual(['matcap']);
+  expect(seen('#ifdef STYLE_MATCAP\n  shadeMatcap(surface, inputs);')).toEqual(['STYLE_MATCAP', 'shadeMatcap']);
+  expect(namesOf(matcap).keys.some((key) => word(key).test('uniform vec3 matcapRim;'))).toBe(true);
+  const normal = STYLES.find((style) => style.style === 'normal-view')!;
+  const seenNormal = (text: string) =>
+    namesOf(normal)
+      .patterns.filter(([, pattern]) => pattern.test(text))
+      .map(([name]) => name);
+  expect(seenNormal("app.set({ mode: 'normal' })")).toEqual(['normal']);
+  expect(seenNormal("setAttribute('normal', ...)")).toEqual([]);
   // and the older styles' listed files are found by the same scan
-  expect(filesNaming(STYLES.find((style) => style.style === 'screen-space-cavity')!).has('src/ui/probeText.ts')).toBe(true);
+  expect(filesNaming(STYLES.find((style) => style.style === 'screen-space-cavity')!).has('src/export/figureLayout.ts')).toBe(true);
 });

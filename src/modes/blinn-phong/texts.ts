@@ -3,6 +3,7 @@
  * comes from, and its parameters' tooltips and when they act (settings/parameterPanel.ts).
  */
 import type { StyleTexts } from '../styleTexts.ts';
+import { blinnPhongEquations } from './equations.ts';
 import type { BLINN_PHONG_PARAMETERS } from './parameters.ts';
 
 export const BLINN_PHONG_TEXTS: StyleTexts<typeof BLINN_PHONG_PARAMETERS> = {
@@ -10,6 +11,7 @@ export const BLINN_PHONG_TEXTS: StyleTexts<typeof BLINN_PHONG_PARAMETERS> = {
   source: 'Eq. 12 of the paper (Blinn 1977)',
   colours: () =>
     'diffuse shading with highlights: brighter where the surface faces the light, white highlights where it mirrors the light to you',
+  equations: blinnPhongEquations,
   parameters: {
     ka: {
       help: 'Ambient weight K_a in Eq. 12: I = K_a G L_a + K_d G(rho_d) L_d + K_s G(rho_s) L_s (G only in the enhanced modes).',

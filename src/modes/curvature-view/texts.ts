@@ -9,5 +9,12 @@ export const CURVATURE_VIEW_TEXTS: StyleTexts = {
   source: 'the seed (a diagnostic view of Eq. 7)',
   colours: (s) =>
     `curvature on a diverging map: red convex, blue concave, grey flat (mean curvature × model radius, full colour at ±${Number(s.curvatureRange.toPrecision(3))})`,
+  equations: (_settings, { v, MINUS, curvature }) => ({
+    lines: [
+      ...curvature,
+      [`colour = diverging(k / ${v('curvatureRange')}): blue concave ${MINUS}${v('curvatureRange')}, red convex +${v('curvatureRange')}`],
+    ],
+    notes: [],
+  }),
   parameters: {},
 };

@@ -13,6 +13,10 @@ export const EXAGGERATED_SHADING_TEXTS: StyleTexts<typeof EXAGGERATED_SHADING_PA
   equations: exaggeratedShadingEquations,
   // its colour is its shade times L_d
   uses: ['diffuseColor'],
+  probe: {
+    peer: { curvature: 'c = 0.5 + 0.5 Σ k_i clamp(a n_i·l_i), the shade', factor: 'n_0·l_0, the finest scale against its light ⟂ n_1' },
+    uses: "its own normals n_i at several scales and c; n_s, n', k, P and G above are the paper's at this pixel, for comparison",
+  },
   parameters: {
     exaggeratedScales: {
       help: `Exaggerated shading (Rusinkiewicz et al. 2006): how many scales of normals n_i, smoothed at sigma_i = 2^i sigma_0. At most ${MAX_EXAGGERATED_SCALES}: one vertex attribute each, and WebGL2 guarantees 16 (more are clamped). The smoothing costs about as much as one smoothing at the coarsest scale: 2x more per added scale.`,

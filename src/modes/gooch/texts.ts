@@ -3,14 +3,17 @@
  * comes from, and its parameters' tooltips and when they act (settings/parameterPanel.ts).
  */
 import type { StyleTexts } from '../styleTexts.ts';
+import { goochEquations } from './equations.ts';
 import type { GOOCH_PARAMETERS } from './parameters.ts';
 
 export const GOOCH_TEXTS: StyleTexts<typeof GOOCH_PARAMETERS> = {
   style: 'gooch',
   source: 'Eq. 14 of the paper (Gooch et al. 1998)',
   colours: () => 'Gooch shading: warm colour where the surface faces the light, cool colour where it turns away',
+  equations: goochEquations,
   // Blinn-Phong's parameters it reads, so the panel shows them
   uses: ['ks', 'specularColor', 'shininess'],
+  probe: { delta: 't = (1 + n·l)/2' },
   parameters: {
     goochSurface: {
       help: 'Surface colour k_d of Eq. 14, mixed into both tones (shares a and b).',

@@ -13,5 +13,7 @@ export const MASK_VIEW_TEXTS: StyleTexts = {
     lines: [[`RGB = 0.5 + 0.5\u00B7clamp(4(n ${MINUS} n`, sub('s'), `), ${MINUS}1, 1)`, ' (view space; grey: no mask)']],
     notes: [],
   }),
+  // it shows the mask itself, not the n' it sharpens with, and is not lit
+  probe: { uses: 'n and n_s (the mask n − n_s); not G: the light does not act on it' },
   parameters: {},
 };

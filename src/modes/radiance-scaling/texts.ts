@@ -13,6 +13,7 @@ export const RADIANCE_SCALING_TEXTS: StyleTexts<typeof RADIANCE_SCALING_PARAMETE
   equations: radianceScalingEquations,
   // Blinn-Phong's parameters it reads, so the panel shows them
   uses: ['ka', 'kd', 'ambientColor', 'diffuseColor'],
+  probe: { peer: { curvature: 'c, radiance-scaling curvature', factor: 'σ(ρ_d, c), its scaling of ρ_d' } },
   parameters: {
     radianceEnhancement: {
       help: 'Radiance scaling (Vergne et al. 2010, as MeshLab ships it): the curvature -(h_xx + h_yy)/2 of the gradient buffer g = -n.xy / n.z^0.4 is compressed to tanh(15 e k / 3.116); 0 = plain Lambert. MeshLab: 0.5.',

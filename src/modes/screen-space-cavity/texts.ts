@@ -13,6 +13,7 @@ export const SCREEN_SPACE_CAVITY_TEXTS: StyleTexts<typeof SCREEN_SPACE_CAVITY_PA
   equations: screenSpaceCavityEquations,
   // Blinn-Phong's parameters it reads, so the panel shows them
   uses: ['ka', 'kd', 'ambientColor', 'diffuseColor', 'ks', 'specularColor', 'shininess'],
+  probe: { peer: { curvature: 'c, cavity curvature', factor: 'c + 1, its factor on the colour' } },
   parameters: {
     cavityRidge: {
       help: "Screen-space cavity (Blender's Workbench curvature): how much ridges brighten; enters as 0.5 / ridge^2, the soft clamp of the 4-tap normal difference. 0 = none.",

@@ -3,14 +3,17 @@
  * comes from, and its parameters' tooltips and when they act (settings/parameterPanel.ts).
  */
 import type { StyleTexts } from '../styleTexts.ts';
+import { toonEquations } from './equations.ts';
 import type { TOON_PARAMETERS } from './parameters.ts';
 
 export const TOON_TEXTS: StyleTexts<typeof TOON_PARAMETERS> = {
   style: 'toon',
   source: 'Eq. 13 of the paper (cartoon shading)',
   colours: (s) => `cartoon shading: ${s.toonQ} flat bands of colour, lighter where the surface faces the light`,
+  equations: toonEquations,
   // Blinn-Phong's parameters it reads, so the panel shows them
   uses: ['shininess'],
+  probe: { delta: 'δ_d, quantised' },
   parameters: {
     toonQ: {
       help: 'Cartoon quantisation (Eq. 13): delta_d = floor(0.5 + Q rho_d^r) / Q.',
