@@ -17,7 +17,12 @@ import type { SupersamplePass } from './SupersamplePass.ts';
 import { comparisonViews, type SideView } from './comparisonViews.ts';
 import { upAxisRotation } from './upAxis.ts';
 
-type LateModules = typeof import('../app/lateModules.ts');
+/** The passes of the late chunk (src/app/lateModules.ts), named here so that render/ imports nothing of app/. */
+interface LateModules {
+  SupersamplePass: typeof SupersamplePass;
+  DepthGradientPass: typeof DepthGradientPass;
+  DifferencePass: typeof DifferencePass;
+}
 
 /** A frame's content: the settings, the right side's (or only) variant, the left side's while comparing. */
 export interface ViewRequest {

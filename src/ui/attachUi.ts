@@ -8,6 +8,7 @@
 import { isHidden, onOpened } from './lilGuiState.ts';
 import { settleFolderAnimations } from './folderAnimation.ts';
 import type { ShadingApp } from '../app/ShadingApp.ts';
+import type { ProbeReading } from '../app/probeReading.ts';
 import { figureViewer } from '../export/figureViewer.ts';
 import { DEFAULT_SETTINGS, FRAME_VIEW } from '../settings/presets.ts';
 import { settingsFromQuery, queryFromSettings, queryWithModelUrl, modelUrlFromQuery, isLegacyQuery } from '../settings/urlState.ts';
@@ -32,11 +33,11 @@ import { releaseContextOutOfView } from '../app/embedVisibility.ts';
 import { Exporter } from '../export/Exporter.ts';
 import { downloadBlob } from '../export/download.ts';
 import type { Settings } from '../settings/Settings.ts';
-import type { ShadingApi } from '../api/automationApi.ts';
 
 export interface AttachedUi {
   exporter: Exporter;
-  probe: ShadingApi['probe'];
+  /** The pixel probe at a canvas point (window.shading.probe). */
+  probe(x: number, y: number): Promise<ProbeReading | null>;
   /** Resolves once an open lesson has caught up with the settings (src/lessons/). */
   lessonsSettled(): Promise<void>;
   /** A drop the page took before the UI was here. */
