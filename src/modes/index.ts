@@ -1,7 +1,7 @@
 /**
  * The shading styles, one folder each, in the seed's order, then the peer methods users
  * compare the paper with (docs/methods-compared.md). Adding a style is a folder and its line
- * here (and one in panels.ts for its texts): docs/adding-a-mode.md.
+ * here (and one in texts.ts for its texts): docs/adding-a-mode.md.
  */
 import { LAMBERT } from './lambert/mode.ts';
 import { BLINN_PHONG } from './blinn-phong/mode.ts';
