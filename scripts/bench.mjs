@@ -576,13 +576,15 @@ function scaleSmoothingTargets(scale, curvature) {
     measured: `${scale.medianMs[name].toFixed(0)} ms (${scale.paths[name]}; ${scale.degrees[name]} products on the mesh's series; operator included) on ${size}`,
     pass: full ? scale.medianMs[name] <= limit : null,
   });
-  const change = curvature.medianMs.sigma2;
+  // at the default widths, its floor kept (as dragging sigma keeps it); sigma 2 without a floor beside it
+  const change = curvature.medianMs.sigmaDefault;
+  const widths = curvature.defaultWidths;
   return [
     row('defaultSigma', 'default', 1500),
     row('largestSigma', 'largest', 4000),
     {
-      name: 'a sigma change on a 100k-triangle model (n_s and K(n_s) in the Worker) <= 100 ms',
-      measured: `${change.toFixed(0)} ms on ${curvature.substitute ? 'the generated torus: no armadillo.obj' : 'the armadillo'}`,
+      name: `a sigma change on a 100k-triangle model to the default ${widths.sigma} % (floor ${widths.detailSigma} % kept; n_s and the pair of K(n') in the Worker) <= 100 ms`,
+      measured: `${change.toFixed(0)} ms (${curvature.medianMs.sigma2.toFixed(0)} ms to 2 % without a floor) on ${curvature.substitute ? 'the generated torus: no armadillo.obj' : 'the armadillo'}`,
       pass: curvature.substitute ? null : change <= 100,
     },
   ];

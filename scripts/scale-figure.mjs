@@ -174,12 +174,13 @@ try {
     const cells = [];
     for (const t of tessellations) {
       const shown = await linkPicture(`model=wave&tessellation=${t}&mode=enhanced-blinn-phong${extra}`);
-      // E of the same state (the sigma the link was converted to), by the report's code
+      // E of the same state (the sigma the link was converted to, its floor), by the report's code
       const { e } = await report.evaluate(
         ([p]) => window.curvatureReport.strength(p, 400, 300),
-        [{ model: 'wave', tessellation: t, sigma: shown.settings.sigma }],
+        [{ model: 'wave', tessellation: t, sigma: shown.settings.sigma, detailSigma: shown.settings.detailSigma }],
       );
-      const label = `${shown.info.triangleCount} triangles, ${sigmaLabel(shown.settings, shown.info)}, E ${e.toFixed(4)}`;
+      const floor = shown.settings.detailSigma > 0 ? `, floor ${shown.settings.detailSigma} %` : '';
+      const label = `${shown.info.triangleCount} triangles, ${sigmaLabel(shown.settings, shown.info)}${floor}, E ${e.toFixed(4)}`;
       console.log(`wave ${t}${extra}: ${label}`);
       cells.push({ png: shown.png, label });
     }

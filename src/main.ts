@@ -7,13 +7,13 @@ import { DEFAULT_SETTINGS } from './settings/presets.ts';
 import { settingsFromQuery } from './settings/urlState.ts';
 import { curvaturesFor, startGeometryEarly } from './app/earlyStart.ts';
 import './style.css';
+import { smoothingOf } from './settings/smoothing.ts';
 
 performance.mark('shading: entry'); // the start-up stages (scripts/benchStartup.mjs --stages)
 if (typeof WebGL2RenderingContext !== 'undefined') {
   // warnings about the query come once, from the viewer's own reading of it
   const settings = settingsFromQuery(window.location.search, { ...DEFAULT_SETTINGS }, () => {});
-  const { model, tessellation, sigma, detailSigma, creases, creaseAngle } = settings;
-  const smoothing = { sigma, detailSigma };
-  startGeometryEarly(model, tessellation, smoothing, { mode: creases, angleDegrees: creaseAngle }, curvaturesFor(settings)); // as ShadingApp.creaseSetting()
+  const { model, tessellation, creases, creaseAngle } = settings;
+  startGeometryEarly(model, tessellation, smoothingOf(settings), { mode: creases, angleDegrees: creaseAngle }, curvaturesFor(settings)); // as ShadingApp.creaseSetting()
 }
 void import('./startApp.ts').then(({ start }) => start());

@@ -3,7 +3,8 @@
  * of their mesh; they are now per cent of the model radius (issue 24). The viewer converts
  * such a link's widths once the link's model is shown, with that mesh's mean edge length and
  * radius, so that an old link opens with the picture it had. A chunk of its own: only old
- * links load it.
+ * links load it. Such a link also opens without the detail floor it did not have, and a
+ * link that left sigma out gets the v=1 default (2 edge lengths), converted.
  */
 import type { Settings, SideOverrides } from '../settings/Settings.ts';
 import { describeValue, type Warn } from '../settings/validateSettings.ts';
@@ -16,7 +17,15 @@ type LegacyWidthKey = (typeof LEGACY_WIDTH_KEYS)[number];
 export interface LegacyWidths {
   right: Partial<Record<LegacyWidthKey, number>>;
   left: Partial<Record<LegacyWidthKey, number>>;
+  /** v=1 had no detail floor: its pictures are those of detailSigma 0, unless the link names one. */
+  detailFloorNamed: boolean;
 }
+
+/**
+ * The v=1 default of sigma, in mean edge lengths: a link that did not name sigma drew with
+ * it, so it is converted like a named one (today's default is another width, with a floor).
+ */
+const LEGACY_DEFAULT_SIGMA = 2;
 
 /** Their old ranges (edge lengths), within which v=1 accepted them. */
 const LEGACY_RANGES: Record<LegacyWidthKey, number> = { sigma: 8, exaggeratedSigma0: 4 };
@@ -24,7 +33,7 @@ const LEGACY_RANGES: Record<LegacyWidthKey, number> = { sigma: 8, exaggeratedSig
 /** The widths a link of an older format names, in mean edge lengths (a bad one is warned about and left out). */
 export function legacyWidthsFromQuery(search: string, warn: Warn): LegacyWidths {
   const params = new URLSearchParams(search);
-  const widths: LegacyWidths = { right: {}, left: {} };
+  const widths: LegacyWidths = { right: {}, left: {}, detailFloorNamed: params.has('detailSigma') };
   if (!isLegacyQuery(search)) return widths;
   for (const key of LEGACY_WIDTH_KEYS) {
     for (const [side, name] of [
@@ -38,10 +47,11 @@ export function legacyWidthsFromQuery(search: string, warn: Warn): LegacyWidths 
       else warn(`${name}=${describeValue(raw)} of a v=1 link must be a number of edge lengths in [0, ${LEGACY_RANGES[key]}]; ignored`);
     }
   }
+  widths.right.sigma ??= LEGACY_DEFAULT_SIGMA;
   return widths;
 }
 
-/** Whether a link of an older format names widths to convert (the conversion then rewrites the address). */
+/** Whether a link of an older format has widths to convert (the conversion then rewrites the address): every v=1 link has sigma. */
 export function namesLegacyWidths(search: string): boolean {
   const { right, left } = legacyWidthsFromQuery(search, () => undefined);
   return Object.keys(right).length + Object.keys(left).length > 0;
@@ -56,6 +66,7 @@ export function legacyWidthPatch(widths: LegacyWidths, meanEdgeLength: number, r
   for (const [key, value] of Object.entries(widths.right)) patch[key as LegacyWidthKey] = convert(value);
   for (const [key, value] of Object.entries(widths.left)) left[key as LegacyWidthKey] = convert(value);
   if (Object.keys(left).length > 0) patch.left = left;
+  if (!widths.detailFloorNamed) patch.detailSigma = 0;
   return patch;
 }
 

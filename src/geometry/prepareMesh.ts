@@ -184,7 +184,7 @@ export function prepareMesh(
   if (!keepSmoothingInputs) releaseSurfaceGaussianOperator(operator);
 
   const prepared: PreparedMesh = { ...unsmoothed, smoothedNormals };
-  if (detailNormals) detailNormalsMade.set(prepared, { detailSigma: smoothing.detailSigma, normals: detailNormals });
+  if (detailNormals) keepDetailNormals(prepared, smoothing.detailSigma, detailNormals);
   onProgress?.(1, 'done');
   return prepared;
 }
@@ -261,29 +261,38 @@ function smoothingInputs(prepared: PreparedMesh): SmoothingInputs {
   return inputs;
 }
 
-/** n_d of the last smoothing with a detail floor, until detailNormalsOf takes it. */
-const detailNormalsMade = new WeakMap<PreparedMesh, { detailSigma: number; normals: Float32Array }>();
-
 /**
- * n_d = normalize(G_sigma0 * n) for a detail floor (per cent of the model radius): the one
- * the mesh's first smoothing made, handed over once, else computed from the kept inputs.
+ * n_d of the mesh's last detail floor (per cent of the radius): a new sigma keeps the floor, so
+ * dragging sigma smooths n_d once. Kept on a mesh that keeps its smoothing inputs; a big
+ * mesh's (made by its first smoothing) is handed over once.
  */
+const detailNormalsKept = new WeakMap<PreparedMesh, { detailSigma: number; normals: Float32Array; once: boolean }>();
+
+/** n_d = normalize(G_sigma0 * n) for a detail floor (per cent of the model radius), kept or made. */
 export function detailNormalsOf(prepared: PreparedMesh, detailSigma: number): Float32Array {
-  const made = detailNormalsMade.get(prepared);
-  detailNormalsMade.delete(prepared);
-  if (made && made.detailSigma === detailSigma) return made.normals;
+  const kept = detailNormalsKept.get(prepared);
+  if (kept?.once) detailNormalsKept.delete(prepared);
+  if (kept && kept.detailSigma === detailSigma) return kept.normals;
   const { operator, shadingNormals } = smoothingInputs(prepared);
-  return computeDetailNormals(shadingNormals, operator, (detailSigma / 100) * prepared.radius);
+  const normals = computeDetailNormals(shadingNormals, operator, (detailSigma / 100) * prepared.radius);
+  keepDetailNormals(prepared, detailSigma, normals);
+  return normals;
 }
 
-/** New smoothed normals for other widths, reusing the welded mesh (and cached operator). */
+function keepDetailNormals(prepared: PreparedMesh, detailSigma: number, normals: Float32Array): void {
+  detailNormalsKept.set(prepared, { detailSigma, normals, once: !smoothingCache.has(prepared.indices) });
+}
+
+/** New smoothed normals for other widths, reusing the welded mesh (and cached operator, and n_d of the same floor). */
 export function recomputeSmoothedNormals(prepared: PreparedMesh, smoothing: SmoothingSetting): Float32Array {
   const { operator, oneRingNormals, shadingNormals } = smoothingInputs(prepared);
+  const kept = detailNormalsKept.get(prepared);
   return computeSmoothedNormals(prepared, smoothingWidths(smoothing, prepared.radius), {
     operator,
     oneRingNormals,
     shadingNormals,
-    onDetailNormals: (normals) => detailNormalsMade.set(prepared, { detailSigma: smoothing.detailSigma, normals }),
+    ...(kept && kept.detailSigma === smoothing.detailSigma ? { detailNormals: kept.normals } : {}),
+    onDetailNormals: (normals) => keepDetailNormals(prepared, smoothing.detailSigma, normals),
   });
 }
 

@@ -41,6 +41,8 @@ export interface SmoothedNormalOptions {
   onProgress?: (fraction: number) => void;
   /** Takes n_d of a detail floor (the vertex curvature of the band reads it); it is freed otherwise. */
   onDetailNormals?: (detailNormals: Float32Array) => void;
+  /** n_d of this floor, made before (a new sigma keeps the floor): used, not computed, and left alone. */
+  detailNormals?: Float32Array;
   /**
    * The smoothing may overwrite `oneRingNormals` (one array fewer); a vertex whose sum
    * cancels then falls back to its normal in `fallbackNormals` instead of its one-ring normal.
@@ -73,6 +75,11 @@ export function computeSmoothedNormals(mesh: IndexedMesh, widths: SmoothingWidth
   if (!detail) return smoothed;
 
   const shadingNormals = options.shadingNormals ?? computeShadingNormals(mesh);
+  if (options.detailNormals) {
+    toBandSmoothedNormals(smoothed, shadingNormals, options.detailNormals);
+    options.onProgress?.(1);
+    return smoothed;
+  }
   const detailNormals = computeDetailNormals(shadingNormals, operator, widths.detailSigma, (f) =>
     options.onProgress?.(share + (1 - share) * f),
   );

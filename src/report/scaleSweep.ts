@@ -58,7 +58,7 @@ export const SCALE_SWEEPS: Record<'tiny' | 'full', ScaleConfig> = {
     name: 'full', width: 400, height: 300, surfaces: ['sphere', 'capsule', 'torus', 'ellipsoid', 'saddle', 'wave'],
     tessellations: [10_000, 40_000, 160_000, 640_000], bandTessellations: [40_000, 160_000], differenceTessellation: 40_000,
     builtins: ['bumpy'], scan: 'stanford-bunny.obj', simplifyRatio: 0.25,
-    scanVariants: [{ sigma: 2 * DEFAULT_SETTINGS.sigma }, { detailSigma: 0.5 }, { detailSigma: 1 }, { detailSigma: 2 }],
+    scanVariants: [{ sigma: 2 * DEFAULT_SETTINGS.sigma }, { detailSigma: 0 }, { detailSigma: 1 }, { detailSigma: 3 }, { lambdaCurv: 0 }, { lambdaSharp: 0 }],
     noise: [
       ...(['sphere', 'capsule', 'torus', 'ellipsoid', 'saddle', 'wave'] as const).map((surface) => ({
         surface, tessellation: 160_000, amplitudePercent: 0.1, seed: 1, detailSigmas: surface === 'wave' ? [0, 0.1, 0.25, 0.5, 1, 2] : [0, 0.5, 1],

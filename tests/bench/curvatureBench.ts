@@ -14,14 +14,19 @@
  *     (adjacency cached; the two-level path loaded, as the Worker loads it for 100k vertices or
  *     more), then K(n_s) from the MeanCurvatureOperator kept since load (the Worker keeps
  *     one below 500k faces); the parts are timed separately as well, and K(n_s) also by
- *     computeMeanCurvatures, which a mesh above 500k faces pays instead.
+ *     computeMeanCurvatures, which a mesh above 500k faces pays instead;
+ *   - sigmaDefault: a sigma change to the default sigma with the default detail floor kept
+ *     (its n_d made once, as the Worker keeps it), then the pair K(n_d), K(n_s) of n' from the
+ *     kept operator, as the Worker replies it (sharpeningCurvatures.ts).
  * Prints one JSON line.
  * argv: objPath ('' for the generated torus) repetitions
  */
 import { readFileSync } from 'node:fs';
 import { parseObj } from '../../src/loaders/parseObj.ts';
 import { createTorus } from '../../src/models/analyticSurfaces.ts';
-import { prepareMesh, recomputeSmoothedNormals } from '../../src/geometry/prepareMesh.ts';
+import { detailNormalsOf, prepareMesh, recomputeSmoothedNormals } from '../../src/geometry/prepareMesh.ts';
+import { curvaturePairs, smoothedNormalsOfBand } from '../../src/geometry/sharpeningCurvatures.ts';
+import { DEFAULT_SETTINGS } from '../../src/settings/presets.ts';
 import { loadTwoLevelPath, mayTakeTwoLevel } from '../../src/geometry/surfaceGaussian.ts';
 import { weldVertices } from '../../src/geometry/weldVertices.ts';
 import { applyMeanCurvatureOperator, computeMeanCurvatures, meanCurvatureOperator } from '../../src/geometry/meanCurvature.ts';
@@ -82,6 +87,17 @@ const sigmaChange = (sigma: number) => () => {
   return end - start;
 };
 
+/** A sigma change at the default widths, its floor kept: n_s, then the pair of n' (two fields). */
+const defaultSigmaChange = () => {
+  const start = performance.now();
+  const { sigma, detailSigma } = DEFAULT_SETTINGS;
+  const normals = recomputeSmoothedNormals(prepared, { sigma, detailSigma });
+  const detail = detailNormalsOf(prepared, detailSigma);
+  const fields = detailSigma > 0 ? [detail, smoothedNormalsOfBand(normals, shadingNormals, detail)] : [shadingNormals, normals];
+  curvaturePairs(...(fields.map((field) => applyMeanCurvatureOperator(operator, prepared, field)) as [Float32Array, Float32Array]));
+  return performance.now() - start;
+};
+
 const cases: Record<string, () => number> = {
   peer: timed(() => peerCurvature(soupPositions, soupNormals)),
   meanCurvatures: timed(() => computeMeanCurvatures(prepared, [shadingNormals, smoothedNormals])),
@@ -93,6 +109,7 @@ const cases: Record<string, () => number> = {
   vertexCurvatureBefore: timed(() => referenceVertexCurvature(prepared, shadingNormals)),
   weldSoup: timed(() => weldVertices(soupPositions, null)),
   ...Object.fromEntries(SIGMAS.map((s) => [`sigma${s}`, sigmaChange(s)])),
+  sigmaDefault: defaultSigmaChange,
 };
 const names = Object.keys(cases);
 const samples: Record<string, number[]> = Object.fromEntries(names.map((n) => [n, []]));
@@ -115,6 +132,7 @@ console.log(
     triangles: prepared.triangleCount,
     loadSigma: LOAD_SIGMA,
     sigmas: SIGMAS,
+    defaultWidths: { sigma: DEFAULT_SETTINGS.sigma, detailSigma: DEFAULT_SETTINGS.detailSigma },
     repetitions,
     medianMs,
     peerToMeanCurvatures: pairedRatio('peer', 'meanCurvatures'),

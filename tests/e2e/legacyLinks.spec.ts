@@ -27,10 +27,12 @@ test('a v=1 link opens with its sigma converted for its model, draws what the co
   await expect.poll(() => new URL(page.url()).searchParams.get('v')).toBe('2');
   expect(new URL(page.url()).searchParams.get('sigma')).toBe(String(sigma));
   expect(new URL(page.url()).searchParams.get('mode')).toBe('enhanced-gooch');
+  // v=1 had no detail floor: the link keeps drawing without one
+  expect(new URL(page.url()).searchParams.get('detailSigma')).toBe('0');
   expect(log.errors).toEqual([]);
   const fromOldLink = await snapshotPixels(page);
 
-  await openApp(page, `model=wave&tessellation=10000&sigma=${sigma}&mode=enhanced-gooch`);
+  await openApp(page, `model=wave&tessellation=10000&sigma=${sigma}&detailSigma=0&mode=enhanced-gooch`);
   expect(compareImages(fromOldLink, await snapshotPixels(page), 0).differingFraction).toBe(0);
   // and not what the old number read as per cent draws
   await page.evaluate(() => window.shading.set({ sigma: 3 }));
@@ -46,7 +48,8 @@ test("a v=1 link's left side and exaggerated sigma_0 are converted too; a bad ol
   expect(settings.left.sigma).toBe(await converted(page, 1));
   expect(settings.exaggeratedSigma0).toBe(await converted(page, 0.5));
   expect(settings.left.exaggeratedSigma0).toBeUndefined();
-  expect(settings.sigma).toBe(2.8); // not named: the default
+  expect(settings.sigma).toBe(await converted(page, 2)); // not named: v=1's default of 2 edge lengths, converted
+  expect(settings.detailSigma).toBe(0);
   expect(log.warnings.some((w) => w.includes('left.exaggeratedSigma0="abc" of a v=1 link must be a number of edge lengths'))).toBe(true);
   await expect.poll(() => new URL(page.url()).searchParams.get('left.sigma')).toBe(String(settings.left.sigma));
   expect(new URL(page.url()).searchParams.get('v')).toBe('2');
@@ -60,7 +63,9 @@ test('a v=2 link and a link without v keep their sigma as it is; a v=1 link with
   await openApp(page, 'v=1&model=torus&mode=toon');
   await expect.poll(() => new URL(page.url()).searchParams.get('v')).toBe('2');
   expect(new URL(page.url()).searchParams.get('mode')).toBe('toon');
-  expect(await page.evaluate(() => window.shading.get().sigma)).toBe(2.8);
+  // a v=1 link without widths drew with v=1's default sigma, 2 edge lengths, and no floor
+  expect(await page.evaluate(() => window.shading.get().sigma)).toBe(await converted(page, 2));
+  expect(await page.evaluate(() => window.shading.get().detailSigma)).toBe(0);
 });
 
 test('a v=1 link that downloads a model converts with that model, not the built-in one shown first', async ({ page }) => {

@@ -7,6 +7,7 @@ import type { Page } from '@playwright/test';
 import { test, expect } from './support/test.ts';
 import { openApp, snapshotPixels, compareImages, expectCleanConsole } from './support/appPage.ts';
 import { servedOnSecondOrigin } from './support/secondOrigin.ts';
+import { DEFAULT_SETTINGS } from '../../src/settings/presets.ts';
 
 test.use({ viewport: { width: 560, height: 420 } });
 
@@ -81,7 +82,7 @@ test("a link's own settings go over its step's: a changed step's permalink reope
   await shown(page, 4, 10);
   expect(await page.evaluate(() => window.shading.get())).toMatchObject({ mode: 'mask', sigma: 5, lessonStep: 4 });
   await press(page, 'PageDown', 5); // the next step is its own again
-  expect(await page.evaluate(() => window.shading.get())).toMatchObject({ mode: 'enhanced-normal', sigma: 2.8 });
+  expect(await page.evaluate(() => window.shading.get())).toMatchObject({ mode: 'enhanced-normal', sigma: DEFAULT_SETTINGS.sigma });
 });
 
 test("the handout: every step's picture, drawn from its own settings, with its text; the lesson's state stays", async ({ page }) => {

@@ -1,7 +1,7 @@
 /**
  * The default vertex estimator on n': per-vertex tensors of n and n_s, combined per
  * fragment as (1 + lambda) K(n) - lambda K(n_s); vertex-exact, the tensor of the sharpened
- * vertex normals, is what it approximates.
+ * vertex normals, is what it approximates. With a detail floor, n_d stands for n (issue 24).
  */
 import { test, expect } from './support/test.ts';
 import { openApp } from './support/appPage.ts';
@@ -11,7 +11,7 @@ const meanAbs = (values: number[]) =>
   values.filter(Number.isFinite).reduce((sum, v) => sum + Math.abs(v), 0) / values.filter(Number.isFinite).length;
 
 test('enhanced curvature is (1 + lambda) K(n) - lambda K(n_s): K(n) at lambda 0, linear in lambda, and not K(n)', async ({ page }) => {
-  await openApp(page, 'model=bumpy&mode=curvature&curvatureMethod=vertex');
+  await openApp(page, 'model=bumpy&mode=curvature&curvatureMethod=vertex&detailSigma=0');
   const ofNormal = await curvatureValues(page, {});
   const at0 = await curvatureValues(page, { mode: 'enhanced-curvature', lambdaSharp: 0 });
   const at1 = await curvatureValues(page, { lambdaSharp: 1 });
@@ -34,10 +34,17 @@ test('enhanced curvature is (1 + lambda) K(n) - lambda K(n_s): K(n) at lambda 0,
   expect(worstLinearity).toBeLessThan(1e-3 * scale);
   // sharpening adds the detail n - n_s carries: the curvature of n' is not that of n
   expect(change / covered).toBeGreaterThan(0.2 * scale);
+
+  // the default floor: at lambda 0, K(n_d), with bumpy's finest detail smoothed out of it
+  const floored = await curvatureValues(page, { lambdaSharp: 0, detailSigma: 1.75 });
+  console.log(JSON.stringify({ flooredScale: meanAbs(floored) }));
+  expect(meanAbs(floored)).toBeLessThan(0.95 * scale);
+  expect(meanAbs(floored)).toBeGreaterThan(0.3 * scale);
 });
 
 test('vertex agrees with vertex-exact, the tensor of the sharpened vertex normals, on bumpy', async ({ page }) => {
-  await openApp(page, 'model=bumpy&mode=enhanced-curvature&lambdaSharp=2');
+  // vertex-exact sharpens n itself: no floor (docs/scale.md)
+  await openApp(page, 'model=bumpy&mode=enhanced-curvature&lambdaSharp=2&detailSigma=0');
   const combined = await curvatureValues(page, { curvatureMethod: 'vertex' });
   const exact = await curvatureValues(page, { curvatureMethod: 'vertex-exact' });
   const differences = combined

@@ -78,7 +78,7 @@ test('the probe readout names each quantity with the live parameters of the prob
   const settings = applyPatch({ ...DEFAULT_SETTINGS }, { compare: 'split', left: { sigma: 5, lambdaSharp: 0.5 } } as Partial<Settings>);
   const right = probeLines(READING, settings);
   expect(right.find((l) => l.label.startsWith('n′ ='))!.label).toBe('n′ = normalize(n + 2 (n − n_s))');
-  expect(right.find((l) => l.label.startsWith('n_s'))!.label).toBe('n_s (σ = 2.8 % of radius)');
+  expect(right.find((l) => l.label.startsWith('n_s'))!.label).toBe(`n_s (σ = ${DEFAULT_SETTINGS.sigma} % of radius)`);
   expect(right.find((l) => l.label.startsWith('G('))!.value).toBe('0.59');
   expect(right.find((l) => l.label === 'this mode uses')!.value).toBe('n′ and G');
 

@@ -136,7 +136,7 @@ test('npm run docs:check exits 1 on a stale copy and npm run docs repairs it', (
     const original = readFileSync(api, 'utf8');
     writeFileSync(
       api,
-      original.replace('| `sigma` | sigma (% of model radius) | 0 .. 10 | 2.8 |', '| `sigma` | sigma (% of model radius) | 0 .. 10 | 3 |'),
+      original.replace('| `sigma` | sigma (% of model radius) | 0 .. 10 | 4.8 |', '| `sigma` | sigma (% of model radius) | 0 .. 10 | 3 |'),
     );
     const stale = run('--check');
     expect(stale.status).toBe(1);

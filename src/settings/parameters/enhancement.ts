@@ -7,8 +7,14 @@ export const REFLECTANCE_SCALING_SCOPES = ['all-styles', 'blinn-phong-only'] as 
 const side = { perSide: true } as const;
 
 export const ENHANCEMENT_PARAMETERS = {
-  sigma: num('Enhancement', 'sigma', 0, 10, 0.05, { default: 2.8, seed: 0, unit: '% of model radius', uniform: 'none', ...side }),
-  detailSigma: num('Enhancement', 'detail floor sigma_0', 0, 2, 0.01, { default: 0, seed: 0, unit: '% radius', uniform: 'none', ...side }),
+  sigma: num('Enhancement', 'sigma', 0, 10, 0.05, { default: 4.8, seed: 0, unit: '% of model radius', uniform: 'none', ...side }),
+  detailSigma: num('Enhancement', 'detail floor sigma_0', 0, 5, 0.05, {
+    default: 1.75,
+    seed: 0,
+    unit: '% radius',
+    uniform: 'none',
+    ...side,
+  }),
   lambdaSharp: num('Enhancement', 'lambda sharpen', -1, 8, 0.05, { default: 2, seed: 1.1, ...side }),
   lambdaCurv: num('Enhancement', 'lambda curvature', 0, 4, 0.005, { default: 0.08, seed: 1.1, ...side }),
   linkLambdas: flag('Enhancement', 'one lambda for both', { default: false, seed: true, ...side }),
