@@ -8,7 +8,7 @@ import type { SweepResult, SweepRow } from './sweep.ts';
 import type { CurvatureMethod } from '../settings/Settings.ts';
 import { pictureQualityHtml, pictureQualityMarkdown } from './pictureQualityDocument.ts';
 
-const ESTIMATOR_COLORS: Record<CurvatureMethod, string> = {
+export const ESTIMATOR_COLORS: Record<CurvatureMethod, string> = {
   'shape-operator': '#1f77b4',
   hessian: '#d62728',
   vertex: '#2ca02c',
@@ -16,7 +16,7 @@ const ESTIMATOR_COLORS: Record<CurvatureMethod, string> = {
   seed: '#9467bd',
 };
 
-function escapeHtml(text: string): string {
+export function escapeHtml(text: string): string {
   return text.replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' })[c]!);
 }
 

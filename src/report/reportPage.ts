@@ -10,7 +10,8 @@
 import { ShadingApp } from '../app/ShadingApp.ts';
 import { DEFAULT_SETTINGS } from '../settings/presets.ts';
 import { checkWebGL2 } from '../app/checkWebGL2.ts';
-import { runSweep, SWEEPS, type SweepResult } from './sweep.ts';
+import { runSweep, SWEEPS, type SweepConfig, type SweepResult } from './sweep.ts';
+import { figureRows, lessonFigureSvg } from './lessonFigure.ts';
 import { reportCsv, reportHtml, reportMarkdownSummary } from './reportDocument.ts';
 import { PICTURE_QUALITY_SWEEPS, runPictureQuality, type PictureQualityHost } from './pictureQualitySweep.ts';
 import { pictureQualityCsv, pictureQualityMarkdown } from './pictureQualityDocument.ts';
@@ -28,6 +29,8 @@ export interface CurvatureReportApi {
   noise(c: NoiseCase, variants: [string, Partial<Settings>][], width: number, height: number): Promise<NoiseRow[]>;
   /** A PNG data URL of the default settings patched by `patch` at width x height; with `noise`, of that noisy surface (scripts/scale-figure.mjs). */
   picture(patch: Partial<Settings>, width: number, height: number, noise?: NoiseCase): Promise<{ png: string; mesh: MeshFacts; settings: Settings }>;
+  /** The curvature sweep alone (`config` over the full sweep's), and the lesson's figure of `surface` at `size` from it (scripts/lesson-figure.mjs). */
+  lessonFigure(config: Partial<SweepConfig>, surface: string, size: [number, number], command: string): Promise<{ svg: string; csv: string; result: SweepResult }>;
   result: SweepResult | null;
   files(): { json: string; csv: string; html: string; markdown: string; pictureCsv: string; pictureMarkdown: string } | null;
   done: boolean;
@@ -84,6 +87,9 @@ function start(): void {
       throw new Error(problem ?? 'not ready');
     },
     noise: async () => {
+      throw new Error(problem ?? 'not ready');
+    },
+    lessonFigure: async () => {
       throw new Error(problem ?? 'not ready');
     },
   };
@@ -173,13 +179,18 @@ function start(): void {
     const { mesh } = await measureStrength(app, patch, width, height);
     return { png: await app.snapshot(), mesh, settings: app.get() };
   };
+  api.lessonFigure = async (config, surface, [width, height], command) => {
+    const result = await runSweep(host, { ...SWEEPS.full, ...config, name: config.name ?? 'lesson' });
+    const svg = lessonFigureSvg(result, figureRows(result, surface, width, height), command);
+    return { svg, csv: reportCsv(result), result };
+  };
   api.run = async (name) => {
     runButton.disabled = true;
     api.done = false;
     try {
       const scaleOnly = query.get('scaleOnly') === '1';
       const config = query.get('pictureOnly') === '1' || scaleOnly ? { ...SWEEPS[name], surfaces: [] } : SWEEPS[name];
-      const result = await runSweep(host, config);
+      const result = await runSweep(host, { ...SWEEPS.full, ...config, name: config.name ?? 'lesson' });
       if (!scaleOnly) result.pictureQuality = await runPictureQuality(pictureHost, PICTURE_QUALITY_SWEEPS[name]);
       result.scale = await runScale(scaleHost, SCALE_SWEEPS[name]);
       result.scale.targets = scaleTargets(result.scale);
