@@ -1,10 +1,11 @@
 /**
  * The lesson's card: the lesson and step titles, a "4 / 9" counter, the step's text, its
- * "try this" prompt and link, back / next, full screen and close. Text nodes only (lesson
+ * "try this" prompt, figure and link, back / next, full screen and close. Text nodes only (lesson
  * files are untrusted): inline maths becomes <sub>/<sup> elements, never markup.
  */
 import type { Lesson, LessonStep } from './lessonFormat.ts';
-import { inlineNotation } from './inlineNotation.ts';
+import { setNotation } from './setNotation.ts';
+import { lessonFigureElement } from './lessonFigureElement.ts';
 import { closeButton } from '../ui/closeButton.ts';
 import './lesson.css';
 
@@ -22,6 +23,8 @@ export class LessonPanel {
   private readonly text = document.createElement('p');
   private readonly tryThis = document.createElement('p');
   private readonly link = document.createElement('a');
+  /** The step's figure; replaced for each step, so an old image's load or error never reaches a new step. */
+  private figure: HTMLElement = document.createElement('figure');
   private readonly back = button('‹ Back', 'previous step (Left, Page Up)');
   private readonly next = button('Next ›', 'next step (Right, Page Down)');
   private readonly fullScreen = button('Full screen', 'show the page on the whole screen');
@@ -63,7 +66,12 @@ export class LessonPanel {
     bar.append(this.name, this.counter, this.back, this.next, this.fullScreen, this.print, close);
     // driven by a host page (lessonNav=0): its own buttons go, the counter stays
     for (const element of [this.back, this.next, close]) element.hidden ||= !navigation;
-    this.element.append(bar, this.title, this.text, this.tryThis, this.link);
+    this.figure.hidden = true;
+    // the texts in one box: beside the figure on a wide screen, above it on a narrow one (lesson.css)
+    const body = document.createElement('div');
+    body.className = 'lesson__body';
+    body.append(this.title, this.text, this.tryThis, this.link);
+    this.element.append(bar, body, this.figure);
     parent.prepend(this.element);
   }
 
@@ -77,6 +85,10 @@ export class LessonPanel {
     setNotation(this.text, shown.text);
     this.tryThis.hidden = shown.tryThis === null;
     if (shown.tryThis !== null) setNotation(this.tryThis, `Try this: ${shown.tryThis}`);
+    const figure = shown.figure ? lessonFigureElement(shown.figure, 'lesson__figure') : document.createElement('figure');
+    figure.hidden = shown.figure === null;
+    this.figure.replaceWith(figure);
+    this.figure = figure;
     this.link.hidden = shown.link === null;
     if (shown.link) {
       this.link.textContent = shown.link.label;
@@ -99,18 +111,6 @@ function button(label: string, help: string): HTMLButtonElement {
   element.textContent = label;
   element.title = help;
   return element;
-}
-
-/** Text with inline maths (inlineNotation.ts) as text nodes and <sub>/<sup> elements. */
-export function setNotation(element: HTMLElement, text: string): void {
-  element.replaceChildren(
-    ...inlineNotation(text).map((segment) => {
-      if (typeof segment === 'string') return document.createTextNode(segment);
-      const script = document.createElement('sub' in segment ? 'sub' : 'sup');
-      script.textContent = 'sub' in segment ? segment.sub : segment.sup;
-      return script;
-    }),
-  );
 }
 
 async function toggleFullScreen(): Promise<void> {

@@ -28,6 +28,8 @@ export interface LessonStep {
   probe: { x: number; y: number } | null;
   tryThis: string | null;
   link: { href: string; label: string } | null;
+  /** An image shown in the card and the handout, e.g. a measured plot: `src` is checked by FIGURE_SOURCE. */
+  figure: { src: string; alt: string; caption: string | null } | null;
 }
 
 export interface Lesson {
@@ -38,7 +40,16 @@ export interface Lesson {
 export type LessonCheck = { lesson: Lesson; problems: [] } | { lesson: null; problems: string[] };
 
 const LESSON_FIELDS = new Set(['format', 'version', 'title', 'steps']);
-const STEP_FIELDS = new Set(['title', 'text', 'settings', 'camera', 'controls', 'equation', 'probe', 'tryThis', 'link']);
+const STEP_FIELDS = new Set(['title', 'text', 'settings', 'camera', 'controls', 'equation', 'probe', 'tryThis', 'link', 'figure']);
+const FIGURE_FIELDS = new Set(['src', 'alt', 'caption']);
+const MAX_ALT = 500;
+/**
+ * Where a figure may come from: an image of this site under lessons/ (relative, so it works
+ * in a subfolder; no "..", no dot files, no query), or an https:// address. Either way it
+ * is only ever the src of an <img>, which runs no script (an SVG in an <img> neither runs
+ * scripts nor loads anything), and the page's CSP allows images from 'self' and https: only.
+ */
+const FIGURE_PATH = /^lessons\/([\w-][\w.-]*\/)*[\w-][\w.-]*\.(svg|png|jpe?g|webp)$/i;
 const CAMERA_FIELDS: Record<string, keyof Settings> = {
   azimuth: 'cameraAzimuth',
   elevation: 'cameraElevation',
@@ -80,7 +91,17 @@ export function checkLesson(data: unknown): LessonCheck {
 }
 
 function checkStep(raw: unknown, where: string, problem: (message: string) => void): LessonStep {
-  const step: LessonStep = { title: '', text: '', settings: {}, controls: [], equation: null, probe: null, tryThis: null, link: null };
+  const step: LessonStep = {
+    title: '',
+    text: '',
+    settings: {},
+    controls: [],
+    equation: null,
+    probe: null,
+    tryThis: null,
+    link: null,
+    figure: null,
+  };
   if (!isRecord(raw)) {
     problem(`${where}: must be an object with a title, a text and settings`);
     return step;
@@ -114,7 +135,37 @@ function checkStep(raw: unknown, where: string, problem: (message: string) => vo
       problem(`${where} "link.href": ${describeValue(href)} must be an https:// address or a path of this site`);
     else if (href !== null && label !== null) step.link = { href, label };
   }
+  if (raw.figure !== undefined) step.figure = checkFigure(raw.figure, where, problem);
   return step;
+}
+
+function checkFigure(raw: unknown, where: string, problem: (message: string) => void): LessonStep['figure'] {
+  if (!isRecord(raw)) {
+    problem(`${where} "figure": must be { "src", "alt", "caption" }, an image with its alt text`);
+    return null;
+  }
+  for (const key of Object.keys(raw))
+    if (!FIGURE_FIELDS.has(key)) problem(`${where} "figure": unknown field ${describeValue(key)} (src, alt, caption)`);
+  const src = text(raw.src, `${where} "figure.src"`, 2048, problem);
+  const alt = text(raw.alt, `${where} "figure.alt"`, MAX_ALT, problem);
+  const caption = raw.caption === undefined ? null : text(raw.caption, `${where} "figure.caption"`, MAX_TEXT, problem);
+  if (src !== null && !FIGURE_PATH.test(src) && !isHttpsImage(src))
+    problem(
+      `${where} "figure.src": ${describeValue(src)} must be an image of this site under lessons/ (e.g. "lessons/plot.svg"; .svg, .png, .jpg or .webp) or an https:// address`,
+    );
+  else if (src !== null && alt !== null && (raw.caption === undefined || caption !== null)) return { src, alt, caption };
+  return null;
+}
+
+/** An https:// address without a user name or password (which would be sent to that host). */
+function isHttpsImage(src: string): boolean {
+  if (!/^https:\/\/[^\s/?#]/i.test(src) || /\s/.test(src)) return false;
+  try {
+    const url = new URL(src);
+    return url.protocol === 'https:' && url.username === '' && url.password === '';
+  } catch {
+    return false;
+  }
 }
 
 function checkSettings(raw: unknown, camera: unknown, where: string, problem: (message: string) => void): Partial<Settings> {

@@ -1,10 +1,11 @@
 /**
  * The printable handout of a lesson ("Print lesson", `?handout=1`): every step's picture,
- * rendered from its own settings, beside its title and text, on one page; print CSS
+ * rendered from its own settings, beside its title and text (and the step's figure), on one page; print CSS
  * (lesson.css) leaves only this page. Text nodes only, as the card.
  */
 import type { Lesson } from './lessonFormat.ts';
-import { setNotation } from './LessonPanel.ts';
+import { setNotation } from './setNotation.ts';
+import { lessonFigureElement } from './lessonFigureElement.ts';
 
 export async function buildHandout(lesson: Lesson, pictureOf: (step: number) => Promise<string>, close: () => void): Promise<HTMLElement> {
   const page = document.createElement('section');
@@ -36,6 +37,8 @@ export async function buildHandout(lesson: Lesson, pictureOf: (step: number) => 
     setNotation(text, ` ${step.text}`);
     caption.append(heading, text);
     figure.append(image, caption);
+    // the step's own figure (a measured plot) under its picture and text
+    if (step.figure) figure.append(lessonFigureElement(step.figure, 'lesson-handout__figure'));
     page.append(figure);
   }
   return page;

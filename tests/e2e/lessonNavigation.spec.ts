@@ -101,6 +101,39 @@ test("the handout: every step's picture, drawn from its own settings, with its t
   expectCleanConsole(log);
 });
 
+test("the handout carries a step's figure under its picture: the curvature lesson's measured plot", async ({ page }) => {
+  test.setTimeout(180_000);
+  await page.setViewportSize({ width: 800, height: 600 });
+  const log = await openApp(page, 'lesson=curvature&lessonStep=5&handout=1');
+  await expect(page.locator('.lesson-handout > figure')).toHaveCount(5);
+  const figure = page.locator('.lesson-handout > figure').nth(4).locator('.lesson-handout__figure');
+  const image = figure.locator('img');
+  await expect(image).toHaveAttribute('src', 'lessons/curvature-error-time.svg');
+  await expect(image).toHaveAttribute('alt', /error against the frame time/);
+  await expect.poll(() => image.evaluate((img: HTMLImageElement) => img.complete && img.naturalWidth)).toBeGreaterThan(0);
+  await expect(figure.locator('figcaption')).toContainText('Measured by npm run figures:lesson');
+  await expect(page.locator('.lesson-handout__figure')).toHaveCount(1); // the other steps have none
+  expectCleanConsole(log);
+});
+
+test("a teacher lesson's figure that does not load says so in the card, naming the address; the step stays", async ({ page }) => {
+  const lesson = {
+    format: 'geometry-shading-lesson',
+    version: 1,
+    title: 'A figure',
+    steps: [
+      { title: 'A plot', text: 'One. Two.', settings: { model: 'sphere' }, figure: { src: 'lessons/missing.svg', alt: 'a missing plot' } },
+    ],
+  };
+  await page.route('**/lessons/figure-lesson.json', (route) =>
+    route.fulfill({ contentType: 'application/json', body: JSON.stringify(lesson) }),
+  );
+  await openApp(page, 'lesson=lessons/figure-lesson.json');
+  await expect(page.locator('.lesson__figure-problem')).toHaveText('The figure lessons/missing.svg could not be loaded: a missing plot');
+  await expect(page.locator('.lesson__title')).toHaveText('A plot');
+  expect(await page.evaluate(() => window.shading.get())).toMatchObject({ lesson: 'lessons/figure-lesson.json', model: 'sphere' });
+});
+
 test('a teacher lesson from an address; bad lessons are refused with a message naming the step, and the state stays', async ({ page }) => {
   const log = await openApp(page, 'lesson=lessons/example.json');
   await shown(page, 1, 3);

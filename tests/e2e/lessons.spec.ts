@@ -119,9 +119,27 @@ async function walk(page: Page, id: string, check: (step: number, page: Page) =>
     const fromUrl = () =>
       page.evaluate(() => window.location.search).then((search) => settingsFromQuery(search, { ...DEFAULT_SETTINGS }, () => {}));
     await expect.poll(fromUrl, { message: `${id} step ${step}: URL round trip` }).toEqual(settings);
+    await expectFigure(page, lesson.steps[step - 1].figure, `${id} step ${step}`);
     await check(step, page);
   }
   expectCleanConsole(log);
+}
+
+/** A step's figure is shown, loaded, with its alt text and caption, and opens full size; a step without one shows none. */
+async function expectFigure(page: Page, figure: Lesson['steps'][number]['figure'], label: string): Promise<void> {
+  const image = page.locator('.lesson__figure img');
+  if (!figure) {
+    await expect(image, `${label}: no figure`).toHaveCount(0);
+    return;
+  }
+  await expect(image, `${label}: its figure`).toBeVisible();
+  await expect(image).toHaveAttribute('alt', figure.alt);
+  await expect
+    .poll(() => image.evaluate((img: HTMLImageElement) => img.complete && img.naturalWidth), { message: `${label}: loaded` })
+    .toBeGreaterThan(0);
+  if (figure.caption) await expect(page.locator('.lesson__figure figcaption')).toHaveText(figure.caption);
+  await expect(page.locator('.lesson__figure a')).toHaveAttribute('href', figure.src);
+  await expect(page.locator('.lesson__figure-problem')).toBeHidden();
 }
 
 test('the method lesson: each step shows its claim', async ({ page }) => {
@@ -223,11 +241,18 @@ test('the curvature lesson: blocks, facets, the Hessian, the tensor and the exac
         expect(k.quadSteps).toBeLessThan(1.05);
         expect(k.quadSteps).toBeLessThan(quadSteps.get(2)! - 0.08);
         break;
-      case 5: // the sphere's curvature x radius is 1
+      case 5: {
+        // the sphere's curvature x radius is 1
         expect(k.median).toBeGreaterThan(0.9);
         expect(k.median).toBeLessThan(1.1);
         await expect(page.locator('.lesson__link')).toHaveAttribute('href', 'report.html');
+        // the report's result as a measured figure: its size and provenance are written in it
+        const svg = await page.evaluate(() => fetch('lessons/curvature-error-time.svg').then((response) => response.text()));
+        expect(svg).toContain('Pareto front');
+        expect(svg).toMatch(/measured \d{4}-\d{2}-\d{2} by npm run figures:lesson/);
+        expect(svg).toContain('renderer: ');
         break;
+      }
     }
   });
 });

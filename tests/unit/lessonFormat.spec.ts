@@ -125,6 +125,62 @@ const malformed: [string, () => ReturnType<typeof checkLesson>, RegExp][] = [
   ],
 ];
 
+// figures: only an image of this site under lessons/ or an https:// address, with its alt text
+const figure = (patch: Record<string, unknown>) =>
+  checkLesson(lesson([step({ figure: { src: 'lessons/plot.svg', alt: 'a plot', ...patch } })]));
+malformed.push(
+  [
+    'a figure that is a string',
+    () => checkLesson(lesson([step({ figure: 'lessons/plot.svg' })])),
+    /step 1 "figure": must be \{ "src", "alt"/,
+  ],
+  [
+    'a figure without alt text',
+    () => checkLesson(lesson([step({ figure: { src: 'lessons/plot.svg' } })])),
+    /"figure.alt" must be a non-empty text/,
+  ],
+  ['a figure with empty alt text', () => figure({ alt: '  ' }), /"figure.alt" must be a non-empty text/],
+  ['a figure with markup in its alt text', () => figure({ alt: '"><img src=x onerror=alert(1)>' }), /"figure.alt" contains markup/],
+  ['a figure with markup in its caption', () => figure({ caption: 'see <a href=x>this</a>' }), /"figure.caption" contains markup/],
+  ['a figure with an unknown field', () => figure({ onload: 'alert(1)' }), /"figure": unknown field "onload"/],
+  [
+    'a javascript: figure',
+    () => figure({ src: 'javascript:alert(1)' }),
+    /"figure.src": "javascript:alert\(1\)" must be an image of this site/,
+  ],
+  ['a data: figure', () => figure({ src: 'data:image/png;base64,iVBORw0KGgo=' }), /"figure.src".*must be an image of this site/],
+  ['an http:// figure', () => figure({ src: 'http://example.org/plot.svg' }), /"figure.src".*must be an image of this site/],
+  ['a protocol-relative figure', () => figure({ src: '//evil.example/plot.svg' }), /"figure.src".*must be an image of this site/],
+  ['a figure climbing out of lessons/', () => figure({ src: 'lessons/../index.html' }), /"figure.src".*must be an image of this site/],
+  ['a figure outside lessons/', () => figure({ src: 'assets/plot.svg' }), /"figure.src".*must be an image of this site/],
+  ['a figure by absolute path', () => figure({ src: '/lessons/plot.svg' }), /"figure.src".*must be an image of this site/],
+  ['a figure that is no image', () => figure({ src: 'lessons/example.json' }), /"figure.src".*must be an image of this site/],
+  ['a figure with a query', () => figure({ src: 'lessons/plot.svg?x=1' }), /"figure.src".*must be an image of this site/],
+  ['an https figure with a password', () => figure({ src: 'https://user:secret@example.org/plot.png' }), /"figure.src".*must be an image/],
+  [
+    'a figure address of 10,000 characters',
+    () => figure({ src: `https://example.org/${'a'.repeat(10_000)}.png` }),
+    /"figure.src" is 10024 characters long/,
+  ],
+);
+
+test('a figure: an image under lessons/ or at an https:// address, with alt text and an optional caption', () => {
+  expect(figure({ caption: 'Measured on n_s.' }).lesson!.steps[0].figure).toEqual({
+    src: 'lessons/plot.svg',
+    alt: 'a plot',
+    caption: 'Measured on n_s.',
+  });
+  expect(figure({ src: 'lessons/2026/error-time.v2.PNG' }).problems).toEqual([]);
+  expect(figure({ src: 'https://teacher.example.edu/figures/plot.webp' }).lesson!.steps[0].figure).toMatchObject({ caption: null });
+  expect(checkLesson(lesson([step()])).lesson!.steps[0].figure).toBeNull();
+  // the built-in curvature lesson's last step shows the measured figure, with the report's link beside it
+  const curvature = checkLesson(builtin('curvature')).lesson!;
+  const last = curvature.steps[curvature.steps.length - 1];
+  expect(last.figure?.src).toBe('lessons/curvature-error-time.svg');
+  expect(last.figure?.alt).toMatch(/error against the frame time/);
+  expect(last.link?.href).toBe('report.html');
+});
+
 for (const [name, run, expected] of malformed) {
   test(`a bad lesson is refused: ${name}`, () => {
     const check = run();
