@@ -439,30 +439,66 @@ async function lessonContrast(page: Page): Promise<{ lowest: number; text: strin
 test('a lesson on a 1080p projector and a 375-px phone: step text >= 24 px on the projector, AA contrast, nothing overlaps at any step', async ({
   browser,
 }) => {
-  test.setTimeout(240_000);
+  test.setTimeout(300_000);
   const problems: string[] = [];
   for (const viewport of [
     { width: 1920, height: 1080 },
     { width: 375, height: 667 },
   ]) {
     const page = await browser.newPage({ viewport, ...(viewport.width < 640 ? { isMobile: true, hasTouch: true } : {}) });
+    const settled = async () => {
+      await page.evaluate(() => window.shading.ready());
+      await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+      await expect(page.locator('.lil-gui.lil-root')).not.toHaveClass(/lil-transition/);
+    };
+    const checkStep = async (label: string) => {
+      problems.push(...layoutProblems(await layoutFacts(page), label));
+      const contrast = await lessonContrast(page);
+      expect(contrast.lowest, `${label}: contrast of "${contrast.text}"`).toBeGreaterThanOrEqual(4.5);
+      expect(contrast.textSize, label).toBeGreaterThanOrEqual(viewport.width === 1920 ? 24 : 16);
+    };
+    const panelTitle = page.locator('.lil-gui.lil-root > .lil-title');
     await openApp(page, 'lesson=method');
     const steps = Number((await page.locator('.lesson__counter').textContent())!.split('/')[1]);
     for (let step = 1; step <= steps; step++) {
       if (step > 1) await page.keyboard.press('PageDown');
       await expect(page.locator('.lesson')).toHaveAttribute('data-step', String(step));
-      await page.evaluate(() => window.shading.ready());
-      await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
-      await expect(page.locator('.lil-gui.lil-root')).not.toHaveClass(/lil-transition/);
+      await settled();
       const label = `${viewport.width}x${viewport.height} step ${step}`;
-      problems.push(...layoutProblems(await layoutFacts(page), label));
-      const contrast = await lessonContrast(page);
-      expect(contrast.lowest, `${label}: contrast of "${contrast.text}"`).toBeGreaterThanOrEqual(4.5);
-      expect(contrast.textSize, label).toBeGreaterThanOrEqual(viewport.width === 1920 ? 24 : 16);
+      await checkStep(label);
       // the panel only where the step shows controls
       const controls = await page.evaluate(() => document.getElementById('app')!.classList.contains('lesson-controls'));
       await expect(page.locator('.lil-gui.lil-root'), label).toBeVisible({ visible: controls });
+      if (controls && viewport.width < 640) {
+        // the student opens the folded panel: the card folds to its bar below it, and comes back when the panel folds
+        await panelTitle.click();
+        await settled();
+        await expect(panelTitle).toHaveAttribute('aria-expanded', 'true');
+        problems.push(...layoutProblems(await layoutFacts(page), `${label} panel open`));
+        await expect(page.getByRole('button', { name: /Next/ }), `${label} panel open`).toBeVisible({ visible: step < steps });
+        await expect(page.locator('.lesson__text')).toBeHidden();
+        await panelTitle.click();
+        await settled();
+        await expect(page.locator('.lesson__text')).toBeVisible();
+      }
     }
+    // a step with a figure (the curvature lesson's measured plot): loaded, inside the card, and the layout holds
+    await page.evaluate(() => window.shading.set({ lesson: 'curvature', lessonStep: 5 }));
+    await expect(page.locator('.lesson__figure img')).toBeVisible();
+    await settled();
+    const label = `${viewport.width}x${viewport.height} curvature step 5 (figure)`;
+    await checkStep(label);
+    const figure = await page.evaluate(() => {
+      const card = document.querySelector('.lesson')!.getBoundingClientRect();
+      const image = document.querySelector<HTMLImageElement>('.lesson__figure img')!;
+      const box = image.getBoundingClientRect();
+      return { naturalWidth: image.naturalWidth, width: box.width, left: box.left - card.left, right: card.right - box.right };
+    });
+    expect(figure.naturalWidth, label).toBeGreaterThan(0);
+    expect(figure.left, `${label}: the figure inside the card`).toBeGreaterThanOrEqual(0);
+    expect(figure.right, `${label}: the figure inside the card`).toBeGreaterThanOrEqual(0);
+    // large enough to read: most of a phone's card, and on the projector near the figure's own 600 px
+    expect(figure.width, label).toBeGreaterThan(viewport.width < 640 ? 300 : 500);
     await page.close();
   }
   expect(problems).toEqual([]);
