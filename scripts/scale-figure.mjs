@@ -172,6 +172,7 @@ try {
     ['the default sigma', ''],
   ]) {
     const cells = [];
+    let floorLabel = '';
     for (const t of tessellations) {
       const shown = await linkPicture(`model=wave&tessellation=${t}&mode=enhanced-blinn-phong${extra}`);
       // E of the same state (the sigma the link was converted to, its floor), by the report's code
@@ -179,12 +180,12 @@ try {
         ([p]) => window.curvatureReport.strength(p, 400, 300),
         [{ model: 'wave', tessellation: t, sigma: shown.settings.sigma, detailSigma: shown.settings.detailSigma }],
       );
-      const floor = shown.settings.detailSigma > 0 ? `, floor ${shown.settings.detailSigma} %` : '';
-      const label = `${shown.info.triangleCount} triangles, ${sigmaLabel(shown.settings, shown.info)}${floor}, E ${e.toFixed(4)}`;
+      const label = `${shown.info.triangleCount} triangles, ${sigmaLabel(shown.settings, shown.info)}, E ${e.toFixed(4)}`;
+      if (shown.settings.detailSigma > 0) floorLabel = ` (detail floor ${shown.settings.detailSigma} %)`;
       console.log(`wave ${t}${extra}: ${label}`);
       cells.push({ png: shown.png, label });
     }
-    rows.push({ label, cells });
+    rows.push({ label: label + floorLabel, cells });
   }
   const wave = resolve(root, 'docs/scale/wave-tessellations.png');
   writeFileSync(

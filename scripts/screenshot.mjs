@@ -13,5 +13,8 @@ page.on('pageerror', (e) => console.log(`[pageerror] ${e.message}`));
 await page.goto(url);
 await page.waitForFunction(() => window.shading !== undefined, null, { timeout: 60000 });
 await page.evaluate(() => window.shading.ready());
+// the panel loads after the first frame: wait for it, so every shot shows the same page
+await page.waitForSelector('.lil-gui', { timeout: 20000 }).catch(() => console.log('no panel within 20 s'));
+await page.evaluate(() => window.shading.ready());
 await page.screenshot({ path: out });
 await browser.close();
