@@ -8,6 +8,7 @@ import { isPeerMethod, modeInfo, scalesReflectance, styleOf } from '../settings/
 import { sideSettings } from '../settings/compareSides.ts';
 import { STYLE_TEXTS } from '../modes/texts.ts';
 import type { StyleProbe } from '../modes/styleTexts.ts';
+import { smoothingOf } from '../settings/smoothing.ts';
 
 export interface ProbeLine {
   label: string;
@@ -35,8 +36,8 @@ export function probeLines(reading: ProbeReading, appSettings: Settings): ProbeL
     {
       // with a detail floor the buffer holds n − (n_σ0 − n_s), so that n − it is the band
       label:
-        settings.detailSigma > 0
-          ? `n − (n_σ0 − n_s) (σ = ${number(settings.sigma)} %, σ0 = ${number(settings.detailSigma)} %)`
+        smoothingOf(settings).detailSigma > 0
+          ? `n − (n_σ0 − n_s) (σ = ${number(settings.sigma)} %, σ0 = ${number(smoothingOf(settings).detailSigma)} %)`
           : `n_s (σ = ${number(settings.sigma)} % of radius)`,
       value: vector(reading.smoothedNormal),
     },

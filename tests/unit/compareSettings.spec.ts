@@ -78,13 +78,19 @@ test('the probe readout names each quantity with the live parameters of the prob
   const settings = applyPatch({ ...DEFAULT_SETTINGS }, { compare: 'split', left: { sigma: 5, lambdaSharp: 0.5 } } as Partial<Settings>);
   const right = probeLines(READING, settings);
   expect(right.find((l) => l.label.startsWith('n′ ='))!.label).toBe('n′ = normalize(n + 2 (n − n_s))');
-  expect(right.find((l) => l.label.startsWith('n_s'))!.label).toBe(`n_s (σ = ${DEFAULT_SETTINGS.sigma} % of radius)`);
+  // the default detail floor: the buffer holds n − (n_σ0 − n_s)
+  expect(right[2].label).toBe(`n − (n_σ0 − n_s) (σ = ${DEFAULT_SETTINGS.sigma} %, σ0 = ${DEFAULT_SETTINGS.detailSigma} %)`);
   expect(right.find((l) => l.label.startsWith('G('))!.value).toBe('0.59');
   expect(right.find((l) => l.label === 'this mode uses')!.value).toBe('n′ and G');
 
   const left = probeLines({ ...READING, side: 'left', mode: 'blinn-phong' }, settings);
   expect(left.find((l) => l.label === 'mode')!.value).toBe('Blinn-Phong (left side)');
-  expect(left.find((l) => l.label.startsWith('n_s'))!.label).toBe('n_s (σ = 5 % of radius)');
+  expect(left[2].label).toBe(`n − (n_σ0 − n_s) (σ = 5 %, σ0 = ${DEFAULT_SETTINGS.detailSigma} %)`);
+  // without a floor it is n_s itself; a floor above sigma is taken as sigma (an empty band)
+  const unfloored = applyPatch({ ...DEFAULT_SETTINGS }, { compare: 'split', left: { sigma: 1, detailSigma: 0 } } as Partial<Settings>);
+  expect(probeLines({ ...READING, side: 'left' }, unfloored)[2].label).toBe('n_s (σ = 1 % of radius)');
+  const above = applyPatch({ ...DEFAULT_SETTINGS }, { compare: 'split', left: { sigma: 1 } } as Partial<Settings>);
+  expect(probeLines({ ...READING, side: 'left' }, above)[2].label).toBe('n − (n_σ0 − n_s) (σ = 1 %, σ0 = 1 %)');
   expect(left.find((l) => l.label.startsWith('n′ ='))!.label).toBe('n′ = normalize(n + 0.5 (n − n_s))');
   expect(left.find((l) => l.label === 'this mode uses')!.value).toMatch(/^n and δ\(n\)/);
 });
