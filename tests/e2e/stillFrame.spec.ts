@@ -187,7 +187,8 @@ test('on bumpy with the shape-operator estimator, the still frame has no 2x2 blo
   page,
 }) => {
   // the dFdx shape-operator estimator: its curvature is constant over each 2x2 quad of pixels
-  await openApp(page, 'model=bumpy&mode=enhanced-blinn-phong&curvatureMethod=shape-operator');
+  // without the detail floor, whose band leaves less fine detail for the quads to show
+  await openApp(page, 'model=bumpy&mode=enhanced-blinn-phong&curvatureMethod=shape-operator&detailSigma=0');
   await waitForStillFrame(page);
   const { moving, still } = await movingAndStill(page);
   saveCrops('bumpy-feature-lines-1x-vs-still', moving, still, 300, 200, 130, 130);
