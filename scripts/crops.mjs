@@ -6,13 +6,12 @@
 // differ most. Writes docs/crops/<model>.png (old on the left, new on the right).
 // Without --base-url it builds the app and serves it with vite preview on a free port.
 import { chromium } from '@playwright/test';
-import { spawn, execFileSync } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { PNG } from 'pngjs';
 import { chromiumPath, swiftShaderArgs } from './chromium.mjs';
+import { servedBuild } from './servedBuild.mjs';
 import { installSettledEvaluate } from './settledEvaluate.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
@@ -22,32 +21,9 @@ const OLD_DEFAULT = 'shape-operator';
 const [CROP_W, CROP_H, ZOOM, GAP] = [160, 120, 3, 8];
 const BACKGROUND = [0x42, 0x75, 0xfa]; // the default background
 
-let preview = null;
-if (!baseUrl) {
-  const buildDir = resolve(root, 'node_modules/.cache/crops-dist');
-  execFileSync(resolve(root, 'node_modules/.bin/vite'), ['build', '--outDir', buildDir, '--emptyOutDir', '--logLevel', 'warn'], {
-    cwd: root,
-    stdio: 'inherit',
-  });
-  const port = await new Promise((done) => {
-    const server = createServer().listen(0, '127.0.0.1', () => {
-      const { port: free } = server.address();
-      server.close(() => done(free));
-    });
-  });
-  preview = spawn(
-    resolve(root, 'node_modules/.bin/vite'),
-    ['preview', '--outDir', buildDir, '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'],
-    { cwd: root, stdio: 'ignore' },
-  );
-  baseUrl = `http://127.0.0.1:${port}/`;
-  for (let k = 0; k < 100; k++) {
-    try {
-      if ((await fetch(baseUrl)).ok) break;
-    } catch {}
-    await new Promise((r) => setTimeout(r, 100));
-  }
-}
+const served = await servedBuild(root, 'crops', baseUrl);
+baseUrl = served.baseUrl;
+const { preview } = served;
 
 const browser = await chromium.launch({ executablePath: chromiumPath, args: swiftShaderArgs });
 

@@ -10,13 +10,12 @@
 // The labels give each wave picture's E (mean |L_enhanced - L_plain|, the report's measure at 400x300).
 // Without --base-url it builds the app and serves it with vite preview on a free port.
 import { chromium } from '@playwright/test';
-import { spawn, execFileSync } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { PNG } from 'pngjs';
 import { chromiumPath, swiftShaderArgs } from './chromium.mjs';
+import { servedBuild } from './servedBuild.mjs';
 import { installSettledEvaluate } from './settledEvaluate.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
@@ -28,32 +27,9 @@ const NOISE = { surface: 'wave', tessellation: 160_000, amplitudePercent: 0.1, s
 // the detail floors shown where the default has none (per cent of the radius)
 const FLOORS = [0.5, 1];
 
-let preview = null;
-if (!baseUrl) {
-  const buildDir = resolve(root, 'node_modules/.cache/scale-figure-dist');
-  execFileSync(resolve(root, 'node_modules/.bin/vite'), ['build', '--outDir', buildDir, '--emptyOutDir', '--logLevel', 'warn'], {
-    cwd: root,
-    stdio: 'inherit',
-  });
-  const port = await new Promise((done) => {
-    const server = createServer().listen(0, '127.0.0.1', () => {
-      const { port: free } = server.address();
-      server.close(() => done(free));
-    });
-  });
-  preview = spawn(
-    resolve(root, 'node_modules/.bin/vite'),
-    ['preview', '--outDir', buildDir, '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'],
-    { cwd: root, stdio: 'ignore' },
-  );
-  baseUrl = `http://127.0.0.1:${port}/`;
-  for (let k = 0; k < 100; k++) {
-    try {
-      if ((await fetch(baseUrl)).ok) break;
-    } catch {}
-    await new Promise((r) => setTimeout(r, 100));
-  }
-}
+const served = await servedBuild(root, 'scale-figure', baseUrl);
+baseUrl = served.baseUrl;
+const { preview } = served;
 
 const browser = await chromium.launch({ executablePath: chromiumPath, args: swiftShaderArgs });
 await installSettledEvaluate(browser);
