@@ -93,6 +93,13 @@ function faceMeanCurvatureGradients(positions: Float32Array, indices: Uint32Arra
 }
 
 /**
+ * A normal field, or a linear combination of fields (sum of weight x normals): the curvature
+ * is linear in the field, so a combination costs no array of its own (issue 24: K(n_s) of
+ * the band form, m - n + n_d, on a 1M-vertex mesh).
+ */
+export type NormalField = Float32Array | readonly { normals: Float32Array; weight: number }[];
+
+/**
  * The mean curvature per vertex of several normal fields on one mesh (the shading normals n
  * and the smoothed normals n_s, say), in one pass over the faces: each face's frame, area
  * and least-squares system are computed once and serve every field.
@@ -109,8 +116,9 @@ function faceMeanCurvatureGradients(positions: Float32Array, indices: Uint32Arra
  * Per face, (e + g) is linear in the three vertex normals, with coefficients from the
  * face's geometry alone (faceMeanCurvatureGradients): that is all a field costs per face.
  */
-export function computeMeanCurvatures(mesh: IndexedMesh, normalFields: Float32Array[]): Float32Array[] {
-  for (const field of normalFields) checkNormalField(mesh, field, 'computeMeanCurvatures');
+export function computeMeanCurvatures(mesh: IndexedMesh, normalFields: readonly NormalField[]): Float32Array[] {
+  const terms = normalFields.map((field) => (Array.isArray(field) ? field : [{ normals: field as Float32Array, weight: 1 }]));
+  for (const field of terms) for (const { normals } of field) checkNormalField(mesh, normals, 'computeMeanCurvatures');
   const { positions, indices } = mesh;
   const vertexCount = positions.length / 3;
   const fieldCount = normalFields.length;
@@ -130,25 +138,32 @@ export function computeMeanCurvatures(mesh: IndexedMesh, normalFields: Float32Ar
     weight[i1] += cornerWeight;
     weight[i2] += cornerWeight;
     for (let field = 0; field < fieldCount; field++) {
-      const n = normalFields[field];
-      const h =
-        n[a] * g[0] +
-        n[a + 1] * g[1] +
-        n[a + 2] * g[2] +
-        (n[b] * g[3] + n[b + 1] * g[4] + n[b + 2] * g[5]) +
-        (n[c] * g[6] + n[c + 1] * g[7] + n[c + 2] * g[8]);
+      let h = 0;
+      const fieldTerms = terms[field];
+      for (let term = 0; term < fieldTerms.length; term++) {
+        const { normals: n, weight } = fieldTerms[term];
+        h +=
+          weight *
+          (n[a] * g[0] +
+            n[a + 1] * g[1] +
+            n[a + 2] * g[2] +
+            (n[b] * g[3] + n[b + 1] * g[4] + n[b + 2] * g[5]) +
+            (n[c] * g[6] + n[c + 1] * g[7] + n[c + 2] * g[8]));
+      }
       const sum = sums[field];
       sum[i0] += h;
       sum[i1] += h;
       sum[i2] += h;
     }
   }
+  // each sum is freed as its mean is made: one float32 field at a time beside them
   const means = sums.map((sum) => {
     const mean = new Float32Array(vertexCount);
     for (let i = 0; i < vertexCount; i++) if (weight[i] > 0) mean[i] = sum[i] / weight[i];
+    releaseBuffers(sum);
     return mean;
   });
-  releaseBuffers(weight, ...sums);
+  releaseBuffers(weight);
   return means;
 }
 

@@ -177,7 +177,7 @@ export function prepareMesh(
     oneRingNormals,
     shadingNormals: kept ? kept.shadingNormals : shadingNormals,
     onProgress: (fraction) => onProgress?.(SMOOTHING_START * (1 - fraction) + SMOOTHING_END * fraction, 'smoothed normals'),
-    ...(keepSmoothingInputs ? {} : { consumeOneRingNormals: { fallbackNormals: shadingNormals } }),
+    ...(keepSmoothingInputs ? {} : { consumeOneRingNormals: { fallbackNormals: shadingNormals }, operatorNotKept: true }),
     onDetailNormals: (normals) => (detailNormals = normals),
   });
   // its indices are the mesh's
@@ -271,13 +271,25 @@ const detailNormalsKept = new WeakMap<PreparedMesh, { detailSigma: number; norma
 /** n_d = normalize(G_sigma0 * n) for a detail floor (per cent of the model radius), kept or made. */
 export function detailNormalsOf(prepared: PreparedMesh, detailSigma: number): Float32Array {
   const kept = detailNormalsKept.get(prepared);
-  if (kept?.once) detailNormalsKept.delete(prepared);
+  if (kept?.once) {
+    detailNormalsKept.delete(prepared);
+    handedOnce.add(kept.normals);
+  }
   if (kept && kept.detailSigma === detailSigma) return kept.normals;
   const { operator, shadingNormals } = smoothingInputs(prepared);
   const normals = computeDetailNormals(shadingNormals, operator, (detailSigma / 100) * prepared.radius);
   keepDetailNormals(prepared, detailSigma, normals);
   return normals;
 }
+
+/** Frees the fields among `fields` that are n_d arrays this mesh no longer keeps (a big mesh's, handed over once). */
+export function releaseUnkeptDetailNormals(prepared: PreparedMesh, fields: readonly Float32Array[]): void {
+  const kept = detailNormalsKept.get(prepared)?.normals;
+  for (const field of fields) if (field !== kept && handedOnce.has(field)) releaseBuffers(field);
+}
+
+// n_d arrays that were kept once: nothing holds them after their one read
+const handedOnce = new WeakSet<Float32Array>();
 
 function keepDetailNormals(prepared: PreparedMesh, detailSigma: number, normals: Float32Array): void {
   detailNormalsKept.set(prepared, { detailSigma, normals, once: !smoothingCache.has(prepared.indices) });

@@ -8,13 +8,29 @@
  * field, so K(n_s) is K of m - n + n_d, up to m's normalisation.
  */
 
-/** n_s recovered from the band form m: m - n + n_d per component (not normalised: K is linear). */
-export function smoothedNormalsOfBand(bandSmoothed: Float32Array, shadingNormals: Float32Array, detailNormals: Float32Array): Float32Array {
+/**
+ * n_s recovered from the band form m: m - n + n_d per component (not normalised: K is
+ * linear), as a combination the curvature reads term by term, with no array of its own.
+ */
+export function smoothedNormalsOfBand(
+  bandSmoothed: Float32Array,
+  shadingNormals: Float32Array,
+  detailNormals: Float32Array,
+): { normals: Float32Array; weight: number }[] {
   if (bandSmoothed.length !== shadingNormals.length || detailNormals.length !== shadingNormals.length)
     throw new RangeError('smoothedNormalsOfBand: the normals belong to different meshes');
-  const smoothed = new Float32Array(bandSmoothed.length);
-  for (let i = 0; i < smoothed.length; i++) smoothed[i] = bandSmoothed[i] - shadingNormals[i] + detailNormals[i];
-  return smoothed;
+  return [
+    { normals: bandSmoothed, weight: 1 },
+    { normals: shadingNormals, weight: -1 },
+    { normals: detailNormals, weight: 1 },
+  ];
+}
+
+/** A combination's field as one array (sum of weight x normals). */
+export function combinedField(terms: readonly { normals: Float32Array; weight: number }[]): Float32Array {
+  const field = new Float32Array(terms[0].normals.length);
+  for (const { normals, weight } of terms) for (let i = 0; i < field.length; i++) field[i] += weight * normals[i];
+  return field;
 }
 
 /** Per vertex K(n_b), K(n_s), interleaved. */

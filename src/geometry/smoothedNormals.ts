@@ -18,7 +18,7 @@
 import type { IndexedMesh } from './IndexedMesh.ts';
 import { buildVertexAdjacency, type VertexAdjacency } from './vertexAdjacency.ts';
 import { computeOneRingNormals, computeShadingNormals } from './vertexNormals.ts';
-import { applySurfaceGaussian, surfaceGaussianOperator, type SurfaceGaussianOperator } from './surfaceGaussian.ts';
+import { applySurfaceGaussian, releaseCoarseLevel, surfaceGaussianOperator, type SurfaceGaussianOperator } from './surfaceGaussian.ts';
 import { releaseBuffers } from './releaseBuffers.ts';
 
 /** The two Gaussian widths of the enhancement, in model units (lengths). */
@@ -48,6 +48,8 @@ export interface SmoothedNormalOptions {
    * cancels then falls back to its normal in `fallbackNormals` instead of its one-ring normal.
    */
   consumeOneRingNormals?: { fallbackNormals: Float32Array };
+  /** The operator is not kept: its coarse grid is freed before the detail floor runs (10 MB on 1M vertices). */
+  operatorNotKept?: boolean;
 }
 
 export function computeSmoothedNormals(mesh: IndexedMesh, widths: SmoothingWidths, options: SmoothedNormalOptions = {}): Float32Array {
@@ -73,6 +75,7 @@ export function computeSmoothedNormals(mesh: IndexedMesh, widths: SmoothingWidth
   );
   normaliseOrFallBack(smoothed, consumed ? consumed.fallbackNormals : oneRingNormals);
   if (!detail) return smoothed;
+  if (options.operatorNotKept) releaseCoarseLevel(operator);
 
   const shadingNormals = options.shadingNormals ?? computeShadingNormals(mesh);
   if (options.detailNormals) {

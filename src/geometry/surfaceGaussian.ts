@@ -177,6 +177,11 @@ export function releaseSurfaceGaussianOperator(operator: SurfaceGaussianOperator
   twoLevelPath?.releaseCoarse(operator);
 }
 
+/** Frees the operator's coarse grid alone (kept otherwise for the next sigma of its octave). */
+export function releaseCoarseLevel(operator: SurfaceGaussianOperator): void {
+  twoLevelPath?.releaseCoarse(operator);
+}
+
 /** The number of Y products a Gaussian of width sigma (model units) takes on this operator. */
 export function surfaceGaussianDegree(operator: SurfaceGaussianOperator, sigma: number): number {
   return heatKernelCoefficients(heatKernelBeta(operator, sigma)).length - 1;
@@ -190,8 +195,8 @@ function heatKernelBeta(operator: SurfaceGaussianOperator, sigma: number): numbe
 /**
  * exp(-(sigma² / 2) M) applied to `values` (xyz per vertex; linear: the caller normalises).
  * Returns a new array and leaves the input alone, unless `consumeInput`: the input is then
- * one of the three working arrays (one fewer: 12 MB on 1M vertices). sigma = 0 returns the
- * values (a copy unless consumed). Calls onProgress(done / total) after each product.
+ * freed as the result is made (the series reads it to the end: Clenshaw's recurrence, two
+ * working arrays beside it). sigma = 0 returns the values (a copy unless consumed). Calls onProgress(done / total) after each product.
  * A wide sigma on a big mesh (twoLevelCell) is smoothed on a coarse grid instead
  * (twoLevelGaussian.ts, once loaded), kept on the operator for the next sigma of its octave.
  */
@@ -215,37 +220,55 @@ export function applySurfaceGaussian(
     return kept;
   }
 
-  // T_0 = x, T_1 = Y x, T_{k+1} = 2 Y T_k - T_{k-1} (written over T_{k-1}); sum += c_k T_k
-  let previous: Float32Array = consumeInput ? values : values.slice();
-  let current: Float32Array = new Float32Array(values.length);
-  const sum = new Float32Array(values.length);
-  chebyshevStep(previous, current, operator, 1, 0, sum, coefficients[0] / 2);
-  onProgress?.(1 / degree);
-  for (let k = 1; k < degree; k++) {
-    chebyshevStep(current, previous, operator, 2, -1, sum, coefficients[k]);
-    const newest = previous;
-    previous = current;
-    current = newest;
-    onProgress?.((k + 1) / degree);
-  }
-  const last = coefficients[degree];
-  for (let i = 0; i < sum.length; i++) sum[i] += last * current[i];
-  releaseBuffers(previous, current);
+  const sum = clenshawSeries(values, operator, coefficients, onProgress);
+  if (consumeInput) releaseBuffers(values);
   return sum;
+}
+
+/**
+ * The series by Clenshaw's recurrence: it reads x in every step instead of copying it, so an
+ * input that must stay costs two working arrays, where the forward recurrence
+ * T_{k+1} = 2 Y T_k - T_{k-1} took three (12 MB fewer on 1M vertices, at the detail floor,
+ * which runs beside n and n_s):
+ *   b_d = c_d x,  b_k = c_k x + 2 Y b_{k+1} - b_{k+2},  f = (c_0 / 2) x + Y b_1 - b_2.
+ * The same number of products; stable for a Chebyshev series as the forward one is.
+ */
+function clenshawSeries(
+  values: Float32Array,
+  operator: SurfaceGaussianOperator,
+  coefficients: Float64Array,
+  onProgress?: (fraction: number) => void,
+): Float32Array {
+  const degree = coefficients.length - 1;
+  let above = new Float32Array(values.length); // b_{k+1}
+  let twoAbove = new Float32Array(values.length); // b_{k+2}, overwritten with b_k
+  const top = coefficients[degree];
+  for (let i = 0; i < values.length; i++) above[i] = top * values[i];
+  for (let k = degree - 1; k >= 1; k--) {
+    chebyshevStep(above, twoAbove, operator, 2, -1, values, coefficients[k]);
+    const newest = twoAbove;
+    twoAbove = above;
+    above = newest;
+    onProgress?.((degree - k) / degree);
+  }
+  chebyshevStep(above, twoAbove, operator, 1, -1, values, coefficients[0] / 2);
+  onProgress?.(1);
+  releaseBuffers(above);
+  return twoAbove;
 }
 
 /** M v, the operator the Gaussian is the heat kernel of: h_i (v_i - mean of v over i's ring), in 1 / length². */
 export function applySurfaceLaplacian(values: Float32Array, operator: SurfaceGaussianOperator): Float32Array {
   const product = new Float32Array(values.length);
-  chebyshevStep(values, product, operator, 1, 0, new Float32Array(values.length), 0); // Y v
+  chebyshevStep(values, product, operator, 1, 0, null, 0); // Y v
   const half = operator.spectralBound / 2 / operator.lengthUnit ** 2;
   for (let i = 0; i < product.length; i++) product[i] = half * (product[i] + values[i]);
   return product;
 }
 
 /**
- * target <- scale Y source + keep target, and sum += sumWeight source (source is T_k, and
- * sum takes its term in the same pass). Unrolled: this is the hot loop of the smoothing.
+ * target <- scale Y source + keep target (+ addendWeight addend: Clenshaw's c_k x, in the
+ * same pass). Unrolled: this is the hot loop of the smoothing.
  * The neighbour sums are gathered by walking the triangles (each corner links to the next
  * corner), then corrected by the adjacency's added and repeated links.
  */
@@ -255,23 +278,25 @@ function chebyshevStep(
   operator: SurfaceGaussianOperator,
   scale: number,
   keep: number,
-  sum: Float32Array,
-  sumWeight: number,
+  addend: Float32Array | null,
+  addendWeight: number,
 ): void {
   const { adjacency, neighbourWeight } = operator;
   const { indices, degree, added, repeated } = adjacency;
-  for (let v = 0, o = 0; v < degree.length; v++, o += 3) {
-    const diagonal = scale * (neighbourWeight[v] * degree[v] - 1);
-    const x = source[o],
-      y = source[o + 1],
-      z = source[o + 2];
-    target[o] = diagonal * x + keep * target[o];
-    target[o + 1] = diagonal * y + keep * target[o + 1];
-    target[o + 2] = diagonal * z + keep * target[o + 2];
-    sum[o] += sumWeight * x;
-    sum[o + 1] += sumWeight * y;
-    sum[o + 2] += sumWeight * z;
-  }
+  if (addend)
+    for (let v = 0, o = 0; v < degree.length; v++, o += 3) {
+      const diagonal = scale * (neighbourWeight[v] * degree[v] - 1);
+      target[o] = diagonal * source[o] + keep * target[o] + addendWeight * addend[o];
+      target[o + 1] = diagonal * source[o + 1] + keep * target[o + 1] + addendWeight * addend[o + 1];
+      target[o + 2] = diagonal * source[o + 2] + keep * target[o + 2] + addendWeight * addend[o + 2];
+    }
+  else
+    for (let v = 0, o = 0; v < degree.length; v++, o += 3) {
+      const diagonal = scale * (neighbourWeight[v] * degree[v] - 1);
+      target[o] = diagonal * source[o] + keep * target[o];
+      target[o + 1] = diagonal * source[o + 1] + keep * target[o + 1];
+      target[o + 2] = diagonal * source[o + 2] + keep * target[o + 2];
+    }
   for (let c = 0; c < indices.length; c += 3) {
     const a = indices[c],
       b = indices[c + 1],

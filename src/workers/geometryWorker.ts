@@ -13,6 +13,7 @@ import {
   prepareMesh,
   recomputeMultiScaleNormals,
   recomputeSmoothedNormals,
+  releaseUnkeptDetailNormals,
   restoreMeshArrays,
   type PreparedMesh,
   type UnsmoothedMesh,
@@ -24,8 +25,10 @@ import {
   computeMeanCurvatures,
   meanCurvatureOperator,
   type MeanCurvatureOperator,
+  type NormalField,
 } from '../geometry/meanCurvature.ts';
-import { curvaturePairs, smoothedNormalsOfBand } from '../geometry/sharpeningCurvatures.ts';
+import { combinedField, curvaturePairs, smoothedNormalsOfBand } from '../geometry/sharpeningCurvatures.ts';
+import { releaseBuffers } from '../geometry/releaseBuffers.ts';
 import type { GeometryRequest, GeometryResponse, MeshReply } from './geometryProtocol.ts';
 
 declare const self: DedicatedWorkerGlobalScope;
@@ -80,12 +83,18 @@ self.onmessage = (event: MessageEvent<GeometryRequest | MeshReply>) => {
 const KEPT_OPERATOR_FACES = 500_000;
 const curvatureOperators = new WeakMap<PreparedMesh, MeanCurvatureOperator>();
 /** The mean curvature of each field: in one pass over the faces when the geometry is not kept. */
-function meanCurvaturesOf(mesh: PreparedMesh, fields: Float32Array[]): Float32Array[] {
+function meanCurvaturesOf(mesh: PreparedMesh, fields: NormalField[]): Float32Array[] {
   if (mesh.triangleCount > KEPT_OPERATOR_FACES) return computeMeanCurvatures(mesh, fields);
   let operator = curvatureOperators.get(mesh);
   if (!operator) curvatureOperators.set(mesh, (operator = meanCurvatureOperator(mesh)));
   const kept = operator;
-  return fields.map((normals) => applyMeanCurvatureOperator(kept, mesh, normals));
+  return fields.map((field) => {
+    if (!Array.isArray(field)) return applyMeanCurvatureOperator(kept, mesh, field as Float32Array);
+    const combined = combinedField(field);
+    const curvature = applyMeanCurvatureOperator(kept, mesh, combined);
+    releaseBuffers(combined);
+    return curvature;
+  });
 }
 
 // The bend of the hard edges, which the split mesh's tensors cannot see; once per mesh.
@@ -116,7 +125,8 @@ async function replyCurvatures(mesh: PreparedMesh, jobs: CurvatureJob[]): Promis
   try {
     const start = performance.now();
     // each job's fields: one, or the two of its pair (all in one pass over the faces)
-    const fields: Float32Array[] = [];
+    const fields: NormalField[] = [];
+    const detailFields: Float32Array[] = [];
     const firstField = jobs.map((job) => {
       const first = fields.length;
       const floor = job.paired?.detailSigma ?? 0;
@@ -125,10 +135,13 @@ async function replyCurvatures(mesh: PreparedMesh, jobs: CurvatureJob[]): Promis
       else {
         const detailNormals = detailNormalsOf(mesh, floor);
         fields.push(detailNormals, smoothedNormalsOfBand(job.normals, mesh.shadingNormals, detailNormals));
+        detailFields.push(detailNormals);
       }
       return first;
     });
     const curvatures = meanCurvaturesOf(mesh, fields);
+    // a big mesh's n_d is read once: freed now, not at a later collection (its peak)
+    releaseUnkeptDetailNormals(mesh, detailFields);
     const creases = await creaseCurvatureOf(mesh);
     for (const curvature of curvatures)
       for (let i = 0; i < curvature.length; i++) curvature[i] = (curvature[i] + (creases ? creases[i] : 0)) * mesh.radius;
@@ -136,6 +149,7 @@ async function replyCurvatures(mesh: PreparedMesh, jobs: CurvatureJob[]): Promis
     jobs.forEach(({ jobId, paired }, k) => {
       const first = firstField[k];
       const curvature = paired ? curvaturePairs(curvatures[first], curvatures[first + 1]) : curvatures[first];
+      if (paired) releaseBuffers(curvatures[first], curvatures[first + 1]);
       reply({ type: 'vertexCurvature', jobId, curvature, milliseconds }, [curvature.buffer]);
     });
   } catch (error) {

@@ -25,7 +25,7 @@ import { readFileSync } from 'node:fs';
 import { parseObj } from '../../src/loaders/parseObj.ts';
 import { createTorus } from '../../src/models/analyticSurfaces.ts';
 import { detailNormalsOf, prepareMesh, recomputeSmoothedNormals } from '../../src/geometry/prepareMesh.ts';
-import { curvaturePairs, smoothedNormalsOfBand } from '../../src/geometry/sharpeningCurvatures.ts';
+import { combinedField, curvaturePairs, smoothedNormalsOfBand } from '../../src/geometry/sharpeningCurvatures.ts';
 import { DEFAULT_SETTINGS } from '../../src/settings/presets.ts';
 import { loadTwoLevelPath, mayTakeTwoLevel } from '../../src/geometry/surfaceGaussian.ts';
 import { weldVertices } from '../../src/geometry/weldVertices.ts';
@@ -93,7 +93,9 @@ const defaultSigmaChange = () => {
   const { sigma, detailSigma } = DEFAULT_SETTINGS;
   const normals = recomputeSmoothedNormals(prepared, { sigma, detailSigma });
   const detail = detailNormalsOf(prepared, detailSigma);
-  const fields = detailSigma > 0 ? [detail, smoothedNormalsOfBand(normals, shadingNormals, detail)] : [shadingNormals, normals];
+  // as the Worker does on a mesh with a kept operator: the combination m - n + n_d as one array
+  const fields =
+    detailSigma > 0 ? [detail, combinedField(smoothedNormalsOfBand(normals, shadingNormals, detail))] : [shadingNormals, normals];
   curvaturePairs(...(fields.map((field) => applyMeanCurvatureOperator(operator, prepared, field)) as [Float32Array, Float32Array]));
   return performance.now() - start;
 };

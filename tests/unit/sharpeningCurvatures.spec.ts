@@ -6,7 +6,7 @@
 import { test, expect } from '@playwright/test';
 import { detailNormalsOf, prepareMesh, type PreparedMesh } from '../../src/geometry/prepareMesh.ts';
 import { computeMeanCurvatures } from '../../src/geometry/meanCurvature.ts';
-import { curvaturePairs, smoothedNormalsOfBand } from '../../src/geometry/sharpeningCurvatures.ts';
+import { combinedField, curvaturePairs, smoothedNormalsOfBand } from '../../src/geometry/sharpeningCurvatures.ts';
 import { TEST_SURFACES } from '../../src/models/curvatureTestSurfaces.ts';
 import { displaceAlongNormals } from '../../src/models/surfaceNoise.ts';
 import { modelRadius } from '../../src/geometry/meshMetrics.ts';
@@ -26,9 +26,23 @@ function sharpenedCurvature(prepared: PreparedMesh, detailSigma: number): Float3
 const rms = (a: Float32Array, b?: Float32Array) =>
   Math.sqrt(a.reduce((sum, value, i) => sum + (value - (b ? b[i] : 0)) ** 2, 0) / a.length);
 
+test('the curvature of the band combination, read term by term, equals that of the combined array', () => {
+  const wave = TEST_SURFACES.wave.build(10_000);
+  const prepared = prepareMesh(wave.positions, wave.indices, { sigma: SIGMA, detailSigma: 1 });
+  const detail = detailNormalsOf(prepared, 1);
+  const band = smoothedNormalsOfBand(prepared.smoothedNormals, prepared.shadingNormals, detail);
+  const [termwise, combined] = computeMeanCurvatures(prepared, [band, combinedField(band)]);
+  const scale = Math.max(...termwise.map(Math.abs));
+  expect(scale).toBeGreaterThan(0);
+  // equal to float32 rounding of the combined array (its terms are read in double here)
+  expect(Math.max(...termwise.map((h, i) => Math.abs(h - combined[i])))).toBeLessThan(1e-5 * scale);
+});
+
 test('the pair interleaves per vertex; n_s comes back from its band form m as m - n + n_d', () => {
   expect([...curvaturePairs(Float32Array.of(1, 2, 3), Float32Array.of(4, 5, 6))]).toEqual([1, 4, 2, 5, 3, 6]);
-  expect([...smoothedNormalsOfBand(Float32Array.of(1, 0, 0), Float32Array.of(0, 1, 0), Float32Array.of(0, 0, 1))]).toEqual([1, -1, 1]);
+  expect([...combinedField(smoothedNormalsOfBand(Float32Array.of(1, 0, 0), Float32Array.of(0, 1, 0), Float32Array.of(0, 0, 1)))]).toEqual([
+    1, -1, 1,
+  ]);
   expect(() => curvaturePairs(Float32Array.of(1), Float32Array.of(1, 2))).toThrow(/different meshes/);
   expect(() => smoothedNormalsOfBand(Float32Array.of(1), Float32Array.of(1, 2, 3), Float32Array.of(1, 2, 3))).toThrow(/different meshes/);
 });
