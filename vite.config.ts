@@ -5,6 +5,7 @@ import { threeAnimationTreeShaking } from './scripts/vite/threeAnimationTreeShak
 import { threeWithoutXR } from './scripts/vite/threeWithoutXR.ts';
 import { siteUrl } from './scripts/vite/siteUrl.ts';
 import { serviceWorker } from './scripts/vite/serviceWorker.ts';
+import { modeIndex } from './scripts/vite/modeIndex.ts';
 
 // Every top-level .html file is a page of the app (index.html, report.html, ...).
 const pages = Object.fromEntries(
@@ -64,7 +65,7 @@ function compactGlsl(): Plugin {
 
 export default defineConfig({
   base: './',
-  plugins: [otherPagesBuild(), compactGlsl(), threeAnimationTreeShaking(), threeWithoutXR(), siteUrl(), serviceWorker()],
+  plugins: [modeIndex(), otherPagesBuild(), compactGlsl(), threeAnimationTreeShaking(), threeWithoutXR(), siteUrl(), serviceWorker()],
   build: {
     target: 'es2022',
     // every browser with WebGL2 and module Workers preloads modules itself

@@ -1,7 +1,8 @@
 /**
- * The shading styles, one folder each, in the seed's order, then the peer methods users
- * compare the paper with (docs/methods-compared.md). Adding a style is a folder and its line
- * here (and one in texts.ts for its texts): docs/adding-a-mode.md.
+ * The style folders' declarations (mode.ts), which the first frame needs; their texts are texts.ts's.
+ * Written by scripts/modeIndex.mjs from src/modes/folders.txt (the style folders, one a line,
+ * in the modes' order): do not edit; a new style is its folder and its line there
+ * (docs/adding-a-mode.md).
  */
 import { LAMBERT } from './lambert/mode.ts';
 import { BLINN_PHONG } from './blinn-phong/mode.ts';

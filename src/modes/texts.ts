@@ -1,7 +1,10 @@
 /**
- * The style folders' texts (texts.ts: source, tooltips, when each parameter acts), one line
- * per folder, in index.ts's order. Apart from index.ts because the viewer's first download
- * carries no texts: only the panel and the docs import this (issue 14).
+ * The style folders' texts (texts.ts: source, tooltips, when each parameter acts), apart from
+ * index.ts because the viewer's first download carries no texts: only the panel and the docs
+ * import this (issue 14).
+ * Written by scripts/modeIndex.mjs from src/modes/folders.txt (the style folders, one a line,
+ * in the modes' order): do not edit; a new style is its folder and its line there
+ * (docs/adding-a-mode.md).
  */
 import { LAMBERT_TEXTS } from './lambert/texts.ts';
 import { BLINN_PHONG_TEXTS } from './blinn-phong/texts.ts';
