@@ -125,22 +125,19 @@ test("a style's ids and parameter keys are named only in its folder, its chunks 
   expect(problems).toEqual([]);
 });
 
+const styleNamed = (id: string) => STYLES.find((style) => style.style === id)!;
+const seenIn = (id: string) => (text: string) =>
+  namesOf(styleNamed(id))
+    .patterns.filter(([, pattern]) => pattern.test(text))
+    .map(([name]) => name);
+
 test('the scan sees a name outside its folder (it can fail)', () => {
-  const matcap = STYLES.find((style) => style.style === 'matcap')!;
-  const seen = (text: string) =>
-    namesOf(matcap)
-      .patterns.filter(([, pattern]) => pattern.test(text))
-      .map(([name]) => name);
+  const seen = seenIn('matcap');
   expect(seen("mode: 'matcap'")).toEqual(['matcap']);
   expect(seen('#ifdef STYLE_MATCAP\n  shadeMatcap(surface, inputs);')).toEqual(['STYLE_MATCAP', 'shadeMatcap']);
-  expect(namesOf(matcap).keys.some((key) => word(key).test('uniform vec3 matcapRim;'))).toBe(true);
-  const normal = STYLES.find((style) => style.style === 'normal-view')!;
-  const seenNormal = (text: string) =>
-    namesOf(normal)
-      .patterns.filter(([, pattern]) => pattern.test(text))
-      .map(([name]) => name);
-  expect(seenNormal("app.set({ mode: 'normal' })")).toEqual(['normal']);
-  expect(seenNormal("setAttribute('normal', ...)")).toEqual([]);
+  expect(namesOf(styleNamed('matcap')).keys.some((key) => word(key).test('uniform vec3 matcapRim;'))).toBe(true);
+  expect(seenIn('normal-view')("app.set({ mode: 'normal' })")).toEqual(['normal']);
+  expect(seenIn('normal-view')("setAttribute('normal', ...)")).toEqual([]);
   // and the older styles' listed files are found by the same scan
-  expect(filesNaming(STYLES.find((style) => style.style === 'screen-space-cavity')!).has('src/export/figureLayout.ts')).toBe(true);
+  expect(filesNaming(styleNamed('exaggerated-shading')).has('src/app/legacyLink.ts')).toBe(true);
 });
