@@ -14,8 +14,14 @@ uniform vec3 specularColor;
 
 #include "chunks/specularLobe.glsl"
 
+// the blend weight t of n.l, also the pixel probe's delta (chunks/pixelProbe.glsl reads PROBE_DELTA)
+float goochLitness(float cosine) {
+  return 0.5 * (1.0 + cosine);
+}
+#define PROBE_DELTA goochLitness
+
 vec3 goochShading(vec3 normal, vec3 lightDirection, vec3 viewDirection, float expP) {
-  float litness = 0.5 * (1.0 + dot(normal, lightDirection));
+  float litness = goochLitness(dot(normal, lightDirection));
   vec3 coolTone = goochCool + goochA * goochSurface;
   vec3 warmTone = goochWarm + goochB * goochSurface;
   vec3 litTone = goochWarmOnLit ? warmTone : coolTone;

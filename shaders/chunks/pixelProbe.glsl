@@ -1,7 +1,7 @@
 // The pixel probe: the method's quantities at one pixel, four floats per draw, chosen by
 // probeOutput. Its variant always sharpens and scales, so n_s, n', P and G exist for
-// every style; delta is the style's diffuse term (Lambert and Blinn-Phong rho_d, toon the
-// quantised delta_d, Gooch the blend weight t).
+// every style; delta is the style's diffuse term: rho_d = max(n.l, 0), or what the style's
+// chunk defines as PROBE_DELTA(n.l) (toon its quantised delta_d, Gooch its blend weight t).
 //   0: (n, 1)            1: (n_s, k of n)        2: (n', k of n')
 //   3: (delta of n, delta of n', P, G(delta of n', P))
 //   4: (a peer method's c, its factor, 0, 1)
@@ -10,10 +10,8 @@ uniform int probeOutput;
 
 float probeDelta(vec3 normal) {
   float cosine = dot(normal, lightDirection);
-#if defined(STYLE_TOON)
-  return floor(0.5 + toonQ * safePow(max(cosine, 0.0), toonR)) / toonQ;
-#elif defined(STYLE_GOOCH)
-  return 0.5 * (1.0 + cosine);
+#ifdef PROBE_DELTA
+  return PROBE_DELTA(cosine);
 #else
   return max(cosine, 0.0);
 #endif

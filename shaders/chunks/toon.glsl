@@ -15,10 +15,15 @@ uniform vec3 toonColor4;
 
 #include "chunks/specularLobe.glsl"
 
+// delta_d of n.l, also the pixel probe's delta (chunks/pixelProbe.glsl reads PROBE_DELTA)
+float toonDelta(float cosine) {
+  return floor(0.5 + toonQ * safePow(max(cosine, 0.0), toonR)) / toonQ;
+}
+#define PROBE_DELTA toonDelta
+
 vec3 toonShading(vec3 normal, vec3 lightDirection, vec3 viewDirection, float expP) {
-  float rhoD = max(dot(normal, lightDirection), 0.0);
   float deltaA = 1.0;
-  float deltaD = floor(0.5 + toonQ * safePow(rhoD, toonR)) / toonQ;
+  float deltaD = toonDelta(dot(normal, lightDirection));
   float deltaS = blinnSpecular(normal, lightDirection, viewDirection);
   float intensity = toonAmbientWeight * SCALED(deltaA, expP) + toonDiffuseWeight * SCALED(deltaD, expP) + SCALED(deltaS, expP);
   if (intensity > toonBands.x) return toonColor1;
