@@ -4,7 +4,8 @@
 //   STYLE_<STYLE>             the style (src/modes/<style>/): its chunks and colour come in
 //                             through chunks/shadeSurface.glsl (src/render/styleChunks.ts); the
 //                             peer methods' read the buffer of shaders/depthGradient.frag.glsl
-//   STYLE_MASK_VIEW           also here: the unsharp mask n - n_s reads n and n_s
+//   USE_ALL_NORMALS           n and n_s reach this stage besides n': the pixel probe's, and
+//                             a style's that declares readsNormals (the unsharp mask n - n_s)
 //   USE_SHARPENING            unsharp masking (Eq. 6), per vertex: the varying is n'
 //   SMOOTH_NORMAL_LEFT        (vertex stage) the smoothed normal comes from smoothNormalLeft
 //   USE_CURVATURE             screen-space mean curvature
@@ -22,7 +23,7 @@
 layout(location = 0) out highp vec4 fragColor;
 
 in vec3 vViewPosition;
-#if !defined(USE_SHARPENING) || defined(MEASURE_PROBE) || defined(STYLE_MASK_VIEW)
+#if !defined(USE_SHARPENING) || defined(USE_ALL_NORMALS)
 in vec3 vNormal;
 #else
 #define vNormal vec3(0.0)
@@ -32,7 +33,7 @@ in vec3 vSharpenedNormal;
 #else
 #define vSharpenedNormal vec3(0.0)
 #endif
-#if defined(USE_SHARPENING) && (defined(MEASURE_PROBE) || defined(STYLE_MASK_VIEW))
+#if defined(USE_SHARPENING) && defined(USE_ALL_NORMALS)
 in vec3 vSmoothNormal;
 #else
 #define vSmoothNormal vec3(0.0)

@@ -5,7 +5,7 @@
 uniform float modelRadius; // characteristic length L, in view-space units
 
 out vec3 vViewPosition; // view space / L
-#if !defined(USE_SHARPENING) || defined(MEASURE_PROBE) || defined(STYLE_MASK_VIEW)
+#if !defined(USE_SHARPENING) || defined(USE_ALL_NORMALS)
 out vec3 vNormal; // view space
 #endif
 
@@ -52,7 +52,7 @@ in vec3 smoothNormal;
 #define SMOOTHED_NORMAL smoothNormal
 #endif
 out vec3 vSharpenedNormal; // n', view space, unit (or n itself, untouched, for lambda = 0)
-#if defined(MEASURE_PROBE) || defined(STYLE_MASK_VIEW)
+#if defined(USE_ALL_NORMALS)
 out vec3 vSmoothNormal; // view space
 #endif
 #endif
@@ -65,13 +65,13 @@ void main() {
   vec4 viewPosition = modelViewMatrix * vec4(position, 1.0);
   vViewPosition = viewPosition.xyz / modelRadius;
   vec3 viewNormal = normalMatrix * normal;
-#if !defined(USE_SHARPENING) || defined(MEASURE_PROBE) || defined(STYLE_MASK_VIEW)
+#if !defined(USE_SHARPENING) || defined(USE_ALL_NORMALS)
   vNormal = viewNormal;
 #endif
 #ifdef USE_SHARPENING
   vec3 viewSmoothedNormal = normalMatrix * SMOOTHED_NORMAL;
   vSharpenedNormal = vertexSharpenedNormal(viewNormal, viewSmoothedNormal, lambdaSharp);
-#if defined(MEASURE_PROBE) || defined(STYLE_MASK_VIEW)
+#if defined(USE_ALL_NORMALS)
   vSmoothNormal = viewSmoothedNormal;
 #endif
 #endif

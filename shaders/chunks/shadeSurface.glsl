@@ -50,13 +50,14 @@ struct StyleInputs {
 #include "styleChunks"
 
 // n, n_s and n': all that the depth-gradient pass needs. n' arrives interpolated from the
-// vertex stage (vertexSharpenedNormal); n and n_s are only formed for the pixel probe.
+// vertex stage (vertexSharpenedNormal); n and n_s are only formed where USE_ALL_NORMALS asks
+// (the pixel probe, the mask view).
 SurfaceShading surfaceNormals(vec3 interpolatedNormal, vec3 interpolatedSmoothNormal, vec3 interpolatedSharpenedNormal, float facing) {
   SurfaceShading surface;
   // facing applied before normalising, so a vanished normal falls back towards the viewer
 #ifdef USE_SHARPENING
   surface.shadedNormal = safeNormalize(facing * interpolatedSharpenedNormal, vec3(0.0, 0.0, 1.0));
-#if defined(MEASURE_PROBE) || defined(STYLE_MASK_VIEW)
+#if defined(USE_ALL_NORMALS)
   surface.normal = safeNormalize(facing * interpolatedNormal, vec3(0.0, 0.0, 1.0));
   surface.smoothedNormal = safeNormalize(facing * interpolatedSmoothNormal, surface.normal);
 #else

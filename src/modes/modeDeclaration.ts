@@ -40,6 +40,8 @@ export interface StyleDeclaration {
   readonly peer?: true;
   /** Reads the screen-space pre-pass of the view normal (its #define): its picture depends on the pixel size. */
   readonly normalBuffer?: string;
+  /** Reads n and n_s as well as n' (the unsharp mask n − n_s): the stages pass all three (USE_ALL_NORMALS), as for the pixel probe. */
+  readonly readsNormals?: true;
   /** Reads per-vertex normals at several scales (exaggeratedScales of them). */
   readonly scaleNormals?: true;
   /** Its own parameters: they act where this style is shown. */

@@ -104,6 +104,7 @@ export function shaderVariant(settings: VariantSettings, measurement?: Measureme
   if (measurement === 'curvature') names.push('MEASURE_CURVATURE');
   if (measurement === 'position') names.push('MEASURE_POSITION');
   if (probe) names.push('MEASURE_PROBE');
+  if (probe || style.readsNormals) names.push('USE_ALL_NORMALS');
   const scaleNormals = style.scaleNormals
     ? { count: clampScales(settings.exaggeratedScales ?? 1), side: options.leftSide ? ('left' as const) : ('right' as const) }
     : null;

@@ -54,7 +54,6 @@ const KNOWN: Record<string, readonly string[]> = {
   gooch: ['src/export/figureLayout.ts'],
   'normal-view': ['src/report/pictureQualitySweep.ts'],
   'curvature-view': ['src/ui/CurvatureLegend.ts', 'src/report/reportPage.ts', 'src/report/sweep.ts'],
-  'mask-view': ['shaders/chunks/shadeSurface.glsl', 'shaders/shading.frag.glsl', 'shaders/shading.vert.glsl'],
   'radiance-scaling': ['src/export/figureLayout.ts', 'src/report/pictureQualitySweep.ts', 'src/settings/presets.ts'],
   'screen-space-cavity': ['src/export/figureLayout.ts', 'src/report/pictureQualitySweep.ts'],
   'exaggerated-shading': [

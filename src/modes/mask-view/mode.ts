@@ -11,5 +11,6 @@ export const MASK_VIEW = {
   // a diagnostic view: the light does not act on it, so neither does G
   chunks: ['unsharpMask.glsl'],
   lit: false,
+  readsNormals: true,
   parameters: {},
 } as const satisfies StyleDeclaration;
