@@ -5,26 +5,18 @@
  * has its label in a band above it (so the picture itself is untouched) and the figure ends
  * with a caption line. Pure geometry; Exporter draws it.
  */
+import { COMPARED_METHODS, PAPER_STYLE_PAIRS } from '../settings/comparedModes.ts';
 import { modeInfo, type ModeId } from '../settings/modes.ts';
 import type { ModelId } from '../settings/Settings.ts';
 
 export type FigureKind = 'styles' | 'methods';
 export const FIGURE_KINDS: readonly FigureKind[] = ['styles', 'methods'];
 
-export const FIGURE_ROWS: readonly (readonly [ModeId, ModeId])[] = [
-  ['blinn-phong', 'enhanced-blinn-phong'],
-  ['toon', 'enhanced-toon'],
-  ['gooch', 'enhanced-gooch'],
-];
+/** The styles figure's rows: the paper's lit styles, plain | enhanced (src/settings/comparedModes.ts). */
+export const FIGURE_ROWS: readonly (readonly [ModeId, ModeId])[] = PAPER_STYLE_PAIRS;
 
 /** The methods figure's columns: plain, the paper's enhancement, then the peers of docs/methods-compared.md. */
-export const METHOD_FIGURE_MODES: readonly ModeId[] = [
-  'blinn-phong',
-  'enhanced-blinn-phong',
-  'radiance-scaling',
-  'screen-space-cavity',
-  'exaggerated-shading',
-];
+export const METHOD_FIGURE_MODES: readonly ModeId[] = COMPARED_METHODS;
 /** Its rows while a built-in model is shown: a scan, a bumpy blob, an analytic wave. */
 export const METHOD_FIGURE_MODELS: readonly ModelId[] = ['bunny', 'bumpy', 'wave'];
 

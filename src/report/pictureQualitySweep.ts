@@ -9,6 +9,7 @@
  */
 import type { ShadingApp } from '../app/ShadingApp.ts';
 import type { ModeId } from '../settings/modes.ts';
+import { COMPARED_METHODS } from '../settings/comparedModes.ts';
 import { CURVATURE_METHODS, type CurvatureMethod, type Settings } from '../settings/Settings.ts';
 import { DEFAULT_SETTINGS } from '../settings/presets.ts';
 import type { TestSurfaceId } from '../models/curvatureTestSurfaces.ts';
@@ -37,9 +38,6 @@ export interface PictureQualityConfig {
 }
 
 export const SHARED_SCANS = ['stanford-bunny.obj', 'armadillo.obj', 'dragon.obj', 'fandisk.obj'];
-
-/** Plain and enhanced Blinn-Phong beside the peer methods (docs/methods-compared.md). */
-export const COMPARED_METHODS: readonly ModeId[] = ['blinn-phong', 'enhanced-blinn-phong', 'radiance-scaling', 'screen-space-cavity', 'exaggerated-shading'];
 
 export const PICTURE_QUALITY_SWEEPS: Record<'tiny' | 'full', PictureQualityConfig> = {
   tiny: {
