@@ -10,7 +10,7 @@
 import { ShadingApp } from '../app/ShadingApp.ts';
 import { DEFAULT_SETTINGS } from '../settings/presets.ts';
 import { checkWebGL2 } from '../app/checkWebGL2.ts';
-import { runSweep, SWEEPS, type SweepConfig, type SweepResult } from './sweep.ts';
+import { runSweep, SWEEP_VIEW, SWEEPS, type SweepConfig, type SweepResult } from './sweep.ts';
 import { figureRows, lessonFigureSvg } from './lessonFigure.ts';
 import { reportCsv, reportHtml, reportMarkdownSummary } from './reportDocument.ts';
 import { PICTURE_QUALITY_SWEEPS, runPictureQuality, type PictureQualityHost } from './pictureQualitySweep.ts';
@@ -99,7 +99,7 @@ function start(): void {
     runButton.disabled = true;
     return;
   }
-  const app = new ShadingApp(canvas, { ...DEFAULT_SETTINGS, model: 'sphere', mode: 'curvature' });
+  const app = new ShadingApp(canvas, { ...DEFAULT_SETTINGS, model: 'sphere', mode: SWEEP_VIEW.mode });
   app.renderer.setPixelRatio(1);
   app.on('error', (message) => (status.textContent = message));
   const host = {

@@ -5,7 +5,7 @@
 import { DIVERGING_COLORMAP } from '../render/divergingColormap.ts';
 import { sideSettings } from '../settings/compareSides.ts';
 import type { Settings } from '../settings/Settings.ts';
-import { modeInfo } from '../settings/modes.ts';
+import { modeInfo, styleOf } from '../settings/modes.ts';
 
 export class CurvatureLegend {
   readonly element = document.createElement('figure');
@@ -49,7 +49,7 @@ export class CurvatureLegend {
             ['left: ', sideSettings(settings, 'left')],
             ['right: ', settings],
           ];
-    const shown = sides.filter(([, side]) => modeInfo(side.mode).style === 'curvature-view');
+    const shown = sides.filter(([, side]) => styleOf(side.mode).showsCurvature === true);
     this.element.hidden = shown.length === 0;
     if (shown.length === 0) return;
     const titles = shown.map(([, side]) => curvatureTitle(side));

@@ -51,7 +51,7 @@ const KNOWN: Record<string, readonly string[]> = {
   ],
   toon: ['src/stability/gpuHarness.ts'],
   'normal-view': ['src/report/pictureQualitySweep.ts'],
-  'curvature-view': ['src/ui/CurvatureLegend.ts', 'src/report/reportPage.ts', 'src/report/sweep.ts'],
+  'curvature-view': ['src/report/sweep.ts'],
   'radiance-scaling': ['src/settings/presets.ts'],
   'exaggerated-shading': [
     'src/app/VariantChooser.ts',
