@@ -189,20 +189,20 @@ export function computeVertexCurvature(mesh: IndexedMesh, vertexNormals: Float32
         ay *= s;
         az *= s;
         const versine = 1 - cosine;
-        let kd = ax * pux + ay * puy + az * puz;
+        let along = ax * pux + ay * puy + az * puz;
         let cx = ay * puz - az * puy,
           cy = az * pux - ax * puz,
           cz = ax * puy - ay * pux;
-        pux = pux * cosine + cx * sine + ax * kd * versine;
-        puy = puy * cosine + cy * sine + ay * kd * versine;
-        puz = puz * cosine + cz * sine + az * kd * versine;
-        kd = ax * pvx + ay * pvy + az * pvz;
+        pux = pux * cosine + cx * sine + ax * along * versine;
+        puy = puy * cosine + cy * sine + ay * along * versine;
+        puz = puz * cosine + cz * sine + az * along * versine;
+        along = ax * pvx + ay * pvy + az * pvz;
         cx = ay * pvz - az * pvy;
         cy = az * pvx - ax * pvz;
         cz = ax * pvy - ay * pvx;
-        pvx = pvx * cosine + cx * sine + ax * kd * versine;
-        pvy = pvy * cosine + cy * sine + ay * kd * versine;
-        pvz = pvz * cosine + cz * sine + az * kd * versine;
+        pvx = pvx * cosine + cx * sine + ax * along * versine;
+        pvy = pvy * cosine + cy * sine + ay * along * versine;
+        pvz = pvz * cosine + cz * sine + az * along * versine;
       }
       // the rotated vertex frame in face coordinates
       const uu = pux * tx + puy * ty + puz * tz,

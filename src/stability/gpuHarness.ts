@@ -33,7 +33,7 @@ export interface KernelRequest {
   width?: number;
   /** Uniform values by name; vectors as arrays. Unset uniforms keep GL's default 0. */
   uniforms?: Record<string, UniformValue>;
-  /** Names to #define before the kernel (e.g. USE_REFLECTANCE_SCALING, STYLE_TOON). */
+  /** Names to #define before the kernel (e.g. USE_REFLECTANCE_SCALING, a style's STYLE_<STYLE>). */
   defines?: readonly string[];
   /** Default float precision of the kernel: highp (as the app) or mediump. */
   precision?: 'highp' | 'mediump';

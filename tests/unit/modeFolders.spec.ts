@@ -41,7 +41,6 @@ const KNOWN: Record<string, readonly string[]> = {
   'blinn-phong': [
     'src/bench/bigMeshFloorPage.ts',
     'src/bench/floorPage.ts',
-    'src/geometry/vertexCurvature.ts',
     'src/report/pictureQualityDocument.ts',
     'src/report/pictureQualitySweep.ts',
     'src/report/scaleSweep.ts',
@@ -49,7 +48,6 @@ const KNOWN: Record<string, readonly string[]> = {
     'src/settings/parameters/model.ts',
     'shaders/chunks/specularLobe.glsl',
   ],
-  toon: ['src/stability/gpuHarness.ts'],
   'normal-view': ['src/report/pictureQualitySweep.ts'],
   'curvature-view': ['src/report/sweep.ts'],
   'radiance-scaling': ['src/settings/presets.ts'],
