@@ -21,7 +21,10 @@ const filesUnder = (folder: string, ending: RegExp): string[] =>
     .map((name) => `${folder}/${name}`);
 const sources = [...filesUnder('src', /\.ts$/), ...filesUnder('shaders', /\.glsl$/)];
 
-/** The registries: the folder lists (the styles' #include chain is written from them, src/render/styleChunks.ts). */
+/**
+ * The registries: the folder lists, written from src/modes/folders.txt (scripts/modeIndex.mjs;
+ * the styles' #include chain is written from them, src/render/styleChunks.ts).
+ */
 const REGISTRIES = ['src/modes/index.ts', 'src/modes/texts.ts'];
 
 // 'normal' and 'curvature' are also a measurement's and an attribute's names: found only as a mode (mode: 'normal')
@@ -30,11 +33,23 @@ const AMBIGUOUS_IDS = new Set(['normal', 'curvature']);
 const camel = (id: string) => id.replace(/-([a-z])/g, (_, letter: string) => letter.toUpperCase());
 
 /**
- * Files outside their folder that still name an older style: the figure rows, the reports'
- * and benches' choices, the exaggerated scales the Worker and the links read, the inputs the
- * vertex and fragment stages pass the mask view and exaggerated shading, the probe's delta
- * (pixelProbe.glsl), the curvature view's legend, and a few words that are also local names
- * (vertexCurvature.ts's kd). To move, or to keep.
+ * Files outside their folder that still name an older style, each for a reason (the list may
+ * only shrink; the figures' rows and columns, the probe's delta and the inputs of the mask view
+ * now come from the folders: src/settings/comparedModes.ts, PROBE_DELTA, readsNormals):
+ * - a choice of its file, not a fact of the style: the default mode (parameters/model.ts, a
+ *   public contract), a preset's two sides (presets.ts' teaching view), the reports'
+ *   measurements (the picture-quality crawl and the scale sweep measure Blinn-Phong, the hard
+ *   edges are read from the normal view's colours, the curvature sweep shows the curvature
+ *   view), and the exaggerated-shading fallback to Lambert until its scale normals exist
+ *   (VariantChooser.ts);
+ * - exaggerated shading's scale normals, the one style with vertex code and per-scale
+ *   attributes: the vertex stage includes its chunk, and the variant, its chooser and the
+ *   declaration's doc read its count and sigma_0 (shaderVariant.ts, VariantChooser.ts,
+ *   modeDeclaration.ts); the v=1 links gave sigma_0 in edge lengths (legacyLink.ts,
+ *   urlState.ts: a frozen format);
+ * - a word that is also someone else's name: three.js's MeshPhongMaterial `shininess` in the
+ *   bench floors, and the shared Blinn lobe (specularLobe.glsl) that reads shininess for
+ *   Blinn-Phong, toon and Gooch alike.
  */
 const KNOWN: Record<string, readonly string[]> = {
   lambert: ['src/app/VariantChooser.ts'],
