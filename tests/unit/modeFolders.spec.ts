@@ -21,7 +21,10 @@ const filesUnder = (folder: string, ending: RegExp): string[] =>
     .map((name) => `${folder}/${name}`);
 const sources = [...filesUnder('src', /\.ts$/), ...filesUnder('shaders', /\.glsl$/)];
 
-/** The registries: the folder lists (the styles' #include chain is written from them, src/render/styleChunks.ts). */
+/**
+ * The registries: the folder lists, written from src/modes/folders.txt (scripts/modeIndex.mjs;
+ * the styles' #include chain is written from them, src/render/styleChunks.ts).
+ */
 const REGISTRIES = ['src/modes/index.ts', 'src/modes/texts.ts'];
 
 // 'normal' and 'curvature' are also a measurement's and an attribute's names: found only as a mode (mode: 'normal')
@@ -30,19 +33,29 @@ const AMBIGUOUS_IDS = new Set(['normal', 'curvature']);
 const camel = (id: string) => id.replace(/-([a-z])/g, (_, letter: string) => letter.toUpperCase());
 
 /**
- * Files outside their folder that still name an older style: the figure rows, the reports'
- * and benches' choices, the exaggerated scales the Worker and the links read, the inputs the
- * vertex and fragment stages pass the mask view and exaggerated shading, the probe's delta
- * (pixelProbe.glsl), the curvature view's legend, and a few words that are also local names
- * (vertexCurvature.ts's kd). To move, or to keep.
+ * Files outside their folder that still name an older style, each for a reason (the list may
+ * only shrink; the figures' rows and columns, the probe's delta and the inputs of the mask view
+ * now come from the folders: src/settings/comparedModes.ts, PROBE_DELTA, readsNormals):
+ * - a choice of its file, not a fact of the style: the default mode (parameters/model.ts, a
+ *   public contract), a preset's two sides (presets.ts' teaching view), the reports'
+ *   measurements (the picture-quality crawl and the scale sweep measure Blinn-Phong, the hard
+ *   edges are read from the normal view's colours, the curvature sweep shows the curvature
+ *   view), and the exaggerated-shading fallback to Lambert until its scale normals exist
+ *   (VariantChooser.ts);
+ * - exaggerated shading's scale normals, the one style with vertex code and per-scale
+ *   attributes: the vertex stage includes its chunk, and the variant, its chooser and the
+ *   declaration's doc read its count and sigma_0 (shaderVariant.ts, VariantChooser.ts,
+ *   modeDeclaration.ts); the v=1 links gave sigma_0 in edge lengths (legacyLink.ts,
+ *   urlState.ts: a frozen format);
+ * - a word that is also someone else's name: three.js's MeshPhongMaterial `shininess` in the
+ *   bench floors, and the shared Blinn lobe (specularLobe.glsl) that reads shininess for
+ *   Blinn-Phong, toon and Gooch alike.
  */
 const KNOWN: Record<string, readonly string[]> = {
   lambert: ['src/app/VariantChooser.ts'],
   'blinn-phong': [
     'src/bench/bigMeshFloorPage.ts',
     'src/bench/floorPage.ts',
-    'src/export/figureLayout.ts',
-    'src/geometry/vertexCurvature.ts',
     'src/report/pictureQualityDocument.ts',
     'src/report/pictureQualitySweep.ts',
     'src/report/scaleSweep.ts',
@@ -50,20 +63,14 @@ const KNOWN: Record<string, readonly string[]> = {
     'src/settings/parameters/model.ts',
     'shaders/chunks/specularLobe.glsl',
   ],
-  toon: ['src/export/figureLayout.ts', 'shaders/chunks/pixelProbe.glsl', 'src/stability/gpuHarness.ts'],
-  gooch: ['src/export/figureLayout.ts', 'shaders/chunks/pixelProbe.glsl'],
   'normal-view': ['src/report/pictureQualitySweep.ts'],
-  'curvature-view': ['src/ui/CurvatureLegend.ts', 'src/report/reportPage.ts', 'src/report/sweep.ts'],
-  'mask-view': ['shaders/chunks/shadeSurface.glsl', 'shaders/shading.frag.glsl', 'shaders/shading.vert.glsl'],
-  'radiance-scaling': ['src/export/figureLayout.ts', 'src/report/pictureQualitySweep.ts', 'src/settings/presets.ts'],
-  'screen-space-cavity': ['src/export/figureLayout.ts', 'src/report/pictureQualitySweep.ts'],
+  'curvature-view': ['src/report/sweep.ts'],
+  'radiance-scaling': ['src/settings/presets.ts'],
   'exaggerated-shading': [
     'src/app/VariantChooser.ts',
     'src/app/legacyLink.ts',
-    'src/export/figureLayout.ts',
     'src/modes/modeDeclaration.ts',
     'src/render/shaderVariant.ts',
-    'src/report/pictureQualitySweep.ts',
     'src/settings/urlState.ts',
     'shaders/shading.vert.glsl',
   ],
@@ -125,22 +132,19 @@ test("a style's ids and parameter keys are named only in its folder, its chunks 
   expect(problems).toEqual([]);
 });
 
+const styleNamed = (id: string) => STYLES.find((style) => style.style === id)!;
+const seenIn = (id: string) => (text: string) =>
+  namesOf(styleNamed(id))
+    .patterns.filter(([, pattern]) => pattern.test(text))
+    .map(([name]) => name);
+
 test('the scan sees a name outside its folder (it can fail)', () => {
-  const matcap = STYLES.find((style) => style.style === 'matcap')!;
-  const seen = (text: string) =>
-    namesOf(matcap)
-      .patterns.filter(([, pattern]) => pattern.test(text))
-      .map(([name]) => name);
+  const seen = seenIn('matcap');
   expect(seen("mode: 'matcap'")).toEqual(['matcap']);
   expect(seen('#ifdef STYLE_MATCAP\n  shadeMatcap(surface, inputs);')).toEqual(['STYLE_MATCAP', 'shadeMatcap']);
-  expect(namesOf(matcap).keys.some((key) => word(key).test('uniform vec3 matcapRim;'))).toBe(true);
-  const normal = STYLES.find((style) => style.style === 'normal-view')!;
-  const seenNormal = (text: string) =>
-    namesOf(normal)
-      .patterns.filter(([, pattern]) => pattern.test(text))
-      .map(([name]) => name);
-  expect(seenNormal("app.set({ mode: 'normal' })")).toEqual(['normal']);
-  expect(seenNormal("setAttribute('normal', ...)")).toEqual([]);
+  expect(namesOf(styleNamed('matcap')).keys.some((key) => word(key).test('uniform vec3 matcapRim;'))).toBe(true);
+  expect(seenIn('normal-view')("app.set({ mode: 'normal' })")).toEqual(['normal']);
+  expect(seenIn('normal-view')("setAttribute('normal', ...)")).toEqual([]);
   // and the older styles' listed files are found by the same scan
-  expect(filesNaming(STYLES.find((style) => style.style === 'screen-space-cavity')!).has('src/export/figureLayout.ts')).toBe(true);
+  expect(filesNaming(styleNamed('exaggerated-shading')).has('src/app/legacyLink.ts')).toBe(true);
 });
