@@ -115,15 +115,23 @@ export type NormalField = Float32Array | readonly { normals: Float32Array; weigh
  *
  * Per face, (e + g) is linear in the three vertex normals, with coefficients from the
  * face's geometry alone (faceMeanCurvatureGradients): that is all a field costs per face.
+ * `accumulate: 'float32'` sums the (about six) face terms of a vertex in float32, to about
+ * 1e-6 of its H: the Worker's choice on a big mesh, where it halves the pass's memory.
  */
-export function computeMeanCurvatures(mesh: IndexedMesh, normalFields: readonly NormalField[]): Float32Array[] {
+export function computeMeanCurvatures(
+  mesh: IndexedMesh,
+  normalFields: readonly NormalField[],
+  accumulate: 'float64' | 'float32' = 'float64',
+): Float32Array[] {
   const terms = normalFields.map((field) => (Array.isArray(field) ? field : [{ normals: field as Float32Array, weight: 1 }]));
   for (const field of terms) for (const { normals } of field) checkNormalField(mesh, normals, 'computeMeanCurvatures');
   const { positions, indices } = mesh;
   const vertexCount = positions.length / 3;
   const fieldCount = normalFields.length;
-  const sums = normalFields.map(() => new Float64Array(vertexCount));
-  const weight = new Float64Array(vertexCount);
+  // float32 sums (each ends as its own mean) and weights: a third of the memory, for a big mesh
+  const Sum = accumulate === 'float32' ? Float32Array : Float64Array;
+  const sums = normalFields.map(() => new Sum(vertexCount));
+  const weight = new Sum(vertexCount);
   const g = new Float64Array(9);
   for (let t = 0; t + 2 < indices.length; t += 3) {
     const cornerWeight = faceMeanCurvatureGradients(positions, indices, t, g, 0);
@@ -155,6 +163,11 @@ export function computeMeanCurvatures(mesh: IndexedMesh, normalFields: readonly 
       sum[i1] += h;
       sum[i2] += h;
     }
+  }
+  if (accumulate === 'float32') {
+    for (const sum of sums) for (let i = 0; i < vertexCount; i++) sum[i] = weight[i] > 0 ? sum[i] / weight[i] : 0;
+    releaseBuffers(weight);
+    return sums as Float32Array[];
   }
   // each sum is freed as its mean is made: one float32 field at a time beside them
   const means = sums.map((sum) => {

@@ -79,12 +79,13 @@ self.onmessage = (event: MessageEvent<GeometryRequest | MeshReply>) => {
 
 // The face geometry of the tensor fit, kept per mesh: a new sigma (or lambda, for
 // vertex-exact) then costs one pass over the faces. It takes 72 bytes a face, so above
-// KEPT_OPERATOR_FACES the geometry is recomputed instead of kept.
+// KEPT_OPERATOR_FACES the geometry is recomputed instead of kept, and summed in float32
+// (the pass's memory is part of a 2M-triangle load's peak).
 const KEPT_OPERATOR_FACES = 500_000;
 const curvatureOperators = new WeakMap<PreparedMesh, MeanCurvatureOperator>();
 /** The mean curvature of each field: in one pass over the faces when the geometry is not kept. */
 function meanCurvaturesOf(mesh: PreparedMesh, fields: NormalField[]): Float32Array[] {
-  if (mesh.triangleCount > KEPT_OPERATOR_FACES) return computeMeanCurvatures(mesh, fields);
+  if (mesh.triangleCount > KEPT_OPERATOR_FACES) return computeMeanCurvatures(mesh, fields, 'float32');
   let operator = curvatureOperators.get(mesh);
   if (!operator) curvatureOperators.set(mesh, (operator = meanCurvatureOperator(mesh)));
   const kept = operator;

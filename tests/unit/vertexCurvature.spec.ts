@@ -159,6 +159,20 @@ for (const { name, file } of AGREEMENT_MODELS) {
   });
 }
 
+test('computeMeanCurvatures summed in float32 (a big mesh in the Worker) agrees with float64 to 1e-5 of the largest |H|', () => {
+  const wave = TEST_SURFACES.wave.build(40_000);
+  const normals = computeShadingNormals(wave);
+  const inward = normals.map((x) => -x);
+  const [outer, inner] = computeMeanCurvatures(wave, [normals, inward]);
+  const [outer32, inner32] = computeMeanCurvatures(wave, [normals, inward], 'float32');
+  const scale = maxMagnitude(outer);
+  expect(scale).toBeGreaterThan(1);
+  expect(worstDeviation(outer32, outer, 1e-5 * scale).worst).toBeLessThanOrEqual(1);
+  expect(worstDeviation(inner32, inner, 1e-5 * scale).worst).toBeLessThanOrEqual(1);
+  // and it is not the float64 result by another name
+  expect(Array.from(outer32)).not.toEqual(Array.from(outer));
+});
+
 test('computeMeanCurvatures gives each field its own curvature, in the order given', () => {
   const sphere = TEST_SURFACES.sphere.build(5_000);
   const normals = computeShadingNormals(sphere);
