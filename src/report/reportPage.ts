@@ -16,7 +16,7 @@ import { reportCsv, reportHtml, reportMarkdownSummary } from './reportDocument.t
 import { PICTURE_QUALITY_SWEEPS, runPictureQuality, type PictureQualityHost } from './pictureQualitySweep.ts';
 import { pictureQualityCsv, pictureQualityMarkdown } from './pictureQualityDocument.ts';
 import { parseObj } from '../loaders/parseObj.ts';
-import { measureNoise, measureStrength, noisySurface, runScale, SCALE_SWEEPS, type MeshFacts, type NoiseCase, type NoiseRow, type ScaleHost } from './scaleSweep.ts';
+import { measureNoise, measureStrength, noisySurface, runScale, SCALE_SWEEPS, type MeshFacts, type NoiseCase, type NoiseRow, type ScaleConfig, type ScaleHost, type ScaleResult } from './scaleSweep.ts';
 import { scaleTargets } from './scaleDocument.ts';
 import type { Settings } from '../settings/Settings.ts';
 import './reportPage.css';
@@ -31,6 +31,8 @@ export interface CurvatureReportApi {
   picture(patch: Partial<Settings>, width: number, height: number, noise?: NoiseCase): Promise<{ png: string; mesh: MeshFacts; settings: Settings }>;
   /** The curvature sweep alone (`config` over the full sweep's), and the lesson's figure of `surface` at `size` from it (scripts/lesson-figure.mjs). */
   lessonFigure(config: Partial<SweepConfig>, surface: string, size: [number, number], command: string): Promise<{ svg: string; csv: string; result: SweepResult }>;
+  /** The scale section alone, `config` over the full sweep's (a probe of one part: the scan pair, say). */
+  scale(config: Partial<ScaleConfig>): Promise<ScaleResult>;
   result: SweepResult | null;
   files(): { json: string; csv: string; html: string; markdown: string; pictureCsv: string; pictureMarkdown: string } | null;
   done: boolean;
@@ -90,6 +92,9 @@ function start(): void {
       throw new Error(problem ?? 'not ready');
     },
     lessonFigure: async () => {
+      throw new Error(problem ?? 'not ready');
+    },
+    scale: async () => {
       throw new Error(problem ?? 'not ready');
     },
   };
@@ -183,6 +188,11 @@ function start(): void {
     const result = await runSweep(host, { ...SWEEPS.full, ...config, name: config.name ?? 'lesson' });
     const svg = lessonFigureSvg(result, figureRows(result, surface, width, height), command);
     return { svg, csv: reportCsv(result), result };
+  };
+  api.scale = async (config) => {
+    const result = await runScale(scaleHost, { ...SCALE_SWEEPS.full, ...config });
+    result.targets = scaleTargets(result);
+    return result;
   };
   api.run = async (name) => {
     runButton.disabled = true;
