@@ -18,25 +18,9 @@
  * and the coarse Gaussian is narrowed by them (Gaussians compose with their variances added).
  */
 
+import type { CoarseGrid } from './coarseGridLayout.ts';
 import { releaseBuffers } from './releaseBuffers.ts';
 import { prolongationWeights, squaredDistance } from './coarseTransfer.ts';
-
-export interface CoarseGrid {
-  cellSize: number;
-  /** Each fine vertex's cluster. */
-  cluster: Uint32Array;
-  memberCount: Uint32Array;
-  /** Cluster centroids, xyz. */
-  positions: Float32Array;
-  /** Each cluster's coarse neighbours (CSR), for the prolongation. */
-  ringStart: Uint32Array;
-  ring: Uint32Array;
-  /** The clusters within WIDE_RING cells of each, two coarse edges away at most (CSR), for the coarse operator. */
-  wideStart: Uint32Array;
-  wide: Uint32Array;
-  /** The per-axis variance the restriction and the prolongation add, in length². */
-  addedVariance: number;
-}
 
 /** 10 bits per axis: two ends of an edge share a code only in one cell, unless the edge spans 1024 cells on every axis. */
 function cellCodes(positions: Float32Array, vertexCount: number, cellSize: number): Uint32Array {

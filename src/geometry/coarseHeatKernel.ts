@@ -3,7 +3,7 @@
  * over the wide rings tilted to a zero first moment, and the Chebyshev series on it.
  */
 
-import type { CoarseGrid } from './coarseGrid.ts';
+import type { CoarseGrid } from './coarseGridLayout.ts';
 import { WIDE_RING } from './coarseGrid.ts';
 import { accumulateMoments, tilt } from './tiltedWeights.ts';
 import { heatKernelCoefficients } from './chebyshevHeatKernel.ts';

@@ -3,7 +3,7 @@
  * prolongation a tilted falloff mean over the vertex's cluster and its coarse neighbours.
  */
 
-import type { CoarseGrid } from './coarseGrid.ts';
+import type { CoarseGrid } from './coarseGridLayout.ts';
 import { tilt } from './tiltedWeights.ts';
 
 let scratchOffsets = new Float64Array(64);

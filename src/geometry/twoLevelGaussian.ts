@@ -12,7 +12,7 @@ import { coarseHeatKernel, coarseOperator } from './coarseHeatKernel.ts';
 import { prolongFromGrid, restrictToGrid } from './coarseTransfer.ts';
 import { releaseBuffers } from './releaseBuffers.ts';
 
-export type { CoarseGrid } from './coarseGrid.ts';
+export type { CoarseGrid } from './coarseGridLayout.ts';
 export type { CoarseOperator } from './coarseHeatKernel.ts';
 
 /** Frees the operator's coarse grid and its operator. */
