@@ -6,14 +6,11 @@
  * loadTwoLevelPath has loaded it, which the Worker does for a big mesh only (the default
  * scene's mesh is small, and its initial JS does not carry this).
  */
-import type { SurfaceGaussianOperator } from './surfaceGaussian.ts';
+import type { SurfaceGaussianOperator } from './surfaceOperator.ts';
 import { buildCoarseGrid } from './coarseGrid.ts';
 import { coarseHeatKernel, coarseOperator } from './coarseHeatKernel.ts';
 import { prolongFromGrid, restrictToGrid } from './coarseTransfer.ts';
 import { releaseBuffers } from './releaseBuffers.ts';
-
-export type { CoarseGrid } from './coarseGridLayout.ts';
-export type { CoarseOperator } from './coarseHeatKernel.ts';
 
 /** Frees the operator's coarse grid and its operator. */
 export function releaseCoarse(operator: SurfaceGaussianOperator): void {
