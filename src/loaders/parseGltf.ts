@@ -15,7 +15,7 @@ import { findSibling, uriFileName } from './siblingFiles.ts';
 import { checkModelUrl } from './modelUrl.ts';
 import { mergeObject3D } from './mergeObject3D.ts';
 import { listNames, messageOf, type RawMesh } from './rawMesh.ts';
-import type { ParseOptions } from './parseModel.ts';
+import type { ParseOptions } from './parseOptions.ts';
 
 interface GltfJson {
   asset?: { version?: string };

@@ -14,6 +14,7 @@ import { ModelLoadProblem } from './ModelLoadProblem.ts';
 import { fileSizeProblem, formatCount, triangleCountProblem } from './limits.ts';
 import { validateTriangles } from '../geometry/validateTriangles.ts';
 import { listNames, type RawMesh } from './rawMesh.ts';
+import type { ParseOptions } from './parseOptions.ts';
 
 export interface ParsedModel {
   positions: Float32Array;
@@ -27,28 +28,6 @@ export interface ParsedModel {
   degenerateCount: number;
   /** Things the user may want to know that did not stop the load. */
   notes: string[];
-}
-
-export interface ParseOptions {
-  /** Where relative URIs of a .gltf resolve (a URL load). */
-  baseUrl?: string;
-  /**
-   * The other files dropped or picked with this one (a .gltf's .bin, its textures). Without
-   * baseUrl, a relative buffer URI must name one of them; they are read only when named.
-   */
-  siblings?: readonly File[];
-  /**
-   * Whether Draco-compressed glTF may be decoded. three's DRACOLoader finds its decoder
-   * (three/addons/libs/draco) through `new URL(..., import.meta.url)`, which Vite bundles as
-   * assets of this app: no other host is contacted. Off in Node, which cannot start its Workers.
-   */
-  draco?: boolean;
-  onStage?: (stage: string) => void;
-  /**
-   * A URL load's external buffer, by absolute http(s) address: the app's one download path
-   * (progress, the Cache API, the size limit, cancellation: ModelLoader). Rejects with what went wrong.
-   */
-  fetchBuffer?: (url: string, name: string) => Promise<ArrayBuffer>;
 }
 
 /** Bytes read first from a File: its format, and a PLY's whole header (readPlyHeader reads up to 64 KiB). */
