@@ -1,8 +1,7 @@
 /**
- * No new import circles (issue 27): scripts/import-circles.mjs counts them in src/, type
- * imports included, and only the ones listed here remain (the list may only shrink). And
- * the floors keep their direction: settings/ and modes/ import nothing of render/ or ui/,
- * render/ nothing of app/.
+ * No import circles (issue 27): scripts/import-circles.mjs counts them in src/, type imports
+ * included, and finds none. And the floors keep their direction: settings/ and modes/ import
+ * nothing of render/ or ui/, render/ nothing of app/.
  */
 import { test, expect } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
@@ -12,23 +11,15 @@ import { fileURLToPath } from 'node:url';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 
-// in src/geometry/ and src/loaders/, which this work did not touch
-const KNOWN_CIRCLES = [
-  'geometry/coarseGrid.ts <-> geometry/coarseTransfer.ts',
-  'geometry/surfaceGaussian.ts <-> geometry/twoLevelGaussian.ts',
-  'loaders/parseGltf.ts <-> loaders/parseModel.ts',
-];
-
-test('src/ has no import circle but the listed ones, type imports included', () => {
+test('src/ has no import circle, type imports included', () => {
   const output = execFileSync(process.execPath, [join(root, 'scripts/import-circles.mjs')], { encoding: 'utf8' });
   const circles = output
     .split('\n')
     .slice(1)
     .map((line) => line.trim())
     .filter(Boolean);
-  expect(output).toMatch(/^\d+ import circles in src\/ \(type imports too\)/);
-  expect(circles.filter((circle) => !KNOWN_CIRCLES.includes(circle))).toEqual([]);
-  for (const circle of KNOWN_CIRCLES) expect(circles, `${circle} is gone: take it off the list`).toContain(circle);
+  expect(output).toMatch(/^0 import circles in src\/ \(type imports too\)/);
+  expect(circles).toEqual([]);
 });
 
 test('settings/ and modes/ import nothing of render/ or ui/, render/ nothing of app/', () => {
