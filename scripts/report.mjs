@@ -9,13 +9,12 @@
 // rewritten). --scale-only runs only the scale section (issue 24; docs/scale.md) and rewrites
 // no docs. Without --base-url it builds the app and serves it with vite preview.
 import { chromium } from '@playwright/test';
-import { spawn, execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromiumPath, swiftShaderArgs } from './chromium.mjs';
 import { installSettledEvaluate } from './settledEvaluate.mjs';
+import { servedBuild } from './servedBuild.mjs';
 import { headlineTable, withHeadline } from './report/readmeHeadline.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
@@ -32,35 +31,9 @@ const scaleOnly = process.argv.includes('--scale-only');
 const modelsDir = resolve(process.env.MODELS_DIR ?? '/work/shared/models');
 const started = Date.now();
 
-const freePort = () =>
-  new Promise((resolvePort) => {
-    const server = createServer().listen(0, '127.0.0.1', () => {
-      const { port } = server.address();
-      server.close(() => resolvePort(port));
-    });
-  });
-
-let preview = null;
-if (!baseUrl) {
-  const buildDir = resolve(root, 'node_modules/.cache/report-dist');
-  execFileSync(resolve(root, 'node_modules/.bin/vite'), ['build', '--outDir', buildDir, '--emptyOutDir', '--logLevel', 'warn'], {
-    cwd: root,
-    stdio: 'inherit',
-  });
-  const port = await freePort();
-  preview = spawn(
-    resolve(root, 'node_modules/.bin/vite'),
-    ['preview', '--outDir', buildDir, '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'],
-    { cwd: root, stdio: 'ignore' },
-  );
-  baseUrl = `http://127.0.0.1:${port}/`;
-  for (let i = 0; i < 100; i++) {
-    try {
-      if ((await fetch(baseUrl)).ok) break;
-    } catch {}
-    await new Promise((r) => setTimeout(r, 100));
-  }
-}
+const served = await servedBuild(root, 'report', baseUrl);
+baseUrl = served.baseUrl;
+const { preview } = served;
 
 const browser = await chromium.launch({ executablePath: chromiumPath, args: swiftShaderArgs });
 
