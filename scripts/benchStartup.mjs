@@ -227,42 +227,14 @@ export function startupTargets(result) {
 import { pathToFileURL, fileURLToPath } from 'node:url';
 if (import.meta.url === pathToFileURL(process.argv[1]).href) {
   const { chromium } = await import('@playwright/test');
-  const { spawn, execFileSync } = await import('node:child_process');
-  const { createServer } = await import('node:net');
   const { dirname, resolve } = await import('node:path');
   const { chromiumPath, swiftShaderArgs } = await import('./chromium.mjs');
   const { installSettledEvaluate } = await import('./settledEvaluate.mjs');
+  const { servedBuild, BENCH_SERVE } = await import('./servedBuild.mjs');
   const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
   const argv = process.argv.slice(2);
   const option = (name, fallback) => (argv.includes(`--${name}`) ? argv[argv.indexOf(`--${name}`) + 1] : fallback);
-  let baseUrl = option('base-url', null);
-  let preview = null;
-  if (!baseUrl) {
-    const vite = resolve(root, 'node_modules/.bin/vite');
-    const distDir = resolve(root, 'node_modules/.cache/bench-startup-dist');
-    execFileSync(vite, ['build', '--outDir', distDir, '--emptyOutDir', '--logLevel', 'warn', '--bypass-lock'], {
-      cwd: root,
-      stdio: ['ignore', 'ignore', 'inherit'],
-    });
-    const port = await new Promise((r) => {
-      const s = createServer().listen(0, '127.0.0.1', () => {
-        const { port } = s.address();
-        s.close(() => r(port));
-      });
-    });
-    preview = spawn(
-      vite,
-      ['preview', '--outDir', distDir, '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'],
-      { cwd: root, stdio: 'ignore' },
-    );
-    baseUrl = `http://127.0.0.1:${port}/`;
-    for (let i = 0; i < 150; i++) {
-      try {
-        if ((await fetch(baseUrl)).ok) break;
-      } catch {}
-      await new Promise((r) => setTimeout(r, 100));
-    }
-  }
+  const { baseUrl, preview } = await servedBuild(root, 'bench-startup', option('base-url', null), BENCH_SERVE);
   const browser = await chromium.launch({ executablePath: chromiumPath, args: swiftShaderArgs });
   await installSettledEvaluate(browser);
   const errors = [];
