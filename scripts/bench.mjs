@@ -20,9 +20,8 @@
 // Scanned model: $MODELS_DIR/armadillo.obj, else ../shared/models/armadillo.obj.
 import { chromium } from '@playwright/test';
 import { build } from 'vite';
-import { spawn, execFileSync } from 'node:child_process';
+import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, readdirSync, statSync, writeFileSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { dirname, join, relative, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
@@ -30,6 +29,7 @@ import { cpus } from 'node:os';
 import { chromiumPath, swiftShaderArgs } from './chromium.mjs';
 import { installSettledEvaluate } from './settledEvaluate.mjs';
 import { MODE_IDS } from './modeIds.mjs';
+import { BENCH_SERVE, buildApp, cacheDist, previewDir } from './servedBuild.mjs';
 import { INITIAL_JS_BUDGET_GZIP, measureStartup, printStartup, startupTargets } from './benchStartup.mjs';
 import { measureUploads, printUploads, uploadTargets } from './benchUploads.mjs';
 import { measureBigMesh, printBigMesh, bigMeshTargets } from './benchBigMesh.mjs';
@@ -103,39 +103,14 @@ const results = {
 };
 const startedAt = performance.now();
 
-const freePort = () =>
-  new Promise((resolvePort) => {
-    const server = createServer().listen(0, '127.0.0.1', () => {
-      const { port } = server.address();
-      server.close(() => resolvePort(port));
-    });
-  });
-
 // ---------- build and serve ----------
-const vite = resolve(root, 'node_modules/.bin/vite');
 if (!distDir) {
-  distDir = resolve(root, 'node_modules/.cache/bench-dist');
+  distDir = cacheDist(root, 'bench');
   note(`building the app into ${relative(root, distDir)}`);
-  execFileSync(vite, ['build', '--outDir', distDir, '--emptyOutDir', '--logLevel', 'warn', '--bypass-lock'], {
-    cwd: root,
-    stdio: ['ignore', 'ignore', 'inherit'],
-  });
+  buildApp(root, distDir, BENCH_SERVE);
 }
 let preview = null;
-if (!baseUrl) {
-  const port = await freePort();
-  preview = spawn(vite, ['preview', '--outDir', distDir, '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'], {
-    cwd: root,
-    stdio: 'ignore',
-  });
-  baseUrl = `http://127.0.0.1:${port}/`;
-  for (let i = 0; i < 150; i++) {
-    try {
-      if ((await fetch(baseUrl)).ok) break;
-    } catch {}
-    await new Promise((r) => setTimeout(r, 100));
-  }
-}
+if (!baseUrl) ({ baseUrl, preview } = await previewDir(root, distDir, BENCH_SERVE));
 
 // ---------- bundle sizes (Node, from the built files) ----------
 function walk(dir) {
