@@ -38,6 +38,8 @@ export async function previewDir(root, dir, { tries = 100 } = {}) {
       stdio: 'ignore',
     },
   );
+  // a script that throws before its own finally (a failed browser launch, say) leaves no server behind
+  process.once('exit', () => preview.kill());
   const address = `http://127.0.0.1:${port}/`;
   for (let k = 0; k < tries; k++) {
     try {
