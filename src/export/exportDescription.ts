@@ -36,8 +36,9 @@ function safePart(text: string, maxLength: number): string {
 const LAYOUT_SHORT: Record<Exclude<Settings['compare'], 'off'>, string> = { split: 'split', 'side-by-side': 'sbs', difference: 'diff' };
 
 /**
- * e.g. gbs_enhanced-gooch_bumpy_s2-ls2-lc0p08-a2_2x.png: mode (or left-vs-right and the
- * layout when comparing, or "figure"), model, sigma, lambdaSharp, lambdaCurv, alpha, scale.
+ * e.g. gbs_enhanced-gooch_bumpy_s2-ds1p75-ls2-lc0p08-a2_2x.png: mode (or left-vs-right and the
+ * layout when comparing, or "figure"), model, sigma, the detail floor detailSigma (ds0 without
+ * one), lambdaSharp, lambdaCurv, alpha, scale.
  * `modelName` is a loaded file's or URL's name, which the settings do not hold. A loaded
  * file's extension is dropped (bunny.obj -> bunny).
  */
@@ -50,7 +51,7 @@ export function exportFileName(settings: Settings, kind: ExportKind, scale: numb
         : settings.compare === 'off'
           ? settings.mode
           : `${leftMode(settings)}-vs-${settings.mode}-${LAYOUT_SHORT[settings.compare]}`;
-  const parameters = `s${nameNumber(settings.sigma)}-ls${nameNumber(settings.lambdaSharp)}-lc${nameNumber(settings.lambdaCurv)}-a${nameNumber(settings.alpha)}`;
+  const parameters = `s${nameNumber(settings.sigma)}-ds${nameNumber(settings.detailSigma)}-ls${nameNumber(settings.lambdaSharp)}-lc${nameNumber(settings.lambdaCurv)}-a${nameNumber(settings.alpha)}`;
   const suffix = `_${parameters}_${nameNumber(scale)}x.png`;
   const prefix = `gbs_${view}_`;
   const room = Math.max(8, MAX_FILE_NAME_LENGTH - prefix.length - suffix.length);

@@ -148,11 +148,11 @@ test('PNG at 1x, 2x and 4x: exactly scale x the canvas, rendered at that size; 1
     [3200, 2400],
   ]);
   expect([one, two, four].map((s) => s.fileName)).toEqual([
-    'gbs_enhanced-gooch_bumpy_s4p8-ls2-lc0p08-a2_1x.png',
-    'gbs_enhanced-gooch_bumpy_s4p8-ls2-lc0p08-a2_2x.png',
-    'gbs_enhanced-gooch_bumpy_s4p8-ls2-lc0p08-a2_4x.png',
+    'gbs_enhanced-gooch_bumpy_s4p8-ds1p75-ls2-lc0p08-a2_1x.png',
+    'gbs_enhanced-gooch_bumpy_s4p8-ds1p75-ls2-lc0p08-a2_2x.png',
+    'gbs_enhanced-gooch_bumpy_s4p8-ds1p75-ls2-lc0p08-a2_4x.png',
   ]);
-  expect(four.notices).toContain('Saved gbs_enhanced-gooch_bumpy_s4p8-ls2-lc0p08-a2_4x.png (3200 × 2400 px).');
+  expect(four.notices).toContain('Saved gbs_enhanced-gooch_bumpy_s4p8-ds1p75-ls2-lc0p08-a2_4x.png (3200 × 2400 px).');
 
   // 1x: the frame the screen shows while the view moves (the same draw, onto the canvas)...
   const drawn = compareImages(one.pixels, await snapshotPixels(page), 2);
@@ -209,9 +209,9 @@ test('comparison layouts export as shown: split, side by side and difference at 
 }) => {
   await openApp(page, 'model=torus&mode=enhanced-toon&compare=split&splitPosition=0.4&left.lambdaCurv=0');
   const cases: [string, string][] = [
-    ['split', 'gbs_toon-vs-enhanced-toon-split_torus_s4p8-ls2-lc0p08-a2_1x.png'],
-    ['side-by-side', 'gbs_toon-vs-enhanced-toon-sbs_torus_s4p8-ls2-lc0p08-a2_1x.png'],
-    ['difference', 'gbs_toon-vs-enhanced-toon-diff_torus_s4p8-ls2-lc0p08-a2_1x.png'],
+    ['split', 'gbs_toon-vs-enhanced-toon-split_torus_s4p8-ds1p75-ls2-lc0p08-a2_1x.png'],
+    ['side-by-side', 'gbs_toon-vs-enhanced-toon-sbs_torus_s4p8-ds1p75-ls2-lc0p08-a2_1x.png'],
+    ['difference', 'gbs_toon-vs-enhanced-toon-diff_torus_s4p8-ds1p75-ls2-lc0p08-a2_1x.png'],
   ];
   const results: { layout: string; fileName: string; differing: number; differingAtRest: number; twoSize: number[]; title: string }[] = [];
   for (const [layout, fileName] of cases) {
@@ -304,7 +304,7 @@ test('the PNG carries the state: its permalink reproduces every setting, its Set
   expect(JSON.parse(saved.text.Settings)).toEqual(state);
   expect(saved.text.Permalink).toBe(`${baseURL}?${saved.text['Permalink query']}`);
   expect(saved.text['Permalink query']).toBe(new URL(page.url()).search.slice(1));
-  expect(saved.fileName).toBe('gbs_toon-vs-enhanced-toon-sbs_capsule_s3p5-ls1p25-lc0p2-a1p5_1x.png');
+  expect(saved.fileName).toBe('gbs_toon-vs-enhanced-toon-sbs_capsule_s3p5-ds1p75-ls1p25-lc0p2-a1p5_1x.png');
 
   // a fresh page at the embedded link shows the same state and the same picture
   const reopened = await context.newPage();
@@ -322,9 +322,9 @@ test('file names: model, mode, parameters and scale in safe characters, also for
     dialogs.push(dialog.message());
     void dialog.dismiss();
   });
-  const log = await openApp(page, 'model=sphere&mode=blinn-phong&lambdaCurv=0.125&lambdaSharp=-0.5');
+  const log = await openApp(page, 'model=sphere&mode=blinn-phong&lambdaCurv=0.125&lambdaSharp=-0.5&detailSigma=0.5');
   const builtin = await saveThroughPanel(page, 'save PNG', '1x');
-  expect(builtin.fileName).toBe('gbs_blinn-phong_sphere_s4p8-lsm0p5-lc0p125-a2_1x.png');
+  expect(builtin.fileName).toBe('gbs_blinn-phong_sphere_s4p8-ds0p5-lsm0p5-lc0p125-a2_1x.png');
 
   // a tetrahedron in a file whose name is an HTML injection attempt
   const name = '<img src=x onerror=alert(1)>"; rm -rf ~ #..bunny?.obj';
@@ -367,7 +367,7 @@ test('figure: Blinn-Phong, toon, Gooch (rows) x plain, enhanced (columns), each 
   // the methods figure (its own test below) has its button beside this one
   await expect(page.locator('.lil-gui button', { hasText: 'save methods figure' })).toHaveCount(1);
   expect(after, 'the figure puts the user\u2019s view back, no history entries').toEqual(before);
-  expect(figure.fileName).toBe('gbs_figure_bunny_s10-ls2-lc0p08-a2_1x.png');
+  expect(figure.fileName).toBe('gbs_figure_bunny_s10-ds1p75-ls2-lc0p08-a2_1x.png');
   expect(figure.text.Title).toBe('Blinn-Phong, toon and Gooch shading, plain and enhanced, on bunny');
   expect(JSON.parse(figure.text.Settings)).toEqual(before.settings);
 
@@ -435,7 +435,7 @@ test('methods figure: plain and enhanced Blinn-Phong and the peers (columns) x b
     text: Object.fromEntries(readTextChunks(new Uint8Array(bytes)).map((entry) => [entry.keyword, entry.text])),
   };
   expect(await page.evaluate(() => window.shading.get()), 'the figure puts the user\u2019s model and mode back').toEqual(before);
-  expect(figure.fileName).toBe('gbs_methods_bunny-bumpy-wave_s4p8-ls2-lc0p08-a2_1x.png');
+  expect(figure.fileName).toBe('gbs_methods_bunny-bumpy-wave_s4p8-ds1p75-ls2-lc0p08-a2_1x.png');
   expect(figure.text.Title).toContain('Radiance scaling');
 
   const grid = figureGrid('methods');
@@ -479,7 +479,7 @@ test('methods figure: plain and enhanced Blinn-Phong and the peers (columns) x b
     const exported = await window.shading.exportFigure(1, 'methods');
     return { fileName: exported.fileName, cells: exported.cells?.map((c) => `${c.row}${c.column}:${c.model ?? 'file'}/${c.mode}`) };
   });
-  expect(result.fileName).toBe('gbs_methods_tetra_s4p8-ls2-lc0p08-a2_1x.png');
+  expect(result.fileName).toBe('gbs_methods_tetra_s4p8-ds1p75-ls2-lc0p08-a2_1x.png');
   expect(result.cells).toEqual(figureGrid('methods', true)[0].map((c, column) => `0${column}:file/${c.mode}`));
   expect(await page.evaluate(() => window.shading.modelInfo()?.triangleCount)).toBe(4);
   const refused = await page.evaluate(() =>
@@ -524,10 +524,10 @@ test.describe('a GPU with small limits', () => {
     const reduced = await saveThroughPanel(page, 'save PNG', '4x');
     expect(reduced.notices).toEqual([
       "The image was reduced to 1000 × 750 px (asked 3200 × 2400) by the GPU's largest image width (1000 px).",
-      'Saved gbs_enhanced-blinn-phong_bumpy_s4p8-ls2-lc0p08-a2_1p25x.png (1000 × 750 px).',
+      'Saved gbs_enhanced-blinn-phong_bumpy_s4p8-ds1p75-ls2-lc0p08-a2_1p25x.png (1000 × 750 px).',
     ]);
     expect([reduced.pixels.width, reduced.pixels.height]).toEqual([1000, 750]);
-    expect(reduced.fileName).toBe('gbs_enhanced-blinn-phong_bumpy_s4p8-ls2-lc0p08-a2_1p25x.png');
+    expect(reduced.fileName).toBe('gbs_enhanced-blinn-phong_bumpy_s4p8-ds1p75-ls2-lc0p08-a2_1p25x.png');
 
     // still the same picture on screen, and the next export works
     const afterwards = compareImages(await snapshotPixels(page), picture, 1);
@@ -558,7 +558,7 @@ test.describe('a GPU with small limits', () => {
       };
     });
     expect(ok).toEqual({
-      fileName: 'gbs_figure_bumpy_s4p8-ls2-lc0p08-a2_1x.png',
+      fileName: 'gbs_figure_bumpy_s4p8-ds1p75-ls2-lc0p08-a2_1x.png',
       width: figureLayout(800, 600).width,
       cells: 6,
       png: true,
