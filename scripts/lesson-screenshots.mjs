@@ -42,7 +42,7 @@ try {
     await page.waitForFunction(() => window.shading !== undefined, null, { timeout: 60_000 });
     const settled = async () => {
       await page.evaluate(() => window.shading.ready());
-      await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+      await page.evaluate(() => new Promise((done) => window.requestAnimationFrame(() => window.requestAnimationFrame(done))));
       await page.waitForFunction(() => !document.querySelector('.lil-gui.lil-root')?.classList.contains('lil-transition'));
     };
     await page.waitForSelector('.lesson', { timeout: 20_000 });
