@@ -1,6 +1,7 @@
 // Buffer uploads (issue 14, no re-uploads): bytes passed to gl.bufferData/bufferSubData
 // (scripts/uploadCounter.mjs) when the app loads a mesh in a plain mode, and when a pixel
-// probe there adds and then removes the derived attributes it reads (n_s, K(n), K(n_s)); and
+// probe there adds and then removes the derived attributes it reads (n_s, K(n), and the pair
+// K(n_d), K(n_s) that K(n') is formed from with the detail floor, issue 24); and
 // the GPU buffers left alive after the probe. The mesh is the built-in sphere at
 // `tessellation` triangles, or with `plySegments` the big-mesh bench's torus PLY of
 // 2 x segments² triangles, chosen in the file input (the built-in models stop at 1M).
@@ -59,7 +60,7 @@ export async function measureUploads(browser, baseUrl, { tessellation = 1_000_00
       if (reading?.covered) break;
     }
     const probeCalls = after.calls.slice(before.calls.length);
-    const neededBytes = (3 + 1 + 1) * 4 * info.vertexCount; // n_s, K(n), K(n_s)
+    const neededBytes = (3 + 1 + 2) * 4 * info.vertexCount; // n_s, K(n), the pair K(n_d), K(n_s)
     return {
       model: { name, tessellation: plySegments ? null : tessellation, vertexCount: info.vertexCount, triangleCount: info.triangleCount },
       load: {
@@ -89,7 +90,7 @@ export function printUploads(result, log = console.log) {
     `load:  index ${(load.indexBytes / MB).toFixed(2)} MB, vertex buffers ${(load.vertexBytes / MB).toFixed(2)} MB (index + position + normal are ${(load.meshBytes / MB).toFixed(2)} MB)`,
   );
   log(
-    `probe: index ${(probe.indexBytes / MB).toFixed(2)} MB, vertex buffers ${(probe.vertexBytes / MB).toFixed(2)} MB (n_s + K(n) + K(n_s) are ${(probe.neededBytes / MB).toFixed(2)} MB); buffers left alive after it: ${probe.buffersLeftAlive}`,
+    `probe: index ${(probe.indexBytes / MB).toFixed(2)} MB, vertex buffers ${(probe.vertexBytes / MB).toFixed(2)} MB (n_s + K(n) + the pair K(n_d), K(n_s) are ${(probe.neededBytes / MB).toFixed(2)} MB); buffers left alive after it: ${probe.buffersLeftAlive}`,
   );
 }
 

@@ -83,7 +83,8 @@ export function parameterCaption(settings: Settings, modelName: string | null): 
   const g = settings.reflectanceScaling === 'all-styles' ? 'G in all styles' : 'G in Blinn-Phong only';
   return [
     modelLabel(settings, modelName),
-    `σ = ${settings.sigma}`,
+    `σ = ${settings.sigma} %`,
+    `σ0 = ${settings.detailSigma} %`,
     `λ_sharp = ${settings.lambdaSharp}`,
     `λ_curv = ${settings.lambdaCurv}`,
     `α = ${settings.alpha}`,

@@ -266,6 +266,7 @@ test('the PNG carries the state: its permalink reproduces every setting, its Set
       model: 'capsule',
       mode: 'enhanced-toon',
       sigma: 3.5,
+      detailSigma: 0.75,
       lambdaSharp: 1.25,
       lambdaCurv: 0.2,
       alpha: 1.5,
@@ -299,12 +300,12 @@ test('the PNG carries the state: its permalink reproduces every setting, its Set
   expect(saved.text.Software).toContain(`Geometry-based shading ${version}`);
   expect(saved.text.Renderer).toBe(renderer);
   expect(Math.abs(Date.parse(saved.text['Creation Time']) - Date.now())).toBeLessThan(120_000);
-  expect(saved.text.Description).toContain('σ = 3.5 · λ_sharp = 1.25 · λ_curv = 0.2 · α = 1.5');
+  expect(saved.text.Description).toContain('σ = 3.5 % · σ0 = 0.75 % · λ_sharp = 1.25 · λ_curv = 0.2 · α = 1.5');
   expect(saved.text.Description).toContain('800 × 600 px');
   expect(JSON.parse(saved.text.Settings)).toEqual(state);
   expect(saved.text.Permalink).toBe(`${baseURL}?${saved.text['Permalink query']}`);
   expect(saved.text['Permalink query']).toBe(new URL(page.url()).search.slice(1));
-  expect(saved.fileName).toBe('gbs_toon-vs-enhanced-toon-sbs_capsule_s3p5-ds1p75-ls1p25-lc0p2-a1p5_1x.png');
+  expect(saved.fileName).toBe('gbs_toon-vs-enhanced-toon-sbs_capsule_s3p5-ds0p75-ls1p25-lc0p2-a1p5_1x.png');
 
   // a fresh page at the embedded link shows the same state and the same picture
   const reopened = await context.newPage();

@@ -8,7 +8,7 @@ const side = { perSide: true } as const;
 
 export const ENHANCEMENT_PARAMETERS = {
   sigma: num('Enhancement', 'sigma', 0, 10, 0.05, { default: 4.8, seed: 0, unit: '% of model radius', uniform: 'none', ...side }),
-  detailSigma: num('Enhancement', 'detail floor sigma_0', 0, 5, 0.05, {
+  detailSigma: num('Enhancement', 'detail floor', 0, 5, 0.05, {
     default: 1.75,
     seed: 0,
     unit: '% radius',
