@@ -544,7 +544,8 @@ results.initialJs = {
 // ---------- targets ----------
 /** Issue 24, point 2: n_s on the 2M-triangle torus at the default and the largest sigma; a sigma change on the armadillo (100k triangles). */
 function scaleSmoothingTargets(scale, curvature) {
-  const full = scale.triangles >= 2_000_000;
+  // the 1000-segment torus has 1,999,500 triangles: --quick's is far smaller
+  const full = scale.triangles >= 1_990_000;
   const size = `${scale.triangles.toLocaleString('en')} tris${full ? '' : ' (--quick: not the 2M size)'}`;
   const row = (name, label, limit) => ({
     name: `n_s at the ${label} sigma (${scale.widths[name]} % of the radius, ${scale.sigmaPerEdgeLength[name].toFixed(1)} edge lengths) on 2M triangles <= ${limit / 1000} s`,

@@ -23,6 +23,21 @@ export function firstFrameVariants(settings: Settings): ShaderVariant[] {
   return [shaderVariant({ ...settings, mode: plainCounterpart(settings.mode) }), shaderVariant(settings)];
 }
 
+/**
+ * The optional vertex attributes a variant reads and their item sizes, as MeshResources.attach
+ * gives them to the model (app/geometryAttributes.ts); exaggerated shading's scale normals
+ * are left out (not a first frame's).
+ */
+function attributesRead(variant: ShaderVariant): [name: string, itemSize: number][] {
+  const read: [string, number][] = [];
+  if (variant.needsSmoothedNormal && !variant.readsLeftSmoothedNormal) read.push(['smoothNormal', 3]);
+  if (variant.readsLeftSmoothedNormal) read.push(['smoothNormalLeft', 3]);
+  if (variant.needsVertexCurvature && variant.readsShadingCurvature) read.push(['vertexCurvature', 1]);
+  if (variant.needsVertexCurvature && variant.sharpeningCurvature)
+    read.push([variant.readsLeftSharpeningCurvature ? 'sharpeningCurvatureLeft' : 'sharpeningCurvature', 2]);
+  return read;
+}
+
 export interface EarlyPrograms {
   /** At the start of a frame: the first draw of the programs linked early, if not yet done. */
   drawPending(): void;
@@ -47,7 +62,13 @@ export function compileEarly(
   for (const variant of new Map(variants.map((v) => [v.key, v])).values())
     if (materials.canMake(variant)) scene.add(new THREE.Mesh(geometry, materials.material(variant))); // else it comes with the late chunk
   const requested = variants[variants.length - 1];
-  if (materials.canMake(requested)) firstDraws.add(new THREE.Mesh(geometry, materials.material(requested)));
+  // the first draw with the attributes the model will have: SwiftShader builds its vertex
+  // routine per attribute layout, and without them the final frame built it again (340-430
+  // ms of a cold ready(), node scripts/benchStartup.mjs --stages)
+  const drawGeometry = geometry.clone();
+  for (const [name, itemSize] of attributesRead(requested))
+    drawGeometry.setAttribute(name, new THREE.BufferAttribute(new Float32Array(3 * itemSize), itemSize));
+  if (materials.canMake(requested)) firstDraws.add(new THREE.Mesh(drawGeometry, materials.material(requested)));
   let firstDrawPending = false;
   let linking = false;
   if (renderer.extensions.has('KHR_parallel_shader_compile'))
@@ -80,6 +101,7 @@ export function compileEarly(
       renderer.render(firstDraws, camera);
       renderer.setScissorTest(false);
       geometry.dispose(); // its buffers; the programs stay with their materials
+      drawGeometry.dispose();
       performance.mark('shading: programs drawn');
     },
   };
